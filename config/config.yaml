@@ -1,0 +1,82 @@
+# spine_model pipeline configuration; every key is described (with its default) in
+# workflow/schemas/config.schema.yaml. Override on the command line, e.g.
+#   snakemake --cores 2 --config 'model_overrides={"ligament.damping_time": 0.01}'
+whiplash:
+  peaks_g: [2.5, 4.5, 6.5, 8.5]   # paper: Panjabi bench-top pulses
+  duration_ms: 105.0              # paper: triangular, 105 ms
+  peak_time_ms: null              # paper gives none: symmetric triangle (peak at 52.5 ms)
+  end_time_ms: 300.0
+  gravity: false                  # paper: "No gravitational effect is taken into consideration"
+  muscles: [none]
+measured_pulses: []               # e.g. [{name: sled_run1, file: my_pulse.csv, scale: 1.0}]
+segment:
+  level: C3-C4
+  moment_Nm: 1.8                  # paper Fig 6
+  shear_force_N: 39.0             # Moroney et al. 1988 (reference_data/moroney1988_segment_loads)
+  axial_force_N: 73.6             # Moroney et al. 1988 (reference_data/moroney1988_segment_loads)
+  load_steps: 10
+calibration:
+  load_steps: 12
+solver:
+  step_size_ms: 0.1
+  output_period_ms: 0.5
+  spectral_radius: 0.8
+model_overrides: {}
+# Tolerance bands of the validation checks (results/summary/validation.csv). Each band says where
+# it comes from. The paper's statements are qualitative or "about"; their bands are engineering
+# choices stated here, not experimental scatter (no public per-level data of the bench-top tests).
+tolerances:
+  head_drop_8.5g_mm:
+    lower: -75.0
+    upper: -45.0
+    source: "paper: peak head drop 'around 6 cm'; band +/-25 % (engineering choice for 'around')"
+  time_peak_head_extension_ms:
+    lower: 110.0
+    upper: 150.0
+    source: "paper: maximum head/neck extension 'at approximately 130 ms'; band +/-20 ms (engineering choice)"
+  s_shape_upper_flexion_deg:
+    lower: 0.0
+    upper: 90.0
+    source: "paper: around 60 ms the upper levels (C0-C3) are flexed: net C0-C1..C2-C3 rotation at 60 ms > 0"
+  s_shape_lower_extension_deg:
+    lower: -90.0
+    upper: 0.0
+    source: "paper: around 60 ms the lower levels (C5-T1) are extended: net C5-C6..C7-T1 rotation at 60 ms < 0"
+  c_shape_transition_ms:
+    lower: 70.0
+    upper: 105.0
+    source: "paper: upper levels change from flexion to extension in 75-100 ms; band widened by 5 ms (engineering choice)"
+  c_shape_levels_extended:
+    lower: 8.0
+    upper: 8.0
+    source: "paper: C-shape 'with extension at all levels': all 8 levels C0-C1..C7-T1 extended at peak head extension"
+  head_rebound_fraction:
+    lower: 0.0
+    upper: 0.3
+    source: "paper: 'the head rebounds almost completely'; at 300 ms at most 30 % of the peak extension remains (engineering choice)"
+  head_x_at_pulse_end_mm:
+    lower: -1000.0
+    upper: 0.0
+    source: "paper: during the acceleration the head translates posteriorly relative to T1 (x < 0 at 105 ms)"
+  head_z_at_pulse_end_mm:
+    lower: -1000.0
+    upper: 0.0
+    source: "paper: during the acceleration the head translates inferiorly relative to T1 (z < 0 at 105 ms)"
+  initial_head_rotation_deg:
+    lower: -5.0
+    upper: 5.0
+    source: "paper: the head first translates backward 'without rotation'; |head rotation| < 5 deg when head x reaches -10 mm (engineering choice)"
+  monotonic_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: "paper: 'the more severe the impact, the greater the rotations and translations': every step up in pulse level increases the peak"
+  tension_trend_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: "paper Table 1 (paper's model): maximum disc tension decreases from C2-C3 to C6-C7"
+  calibration_rom_error_deg:
+    lower: -1.5
+    upper: 1.5
+    source: "engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)"
+report:
+  build: true

@@ -1,0 +1,83 @@
+# Small, fast configuration for the end-to-end test (tests/test_pipeline.py): coarser time step
+# (0.2 ms, shown to agree with 0.1 ms within the tolerance stated in the test) and fewer load steps.
+whiplash:
+  peaks_g:
+  - 2.5
+  - 4.5
+  - 6.5
+  - 8.5
+  duration_ms: 105.0
+  peak_time_ms: null
+  end_time_ms: 300.0
+  gravity: false
+  muscles:
+  - none
+measured_pulses: []
+segment:
+  level: C3-C4
+  moment_Nm: 1.8
+  shear_force_N: 39.0
+  axial_force_N: 73.6
+  load_steps: 10
+calibration:
+  load_steps: 6
+solver:
+  step_size_ms: 0.2
+  output_period_ms: 0.5
+  spectral_radius: 0.8
+model_overrides: {}
+tolerances:
+  head_drop_8.5g_mm:
+    lower: -75.0
+    upper: -45.0
+    source: 'paper: peak head drop ''around 6 cm''; band +/-25 % (engineering choice for ''around'')'
+  time_peak_head_extension_ms:
+    lower: 110.0
+    upper: 150.0
+    source: 'paper: maximum head/neck extension ''at approximately 130 ms''; band +/-20 ms (engineering choice)'
+  s_shape_upper_flexion_deg:
+    lower: 0.0
+    upper: 90.0
+    source: 'paper: around 60 ms the upper levels (C0-C3) are flexed: net C0-C1..C2-C3 rotation at 60 ms > 0'
+  s_shape_lower_extension_deg:
+    lower: -90.0
+    upper: 0.0
+    source: 'paper: around 60 ms the lower levels (C5-T1) are extended: net C5-C6..C7-T1 rotation at 60 ms < 0'
+  c_shape_transition_ms:
+    lower: 70.0
+    upper: 105.0
+    source: 'paper: upper levels change from flexion to extension in 75-100 ms; band widened by 5 ms (engineering choice)'
+  c_shape_levels_extended:
+    lower: 8.0
+    upper: 8.0
+    source: 'paper: C-shape ''with extension at all levels'': all 8 levels C0-C1..C7-T1 extended at peak head extension'
+  head_rebound_fraction:
+    lower: 0.0
+    upper: 0.3
+    source: 'paper: ''the head rebounds almost completely''; at 300 ms at most 30 % of the peak extension remains (engineering choice)'
+  head_x_at_pulse_end_mm:
+    lower: -1000.0
+    upper: 0.0
+    source: 'paper: during the acceleration the head translates posteriorly relative to T1 (x < 0 at 105 ms)'
+  head_z_at_pulse_end_mm:
+    lower: -1000.0
+    upper: 0.0
+    source: 'paper: during the acceleration the head translates inferiorly relative to T1 (z < 0 at 105 ms)'
+  initial_head_rotation_deg:
+    lower: -5.0
+    upper: 5.0
+    source: 'paper: the head first translates backward ''without rotation''; |head rotation| < 5 deg when head x reaches -10 mm (engineering choice)'
+  monotonic_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: 'paper: ''the more severe the impact, the greater the rotations and translations'': every step up in pulse level increases the peak'
+  tension_trend_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: 'paper Table 1 (paper''s model): maximum disc tension decreases from C2-C3 to C6-C7'
+  calibration_rom_error_deg:
+    lower: -1.5
+    upper: 1.5
+    source: 'engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)'
+report:
+  build: true

@@ -1,0 +1,14 @@
+# Table of contents of the spine_model validation report (Jupyter Book 1.x, sphinx-external-toc).
+format: jb-book
+root: intro
+parts:
+  - caption: Model and validation
+    chapters:
+      - file: model
+      - file: calibration
+      - file: whiplash
+      - file: findings
+  - caption: Appendices
+    chapters:
+      - file: provenance
+      - file: contract

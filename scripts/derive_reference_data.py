@@ -1,0 +1,1075 @@
+#!/usr/bin/env python
+"""Derive the curated reference datasets in ``reference_data/`` from ``../shared``.
+
+Usage::
+
+    python scripts/derive_reference_data.py [--shared PATH] [--out DIR]
+
+Defaults: ``--shared <repo>/../shared``, ``--out <repo>/reference_data``.
+
+One function per dataset (``derive_<dataset>``); each writes its CSV files and a
+``provenance.yaml`` (citation, figure / table, how obtained, units, sign convention, licence,
+source files with SHA-1, derivation script + function). The output is deterministic: fixed
+column order, fixed float formatting, no time stamps, so a rerun is byte identical
+(``tests/test_reference_data.py`` checks this).
+
+Nothing here is typed in by hand: every number is read from a file in ``shared/`` (the raw
+curves, the seed paper's text, ``notes/literature.md``) and then reformatted, resampled or fitted.
+The verbatim quotes of the seed paper are matched against the seed text and the script stops
+if one is not found.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import io
+import math
+import os
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+from scipy.optimize import minimize_scalar
+
+REPO = Path(__file__).resolve().parents[1]
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+
+from spine_model.laws import ligament_elastic_force  # noqa: E402  (needs the repo on sys.path)
+
+SCRIPT = "scripts/derive_reference_data.py"
+
+# Source locations, relative to shared/.
+PANJABI_DIR = "reference_sources/saferhbm_validation/Panjabi-2001-cervical-spine/experiment_data"
+MATTUCCI_DIR = "reference_sources/arcgen_nbdl15g_matlab/Mattucci_Ligament_Data"
+LITERATURE = "notes/literature.md"
+SEED = "seed/000_4ae7fde00765549f.txt"
+SAFER_README = "reference_sources/saferhbm_validation/README.md"
+ARCGEN_README = "reference_sources/arcgen_nbdl15g_matlab/README.md"
+
+SEED_TITLE = "A multi-body model of the whole human spine for whiplash investigations"
+SEED_CITATION = (
+    f'"{SEED_TITLE}" (seed paper of this project, shared/{SEED}; model built in '
+    "MSC.visualNastran 4D with Virtual Muscle 3.1.5, following the cervical multibody model of "
+    "van Lopik and Acar). Authors, journal and year are not given in the seed text and are not "
+    "stated here.")
+PANJABI_CITATION = (
+    "Panjabi MM, Crisco JJ, Vasavada A, Oda T, Cholewicki J, Nibu K, Shin E (2001) Mechanical "
+    "properties of the human cervical spine as shown by three-dimensional load-displacement "
+    "curves. Spine 26(24):2692-2700.")
+MATTUCCI_CITATION = (
+    "Mattucci SFE, Cronin DS (2015) A method to characterize average cervical spine ligament "
+    "response based on raw data sets for implementation into injury biomechanics models. "
+    "J Mech Behav Biomed Mater 41:251-260. doi:10.1016/j.jmbbm.2014.09.023")
+MORONEY_CITATION = (
+    "Moroney SP, Schultz AB, Miller JAA, Andersson GBJ (1988) Load-displacement properties of "
+    "lower cervical spine motion segments. J Biomech 21(9):769-779.")
+BMC_CITATION = (
+    "BMC Musculoskeletal Disorders 2010, 11:151, Table 3 (a secondary compilation of cervical "
+    "ligament finite-element input values; authors and title are not recorded in "
+    "shared/notes/literature.md and are not stated here).")
+CITATION_NOTE = (
+    "Journal, volume and pages as in shared/ (source README / notes/literature.md); author list "
+    "and title added from the bibliographic record of the paper, not present in shared/.")
+
+LEVELS_CERVICAL = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
+PANJABI_FILES = [  # (direction label, source file) in output order
+    ("flexion_extension", "flexion-extension.csv"),
+    ("lateral_bending", "lateral_bending.csv"),
+    ("axial_rotation", "axial_rotation.csv"),
+]
+NEUTRAL_ZONE_MOMENT_NM = 0.05  # |M| below this = a zero-load point after unloading (neutral zone)
+
+# Mattucci ligament types: (our label, source folder prefix, description)
+MATTUCCI_TYPES = [
+    ("ALL", "Ant_Long", "anterior longitudinal ligament"),
+    ("PLL", "Post_Long", "posterior longitudinal ligament"),
+    ("LF", "Liga_Flav", "ligamentum flavum"),
+    ("ISL", "Interspinous", "interspinous ligament"),
+    ("CL", "Capsular", "capsular ligament, one side (= the model's JC, joint capsule)"),
+]
+CORRIDOR_POINTS = 40
+CORRIDOR_END_PERCENTILE = 10.0
+TOE_CANDIDATES = 1000
+
+
+# =============================================================================================
+# helpers
+# =============================================================================================
+def sha1(path: Path) -> str:
+    h = hashlib.sha1()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 16), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def fmt(x: float | None, decimals: int) -> str:
+    """Fixed-point text of ``x``; '' for None / NaN; never '-0.000'."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return ""
+    s = f"{float(x):.{decimals}f}"
+    if float(s) == 0.0:
+        s = f"{0.0:.{decimals}f}"
+    return s
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", encoding="utf-8", newline="") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def write_csv(path: Path, header: list[str], rows: list[list[str]]) -> None:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n", quoting=csv.QUOTE_MINIMAL)
+    w.writerow(header)
+    for r in rows:
+        if len(r) != len(header):
+            raise ValueError(f"{path.name}: row {r} has {len(r)} fields, header has {len(header)}")
+        w.writerow(r)
+    _atomic_write(path, buf.getvalue())
+
+
+def write_yaml(path: Path, data: dict) -> None:
+    text = yaml.safe_dump(data, sort_keys=False, allow_unicode=True, default_flow_style=False,
+                          width=100)
+    _atomic_write(path, "# Generated by scripts/derive_reference_data.py - do not edit by hand.\n"
+                  + text)
+
+
+def source_entry(shared: Path, rel: str) -> dict:
+    return {"path": rel, "sha1": sha1(shared / rel)}
+
+
+def derivation(function: str) -> dict:
+    return {"script": SCRIPT, "function": function,
+            "command": "python scripts/derive_reference_data.py --shared ../shared --out reference_data"}
+
+
+def _norm_ws(text: str) -> str:
+    return re.sub(r"\s+", " ", text).strip()
+
+
+def _dash(text: str) -> str:
+    """Level names in literature.md use an en dash (C1–C2); ours use a hyphen."""
+    return text.replace("\u2013", "-")
+
+
+# =============================================================================================
+# Panjabi 2001: cervical segment flexibility (moment-rotation, +-1 Nm)
+# =============================================================================================
+def read_panjabi_csv(path: Path) -> dict[str, list[tuple[int, float, float]]]:
+    """Read one SAFER Panjabi file: ``{level: [(point, M_Nm, R_deg), ...]}`` in source row order.
+
+    Format: ';'-separated, optional UTF-8 BOM, header row 1 = level (C0C1 ...), twice per level;
+    header row 2 = M;R; data rows follow, blank cells where a level has fewer points.
+    """
+    lines = path.read_text(encoding="utf-8-sig").splitlines()
+    head1 = [c.strip() for c in lines[0].split(";")]
+    head2 = [c.strip() for c in lines[1].split(";")]
+    out: dict[str, list[tuple[int, float, float]]] = {}
+    for j in range(0, len(head1), 2):
+        raw = head1[j]
+        if head1[j + 1] != raw or head2[j] != "M" or head2[j + 1] != "R":
+            raise ValueError(f"{path}: unexpected header at column {j + 1}: {head1[j:j + 2]} {head2[j:j + 2]}")
+        level = f"{raw[:2]}-{raw[2:]}"
+        pts = []
+        for i, line in enumerate(lines[2:], start=1):
+            cells = line.split(";")
+            if j + 1 >= len(cells) or cells[j].strip() == "":
+                continue
+            pts.append((i, float(cells[j]), float(cells[j + 1])))
+        out[level] = pts
+    if list(out) != LEVELS_CERVICAL:
+        raise ValueError(f"{path}: levels {list(out)} != {LEVELS_CERVICAL}")
+    return out
+
+
+def rotation_at_moment(moments, rotations, target: float) -> float:
+    """Rotation at ``target`` moment on one loading branch (points of one sign, no neutral zone).
+
+    Linear interpolation between the branch's points sorted by moment; beyond the outermost point
+    (the digitised +-1 Nm points lie between 0.99 and 1.04 Nm) linear extrapolation from the two
+    outermost points.
+    """
+    m = np.asarray(moments, float)
+    r = np.asarray(rotations, float)
+    o = np.argsort(m)
+    m, r = m[o], r[o]
+    if target > m[-1]:
+        return float(r[-1] + (r[-1] - r[-2]) / (m[-1] - m[-2]) * (target - m[-1]))
+    if target < m[0]:
+        return float(r[0] + (r[1] - r[0]) / (m[1] - m[0]) * (target - m[0]))
+    return float(np.interp(target, m, r))
+
+
+def panjabi_rom_table(rows: list[dict]) -> list[dict]:
+    """ROM at +-1 Nm per level and direction from the tidy (rounded) flexibility rows."""
+    out = []
+    for direction, _ in PANJABI_FILES:
+        for level in LEVELS_CERVICAL:
+            pts = [r for r in rows if r["level"] == level and r["direction"] == direction
+                   and not r["neutral_zone"]]
+            pos = [(r["moment_Nm"], r["rotation_deg"]) for r in pts if r["moment_Nm"] > 0]
+            neg = [(r["moment_Nm"], r["rotation_deg"]) for r in pts if r["moment_Nm"] < 0]
+            rp = rotation_at_moment(*zip(*pos), 1.0)
+            rn = rotation_at_moment(*zip(*neg), -1.0)
+            out.append({"level": level, "direction": direction, "plus": rp, "minus": rn,
+                        "rom": rp - rn})
+    return out
+
+
+def panjabi_tidy_rows(shared: Path) -> list[dict]:
+    """All Panjabi points as tidy rows, values rounded as written (1e-4 Nm, 1e-4 deg)."""
+    rows = []
+    for direction, fname in PANJABI_FILES:
+        data = read_panjabi_csv(shared / PANJABI_DIR / fname)
+        for level in LEVELS_CERVICAL:
+            for point, m, r in data[level]:
+                rows.append({"level": level, "direction": direction, "point": point,
+                             "moment_Nm": float(fmt(m, 4)), "rotation_deg": float(fmt(r, 4)),
+                             "neutral_zone": abs(m) < NEUTRAL_ZONE_MOMENT_NM})
+    return rows
+
+
+ROM_AGREEMENT_DEG = 0.5
+
+
+def panjabi_cross_check(shared: Path, rom: list[dict] | None = None) -> list[str]:
+    """Compare the digitised curves at +-1 Nm with the abstract values (computed sentences)."""
+    if rom is None:
+        rom = panjabi_rom_table(panjabi_tidy_rows(shared))
+    ab = {v["finding"]: float(v["value"]) for v in read_panjabi_abstract(shared)}
+    get = {(x["level"], x["direction"]): x for x in rom}
+
+    def verdict(model, stated):
+        diff = model - stated
+        ok = abs(diff) <= ROM_AGREEMENT_DEG
+        return (f"difference {fmt(diff, 2)} deg: " + ("agrees" if ok else "does NOT agree")
+                + f" within {ROM_AGREEMENT_DEG} deg")
+
+    c12f = get[("C1-C2", "flexion_extension")]["plus"]
+    c01e = -get[("C0-C1", "flexion_extension")]["minus"]
+    c12a = get[("C1-C2", "axial_rotation")]
+    lb_mean = float(np.mean([get[(lv, "lateral_bending")]["rom"] for lv in LEVELS_CERVICAL]))
+    largest_f = max(LEVELS_CERVICAL, key=lambda lv: get[(lv, "flexion_extension")]["plus"])
+    largest_e = min(LEVELS_CERVICAL, key=lambda lv: get[(lv, "flexion_extension")]["minus"])
+    return [
+        f"Largest flexion at +1 Nm is at {largest_f} (abstract: C1-C2); largest extension at -1 Nm is "
+        f"at {largest_e} (abstract: C0-C1).",
+        f"C1-C2 flexion at +1 Nm (one side) {fmt(c12f, 2)} deg vs abstract {ab['largest_flexion']:g} deg, "
+        + verdict(c12f, ab["largest_flexion"]) + ".",
+        f"C0-C1 extension at -1 Nm (one side) {fmt(c01e, 2)} deg vs abstract "
+        f"{ab['largest_extension']:g} deg, " + verdict(c01e, ab["largest_extension"]) + ".",
+        f"C1-C2 axial rotation: left (+1 Nm) {fmt(c12a['plus'], 2)} deg, right (-1 Nm) "
+        f"{fmt(-c12a['minus'], 2)} deg, both sides {fmt(c12a['rom'], 2)} deg vs abstract "
+        f"{ab['axial_rotation']:g} deg; only the both-sides ROM is of that size, "
+        + verdict(c12a["rom"], ab["axial_rotation"]) + " (the curves are average curves digitised "
+        "from figures; how the abstract value was averaged is not known here).",
+        f"Lateral bending ROM (both sides) averaged over the 7 levels C0-C1..C6-C7 {fmt(lb_mean, 2)} deg "
+        f"vs abstract mean {ab['mean_lateral_bending_rom']:g} deg, "
+        + verdict(lb_mean, ab["mean_lateral_bending_rom"]) + ".",
+    ]
+
+
+def derive_panjabi2001_cervical_flexibility(shared: Path, out: Path) -> None:
+    d = out / "panjabi2001_cervical_flexibility"
+    rows = panjabi_tidy_rows(shared)
+    write_csv(d / "flexibility.csv",
+              ["level", "direction", "point", "moment_Nm", "rotation_deg", "neutral_zone"],
+              [[r["level"], r["direction"], str(r["point"]), fmt(r["moment_Nm"], 4),
+                fmt(r["rotation_deg"], 4), "true" if r["neutral_zone"] else "false"] for r in rows])
+
+    rom = panjabi_rom_table(rows)
+    write_csv(d / "rom_1Nm.csv",
+              ["level", "direction", "rotation_at_plus_1Nm_deg", "rotation_at_minus_1Nm_deg",
+               "rom_deg"],
+              [[x["level"], x["direction"], fmt(x["plus"], 3), fmt(x["minus"], 3), fmt(x["rom"], 3)]
+               for x in rom])
+
+    cross = panjabi_cross_check(shared, rom)
+
+    nz_note = (f"neutral_zone = true where |M| < {NEUTRAL_ZONE_MOMENT_NM} Nm: the zero-load rotations "
+               "reached after unloading from +1 Nm (positive rotation) and from -1 Nm (negative); "
+               "their difference is the neutral zone. C1-C2 axial rotation has a third zero-load "
+               "point (source row 5, about 0.24 deg) between the two.")
+    prov = {
+        "dataset": "panjabi2001_cervical_flexibility",
+        "description": "Moment-rotation points of the upper (C0-C1, C1-C2) and lower (C2-C3..C6-C7) "
+                       "cervical motion segments under pure moments up to +-1 Nm, average curves.",
+        "citation": PANJABI_CITATION,
+        "citation_note": CITATION_NOTE,
+        "figure_table": "The per-level moment-rotation (load-displacement) curves of the paper; the "
+                        "figure numbers are not recorded in the SAFER catalogue README.",
+        "obtained": "digitised: average (unnormalised) curves digitised from the paper's figures by "
+                    "the SAFER HBM team (WebPlotDigitizer), saferhbm/validation commit "
+                    "c8d9b769dde7121fdfb40a0823663146a59249b4; reformatted here (tidy long table, "
+                    "rounded to 1e-4) without resampling. rom_1Nm.csv is derived (interpolation).",
+        "units": {"moment_Nm": "Nm", "rotation_deg": "degree", "point": "1-based data row of the "
+                  "level's column pair in the source file", "rom_deg": "degree"},
+        "sign_convention": {
+            "source": "Panjabi 2001 / SAFER: flexion, left lateral bending and left axial rotation "
+                      "positive (moment and rotation share the sign); Panjabi's frame +x left, "
+                      "+y superior, +z anterior.",
+            "kept": "the source signs are kept unchanged in flexibility.csv and rom_1Nm.csv.",
+            "project_frame": "spine_model frame x anterior, y left, z superior. flexion_extension: "
+                             "+rotation about y = flexion, so project rot_y = +rotation_deg. "
+                             "lateral_bending: +rotation about x = RIGHT lateral bending, so project "
+                             "rot_x = -rotation_deg (and M_x = -moment_Nm). axial_rotation: +rotation "
+                             "about z = LEFT axial rotation, so project rot_z = +rotation_deg.",
+        },
+        "licence": "Apache-2.0 (saferhbm/validation repository, LICENSE in "
+                   "shared/reference_sources/saferhbm_validation/); the underlying measurements are "
+                   "published in Panjabi et al. 2001.",
+        "source_files": [source_entry(shared, f"{PANJABI_DIR}/{f}") for _, f in PANJABI_FILES]
+                        + [source_entry(shared, SAFER_README)],
+        "derivation": derivation("derive_panjabi2001_cervical_flexibility"),
+        "files": {
+            "flexibility.csv": "level,direction,point,moment_Nm,rotation_deg,neutral_zone; one row per "
+                               "digitised point in source row order (from +1 Nm through the neutral "
+                               "zone to -1 Nm). " + nz_note,
+            "rom_1Nm.csv": "level,direction,rotation_at_plus_1Nm_deg,rotation_at_minus_1Nm_deg,rom_deg: "
+                           "rotation at +1 / -1 Nm on each loading branch (the points of one moment "
+                           "sign, neutral zone excluded), linear interpolation, or linear "
+                           "extrapolation from the two outermost points where the outermost "
+                           "digitised moment is below 1 Nm (at most 1.2 % short); rom_deg = plus - minus "
+                           "(both sides).",
+        },
+        "cross_check_with_abstract": cross,
+        "notes": [
+            "Loads: pure moments, 0.33, 0.66, 1.0 Nm in each direction (as digitised, about 0.33 Nm "
+            "steps).",
+            "Thoracic and lumbar segment data of the SAFER catalogue are not part of this dataset.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
+# Panjabi 2001 abstract values and Moroney 1988 loads (from notes/literature.md)
+# =============================================================================================
+def _literature_row(text: str, first_cell: str) -> list[str]:
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.strip().startswith("|") and cells and cells[0] == first_cell:
+            return cells
+    raise ValueError(f"{LITERATURE}: no table row starting with '{first_cell}'")
+
+
+def read_panjabi_abstract(shared: Path) -> list[dict]:
+    text = (shared / LITERATURE).read_text(encoding="utf-8")
+    spec = [  # (row label in literature.md, finding id, direction)
+        ("largest flexion", "largest_flexion", "flexion"),
+        ("largest extension", "largest_extension", "extension"),
+        ("axial rotation", "axial_rotation", "axial_rotation"),
+        ("mean lateral bending ROM", "mean_lateral_bending_rom", "lateral_bending"),
+    ]
+    out = []
+    for label, fid, direction in spec:
+        cells = _literature_row(text, label)
+        m = re.search(r"(\d+(?:\.\d+)?)\u00b0", cells[1])
+        if not m:
+            raise ValueError(f"{LITERATURE}: no degree value in row '{label}': {cells[1]}")
+        lv = re.search(r"C\d\u2013C\d", cells[1])
+        src = cells[2]
+        if src == "same" and out:
+            src = out[-1]["source_as_listed"]
+        if "Panjabi" not in src:
+            raise ValueError(f"{LITERATURE}: row '{label}' is not attributed to Panjabi 2001: {src}")
+        out.append({"finding": fid, "level": _dash(lv.group(0)) if lv else "C0-C1..C6-C7 (mean)",
+                    "direction": direction, "value": m.group(1), "cell": cells[1],
+                    "source_as_listed": src})
+    return out
+
+
+def derive_panjabi2001_abstract(shared: Path, out: Path) -> None:
+    d = out / "panjabi2001_abstract"
+    vals = read_panjabi_abstract(shared)
+    obtained = "stated in abstract, read from shared/notes/literature.md"
+    write_csv(d / "values.csv",
+              ["finding", "level", "direction", "value", "unit", "as_listed", "obtained", "source"],
+              [[v["finding"], v["level"], v["direction"], v["value"], "deg", v["cell"], obtained,
+                "Panjabi et al. 2001, Spine 26(24):2692-2700 (abstract)"] for v in vals])
+    prov = {
+        "dataset": "panjabi2001_abstract",
+        "description": "Range-of-motion values stated in the abstract of Panjabi et al. 2001 "
+                       "(cervical segments, pure moments +-1 Nm).",
+        "citation": PANJABI_CITATION,
+        "citation_note": CITATION_NOTE,
+        "figure_table": "abstract",
+        "obtained": obtained + " (value as stated; not measured or digitised here).",
+        "units": {"value": "degree"},
+        "sign_convention": "magnitudes as stated: flexion, extension and axial rotation values are "
+                           "rotation magnitudes; the abstract (as listed) does not say whether the "
+                           "axial value is one side or both; mean_lateral_bending_rom is a mean over "
+                           "levels.",
+        "cross_check_with_digitised_curves": panjabi_cross_check(shared),
+        "licence": "facts stated in a published abstract (no licence needed for the numbers); "
+                   "shared/notes/literature.md is project notes.",
+        "source_files": [source_entry(shared, LITERATURE)]
+                        + [source_entry(shared, f"{PANJABI_DIR}/{f}") for _, f in PANJABI_FILES],
+        "source_files_note": "values.csv is read from notes/literature.md only; the Panjabi curve files "
+                             "are read for cross_check_with_digitised_curves.",
+        "derivation": derivation("derive_panjabi2001_abstract"),
+        "files": {"values.csv": "finding,level,direction,value,unit,as_listed,obtained,source; "
+                                "as_listed = the cell of literature.md the value was read from."},
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+def derive_moroney1988_segment_loads(shared: Path, out: Path) -> None:
+    d = out / "moroney1988_segment_loads"
+    text = (shared / LITERATURE).read_text(encoding="utf-8")
+    cells = _literature_row(text, "lower cervical motion segments")
+    if "Moroney" not in cells[2]:
+        raise ValueError(f"{LITERATURE}: motion-segment row not attributed to Moroney: {cells[2]}")
+    found = []
+    for load, pattern, unit in [("compression_force", r"(\d+(?:\.\d+)?) N compression", "N"),
+                                ("shear_force", r"(\d+(?:\.\d+)?) N shear", "N"),
+                                ("moment", r"(\d+(?:\.\d+)?) Nm", "Nm")]:
+        m = re.search(pattern, cells[1])
+        if not m:
+            raise ValueError(f"{LITERATURE}: '{pattern}' not found in '{cells[1]}'")
+        found.append((load, m.group(1), unit))
+    src = "Moroney et al. 1988, J Biomech 21(9):769-779 (abstract), read from shared/notes/literature.md"
+    write_csv(d / "loads.csv", ["load", "value", "unit", "source"],
+              [[lo, v, u, src] for lo, v, u in found])
+    prov = {
+        "dataset": "moroney1988_segment_loads",
+        "description": "Maximum loads applied to lower cervical motion segments in Moroney et al. 1988, "
+                       "used to size the motion-segment force / moment load cases.",
+        "citation": MORONEY_CITATION,
+        "citation_note": CITATION_NOTE,
+        "figure_table": "abstract",
+        "obtained": "stated in abstract, read from shared/notes/literature.md (row 'lower cervical "
+                    f"motion segments': '{cells[1]}')",
+        "units": {"compression_force": "N", "shear_force": "N", "moment": "Nm"},
+        "sign_convention": "magnitudes (loads 'up to' these values); directions are not part of "
+                           "the statement.",
+        "licence": "facts stated in a published abstract; shared/notes/literature.md is project notes.",
+        "source_files": [source_entry(shared, LITERATURE)],
+        "derivation": derivation("derive_moroney1988_segment_loads"),
+        "files": {"loads.csv": "load,value,unit,source; value as stated (text, not reformatted)."},
+        "notes": ["The same abstract (as listed) says removing the posterior elements cuts stiffness "
+                  "by up to 50 %; not tabulated here (not a load)."],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
+# Mattucci & Cronin 2015: cervical ligament force-displacement curves
+# =============================================================================================
+_SPEC_RE = re.compile(r"^(?P<spec>[A-Z0-9]+)_(?:(?P<side>[AB])_)?(?P<level>C\d-[CT]\d)(?:csv)?"
+                      r"(?P<x>_\(x\))?\.csv$")
+
+
+def _mattucci_files(shared: Path, prefix: str, kind: str) -> list[Path]:
+    return sorted((shared / MATTUCCI_DIR / f"{prefix}_Quasi_{kind}").glob("*.csv"))
+
+
+def _parse_name(name: str) -> dict:
+    m = _SPEC_RE.match(name)
+    if not m:
+        raise ValueError(f"unexpected Mattucci file name: {name}")
+    return {"specimen": m.group("spec"), "side": m.group("side") or "",
+            "level": m.group("level"), "excluded": bool(m.group("x"))}
+
+
+def _load_curve(path: Path) -> np.ndarray:
+    a = np.loadtxt(path, delimiter=",", ndmin=2)
+    if a.shape[1] != 2 or a.shape[0] < 5 or not np.all(np.isfinite(a)):
+        raise ValueError(f"{path}: expected >= 5 rows of 2 finite numbers, got shape {a.shape}")
+    return a
+
+
+def _as_function(curve: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Curve as force(displacement): stable sort by displacement, mean force at repeated values.
+
+    The recorded displacement is not strictly increasing everywhere (jitter of up to 0.09 mm,
+    mostly near damage onset); sorting treats those points as a scatter of F over d.
+    """
+    o = np.argsort(curve[:, 0], kind="stable")
+    d, f = curve[o, 0], curve[o, 1]
+    u, inv = np.unique(d, return_inverse=True)
+    return u, np.bincount(inv, weights=f) / np.bincount(inv)
+
+
+def law_force_N(d_mm: np.ndarray, stiffness_N_per_mm: float, toe_mm: float) -> np.ndarray:
+    """spine_model.laws.ligament_elastic_force in mm / N / N/mm (the law itself is SI)."""
+    return np.array([ligament_elastic_force(float(x) * 1e-3, stiffness_N_per_mm * 1e3, toe_mm * 1e-3)
+                     for x in np.asarray(d_mm, float)])
+
+
+def _law_force_vectorised(d_mm: np.ndarray, stiffness_N_per_mm: float, toe_mm: float) -> np.ndarray:
+    """Array form of the same law, only for the pooled-fit diagnostic (checked against the real one)."""
+    d = np.asarray(d_mm, float)
+    safe = np.where(d < toe_mm, d, toe_mm)
+    return np.where(d <= 0.0, 0.0, np.where(d < toe_mm, stiffness_N_per_mm * safe * safe / (2.0 * toe_mm),
+                                            stiffness_N_per_mm * (d - 0.5 * toe_mm)))
+
+
+def fit_ligament_law(d_mm: np.ndarray, f_N: np.ndarray, law=None) -> tuple[float, float, float]:
+    """Least-squares fit of (stiffness [N/mm], toe [mm]) of the project law to F(d).
+
+    The law is linear in the stiffness for a fixed toe, so the stiffness is eliminated in closed
+    form (variable projection) and the residual is minimised over the toe alone: a grid of
+    TOE_CANDIDATES values in (0, max d] followed by a bounded Brent refinement around the best
+    grid value. Deterministic, no start values. Returns (stiffness, toe, rmse [N]).
+    """
+    law = law_force_N if law is None else law
+    d_mm = np.asarray(d_mm, float)
+    f_N = np.asarray(f_N, float)
+    d_end = float(d_mm.max())
+
+    def k_and_sse(toe):
+        phi = law(d_mm, 1.0, toe)
+        k = float(phi @ f_N / (phi @ phi))
+        res = k * phi - f_N
+        return k, float(res @ res)
+
+    grid = np.linspace(d_end / TOE_CANDIDATES, d_end, TOE_CANDIDATES)
+    sse = np.array([k_and_sse(t)[1] for t in grid])
+    i = int(np.argmin(sse))
+    lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+    r = minimize_scalar(lambda t: k_and_sse(t)[1], bounds=(lo, hi), method="bounded",
+                        options={"xatol": 1e-9})
+    toe = float(r.x) if r.fun < sse[i] else float(grid[i])
+    k, s = k_and_sse(toe)
+    return k, toe, math.sqrt(s / len(d_mm))
+
+
+def read_bmc_compilation(shared: Path) -> dict[str, dict[str, str]]:
+    """The BMC 2010 Table 3 values as listed in literature.md: {ligament: {key: value text}}."""
+    text = (shared / LITERATURE).read_text(encoding="utf-8")
+    lines = text.splitlines()
+    start = next((i for i, ln in enumerate(lines) if "BMC Musculoskelet Disord 2010, 11:151, Table 3" in ln),
+                 None)
+    if start is None:
+        raise ValueError(f"{LITERATURE}: BMC 2010 compilation not found")
+    table = []
+    for ln in lines[start + 1:]:
+        if ln.strip().startswith("|"):
+            table.append([c.strip() for c in ln.strip().strip("|").split("|")])
+        elif table:
+            break
+    header = table[0][1:]
+    keys = {"E small strain (MPa)": "e_small_MPa", "transition strain (%)": "transition_strain_pct",
+            "E large strain (MPa)": "e_large_MPa", "cross-section (mm\u00b2)": "area_mm2",
+            "length (mm)": "length_mm", "failure load (N)": "failure_load_N"}
+    out: dict[str, dict[str, str]] = {lig: {} for lig in header}
+    for row in table[2:]:
+        if row[0] not in keys:
+            raise ValueError(f"{LITERATURE}: unexpected row in BMC table: {row[0]}")
+        for lig, v in zip(header, row[1:]):
+            float(v)  # must be a number
+            out[lig][keys[row[0]]] = v
+    for lig, vals in out.items():
+        if set(vals) != set(keys.values()):
+            raise ValueError(f"{LITERATURE}: BMC table incomplete for {lig}: {sorted(vals)}")
+    return out
+
+
+def bilinear_to_law(e_small_MPa: float, eps_t: float, e_large_MPa: float, area_mm2: float,
+                    length_mm: float) -> dict[str, float]:
+    """Map a bilinear stress-strain ligament (E_small to eps_t, then E_large) onto the project law.
+
+    stiffness k = E_large A / L; toe chosen so that the law's linear branch k (d - toe/2)
+    coincides with the bilinear large-strain branch A [E_small eps_t + E_large (d/L - eps_t)]:
+    toe = 2 d_t (1 - E_small / E_large), d_t = eps_t L. When toe <= d_t (E_small >= E_large / 2)
+    this is the same as requiring the law's force at d_t to equal the bilinear force
+    E_small A eps_t. Units: MPa = N/mm^2, mm^2, mm -> N/mm, mm.
+    """
+    k = e_large_MPa * area_mm2 / length_mm
+    d_t = eps_t * length_mm
+    toe = 2.0 * d_t * (1.0 - e_small_MPa / e_large_MPa)
+    return {"stiffness": k, "toe": toe, "d_t": d_t, "force_at_d_t": e_small_MPa * area_mm2 * eps_t}
+
+
+def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
+    d = out / "mattucci2015_ligaments"
+    corridor_rows, law_rows, fail_rows = [], [], []
+    used_files, excluded, specimen_counts, notes_join, truncation = [], [], {}, [], {}
+    diagnostics: dict[str, dict] = {}
+    for lig, prefix, _ in MATTUCCI_TYPES:
+        nf_files = _mattucci_files(shared, prefix, "No_Failure")
+        full_files = _mattucci_files(shared, prefix, "Full_Curves")
+        if [p.name for p in nf_files] != [p.name for p in full_files]:
+            raise ValueError(f"{prefix}: No_Failure and Full_Curves file lists differ")
+        curves, same_end, back_steps = [], 0, []
+        for nf, full in zip(nf_files, full_files):
+            meta = _parse_name(nf.name)
+            if meta["excluded"]:
+                excluded.append(f"{MATTUCCI_DIR}/{nf.parent.name}/{nf.name}")
+                excluded.append(f"{MATTUCCI_DIR}/{full.parent.name}/{full.name}")
+                continue
+            a = _load_curve(nf)
+            b = _load_curve(full)
+            if b[0, 0] > 0.0:
+                # Full curve holds only the part after the No_Failure curve: join the two.
+                if not np.isclose(b[0, 0], a[-1, 0]):
+                    raise ValueError(f"{full}: starts at {b[0, 0]} mm, not at the No_Failure end")
+                notes_join.append(f"{full.parent.name}/{full.name} starts at {b[0, 0]} mm, where "
+                                  f"{nf.parent.name}/{nf.name} ends; the two were joined (No_Failure "
+                                  "then Full) to find the maximum force.")
+                b = np.vstack([a, b])
+            i = int(np.argmax(b[:, 1]))
+            same_end += int(np.isclose(b[i, 0], a[-1, 0]) and np.isclose(b[i, 1], a[-1, 1]))
+            curves.append(a)
+            back_steps.append(float(-min(0.0, np.diff(a[:, 0]).min())))
+            fail_rows.append([lig, meta["specimen"], meta["side"], meta["level"],
+                              f"{nf.parent.name}/{nf.name}", fmt(a[:, 0].max(), 3),
+                              fmt(a[-1, 1], 2), fmt(b[i, 0], 3), fmt(b[i, 1], 2)])
+            used_files += [f"{MATTUCCI_DIR}/{nf.parent.name}/{nf.name}",
+                           f"{MATTUCCI_DIR}/{full.parent.name}/{full.name}"]
+        specimen_counts[lig] = len(curves)
+        truncation[lig] = same_end
+
+        # corridor: common grid 0 .. 10th percentile of the specimens' max no-failure displacement
+        dmax = np.array([c[:, 0].max() for c in curves])
+        d_end = float(np.percentile(dmax, CORRIDOR_END_PERCENTILE))
+        grid = np.linspace(0.0, d_end, CORRIDOR_POINTS)
+        forces = np.full((len(curves), grid.size), np.nan)
+        for j, c in enumerate(curves):
+            u, f = _as_function(c)
+            inside = grid <= u[-1]
+            forces[j, inside] = np.interp(grid[inside], u, f)
+        n = np.sum(np.isfinite(forces), axis=0)
+        mean = np.nanmean(forces, axis=0)
+        sd = np.array([np.std(col[np.isfinite(col)], ddof=1) if np.isfinite(col).sum() > 1 else np.nan
+                       for col in forces.T])
+        for x, m, s, k in zip(grid, mean, sd, n):
+            corridor_rows.append([lig, fmt(x, 4), fmt(m, 3), fmt(s, 3), str(int(k))])
+
+        k_fit, toe_fit, rmse = fit_ligament_law(grid, mean)
+        fails = np.array([[float(r[7]), float(r[8])] for r in fail_rows if r[0] == lig])
+        pooled_d = np.concatenate([c[:, 0] for c in curves])
+        pooled_f = np.concatenate([c[:, 1] for c in curves])
+        pk, pt, prmse = fit_ligament_law(pooled_d, pooled_f, law=_law_force_vectorised)
+        if not np.allclose(_law_force_vectorised(pooled_d, pk, pt), law_force_N(pooled_d, pk, pt)):
+            raise AssertionError("vectorised law differs from spine_model.laws.ligament_elastic_force")
+        fail_d_med = float(np.median(fails[:, 0]))
+        fail_f_med = float(np.median(fails[:, 1]))
+        diagnostics[lig] = {
+            "specimens": len(curves),
+            "points_per_specimen_min_max": [int(min(len(c) for c in curves)),
+                                            int(max(len(c) for c in curves))],
+            "largest_backward_displacement_step_mm": float(fmt(max(back_steps), 3)),
+            "lowest_force_N": float(fmt(min(float(c[:, 1].min()) for c in curves), 2)),
+            "max_nofailure_displacement_min_median_max_mm": [float(fmt(dmax.min(), 3)),
+                                                             float(fmt(np.median(dmax), 3)),
+                                                             float(fmt(dmax.max(), 3))],
+            "corridor_end_mm": float(fmt(d_end, 4)),
+            "mean_force_drops_where_a_specimen_drops_out_N": [
+                float(fmt(x, 3)) for x, same in zip(np.diff(mean), n[1:] == n[:-1]) if not same and x < 0],
+            "corridor_fit": {"stiffness_N_per_mm": float(fmt(k_fit, 3)), "toe_mm": float(fmt(toe_fit, 4)),
+                             "rmse_N": float(fmt(rmse, 3))},
+            "pooled_points_fit_not_used": {"points": int(pooled_d.size),
+                                           "stiffness_N_per_mm": float(fmt(pk, 3)),
+                                           "toe_mm": float(fmt(pt, 4)), "rmse_N": float(fmt(prmse, 3)),
+                                           "rmse_vs_corridor_mean_N": float(fmt(math.sqrt(np.mean(
+                                               (law_force_N(grid, pk, pt) - mean) ** 2)), 3))},
+            "law_at_failure": {"failure_elongation_mm": float(fmt(fail_d_med, 3)),
+                               "law_force_N": float(fmt(float(law_force_N([fail_d_med], k_fit, toe_fit)[0]), 2)),
+                               "median_failure_force_N": float(fmt(fail_f_med, 2))},
+        }
+        law_rows.append([lig, fmt(k_fit, 3), fmt(toe_fit, 4), fmt(fail_d_med, 3),
+                         fmt(fail_f_med, 2), str(len(curves)), fmt(rmse, 3),
+                         "Mattucci & Cronin 2015 quasi-static specimens (ARCGen data): law fitted to "
+                         "the mean corridor; failure = median over specimens of the Full-curve "
+                         "maximum-force point"])
+
+    # SSL and the literature compilation (secondary source)
+    bmc = read_bmc_compilation(shared)
+    comp_rows = []
+    bmc_src = "secondary: BMC Musculoskelet Disord 2010 11:151 Table 3, via shared/notes/literature.md"
+    for lig in ["ALL", "PLL", "LF", "ISL", "SSL"]:
+        v = bmc[lig]
+        mp = bilinear_to_law(float(v["e_small_MPa"]), float(v["transition_strain_pct"]) / 100.0,
+                             float(v["e_large_MPa"]), float(v["area_mm2"]), float(v["length_mm"]))
+        fail_d = float(v["failure_load_N"]) / mp["stiffness"] + mp["toe"] / 2.0
+        comp_rows.append([lig, v["e_small_MPa"], v["transition_strain_pct"], v["e_large_MPa"],
+                          v["area_mm2"], v["length_mm"], v["failure_load_N"], fmt(mp["d_t"], 4),
+                          fmt(mp["stiffness"], 4), fmt(mp["toe"], 4), fmt(fail_d, 4),
+                          "true" if mp["toe"] <= mp["d_t"] else "false", bmc_src])
+        if lig == "SSL":
+            law_rows.append([lig, fmt(mp["stiffness"], 3), fmt(mp["toe"], 4), fmt(fail_d, 3),
+                             v["failure_load_N"], "", "",
+                             bmc_src + "; bilinear FE values mapped onto the law (not fitted); "
+                             "failure_elongation = law elongation at the stated failure load"])
+
+    write_csv(d / "corridors.csv",
+              ["ligament", "displacement_mm", "force_mean_N", "force_sd_N", "n_specimens"],
+              corridor_rows)
+    write_csv(d / "ligament_laws.csv",
+              ["ligament", "stiffness_N_per_mm", "toe_elongation_mm", "failure_elongation_mm",
+               "failure_force_N", "n_specimens", "fit_rmse_N", "source"], law_rows)
+    write_csv(d / "failure_points.csv",
+              ["ligament", "specimen", "side", "level", "source_file", "nofailure_max_displacement_mm",
+               "nofailure_end_force_N", "failure_elongation_mm", "failure_force_N"], fail_rows)
+    write_csv(d / "literature_compilation.csv",
+              ["ligament", "e_small_MPa", "transition_strain_pct", "e_large_MPa", "area_mm2",
+               "length_mm", "failure_load_N", "derived_transition_elongation_mm",
+               "derived_stiffness_N_per_mm", "derived_toe_elongation_mm",
+               "derived_failure_elongation_mm", "derived_toe_within_transition", "source"], comp_rows)
+
+    n_total = sum(specimen_counts.values())
+    n_same = sum(truncation.values())
+    prov = {
+        "dataset": "mattucci2015_ligaments",
+        "description": "Quasi-static tensile force-displacement response of human cervical spine "
+                       "ligaments (ALL, PLL, LF, ISL, CL; C2-C3..C7-T1), per-type mean +- SD corridors, "
+                       "the fit of the project's ligament law to each mean corridor, and failure "
+                       "points; SSL and a literature compilation from a secondary source.",
+        "citation": MATTUCCI_CITATION,
+        "citation_note": CITATION_NOTE,
+        "citation_data": "Data as distributed with ARCGen (IMMC-UWaterloo/ARCGen, commit "
+                         "3c1aa1724ddaf74ca95eec1fd00f22d8ee3eb386, TestCases/Mattucci Ligament Data); "
+                         "Hartlen DC, Cronin DS (2022) Front Bioeng Biotechnol (ARCGen method).",
+        "citation_secondary": BMC_CITATION + " Used for SSL (not tested by Mattucci) and for "
+                              "literature_compilation.csv only.",
+        "figure_table": "per-specimen raw curves of Mattucci & Cronin 2015 (the data behind the "
+                        "paper's average curves); BMC 2010 11:151 Table 3 for the compilation.",
+        "obtained": "measured: per-specimen quasi-static tensile tests (the source folder name says "
+                    "'Quasi'; loading rate not recorded in shared/). Corridors resampled and law "
+                    "parameters fitted here. SSL / literature_compilation: stated in a secondary "
+                    "compilation (finite-element input values), read from shared/notes/literature.md.",
+        "units": {"displacement_mm": "mm (ligament elongation from the test's zero)",
+                  "force_*_N": "N", "stiffness_N_per_mm": "N/mm (law is SI: x1000 for N/m)",
+                  "toe_elongation_mm": "mm (x0.001 for m)", "failure_elongation_mm": "mm",
+                  "failure_force_N": "N", "fit_rmse_N": "N", "e_*_MPa": "MPa",
+                  "transition_strain_pct": "%", "area_mm2": "mm^2", "length_mm": "mm",
+                  "failure_load_N": "N"},
+        "sign_convention": "tension positive, elongation positive (ligaments carry no compression); "
+                           "small negative forces at the start of some source curves (see "
+                           "fit_diagnostics.lowest_force_N) are kept as measured.",
+        "licence": "GPL-3.0 (ARCGen repository, LICENSE in shared/reference_sources/"
+                   "arcgen_nbdl15g_matlab/); derived tables here carry the same licence. The BMC "
+                   "compilation values are facts from a published (open-access) article.",
+        "source_files": [source_entry(shared, p) for p in used_files]
+                        + [source_entry(shared, ARCGEN_README), source_entry(shared, LITERATURE)],
+        "excluded_source_files": {
+            "reason": "files tagged '(x)' are the curves the ARCGen script excludes 'to match the "
+                      "published Mattucci averaging'; they are excluded here too (from corridors, "
+                      "fits and failure points).",
+            "files": excluded,
+        },
+        "derivation": derivation("derive_mattucci2015_ligaments"),
+        "specimens_used": specimen_counts,
+        "fit_diagnostics": diagnostics,
+        "files": {
+            "corridors.csv": (
+                "ligament,displacement_mm,force_mean_N,force_sd_N,n_specimens. Per type, the included "
+                "*_No_Failure curves (truncated at damage onset) on a common grid of "
+                f"{CORRIDOR_POINTS} equally spaced displacements from 0 to the "
+                f"{CORRIDOR_END_PERCENTILE:g}th percentile (numpy linear method) of the specimens' "
+                "maximum no-failure displacement. Force per specimen by linear interpolation of "
+                "force over displacement (curve sorted by displacement, forces at repeated "
+                "displacements averaged: the recorded displacement steps back in places, see "
+                "fit_diagnostics); a specimen contributes only up to its own maximum displacement (no "
+                "extrapolation), so n_specimens falls near the grid end and the mean can step down "
+                "where a stiff specimen drops out (fit_diagnostics.mean_force_drops_where_a_specimen_"
+                "drops_out_N); between such points it rises monotonically. force_mean_N = mean, "
+                "force_sd_N = sample SD (ddof = 1) over the contributing specimens."),
+            "ligament_laws.csv": (
+                "ligament,stiffness_N_per_mm,toe_elongation_mm,failure_elongation_mm,failure_force_N,"
+                "n_specimens,fit_rmse_N,source. spine_model.laws.ligament_elastic_force (quadratic toe "
+                "F = k d^2/(2 d_toe) up to d_toe, then F = k (d - d_toe/2)) fitted by least squares "
+                "to the mean corridor (all 40 grid points, unweighted; stiffness eliminated in closed "
+                "form, toe by grid search + bounded Brent); fit_rmse_N = RMS of law minus corridor "
+                "mean over the grid. Choice of the mean corridor over the pooled specimen points: "
+                "(1) each specimen weighs the same (the number of points per specimen varies "
+                "several-fold, fit_diagnostics.points_per_specimen_min_max; a pooled fit would let "
+                "densely sampled specimens dominate); (2) the model needs the "
+                "average ligament, and the corridor ends at the 10th percentile of the specimens' "
+                "maximum displacement, so all but the shortest few specimens contribute at every "
+                "grid point (n_specimens) and the mean is not biased by specimens dropping out at "
+                "damage onset; "
+                "(3) a pooled fit is dominated by inter-specimen scatter and drives the toe of some "
+                "types to nearly zero (fit_diagnostics.pooled_points_fit_not_used, computed for "
+                "comparison only). Caveat: the law is fitted only up to the corridor end "
+                "(fit_diagnostics.corridor_end_mm) and is an extrapolation between there and the "
+                "failure elongation (fit_diagnostics.law_at_failure compares the law's force at the "
+                "median failure elongation with the median failure force). "
+                "failure_elongation_mm / failure_force_N: median over the included specimens of "
+                "the displacement and force at the maximum force of each Full curve. The SSL row is "
+                "mapped from the BMC compilation (see literature_compilation.csv), not fitted: "
+                "stiffness = E_large A / L, toe = 2 eps_t L (1 - E_small/E_large) (the law's linear "
+                "branch equals the bilinear large-strain branch; since toe <= eps_t L for SSL this "
+                "is the same as the law's force at eps_t L being E_small A eps_t), "
+                "failure_elongation = failure_load / stiffness + toe / 2."),
+            "failure_points.csv": (
+                "ligament,specimen,side,level,source_file,nofailure_max_displacement_mm,"
+                "nofailure_end_force_N,failure_elongation_mm,failure_force_N: per included specimen; "
+                "specimen id, side (capsular A/B) and level parsed from the file name (level "
+                "'C7-T1csv' read as C7-T1; PLL 'C3-C5' and specimen ids C080886 / S090253 kept as "
+                "in the source names)."),
+            "literature_compilation.csv": (
+                "ligament,e_small_MPa,transition_strain_pct,e_large_MPa,area_mm2,length_mm,"
+                "failure_load_N (stated values, text as listed), then derived_* columns by the same "
+                "mapping as the SSL row: derived_transition_elongation_mm = eps_t L, "
+                "derived_stiffness_N_per_mm, derived_toe_elongation_mm, "
+                "derived_failure_elongation_mm; derived_toe_within_transition = toe <= eps_t L "
+                "(false means the law's force equals the bilinear one only beyond the toe, for "
+                "E_small < E_large / 2)."),
+        },
+        "notes": [
+            f"Truncation of the No_Failure curves: for {n_same} of the {n_total} included specimens "
+            "the No_Failure curve ends exactly at the maximum-force point of the Full curve, so "
+            "'damage onset' coincides with peak force there and the median failure elongation is "
+            "close to (not clearly above) the median maximum no-failure displacement. Per type: "
+            + ", ".join(f"{k} {truncation[k]}/{specimen_counts[k]}" for k in specimen_counts) + ".",
+            *notes_join,
+            "CL = capsular ligament of one facet joint (A / B = the two sides): the model's JC "
+            "per side.",
+            "Mattucci tested C2-C3..C7-T1 segments; the corridors pool the levels of each type.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
+# Seed paper: Table 1 and stated findings
+# =============================================================================================
+def read_seed_table1(shared: Path) -> list[tuple[str, str, str, str]]:
+    """(muscles, quantity, level, value text) from the seed text's Table 1."""
+    lines = (shared / SEED).read_text(encoding="utf-8").splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("Table 1."))
+    head = next(i for i in range(start, len(lines)) if lines[i].startswith("Force (N)"))
+    levels = lines[head].split("\t")[1:]
+    if levels != ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]:
+        raise ValueError(f"{SEED}: Table 1 levels {levels}")
+    muscles = {"No muscles": "none", "Passive": "passive", "Active": "active"}
+    quantity, out = None, []
+    for ln in lines[head + 1:]:
+        cells = [c.strip() for c in ln.split("\t")]
+        if cells[0] == "Maximum tension":
+            quantity = "max_tension"
+        elif cells[0] == "Maximum compression":
+            quantity = "max_compression"
+        elif cells[0] in muscles:
+            vals = [c for c in cells[1:] if c]
+            if quantity is None or len(vals) != len(levels) or not all(v.isdigit() for v in vals):
+                raise ValueError(f"{SEED}: bad Table 1 row {cells}")
+            out += [(muscles[cells[0]], quantity, lv, v) for lv, v in zip(levels, vals)]
+        elif out and ln.strip():
+            break
+    if len(out) != 30:
+        raise ValueError(f"{SEED}: Table 1 has {len(out)} values, expected 30")
+    return out
+
+
+def derive_paper_table1(shared: Path, out: Path) -> None:
+    d = out / "paper_table1"
+    rows = read_seed_table1(shared)
+    write_csv(d / "table1_disc_forces.csv", ["muscles", "quantity", "level", "force_N"],
+              [list(r) for r in rows])
+    prov = {
+        "dataset": "paper_table1",
+        "description": "Maximum intervertebral disc forces (tension, compression) per cervical level "
+                       "at 8.5 g, with muscles none / passive / active: the seed paper's MODEL "
+                       "prediction (MSC.visualNastran 4D + Virtual Muscle), not an experiment.",
+        "citation": SEED_CITATION,
+        "figure_table": "Table 1 ('Comparison of maximum disc forces in tension and compression for "
+                        "8.5g acceleration case.')",
+        "obtained": "model output (the paper's own multibody model), stated in the paper's Table 1; "
+                    "transcribed by parsing the seed text; not experimental data.",
+        "units": {"force_N": "N"},
+        "sign_convention": "magnitudes as printed: max_tension = largest disc tensile force, "
+                           "max_compression = largest disc compressive force, both positive numbers. "
+                           "Load case: bench-top sled, T1 along x only, triangular T1 acceleration "
+                           "105 ms, 8.5 g peak (1 g = 9.8 m/s^2 in the paper), no gravity.",
+        "licence": "quoted from the seed paper for comparison (no licence stated in shared/seed).",
+        "source_files": [source_entry(shared, SEED)],
+        "derivation": derivation("derive_paper_table1"),
+        "files": {"table1_disc_forces.csv": "muscles (none|passive|active),quantity "
+                                            "(max_tension|max_compression),level (C2-C3..C6-C7),"
+                                            "force_N (integer text as printed)"},
+        "notes": ["Report these as the paper's model beside ours, never as a validation target "
+                  "from experiment."],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# Each finding: (id, case, quantity, statement, stated value, unit, verbatim quote).
+# Cases: whiplash_8.5g = bench-top sled 8.5 g, muscles none; whiplash_all_g = 2.5/4.5/6.5/8.5 g,
+# muscles none; whiplash_8.5g_muscles = 8.5 g, muscles none vs passive vs active.
+FINDINGS = [
+    ("F01", "whiplash_8.5g", "head_z_displacement_min",
+     "Head vertical displacement (project reading: head CG relative to T1) reaches a peak of about "
+     "60 mm below its initial height (stated as 6 cm).", "60", "mm",
+     "The vertical displacement of the head reaches a peak of around 6 cm below the initial height "
+     "and shows good agreement with the experimental results."),
+    ("F02", "whiplash_8.5g", "head_translation_direction_during_pulse",
+     "During the acceleration phase the head translates posteriorly (x < 0) and inferiorly (z < 0) "
+     "relative to T1 while the spine extends.", "", "",
+     "During the acceleration part of the impulse, the head translates posteriorly and inferiorly "
+     "with respect to T1 as the spine extends."),
+    ("F03", "whiplash_8.5g", "s_shape_time",
+     "The S-shaped curvature of the cervical spine develops around 60 ms.", "60", "ms",
+     "Around 60 ms time period, the development of the characteristic S-shaped curvature of the "
+     "cervical spine is observed."),
+    ("F04", "whiplash_8.5g", "intervertebral_rotation_sign_at_s_shape",
+     "Around 60 ms the upper levels (C0-C3) are in flexion (> 0) and the lower levels (C5-T1) in "
+     "extension (< 0).", "60", "ms",
+     "The vertebral rotation graphs in Figure 10 depicts that during this time period the upper "
+     "levels of the spine (C0-C3) are flexed while the lower levels (C5-T1) are extended as observed "
+     "from the experimental results."),
+    ("F05", "whiplash_8.5g", "upper_levels_flexion_to_extension_window",
+     "Between 75 and 100 ms the upper levels change from flexion to extension and the neck goes into "
+     "a C-shape (extension at all levels).", "75..100", "ms",
+     "In the 75-100 ms time period, the upper vertebrae of the model change from flexion to "
+     "extension as the whole model becomes more and more extended into a C-shaped curvature as also "
+     "observed in the experiments."),
+    ("F06", "whiplash_8.5g", "time_of_max_head_neck_extension",
+     "Maximum extension of head and neck is reached at about 130 ms.", "130", "ms",
+     "Maximum extension of the head and neck is reached at approximately 130 ms, slightly later "
+     "than the experimental results."),
+    ("F07", "whiplash_8.5g", "head_rebound",
+     "Late in the event the head returns almost completely to its initial configuration.", "", "",
+     "In the later stages of trauma the head rebounds almost completely to its initial starting "
+     "configuration."),
+    ("F08", "whiplash_8.5g", "s_shape_then_c_shape",
+     "Sequence: S-shape (upper levels flexed, lower levels hyperextended) followed by a C-shape "
+     "with extension at all cervical levels.", "", "",
+     "In the resulting head-neck motion a characteristic S-shaped curvature of the neck with lower "
+     "level hyperextension and upper level flexion and subsequent C-shaped curvature with extension "
+     "at all levels of the entire cervical spine are observed."),
+    ("F09", "whiplash_8.5g", "initial_head_retraction_without_rotation",
+     "Initially the head translates backward relative to T1 without rotating, which flexes the "
+     "upper joints.", "", "",
+     "The differential movement between the head and T1 causes initial flexion in the upper joints "
+     "as the head translates backward, without rotation, relative to T1."),
+    ("F10", "whiplash_all_g", "c2c3_initial_flexion",
+     "C2-C3 (the upper levels) is first forced into flexion before it extends.", "", "",
+     "For the C2-C3 level of the cervical spine, the graph (Fig. 14) show that although the upper "
+     "levels are initially forced into flexion in the model, the levels of flexion experienced are "
+     "slightly smaller than the experimental values, which may be an indication of the model being "
+     "slightly stiff in flexion in these areas."),
+    ("F11", "whiplash_all_g", "monotonic_in_pulse_peak",
+     "The larger the T1 pulse peak (2.5, 4.5, 6.5, 8.5 g), the larger the head rotations and "
+     "translations.", "", "",
+     "Model predictions for head translations and rotations are provided in Figures 11-13, From "
+     "which it can be observed that the more severe the impact, the greater the rotations and "
+     "translations are."),
+    ("F12", "whiplash_8.5g_muscles", "disc_max_tension_trend_over_levels",
+     "Within each muscle state the maximum disc tension decreases from C2-C3 to C6-C7 (Table 1: "
+     "non-increasing, 0 N at C6-C7 in all three states).", "", "",
+     "Within each case, the forces decrease from C2-C3 to C6-C7."),
+    ("F13", "whiplash_8.5g_muscles", "disc_max_tension_passive_vs_none",
+     "Passive muscles increase the maximum disc tension at each level compared with no muscles "
+     "(Table 1: equal, 0 N, at C6-C7).", "", "",
+     "In maximum tension predictions for 8.5g case, the inclusion of passive musculature "
+     "significantly increases the values at each level."),
+    ("F14", "whiplash_8.5g_muscles", "disc_max_tension_active_vs_none",
+     "Active muscles bring the maximum disc tension back toward the no-muscle values.", "", "",
+     "Inclusion of active musculature normalises the values towards no-muscle case, which appears "
+     "to be more realistic in the light of the experimental data."),
+    ("F15", "whiplash_8.5g_muscles", "disc_max_compression_active_highest",
+     "Maximum disc compression is highest with active muscles.", "", "",
+     "In maximum compression predictions, active muscles seem to have a considerable effect on the "
+     "maximum values with relatively higher magnitudes, whereas both no muscle and passive muscle "
+     "cases exhibit similar values."),
+    ("F16", "whiplash_8.5g_muscles", "disc_max_compression_none_vs_passive",
+     "Maximum disc compression is similar without muscles and with passive muscles.", "", "",
+     "In maximum compression predictions, active muscles seem to have a considerable effect on the "
+     "maximum values with relatively higher magnitudes, whereas both no muscle and passive muscle "
+     "cases exhibit similar values."),
+    ("F17", "whiplash_8.5g_muscles", "muscle_effect_on_kinematics",
+     "Including muscles (passive or active) does not significantly change head and cervical "
+     "rotations.", "", "",
+     "The inclusion of the muscles into the model does not significantly alter the head and "
+     "cervical spine rotations."),
+    ("F18", "whiplash_8.5g_muscles", "muscle_effect_on_disc_forces",
+     "Muscle tensioning changes the intervertebral forces considerably.", "", "",
+     "However, the forces occurring at intervertebral levels are considerably affected due to "
+     "muscle tensioning."),
+]
+
+
+def derive_paper_findings(shared: Path, out: Path) -> None:
+    d = out / "paper_findings"
+    seed = _norm_ws((shared / SEED).read_text(encoding="utf-8"))
+    for f in FINDINGS:
+        if _norm_ws(f[6]) not in seed:
+            raise ValueError(f"{f[0]}: quote not found verbatim in shared/{SEED}: {f[6]!r}")
+        if f[4] and not all(re.fullmatch(r"\d+(\.\d+)?", p) for p in f[4].split("..")):
+            raise ValueError(f"{f[0]}: stated_value must be a number or 'lo..hi': {f[4]!r}")
+    write_csv(d / "findings.csv",
+              ["finding_id", "case", "quantity", "statement", "stated_value", "unit", "quote"],
+              [list(f) for f in FINDINGS])
+    prov = {
+        "dataset": "paper_findings",
+        "description": "The seed paper's stated, testable findings on its whiplash simulations, one "
+                       "row each, with the sentence quoted verbatim.",
+        "citation": SEED_CITATION,
+        "figure_table": "text of 'Analysis & Results' (Figs 8-18, Table 1) and 'Conclusions'",
+        "obtained": "stated in text (the paper's MODEL results, compared there with the Panjabi "
+                    "bench-top experiments); quotes matched against the seed text by the derivation "
+                    "script (whitespace normalised: page breaks in the text file fall inside some "
+                    "sentences).",
+        "units": {"stated_value": "as given in column unit; '60 mm' is the paper's '6 cm'",
+                  "unit": "mm, ms or empty"},
+        "sign_convention": "project conventions (SPEC section 4): head translation = head CG relative "
+                           "to T1 in the initial T1 frame, x anterior, z superior, posterior and "
+                           "inferior negative; intervertebral rotation upper relative to lower, "
+                           "flexion positive.",
+        "licence": "short verbatim quotations of the seed paper for comparison (no licence stated in "
+                   "shared/seed).",
+        "source_files": [source_entry(shared, SEED)],
+        "derivation": derivation("derive_paper_findings"),
+        "files": {"findings.csv": (
+            "finding_id,case,quantity,statement,stated_value,unit,quote. case: whiplash_8.5g = "
+            "bench-top sled (T1 along x only, triangular 105 ms pulse, no gravity), 8.5 g, muscles "
+            "none; whiplash_all_g = the same at 2.5, 4.5, 6.5, 8.5 g, muscles none; "
+            "whiplash_8.5g_muscles = 8.5 g, muscles none / passive / active. statement = our "
+            "paraphrase as a checkable claim; stated_value = number from the quote, a range 'lo..hi', "
+            "or empty for qualitative findings. No tolerance bands here: those are project choices "
+            "kept in the config.")},
+        "notes": [
+            "Left out: statements that compare the paper's model with the experimental curves "
+            "(higher head-rotation peak than the specimens, slower return, C2-C3 flexion smaller "
+            "than experiment, C6-C7 too stiff), because the per-level experimental curves are not "
+            "public (notes/literature.md) and cannot be tested here.",
+            "F12/F13 as stated do not hold strictly at C6-C7, where Table 1 gives 0 N in all three "
+            "muscle states; tests use non-strict comparisons there.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
+DATASETS = [
+    derive_panjabi2001_cervical_flexibility,
+    derive_panjabi2001_abstract,
+    derive_moroney1988_segment_loads,
+    derive_mattucci2015_ligaments,
+    derive_paper_table1,
+    derive_paper_findings,
+]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--shared", type=Path, default=REPO.parent / "shared",
+                    help="the shared/ folder (default: <repo>/../shared)")
+    ap.add_argument("--out", type=Path, default=REPO / "reference_data",
+                    help="output folder (default: <repo>/reference_data)")
+    args = ap.parse_args(argv)
+    shared = args.shared.resolve()
+    if not (shared / "reference_sources").is_dir():
+        print(f"error: {shared}/reference_sources not found (use --shared PATH)", file=sys.stderr)
+        return 2
+    for fn in DATASETS:
+        fn(shared, args.out)
+        print(f"{fn.__name__}: ok")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

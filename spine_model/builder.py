@@ -1,0 +1,269 @@
+"""Build an Exudyn multibody system from a :class:`~spine_model.parameters.ResolvedModel`.
+
+Frames: global x anterior, y left, z superior, origin at the centre of the T1 superior end plate
+(upright HYOID posture). Every body's reference frame is parallel to the global frame with its
+origin at the body CG, so initial body rotations are identity and local = global - CG.
+
+Elements
+- discs C2-C3 ... C7-T1: 6-DOF linear viscoelastic bushings (Exudyn RigidBodySpringDamper,
+  intrinsic large-rotation formulation) at the midpoint between the adjacent end-plate centres,
+  joint z axis along the line joining them;
+- C0-C1, C1-C2: no disc; a 6-DOF bushing at the HYOID joint centre with stiff translations and a
+  nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.articulation_moment`);
+- ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
+  tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`).
+
+The fixed body (T1 in whiplash cases, the lower vertebra in segment cases) is the ground. A base
+acceleration a(t) of the fixed body is applied as the d'Alembert load -m a(t) on every free body,
+which is exact for a translating (non-rotating) base: all outputs are relative to the base.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+import exudyn as exu
+import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
+
+from spine_model import laws
+from spine_model.parameters import BODIES, DISC_LEVELS, ARTICULATION_LEVELS, ResolvedModel, ModelParameterError
+
+# (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
+LIGAMENT_ATTACHMENTS = [
+    ("ALL", "body_anterior_inferior", "body_anterior_superior"),
+    ("PLL", "body_posterior_inferior", "body_posterior_superior"),
+    ("LF", "lamina_inferior", "lamina_superior"),
+    ("ISL", "spinous_inferior", "spinous_superior"),
+    ("SSL", "spinous_tip", "spinous_tip"),
+    ("JC_left", "facet_inferior_left", "facet_superior_left"),
+    ("JC_right", "facet_inferior_right", "facet_superior_right"),
+]
+AXES = ["x", "y", "z"]  # rotation axes: x lateral bending (+ = right), y flexion (+), z axial rotation (+ = left)
+
+Vector3Function = Callable[[float], np.ndarray]
+
+
+@dataclass
+class BuildOptions:
+    """What to build: which bodies, which is fixed, and the loads."""
+
+    bodies: list[str] = field(default_factory=lambda: list(BODIES))
+    fixed_body: str = "T1"
+    base_acceleration: Vector3Function | None = None  # [m/s^2] of the fixed body, global frame
+    gravity: float = 0.0  # [m/s^2] along -z
+    body_forces: dict[str, Vector3Function] = field(default_factory=dict)   # [N] at the CG, global
+    body_torques: dict[str, Vector3Function] = field(default_factory=dict)  # [Nm], global
+    ligaments: bool = True
+
+
+@dataclass
+class Ligament:
+    level: str
+    kind: str  # ALL, PLL, LF, ISL, SSL, JC_left, JC_right
+    law_type: str  # ALL ... JC (parameter family)
+    upper: str
+    lower: str
+    upper_point: np.ndarray  # global position at t = 0 [m]
+    lower_point: np.ndarray
+    reference_length: float  # [m], unstrained at t = 0
+    stiffness: float  # [N/m] linear region
+    toe_elongation: float  # [m]
+    damping_time: float  # [s]
+    failure_elongation: float  # [m]
+    object_index: int = -1
+
+
+@dataclass
+class BuiltModel:
+    system_container: exu.SystemContainer
+    mbs: exu.MainSystem
+    model: ResolvedModel
+    options: BuildOptions
+    body_index: dict[str, int]  # free bodies: Exudyn object index; the fixed body is the ground
+    ground: int
+    cg: dict[str, np.ndarray]
+    connectors: dict[str, int]  # level -> connector object index
+    connector_frames: dict[str, np.ndarray]  # level -> 3x3 joint frame (columns = joint axes, global)
+    ligaments: list[Ligament]
+    ligament_parameters: dict[int, list]  # object index -> [k, d_toe, tau], read by the user function
+    articulation_laws: dict[str, dict]
+    keep_alive: list = field(default_factory=list)  # user functions must outlive the system
+
+
+def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray, np.ndarray]:
+    """Disc centre (midpoint of the adjacent end-plate centres) and frame (z along their line)."""
+    top = model.landmark(upper, "endplate_inferior_centre")
+    bottom = model.landmark(lower, "endplate_superior_centre")
+    axis_z = top - bottom
+    if np.linalg.norm(axis_z) < 1e-4:
+        raise ModelParameterError(f"landmarks.csv: end plates of {upper}-{lower} coincide; disc axis undefined")
+    axis_z = axis_z / np.linalg.norm(axis_z)
+    axis_y = np.array([0.0, 1.0, 0.0]) - axis_z[1] * axis_z
+    axis_y /= np.linalg.norm(axis_y)
+    axis_x = np.cross(axis_y, axis_z)
+    return 0.5 * (top + bottom), np.column_stack([axis_x, axis_y, axis_z])
+
+
+def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
+    """All ligaments of the given disc levels with their resolved law parameters."""
+    ligaments = []
+    for level in levels:
+        upper, lower = level.split("-")
+        scale = model.value(f"ligament.{level}.stiffness_scale")
+        for kind, upper_landmark, lower_landmark in LIGAMENT_ATTACHMENTS:
+            law_type = kind.split("_")[0]
+            p_upper = model.landmark(upper, upper_landmark)
+            p_lower = model.landmark(lower, lower_landmark)
+            length = float(np.linalg.norm(p_upper - p_lower))
+            if length < 5e-4:
+                raise ModelParameterError(f"landmarks.csv: {kind} of {level} has a reference length of "
+                                          f"{length * 1e3:.2f} mm; attachments must be >= 0.5 mm apart")
+            ligaments.append(Ligament(
+                level=level, kind=kind, law_type=law_type, upper=upper, lower=lower,
+                upper_point=p_upper, lower_point=p_lower, reference_length=length,
+                stiffness=scale * model.value(f"ligament.{law_type}.stiffness"),
+                toe_elongation=model.value(f"ligament.{law_type}.toe_elongation"),
+                damping_time=model.value("ligament.damping_time"),
+                failure_elongation=model.value(f"ligament.{law_type}.failure_elongation")))
+    return ligaments
+
+
+def articulation_laws(model: ResolvedModel, level: str) -> dict:
+    laws_by_axis = {axis: model.articulation_law(level, axis) for axis in AXES}
+    return {"laws": laws_by_axis,
+            "k_translation": model.value("articulation.k_translation"),
+            "damping_time": model.value("articulation.damping_time")}
+
+
+def _articulation_user_function(law: dict):
+    angles_moments = [law["laws"][axis] for axis in AXES]
+    k_translation = law["k_translation"]
+    tau = law["damping_time"]
+
+    def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     stiffness, damping, rotJ0, rotJ1, offset):
+        out = [0.0] * 6
+        for i in range(3):
+            out[i] = k_translation * (displacement[i] + tau * velocity[i])
+        for i, (angles, moments) in enumerate(angles_moments):
+            angle = rotation[i]
+            moment = laws.articulation_moment(angle, angles, moments)
+            # tangent stiffness by central difference of the piecewise-linear law (viscous term)
+            slope = (laws.articulation_moment(angle + 1e-4, angles, moments)
+                     - laws.articulation_moment(angle - 1e-4, angles, moments)) / 2e-4
+            out[3 + i] = moment + tau * slope * angularVelocity[i]
+        return out
+
+    return force_torque
+
+
+def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
+    """Create and assemble the Exudyn system; returns handles for loads, sensors and outputs."""
+    bodies = list(options.bodies)
+    unknown = [b for b in bodies if b not in BODIES]
+    if unknown or options.fixed_body not in bodies:
+        raise ModelParameterError(f"build options: unknown bodies {unknown} or fixed body "
+                                  f"'{options.fixed_body}' not among {bodies}")
+    order = [b for b in BODIES if b in bodies]
+    for upper, lower in zip(order[:-1], order[1:]):
+        if BODIES.index(lower) != BODIES.index(upper) + 1:
+            raise ModelParameterError(f"build options: bodies must be contiguous, got {order}")
+
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+    ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
+    body_index: dict[str, int] = {}
+    cg: dict[str, np.ndarray] = {}
+    keep_alive: list = []
+    base_acceleration = options.base_acceleration
+    for name in order:
+        data = model.body(name)
+        cg[name] = data["cg"]
+        if name == options.fixed_body:
+            continue
+        inertia = exu.utilities.RigidBodyInertia(mass=data["mass"], inertiaTensor=data["inertia"])
+        body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(data["cg"]),
+                                               gravity=[0.0, 0.0, -options.gravity])
+        force = options.body_forces.get(name)
+        if base_acceleration is not None or force is not None:
+            mass = data["mass"]
+
+            def body_load(mbs_, t, load_vector, mass=mass, force=force):
+                total = np.zeros(3)
+                if base_acceleration is not None:
+                    total -= mass * np.asarray(base_acceleration(t), dtype=float)  # d'Alembert load
+                if force is not None:
+                    total += np.asarray(force(t), dtype=float)
+                return list(total)
+
+            keep_alive.append(body_load)
+            mbs.CreateForce(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
+                            loadVectorUserFunction=body_load)
+        torque = options.body_torques.get(name)
+        if torque is not None:
+            def body_torque(mbs_, t, load_vector, torque=torque):
+                return list(np.asarray(torque(t), dtype=float))
+
+            keep_alive.append(body_torque)
+            mbs.CreateTorque(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
+                             loadVectorUserFunction=body_torque)
+
+    def item(name: str) -> int:
+        return ground if name == options.fixed_body else body_index[name]
+
+    connectors: dict[str, int] = {}
+    frames: dict[str, np.ndarray] = {}
+    laws_used: dict[str, dict] = {}
+    levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
+    for level in levels:
+        upper, lower = level.split("-")
+        if level in ARTICULATION_LEVELS:
+            centre, frame = model.joint_centre(level), np.eye(3)
+            law = articulation_laws(model, level)
+            laws_used[level] = law
+            user_function = _articulation_user_function(law)
+            keep_alive.append(user_function)
+            stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
+            connectors[level] = mbs.CreateRigidBodySpringDamper(
+                name=f"articulation_{level}", itemNumbers=[item(lower), item(upper)],
+                localPosition0=list(centre - cg[lower]), localPosition1=list(centre - cg[upper]),
+                stiffness=stiffness, damping=np.zeros((6, 6)), rotationMatrixJoint=frame,
+                useGlobalFrame=False, springForceTorqueUserFunction=user_function)
+        elif level in DISC_LEVELS:
+            centre, frame = disc_frame(model, upper, lower)
+            stiffness = laws.disc_stiffness_matrix(
+                model.value("disc.k_shear_x"), model.value("disc.k_shear_y"), model.value("disc.k_axial"),
+                model.value(f"disc.{level}.k_lateral_bending"), model.value(f"disc.{level}.k_flexion"),
+                model.value(f"disc.{level}.k_axial_rotation"))
+            damping = laws.disc_damping_matrix(stiffness, model.value("disc.damping_time"))
+            connectors[level] = mbs.CreateRigidBodySpringDamper(
+                name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
+                localPosition0=list(centre - cg[lower]), localPosition1=list(centre - cg[upper]),
+                stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
+        else:  # pragma: no cover - LEVELS is the union of both
+            raise ModelParameterError(f"no element defined for level {level}")
+        frames[level] = frame
+
+    ligaments = ligament_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []
+    ligament_parameters: dict[int, list] = {}
+
+    def ligament_user_function(mbs_, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
+        k, d_toe, tau = ligament_parameters[itemNumber]
+        return laws.ligament_force(deltaL, deltaL_t, k, d_toe, tau)
+
+    keep_alive.append(ligament_user_function)
+    for ligament in ligaments:
+        index = mbs.CreateSpringDamper(
+            name=f"ligament_{ligament.kind}_{ligament.level}",
+            itemNumbers=[item(ligament.lower), item(ligament.upper)],
+            localPosition0=list(ligament.lower_point - cg[ligament.lower]),
+            localPosition1=list(ligament.upper_point - cg[ligament.upper]),
+            referenceLength=ligament.reference_length, stiffness=ligament.stiffness, damping=0.0,
+            springForceUserFunction=ligament_user_function)
+        ligament.object_index = int(index)
+        ligament_parameters[int(index)] = [ligament.stiffness, ligament.toe_elongation, ligament.damping_time]
+
+    mbs.Assemble()
+    return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors, frames,
+                      ligaments, ligament_parameters, laws_used, keep_alive)

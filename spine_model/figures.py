@@ -1,0 +1,368 @@
+"""Report figures: pure plotting functions on results tables, plus an atomic figure writer.
+
+Every ``plot_*`` function takes pandas DataFrames (or dicts of them) in the results contract
+(``results/cases/<case>/timeseries.csv``, ``metrics.csv``, ``results/summary/calibration.csv``),
+does no file discovery, and returns a :class:`matplotlib.figure.Figure`. Figures are built with
+the object-oriented API on an Agg canvas, so importing this module never selects or needs a GUI
+backend and never touches pyplot's global state.
+
+Units in figures: ms, mm, deg, N, Nm, g. Signs follow the contract: sagittal rotations flexion
+positive, head translation relative to T1 in the initial T1 frame (posterior x negative).
+
+No experimental curve is ever drawn here unless it is passed in explicitly: where the paper's
+experimental overlays are not public, the ``experiment_note`` keyword writes a visible note instead.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+import textwrap
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+# ---------------------------------------------------------------------------------------------
+# Style: one place for every figure of the report.
+# ---------------------------------------------------------------------------------------------
+STYLE: dict = {
+    "figsize": (7.0, 4.2),
+    "figsize_tall": (7.0, 6.0),
+    "panel_size": (2.6, 2.3),  # per subplot of the calibration grids
+    "dpi": 150,
+    "font_size": 9,
+    "title_size": 11,
+    "linewidth": 1.6,
+    "marker": "o",
+    "markersize": 5,
+    "grid_alpha": 0.3,
+    "note_font_size": 7.5,
+    "note_wrap": 70,
+    "band_alpha": 0.15,
+    "colors": {
+        "rotation": "#1f4e79",
+        "head_x": "#c0504d",
+        "head_z": "#4f8a3c",
+        "flexion": "#1f77b4",
+        "extension": "#d62728",
+        "model": "#1f4e79",
+        "reference": "#222222",
+        "s_shape": "#f2c14e",
+        "c_shape": "#8fb3d9",
+    },
+    # one colour per pulse / per level, in a fixed order
+    "cycle": ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+              "#7f7f7f", "#bcbd22", "#17becf"],
+}
+
+SAGITTAL_LEVELS = ("C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")
+"""Intervertebral levels of the cervical model, cranial to caudal (names as in the contract)."""
+
+S_SHAPE_BAND_MS = (55.0, 65.0)
+C_SHAPE_BAND_MS = (75.0, 100.0)
+
+EXPERIMENT_NOTE_FIG9 = ("Experimental curves of Panjabi et al. (Fig 9 of the paper) are not "
+                        "publicly available: not shown.")
+EXPERIMENT_NOTE_FIG14_18 = ("Experimental values of Panjabi et al. (Figs 14-18 of the paper) are not "
+                            "publicly available: not shown.")
+
+NEUTRAL_ZONE_MOMENT_TOL_NM = 0.05
+"""|moment| below which a reference calibration point is treated as a neutral-zone point."""
+
+
+def _new_figure(figsize=None, nrows: int = 1, ncols: int = 1, sharex: bool = False,
+                squeeze: bool = True):
+    fig = Figure(figsize=figsize or STYLE["figsize"], dpi=STYLE["dpi"], layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(nrows, ncols, sharex=sharex, squeeze=squeeze)
+    return fig, axes
+
+
+def _style_axes(ax, xlabel: str, ylabel: str) -> None:
+    ax.set_xlabel(xlabel, fontsize=STYLE["font_size"])
+    ax.set_ylabel(ylabel, fontsize=STYLE["font_size"])
+    ax.tick_params(labelsize=STYLE["font_size"])
+    ax.grid(True, alpha=STYLE["grid_alpha"])
+
+
+def _zero_line(ax) -> None:
+    ax.axhline(0.0, color="0.5", linewidth=0.8, zorder=0, label="_zero")
+
+
+def _require_columns(df: pd.DataFrame, columns, what: str) -> None:
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise ValueError(f"{what}: missing column(s) {missing}; available: {list(df.columns)}")
+
+
+def add_note(ax, note: str | None, loc: str = "upper right", wrap: int | None = None,
+             headroom: float = 0.0) -> None:
+    """Write ``note`` in a framed box inside ``ax`` (no-op for None / empty).
+
+    ``headroom``: extra fraction of the current y range added above the data so that a note at
+    the top of the axes does not hide a curve.
+    """
+    if not note:
+        return
+    if headroom > 0.0:
+        lo, hi = ax.get_ylim()
+        ax.set_ylim(lo, hi + headroom * (hi - lo))
+    text = "\n".join(textwrap.wrap(note, wrap or STYLE["note_wrap"]))
+    if "center" in loc:
+        x, ha = 0.5, "center"
+    else:
+        x, ha = (0.98, "right") if "right" in loc else (0.02, "left")
+    y, va = (0.97, "top") if "upper" in loc else (0.03, "bottom")
+    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, fontsize=STYLE["note_font_size"],
+            style="italic", zorder=10,
+            bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "0.6",
+                  "alpha": 0.9})
+
+
+def _legend(ax, **kwargs) -> None:
+    kwargs.setdefault("fontsize", STYLE["font_size"] - 1)
+    kwargs.setdefault("framealpha", 0.9)
+    ax.legend(**kwargs)
+
+
+# ---------------------------------------------------------------------------------------------
+# Figure 7: input pulses
+# ---------------------------------------------------------------------------------------------
+def plot_input_pulses(pulses: Mapping[str, pd.DataFrame],
+                      title: str = "T1 acceleration profiles") -> Figure:
+    """Fig 07: T1 acceleration (g) vs time (ms), one line per pulse (dict label -> DataFrame)."""
+    if not pulses:
+        raise ValueError("plot_input_pulses: no pulse given")
+    fig, ax = _new_figure()
+    for i, (label, df) in enumerate(pulses.items()):
+        _require_columns(df, ["time_ms", "t1_accel_g"], f"pulse {label!r}")
+        ax.plot(df["time_ms"], df["t1_accel_g"], color=STYLE["cycle"][i % len(STYLE["cycle"])],
+                linewidth=STYLE["linewidth"], label=str(label))
+    _zero_line(ax)
+    _style_axes(ax, "Time (ms)", "T1 acceleration (g, +x anterior)")
+    ax.set_title(title, fontsize=STYLE["title_size"])
+    _legend(ax, loc="upper right")
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures 9, 11-13: head kinematics
+# ---------------------------------------------------------------------------------------------
+def plot_head_kinematics(ts: pd.DataFrame, title: str, experiment_note: str | None = None) -> Figure:
+    """Figs 09, 11-13: head rotation (deg, top panel) and head x / z translation (mm, bottom panel)
+    relative to T1 vs time (ms).
+
+    ``experiment_note``: text printed in a box in the top panel, e.g.
+    :data:`EXPERIMENT_NOTE_FIG9`. No experimental curve is drawn.
+    """
+    _require_columns(ts, ["time_ms", "head_rotation_deg", "head_x_mm", "head_z_mm"], "head kinematics")
+    fig, (ax_rot, ax_tr) = _new_figure(STYLE["figsize_tall"], nrows=2, sharex=True)
+    t = ts["time_ms"]
+    ax_rot.plot(t, ts["head_rotation_deg"], color=STYLE["colors"]["rotation"],
+                linewidth=STYLE["linewidth"], label="head rotation (flexion +)")
+    _zero_line(ax_rot)
+    _style_axes(ax_rot, "", "Head rotation rel. T1 (deg)")
+    _legend(ax_rot, loc="lower left")
+    add_note(ax_rot, experiment_note, loc="upper center", wrap=95, headroom=0.3)
+
+    ax_tr.plot(t, ts["head_x_mm"], color=STYLE["colors"]["head_x"], linewidth=STYLE["linewidth"],
+               label="head x (anterior +)")
+    ax_tr.plot(t, ts["head_z_mm"], color=STYLE["colors"]["head_z"], linewidth=STYLE["linewidth"],
+               linestyle="--", label="head z (superior +)")
+    _zero_line(ax_tr)
+    _style_axes(ax_tr, "Time (ms)", "Head CG translation rel. T1 (mm)")
+    _legend(ax_tr, loc="lower left")
+    fig.suptitle(title, fontsize=STYLE["title_size"])
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Figure 10: intervertebral rotations
+# ---------------------------------------------------------------------------------------------
+def plot_intervertebral_rotations(ts: pd.DataFrame,
+                                  title: str = "Intervertebral rotations (flexion +)",
+                                  levels=SAGITTAL_LEVELS) -> Figure:
+    """Fig 10: sagittal rotation of every level present in ``ts`` vs time, with the paper's
+    S-shape (55-65 ms) and C-shape transition (75-100 ms) windows shaded."""
+    _require_columns(ts, ["time_ms"], "intervertebral rotations")
+    present = [lv for lv in levels if f"rotation_{lv}_deg" in ts.columns]
+    if not present:
+        raise ValueError("intervertebral rotations: no rotation_<level>_deg column found; "
+                         f"available: {list(ts.columns)}")
+    fig, ax = _new_figure((7.5, 4.5))
+    ax.axvspan(*S_SHAPE_BAND_MS, color=STYLE["colors"]["s_shape"], alpha=STYLE["band_alpha"] * 2,
+               label="S-shape (paper: ~60 ms)", zorder=0)
+    ax.axvspan(*C_SHAPE_BAND_MS, color=STYLE["colors"]["c_shape"], alpha=STYLE["band_alpha"] * 2,
+               label="C-shape transition", zorder=0)
+    for i, lv in enumerate(present):
+        ax.plot(ts["time_ms"], ts[f"rotation_{lv}_deg"], color=STYLE["cycle"][i % len(STYLE["cycle"])],
+                linewidth=STYLE["linewidth"], label=lv)
+    _zero_line(ax)
+    _style_axes(ax, "Time (ms)", "Intervertebral rotation (deg, flexion +)")
+    ax.set_title(title, fontsize=STYLE["title_size"])
+    _legend(ax, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures 14-18: max rotation vs pulse peak
+# ---------------------------------------------------------------------------------------------
+def metric_value(metrics: pd.DataFrame, name: str) -> float:
+    """Value of metric ``name`` in a ``metric,value,unit`` table (NaN when absent)."""
+    _require_columns(metrics, ["metric", "value"], "metrics table")
+    rows = metrics.loc[metrics["metric"] == name, "value"]
+    if rows.empty:
+        return float("nan")
+    return float(rows.iloc[0])
+
+
+def plot_max_rotation_vs_pulse(metrics_by_peak: Mapping[float, pd.DataFrame], level: str,
+                               experiment_note: str | None = EXPERIMENT_NOTE_FIG14_18,
+                               title: str | None = None) -> Figure:
+    """Figs 14-18: max flexion and max extension (deg, both as positive magnitudes) of ``level``
+    vs T1 pulse peak (g). ``metrics_by_peak`` maps the peak (g) to that case's metrics table."""
+    if not metrics_by_peak:
+        raise ValueError("plot_max_rotation_vs_pulse: no case given")
+    peaks = sorted(float(p) for p in metrics_by_peak)
+    by_peak = {float(p): df for p, df in metrics_by_peak.items()}
+    flex = np.array([metric_value(by_peak[p], f"max_flexion_{level}_deg") for p in peaks])
+    ext = np.array([metric_value(by_peak[p], f"max_extension_{level}_deg") for p in peaks])
+    fig, ax = _new_figure((6.0, 4.2))
+    ax.plot(peaks, flex, color=STYLE["colors"]["flexion"], marker=STYLE["marker"],
+            markersize=STYLE["markersize"], linewidth=STYLE["linewidth"], label="max flexion (model)")
+    ax.plot(peaks, ext, color=STYLE["colors"]["extension"], marker="s",
+            markersize=STYLE["markersize"], linewidth=STYLE["linewidth"], linestyle="--",
+            label="max extension (model, magnitude)")
+    _style_axes(ax, "T1 pulse peak (g)", f"Max. rotation {level} (deg)")
+    ax.set_xticks(peaks)
+    ax.set_xlim(min(peaks) - 0.5, max(peaks) + 0.5)
+    finite = np.concatenate([flex[np.isfinite(flex)], ext[np.isfinite(ext)]])
+    top = float(finite.max()) if finite.size else 1.0
+    ax.set_ylim(0.0, max(top, 1e-3) * 1.6)  # head room for the legend and the note
+    ax.set_title(title or f"Maximum intervertebral angles, {level}", fontsize=STYLE["title_size"])
+    _legend(ax, loc="upper left")
+    add_note(ax, experiment_note, loc="upper right", wrap=42)
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Calibration: moment-rotation curves per level
+# ---------------------------------------------------------------------------------------------
+def _norm_direction(text) -> str:
+    return str(text).strip().lower().replace("-", "_").replace(" ", "_")
+
+
+def _level_sort_key(level: str):
+    order = {lv: i for i, lv in enumerate(SAGITTAL_LEVELS)}
+    return (order.get(level, len(order)), level)
+
+
+def plot_calibration(calib: pd.DataFrame, direction: str, title: str | None = None,
+                     nz_moment_tol: float = NEUTRAL_ZONE_MOMENT_TOL_NM) -> Figure:
+    """One figure for ``direction`` (e.g. ``flexion_extension``): a subplot per level with the
+    model moment-rotation curve (line) and the Panjabi 2001 reference points (markers).
+
+    Paper convention: moment (Nm) on y, rotation (deg) on x. Reference points in the neutral zone
+    are drawn hollow: those flagged by a boolean ``neutral_zone`` column when present, otherwise
+    those with |moment| < ``nz_moment_tol`` (the model has no laxity, so it cannot follow them).
+    """
+    _require_columns(calib, ["level", "direction", "moment_Nm", "model_rotation_deg",
+                             "reference_rotation_deg"], "calibration table")
+    want = _norm_direction(direction)
+    sel = calib[calib["direction"].map(_norm_direction) == want]
+    if sel.empty:
+        raise ValueError(f"calibration table has no rows for direction {direction!r}; available: "
+                         f"{sorted(set(calib['direction'].astype(str)))}")
+    levels = sorted(sel["level"].astype(str).unique(), key=_level_sort_key)
+    n = len(levels)
+    ncols = min(4, n)
+    nrows = int(np.ceil(n / ncols))
+    pw, ph = STYLE["panel_size"]
+    fig, axes = _new_figure((pw * ncols, ph * nrows + 0.6), nrows=nrows, ncols=ncols, squeeze=False)
+    flat = list(axes.ravel())
+    for ax in flat[n:]:
+        fig.delaxes(ax)
+    for ax, lv in zip(flat, levels):
+        d = sel[sel["level"].astype(str) == lv].sort_values("moment_Nm")
+        m = d[np.isfinite(d["model_rotation_deg"].astype(float))]
+        ax.plot(m["model_rotation_deg"], m["moment_Nm"], color=STYLE["colors"]["model"],
+                linewidth=STYLE["linewidth"], label="model")
+        r = d[np.isfinite(d["reference_rotation_deg"].astype(float))]
+        if "neutral_zone" in r.columns:
+            nz = r["neutral_zone"].astype(str).str.lower().isin(["true", "1", "yes"])
+        else:
+            nz = r["moment_Nm"].abs() < nz_moment_tol
+        ax.plot(r.loc[~nz, "reference_rotation_deg"], r.loc[~nz, "moment_Nm"], linestyle="none",
+                marker=STYLE["marker"], markersize=STYLE["markersize"],
+                color=STYLE["colors"]["reference"], label="Panjabi 2001")
+        ax.plot(r.loc[nz, "reference_rotation_deg"], r.loc[nz, "moment_Nm"], linestyle="none",
+                marker=STYLE["marker"], markersize=STYLE["markersize"], markerfacecolor="none",
+                color=STYLE["colors"]["reference"], label="Panjabi 2001, neutral zone")
+        ax.axhline(0.0, color="0.5", linewidth=0.6, zorder=0, label="_zero")
+        ax.axvline(0.0, color="0.5", linewidth=0.6, zorder=0, label="_zero")
+        _style_axes(ax, "Rotation (deg)", "Moment (Nm)")
+        ax.set_title(lv, fontsize=STYLE["font_size"] + 1)
+    handles, labels = flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize=STYLE["font_size"])
+    pretty = want.replace("_", " / " if want == "flexion_extension" else " ")
+    fig.suptitle(title or f"Segment flexibility, {pretty} (±1 Nm pure moment)",
+                 fontsize=STYLE["title_size"])
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Placeholder and writer
+# ---------------------------------------------------------------------------------------------
+def placeholder_figure(name: str, message: str = "figure not produced in this run") -> Figure:
+    """Small grey figure stating that ``name`` was not produced (used by the report)."""
+    fig = Figure(figsize=(5.0, 1.6), dpi=STYLE["dpi"])
+    FigureCanvasAgg(fig)
+    fig.patch.set_facecolor("#f0f0f0")
+    fig.text(0.5, 0.62, message, ha="center", va="center", fontsize=12, color="0.25")
+    fig.text(0.5, 0.32, name, ha="center", va="center", fontsize=9, color="0.4", family="monospace")
+    return fig
+
+
+_SUFFIXES = (".png", ".svg")
+
+
+def save_figure(fig: Figure, path_without_suffix, formats=("png", "svg")) -> list[Path]:
+    """Write ``fig`` as ``<path>.png`` (dpi 150) and ``<path>.svg``, each atomically.
+
+    Each file is written to a temporary name in the target folder and moved into place with
+    :func:`os.replace`, so a reader never sees a half-written figure. A trailing ``.png`` / ``.svg``
+    on the path is ignored; any other dot is kept (``fig09_head_kinematics_8.5g`` stays intact).
+    SVG output carries no date and a fixed hash salt, so reruns give identical files.
+    Returns the written paths.
+    """
+    base = str(path_without_suffix)
+    for sfx in _SUFFIXES:
+        if base.endswith(sfx):
+            base = base[: -len(sfx)]
+    base_path = Path(base)
+    base_path.parent.mkdir(parents=True, exist_ok=True)
+    written = []
+    for fmt in formats:
+        target = Path(f"{base}.{fmt}")
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                if fmt == "svg":
+                    import matplotlib
+                    with matplotlib.rc_context({"svg.hashsalt": "spine_model"}):
+                        fig.savefig(fh, format="svg", metadata={"Date": None})
+                elif fmt == "png":
+                    fig.savefig(fh, format="png", dpi=STYLE["dpi"], metadata={"Software": None})
+                else:
+                    fig.savefig(fh, format=fmt, dpi=STYLE["dpi"])
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, target)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+        written.append(target)
+    return written

@@ -1,0 +1,225 @@
+"""Model parameters as data: tables with unit, range and source per value, overrides by name.
+
+A model is the union of
+- ``data/parameters.csv``: scalar parameters (name, value, unit, min, max, source),
+- ``data/calibrated_parameters.csv``: the calibrated scalars written by :mod:`spine_model.calibration`,
+- ``data/articulation_nodes.csv``: the moment-angle nodes of the upper cervical articulations,
+- ``data/bodies.csv``, ``data/landmarks.csv``, ``data/joints.csv``: inertia and geometry derived
+  from the OpenSim HYOID model by ``scripts/derive_geometry.py``.
+
+:func:`resolve_model` applies overrides (``{"disc.C3-C4.k_flexion": 2.0, ...}``), rejects unknown
+names and out-of-range values, and returns a :class:`ResolvedModel`, which can be written to YAML
+beside the results so every result traces to the exact parameters that made it.
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+import yaml
+
+DATA_DIR = Path(__file__).resolve().parent / "data"
+
+BODIES = ["C0", "C1", "C2", "C3", "C4", "C5", "C6", "C7", "T1"]
+LEVELS = [f"{u}-{l}" for u, l in zip(BODIES[:-1], BODIES[1:])]  # C0-C1 ... C7-T1
+DISC_LEVELS = LEVELS[2:]  # C2-C3 ... C7-T1: no disc at C0-C1 and C1-C2
+ARTICULATION_LEVELS = LEVELS[:2]
+LIGAMENT_TYPES = ["ALL", "PLL", "LF", "JC", "ISL", "SSL"]
+DIRECTIONS = ["flexion_extension", "lateral_bending", "axial_rotation"]
+
+PARAMETER_COLUMNS = ["name", "value", "unit", "min", "max", "source"]
+
+
+class ModelParameterError(ValueError):
+    """A parameter table or override is invalid; the message names the file / key and the expectation."""
+
+
+@dataclass
+class Parameter:
+    name: str
+    value: float
+    unit: str
+    min: float
+    max: float
+    source: str
+
+    def check(self, origin: str) -> None:
+        if not (isinstance(self.value, (int, float)) and math.isfinite(self.value)):
+            raise ModelParameterError(f"{origin}: parameter '{self.name}' must be a finite number, got {self.value!r}")
+        if not (self.min <= self.value <= self.max):
+            raise ModelParameterError(
+                f"{origin}: parameter '{self.name}' = {self.value} {self.unit} is outside its allowed range "
+                f"[{self.min}, {self.max}] {self.unit}")
+
+
+def read_parameter_table(path: Path) -> dict[str, Parameter]:
+    """Read a parameter CSV; every row needs name, finite value, unit, min, max and a non-empty source."""
+    path = Path(path)
+    try:
+        table = pd.read_csv(path, comment="#", dtype={"name": str, "unit": str, "source": str})
+    except FileNotFoundError:
+        raise ModelParameterError(f"{path}: parameter table not found") from None
+    missing = [c for c in PARAMETER_COLUMNS if c not in table.columns]
+    if missing:
+        raise ModelParameterError(f"{path}: missing columns {missing}; expected {PARAMETER_COLUMNS}")
+    parameters: dict[str, Parameter] = {}
+    for row_index, row in table.iterrows():
+        origin = f"{path}, data row {row_index + 1} ('{row['name']}')"
+        if not isinstance(row["source"], str) or not row["source"].strip():
+            raise ModelParameterError(f"{origin}: every parameter needs a source")
+        if not isinstance(row["unit"], str) or not row["unit"].strip():
+            raise ModelParameterError(f"{origin}: every parameter needs a unit ('-' if dimensionless)")
+        try:
+            parameter = Parameter(str(row["name"]), float(row["value"]), row["unit"].strip(),
+                                  float(row["min"]), float(row["max"]), row["source"].strip())
+        except (TypeError, ValueError):
+            raise ModelParameterError(f"{origin}: value, min and max must be numbers") from None
+        parameter.check(origin)
+        if parameter.name in parameters:
+            raise ModelParameterError(f"{origin}: duplicate parameter name")
+        parameters[parameter.name] = parameter
+    return parameters
+
+
+@dataclass
+class ResolvedModel:
+    """All parameters after overrides, plus the geometric tables; what the builder consumes."""
+
+    parameters: dict[str, Parameter]
+    bodies: pd.DataFrame
+    landmarks: pd.DataFrame
+    joints: pd.DataFrame
+    articulation_nodes: pd.DataFrame
+    overrides: dict[str, float] = field(default_factory=dict)
+
+    def value(self, name: str) -> float:
+        try:
+            return self.parameters[name].value
+        except KeyError:
+            raise ModelParameterError(_unknown_message(name, self.parameters)) from None
+
+    def landmark(self, body: str, landmark: str) -> np.ndarray:
+        rows = self.landmarks[(self.landmarks["body"] == body) & (self.landmarks["landmark"] == landmark)]
+        if len(rows) != 1:
+            raise ModelParameterError(f"landmarks.csv: expected exactly one '{landmark}' on {body}, found {len(rows)}")
+        return rows[["x_m", "y_m", "z_m"]].to_numpy(dtype=float)[0]
+
+    def joint_centre(self, level: str) -> np.ndarray:
+        rows = self.joints[self.joints["level"] == level]
+        if len(rows) != 1:
+            raise ModelParameterError(f"joints.csv: expected exactly one row for level {level}")
+        return rows[["x_m", "y_m", "z_m"]].to_numpy(dtype=float)[0]
+
+    def body(self, name: str) -> dict:
+        rows = self.bodies[self.bodies["body"] == name]
+        if len(rows) != 1:
+            raise ModelParameterError(f"bodies.csv: expected exactly one row for body {name}")
+        row = rows.iloc[0]
+        inertia = np.array([[row.Ixx_kgm2, row.Ixy_kgm2, row.Ixz_kgm2],
+                            [row.Ixy_kgm2, row.Iyy_kgm2, row.Iyz_kgm2],
+                            [row.Ixz_kgm2, row.Iyz_kgm2, row.Izz_kgm2]], dtype=float)
+        mass_name = f"body.{name}.mass"
+        mass = self.value(mass_name) if mass_name in self.parameters else float(row.mass_kg)
+        # an overridden mass scales the inertia with it (same shape, same density distribution)
+        inertia = inertia * (mass / float(row.mass_kg))
+        return {"mass": mass, "cg": np.array([row.cg_x_m, row.cg_y_m, row.cg_z_m], dtype=float), "inertia": inertia}
+
+    def articulation_law(self, level: str, axis: str) -> tuple[np.ndarray, np.ndarray]:
+        rows = self.articulation_nodes[(self.articulation_nodes["level"] == level)
+                                       & (self.articulation_nodes["axis"] == axis)].sort_values("angle_rad")
+        if len(rows) < 3:
+            raise ModelParameterError(f"articulation_nodes.csv: no law for level {level}, axis {axis}")
+        scale = self.value(f"articulation.{level}.{axis}.stiffness_scale")
+        return rows["angle_rad"].to_numpy(float), scale * rows["moment_Nm"].to_numpy(float)
+
+    def to_dict(self) -> dict:
+        """Plain-data view (for YAML): every parameter with value, unit, source; overrides marked."""
+        return {
+            "overrides": dict(self.overrides),
+            "parameters": {n: {"value": p.value, "unit": p.unit, "source": p.source
+                               + (" [overridden]" if n in self.overrides else "")}
+                           for n, p in sorted(self.parameters.items())},
+            "bodies": self.bodies.to_dict(orient="records"),
+            "joints": self.joints.to_dict(orient="records"),
+            "landmarks": self.landmarks.to_dict(orient="records"),
+            "articulation_nodes": self.articulation_nodes.to_dict(orient="records"),
+        }
+
+    def write_yaml(self, path: Path) -> None:
+        from spine_model.io import atomic_write_text
+        atomic_write_text(path, yaml.safe_dump(self.to_dict(), sort_keys=False, width=120))
+
+
+def _unknown_message(name: str, known: Mapping) -> str:
+    close = difflib.get_close_matches(name, list(known), n=3)
+    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    return f"unknown model parameter '{name}'{hint}"
+
+
+def load_base_parameters(data_dir: Path = DATA_DIR, calibrated: Path | None = None) -> dict[str, Parameter]:
+    """Base table plus the calibrated table (``calibrated`` path, default the packaged one)."""
+    parameters = read_parameter_table(Path(data_dir) / "parameters.csv")
+    calibrated_path = Path(calibrated) if calibrated is not None else Path(data_dir) / "calibrated_parameters.csv"
+    if calibrated_path.exists():
+        for name, parameter in read_parameter_table(calibrated_path).items():
+            if name in parameters:
+                raise ModelParameterError(f"{calibrated_path}: '{name}' is also defined in parameters.csv")
+            parameters[name] = parameter
+    return parameters
+
+
+def read_articulation_nodes(source: Path | pd.DataFrame) -> pd.DataFrame:
+    """Read (or check, if given a DataFrame) the articulation node table."""
+    from spine_model import laws
+    if isinstance(source, pd.DataFrame):
+        path, nodes = "articulation nodes", source
+    else:
+        path = Path(source)
+        if not path.exists():
+            raise ModelParameterError(f"{path}: articulation node table not found (run the calibration step)")
+        nodes = pd.read_csv(path, comment="#")
+    for column in ["level", "axis", "angle_rad", "moment_Nm", "source"]:
+        if column not in nodes.columns:
+            raise ModelParameterError(f"{path}: missing column '{column}'")
+    for (level, axis), group in nodes.groupby(["level", "axis"]):
+        group = group.sort_values("angle_rad")
+        try:
+            laws.check_articulation_nodes(group["angle_rad"], group["moment_Nm"], f"{path}: {level} {axis}")
+        except ValueError as error:
+            raise ModelParameterError(str(error)) from None
+    return nodes
+
+
+def resolve_model(overrides: Mapping[str, float] | None = None, data_dir: Path = DATA_DIR,
+                  calibrated: Path | None = None,
+                  articulation_nodes: Path | pd.DataFrame | None = None) -> ResolvedModel:
+    """Load the model tables, apply ``overrides`` by parameter name and validate the result."""
+    parameters = copy.deepcopy(load_base_parameters(data_dir, calibrated))
+    applied: dict[str, float] = {}
+    for name, value in (overrides or {}).items():
+        if name not in parameters:
+            raise ModelParameterError(_unknown_message(name, parameters) + " (in model overrides)")
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise ModelParameterError(f"model override '{name}': expected a number, got {value!r}") from None
+        parameters[name].value = value
+        parameters[name].check("model overrides")
+        applied[name] = value
+    data_dir = Path(data_dir)
+    nodes_source = articulation_nodes if articulation_nodes is not None else data_dir / "articulation_nodes.csv"
+    model = ResolvedModel(
+        parameters=parameters,
+        bodies=pd.read_csv(data_dir / "bodies.csv"),
+        landmarks=pd.read_csv(data_dir / "landmarks.csv"),
+        joints=pd.read_csv(data_dir / "joints.csv"),
+        articulation_nodes=read_articulation_nodes(nodes_source),
+        overrides=applied,
+    )
+    return model

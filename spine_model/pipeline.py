@@ -1,0 +1,151 @@
+"""Case-level entry points used by the Snakemake scripts (and usable without Snakemake).
+
+Each function runs one case from a validated config and writes its results directory atomically:
+files appear only after the whole case succeeded, so a failed case leaves nothing half-written.
+"""
+from __future__ import annotations
+
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from spine_model import calibration
+from spine_model.cases import SEGMENT_LOAD_LABELS, flexibility_curve, run_whiplash, segment_response
+from spine_model.config import peak_label
+from spine_model.io import atomic_write_csv
+from spine_model.parameters import ResolvedModel, resolve_model
+from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse
+from spine_model.simulate import SolverSettings
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def model_for(config: dict, calibrated: Path | None = None, articulation_nodes: Path | None = None) -> ResolvedModel:
+    return resolve_model(config.get("model_overrides", {}), calibrated=calibrated,
+                         articulation_nodes=articulation_nodes)
+
+
+def solver_settings(config: dict) -> SolverSettings:
+    solver = config["solver"]
+    return SolverSettings(end_time=config["whiplash"]["end_time_ms"] * 1e-3, step_size=solver["step_size_ms"] * 1e-3,
+                          output_period=solver["output_period_ms"] * 1e-3,
+                          spectral_radius=solver["spectral_radius"])
+
+
+def pulse_for(config: dict, pulse_label: str) -> Pulse:
+    """The pulse of a whiplash case label: '<peak>g' (triangular) or a measured pulse name."""
+    whiplash = config["whiplash"]
+    for peak in whiplash["peaks_g"]:
+        if peak_label(peak) == pulse_label:
+            return triangular_pulse(peak, whiplash["duration_ms"], whiplash["peak_time_ms"])
+    for measured in config["measured_pulses"]:
+        if measured["name"] == pulse_label:
+            return read_pulse_csv(REPO / measured["file"], measured.get("scale", 1.0))
+    raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
+
+
+class _CaseDirectory:
+    """Write into a temporary sibling directory; move it into place only on success."""
+
+    def __init__(self, out_dir: Path):
+        self.out_dir = Path(out_dir)
+
+    def __enter__(self) -> Path:
+        self.out_dir.parent.mkdir(parents=True, exist_ok=True)
+        self.tmp = Path(tempfile.mkdtemp(dir=self.out_dir.parent, prefix=f".{self.out_dir.name}."))
+        return self.tmp
+
+    def __exit__(self, kind, value, traceback):
+        if kind is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            return False
+        if self.out_dir.exists():
+            shutil.rmtree(self.out_dir)
+        self.tmp.rename(self.out_dir)
+        return False
+
+
+def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path | None = None,
+                        articulation_nodes: Path | None = None) -> dict:
+    """Run ``whiplash_<pulse>_<muscles>`` and write timeseries, metrics, poses, run info, model."""
+    _, pulse_label, muscles = case.split("_", 2) if case.count("_") >= 2 else (None, None, None)
+    if muscles != "none":
+        raise ValueError(f"case '{case}': only muscles 'none' is implemented")
+    model = model_for(config, calibrated, articulation_nodes)
+    pulse = pulse_for(config, pulse_label)
+    settings = solver_settings(config)
+    series, metrics, info = run_whiplash(model, pulse, settings, gravity=9.81 if config["whiplash"]["gravity"] else 0.0,
+                                         case=case)
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "timeseries.csv", series)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        atomic_write_csv(tmp / "poses.csv", info["poses"])
+        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
+            "case": case, "pulse": pulse.label, "simulated_s": info["simulated_seconds"], "steps": info["steps"],
+            "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
+        model.write_yaml(tmp / "model.yaml")
+    return info
+
+
+def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path | None = None,
+                       articulation_nodes: Path | None = None) -> pd.DataFrame:
+    """Motion-segment case (paper Fig 6) for one load; writes response, metrics and model."""
+    segment = config["segment"]
+    model = model_for(config, calibrated, articulation_nodes)
+    start = time.perf_counter()
+    response = segment_response(model, segment["level"], load, force_N=segment["shear_force_N"]
+                                if "shear" in load else segment["axial_force_N"],
+                                moment_Nm=segment["moment_Nm"], load_steps=segment["load_steps"])
+    wall = time.perf_counter() - start
+    final = response.iloc[-1]
+    metrics = pd.DataFrame(
+        [{"metric": f"translation_{a}_mm", "value": final[f"translation_{a}_mm"], "unit": "mm"} for a in "xyz"]
+        + [{"metric": f"rotation_{a}_deg", "value": final[f"rotation_{a}_deg"], "unit": "deg"} for a in "xyz"]
+        + [{"metric": "load", "value": final["load_value"], "unit": final["load_unit"]},
+           {"metric": "wall_time", "value": wall, "unit": "s"}])
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "response.csv", response)
+        atomic_write_csv(tmp / "metrics.csv", metrics)
+        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
+            "case": out_dir.name, "load": SEGMENT_LOAD_LABELS[load], "load_steps": segment["load_steps"],
+            "wall_s": wall}]))
+        model.write_yaml(tmp / "model.yaml")
+    return metrics
+
+
+def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: Path | None = None,
+                           articulation_nodes: Path | None = None) -> pd.DataFrame:
+    """+/-1 Nm flexibility curves of one level in the three directions, beside Panjabi 2001."""
+    model = model_for(config, calibrated, articulation_nodes)
+    steps = config["calibration"]["load_steps"]
+    points, errors = calibration.calibration_check(model, REPO / calibration.REFERENCE, steps, levels=[level])
+    curves = pd.concat([flexibility_curve(model, level, d, 1.0, steps) for d in calibration.DIRECTIONS])
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "curve.csv", curves)
+        atomic_write_csv(tmp / "points.csv", points)
+        atomic_write_csv(tmp / "errors.csv", errors)
+        model.write_yaml(tmp / "model.yaml")
+    return errors
+
+
+def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
+    """Run the calibration; writes calibrated_parameters.csv and articulation_nodes.csv."""
+    from spine_model.parameters import DATA_DIR
+    nodes = calibration.articulation_nodes(calibration.load_reference(REPO / calibration.REFERENCE))
+    base = resolve_model(config.get("model_overrides", {}), calibrated=DATA_DIR / "calibration_start.csv",
+                         articulation_nodes=nodes)
+    start = time.perf_counter()
+    table, nodes = calibration.calibrate(REPO / calibration.REFERENCE, config["calibration"]["load_steps"], base)
+    wall = time.perf_counter() - start
+    out_dir = Path(out_dir)
+    header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}); "
+              f"{wall:.0f} s on this machine.\n")
+    from spine_model.io import atomic_write_text
+    atomic_write_text(out_dir / "calibrated_parameters.csv", header + table.to_csv(index=False, lineterminator="\n"))
+    atomic_write_text(out_dir / "articulation_nodes.csv",
+                      "# Upper cervical articulation laws from the Panjabi 2001 loading branches (spine_model.calibration).\n"
+                      + nodes.to_csv(index=False, lineterminator="\n"))
+    return table

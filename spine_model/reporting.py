@@ -1,0 +1,463 @@
+"""Turn results tables into MyST markdown fragments for the Jupyter Book report.
+
+Pure functions: DataFrames / dicts in, markdown strings out, no file access. The fragments are
+written by ``workflow/scripts/render_report_inputs.py`` into ``report/_generated/`` and pulled into
+the pages with ``{include}``. Fragments never contain headings above level 2 (``##``) so they can
+be included under a page title without breaking the heading hierarchy.
+
+Text taken from the data is escaped so that a pipe, an asterisk or a dollar sign in a cell can
+neither break a table nor start emphasis / maths; URLs are kept clickable as autolinks.
+"""
+from __future__ import annotations
+
+import math
+import re
+from typing import Iterable, Mapping
+
+import numpy as np
+import pandas as pd
+
+NA_REP = "–"
+"""Shown for missing values (en dash)."""
+
+NOT_AVAILABLE = "not available in this run"
+
+VALIDATION_COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source",
+                      "status"]
+STATUSES = ("pass", "fail", "no-data")
+
+LEVEL_ORDER = ("C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")
+MUSCLE_ORDER = ("none", "passive", "active")
+
+_URL_RE = re.compile(r"(https?://[^\s<>)\]]+[^\s<>)\].,;:])")
+_SPECIAL = set("\\`*_$<>[]|{}~#")
+
+
+# ---------------------------------------------------------------------------------------------
+# Escaping and formatting
+# ---------------------------------------------------------------------------------------------
+def _escape_plain(text: str) -> str:
+    return "".join("\\" + ch if ch in _SPECIAL else ch for ch in text)
+
+
+def escape_markdown(text) -> str:
+    """Escape markdown / MyST syntax in ``text`` (one line; newlines become spaces).
+
+    Every character that could start emphasis, code, maths, a role, HTML or a table cell boundary
+    is backslash-escaped; ``http(s)://`` URLs become ``<...>`` autolinks.
+    """
+    text = " ".join(str(text).split("\n")).strip()
+    out = []
+    pos = 0
+    for m in _URL_RE.finditer(text):
+        out.append(_escape_plain(text[pos:m.start()]))
+        out.append(f"<{m.group(1)}>")
+        pos = m.end()
+    out.append(_escape_plain(text[pos:]))
+    return "".join(out)
+
+
+def _is_missing(value) -> bool:
+    if value is None:
+        return True
+    try:
+        return bool(pd.isna(value))
+    except (TypeError, ValueError):
+        return False
+
+
+def format_value(value, float_format="{:.4g}", na_rep: str = NA_REP) -> str:
+    """Format one cell: floats with ``float_format`` (``"{:.3f}"``, ``"%.3f"`` or a callable),
+    integers as integers, booleans as ``yes`` / ``no``, missing as ``na_rep``, text escaped."""
+    if _is_missing(value):
+        return na_rep
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if bool(value) else "no"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, np.floating):
+        value = float(value)
+    if isinstance(value, float):
+        if math.isinf(value):
+            return "∞" if value > 0 else "−∞"
+        if callable(float_format):
+            return escape_markdown(float_format(value))
+        if "{" in float_format:
+            return escape_markdown(float_format.format(value))
+        return escape_markdown(float_format % value)
+    return escape_markdown(value)
+
+
+def markdown_table(df: pd.DataFrame, float_format="{:.4g}", na_rep: str = NA_REP,
+                   raw_columns: Iterable[str] = (), empty_text: str = "*No rows.*") -> str:
+    """A pipe table (MyST / CommonMark-GFM) of ``df`` (index not shown).
+
+    ``float_format``: a ``str.format`` pattern (``"{:.2f}"``), a %-pattern (``"%.2f"``), a callable,
+    or a dict column -> any of these. Numeric columns are right-aligned. Cells are escaped
+    (``|`` -> ``\\|`` ...), except in ``raw_columns`` which already hold markdown.
+    Returns ``empty_text`` for a table without rows.
+    """
+    if df is None or len(df) == 0:
+        return empty_text + "\n"
+    raw = set(raw_columns)
+    columns = list(df.columns)
+    header = "| " + " | ".join(escape_markdown(c) for c in columns) + " |"
+    aligns = []
+    for c in columns:
+        numeric = pd.api.types.is_numeric_dtype(df[c]) and not pd.api.types.is_bool_dtype(df[c])
+        aligns.append("---:" if numeric else ":---")
+    sep = "| " + " | ".join(aligns) + " |"
+    lines = [header, sep]
+    for _, row in df.iterrows():
+        cells = []
+        for c in columns:
+            v = row[c]
+            if c in raw:
+                cells.append(NA_REP if _is_missing(v) else " ".join(str(v).split("\n")))
+                continue
+            ff = float_format.get(c, "{:.4g}") if isinstance(float_format, Mapping) else float_format
+            cells.append(format_value(v, ff, na_rep))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def note(text: str, kind: str = "note") -> str:
+    """A MyST admonition (``note``, ``warning``, ...) holding escaped ``text``."""
+    return f"```{{{kind}}}\n{escape_markdown(text)}\n```\n"
+
+
+def not_available(what: str) -> str:
+    """Placeholder fragment for an optional input that this run did not produce."""
+    return note(f"{what}: {NOT_AVAILABLE}.")
+
+
+# ---------------------------------------------------------------------------------------------
+# Validation
+# ---------------------------------------------------------------------------------------------
+def check_validation_columns(df: pd.DataFrame, where: str = "validation table") -> None:
+    missing = [c for c in VALIDATION_COLUMNS if c not in df.columns]
+    if missing:
+        raise ValueError(f"{where}: missing column(s) {missing}; expected {VALIDATION_COLUMNS}")
+
+
+def status_markup(status, style: str = "badge") -> str:
+    """Markdown for a status: ``pass`` (green), ``FAIL`` (red), ``no-data`` (grey).
+
+    style ``"badge"`` uses sphinx-design badges (loaded by Jupyter Book); ``"bold"`` gives plain
+    **pass** / **FAIL** / *no-data*. Text only, no emoji.
+    """
+    s = "" if _is_missing(status) else str(status).strip().lower()
+    if style == "bold":
+        return {"pass": "**pass**", "fail": "**FAIL**", "no-data": "*no-data*"}.get(
+            s, escape_markdown(status))
+    return {"pass": "{bdg-success}`pass`", "fail": "{bdg-danger}`FAIL`",
+            "no-data": "{bdg-secondary}`no-data`"}.get(s, escape_markdown(status))
+
+
+def validation_table(validation_df: pd.DataFrame, case: str | None = None,
+                     float_format="{:.4g}", style: str = "badge") -> str:
+    """Markdown table of the validation rows (of one ``case`` if given; the case column is then
+    dropped), status coloured: pass / FAIL / no-data."""
+    check_validation_columns(validation_df)
+    df = validation_df
+    if case is not None:
+        df = df[df["case"] == case]
+    cols = [c for c in VALIDATION_COLUMNS if not (case is not None and c == "case")]
+    df = df[cols].copy()
+    df["status"] = df["status"].map(lambda s: status_markup(s, style))
+    return markdown_table(df, float_format=float_format, raw_columns=["status"],
+                          empty_text="*No validation rows.*")
+
+
+def pass_fail_counts(validation_df: pd.DataFrame) -> pd.DataFrame:
+    """Counts per case: columns ``case, pass, fail, no-data, total`` plus a final ``all`` row.
+    Any other status value is counted in an extra column named after it."""
+    check_validation_columns(validation_df)
+    status = validation_df["status"].astype(str).str.strip().str.lower()
+    table = pd.crosstab(validation_df["case"], status)
+    for s in STATUSES:
+        if s not in table.columns:
+            table[s] = 0
+    extra = [c for c in table.columns if c not in STATUSES]
+    table = table[list(STATUSES) + sorted(extra)]
+    table["total"] = table.sum(axis=1)
+    table = table.reset_index()
+    table.columns.name = None
+    totals = {c: int(table[c].sum()) for c in table.columns if c != "case"}
+    table = pd.concat([table, pd.DataFrame([{"case": "all", **totals}])], ignore_index=True)
+    for c in table.columns:
+        if c != "case":
+            table[c] = table[c].astype(int)
+    return table
+
+
+def pass_fail_summary(validation_df: pd.DataFrame) -> str:
+    """Markdown: one sentence with the overall counts and a table of counts per case."""
+    counts = pass_fail_counts(validation_df)
+    if len(counts) == 1:  # only the "all" row
+        return "*No validation rows.*\n"
+    total = counts.iloc[-1]
+    sentence = (f"{int(total['total'])} compared quantities: **{int(total['pass'])} pass**, "
+                f"**{int(total['fail'])} FAIL**, {int(total['no-data'])} no-data.")
+    return sentence + "\n\n" + markdown_table(counts)
+
+
+def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Split the validation rows into report groups (a row may be in several):
+
+    - ``whiplash``: case starts with ``whiplash``;
+    - ``calibration``: case mentions calibration, flexibility or a motion segment;
+    - ``nbdl``: case mentions ``nbdl``;
+    - ``findings``: the source cites the paper (``paper``, ``finding``, ``stated``), i.e. the
+      paper's stated findings and its own model values;
+    - ``other``: none of the above;
+    - plus every name listed (comma separated) in an optional ``group`` column.
+    Always returns the five fixed keys (possibly empty frames).
+    """
+    check_validation_columns(validation_df)
+    df = validation_df
+    case = df["case"].astype(str).str.lower()
+    source = df["source"].fillna("").astype(str)
+    masks = {
+        "whiplash": case.str.startswith("whiplash"),
+        "calibration": case.str.contains(r"calib|flexib|segment", regex=True),
+        "nbdl": case.str.contains("nbdl", regex=False),
+        "findings": source.str.contains(r"(?i)paper|finding|stated", regex=True),
+    }
+    groups = {name: df[m] for name, m in masks.items()}
+    any_mask = pd.concat(list(masks.values()), axis=1).any(axis=1)
+    if "group" in df.columns:
+        extra = df["group"].fillna("").astype(str)
+        names = sorted({g.strip() for cell in extra for g in cell.split(",") if g.strip()})
+        for g in names:
+            m = extra.map(lambda cell, g=g: g in [x.strip() for x in cell.split(",")])
+            groups[g] = pd.concat([groups.get(g, df.iloc[0:0]), df[m]]).drop_duplicates()
+            any_mask |= m
+    groups["other"] = df[~any_mask]
+    return groups
+
+
+# ---------------------------------------------------------------------------------------------
+# Other result tables
+# ---------------------------------------------------------------------------------------------
+def _level_key(level) -> tuple:
+    order = {lv: i for i, lv in enumerate(LEVEL_ORDER)}
+    return (order.get(str(level), len(order)), str(level))
+
+
+def calibration_errors_table(errors_df: pd.DataFrame) -> str:
+    """Markdown table of ``calibration_errors.csv`` ordered by direction and level."""
+    df = errors_df.copy()
+    if {"direction", "level"} <= set(df.columns):
+        df["_k"] = df["level"].map(_level_key)
+        df = df.sort_values(["direction", "_k"]).drop(columns="_k")
+    fmt = {c: "{:.2f}" for c in ("rms_error_deg", "rom_error_pos_deg", "rom_error_neg_deg")}
+    fmt["value"] = "{:.4g}"
+    return markdown_table(df, float_format=fmt)
+
+
+def table1_markdown(table1_df: pd.DataFrame) -> str:
+    """The paper's Table 1 layout (rows: quantity x muscles, columns: levels); each cell reads
+    ``this model / paper's model`` in N."""
+    required = ["muscles", "quantity", "level", "model_N", "paper_N"]
+    missing = [c for c in required if c not in table1_df.columns]
+    if missing:
+        raise ValueError(f"table1: missing column(s) {missing}; expected {required}")
+    df = table1_df.copy()
+    levels = sorted(df["level"].astype(str).unique(), key=_level_key)
+
+    def cell(v):
+        return NA_REP if _is_missing(v) else f"{float(v):.0f}"
+
+    def q_key(q):
+        q = str(q).lower()
+        return (0 if "tens" in q else 1 if "comp" in q else 2, q)
+
+    def m_key(m):
+        m = str(m).lower()
+        return (MUSCLE_ORDER.index(m) if m in MUSCLE_ORDER else len(MUSCLE_ORDER), m)
+
+    rows = []
+    for q in sorted(df["quantity"].astype(str).unique(), key=q_key):
+        dq = df[df["quantity"].astype(str) == q]
+        for m in sorted(dq["muscles"].astype(str).unique(), key=m_key):
+            dm = dq[dq["muscles"].astype(str) == m]
+            row = {"quantity": q.replace("_", " "), "muscles": m}
+            for lv in levels:
+                r = dm[dm["level"].astype(str) == lv]
+                row[lv] = (f"{cell(r['model_N'].iloc[0])} / {cell(r['paper_N'].iloc[0])}"
+                           if len(r) else f"{NA_REP} / {NA_REP}")
+            rows.append(row)
+    intro = ("Maximum disc force (N) at 8.5 g, each cell **this model / the paper's model** "
+             "(Table 1 of the paper is the paper's own model output, not an experiment). "
+             f"{NA_REP} = not computed in this run.\n\n")
+    return intro + markdown_table(pd.DataFrame(rows))
+
+
+def metrics_table(metrics_df: pd.DataFrame) -> str:
+    """Markdown table of one case's ``metrics.csv`` (metric, value, unit)."""
+    cols = [c for c in ("metric", "value", "unit") if c in metrics_df.columns]
+    return markdown_table(metrics_df[cols], float_format="{:.4g}")
+
+
+def metrics_comparison(metrics_by_label: Mapping[str, pd.DataFrame]) -> str:
+    """One table with a column per case label (e.g. ``2.5 g``), a row per metric."""
+    if not metrics_by_label:
+        return "*No metrics.*\n"
+    frames = []
+    units = {}
+    for label, df in metrics_by_label.items():
+        d = df.drop_duplicates("metric").set_index("metric")
+        frames.append(d["value"].rename(str(label)))
+        if "unit" in d.columns:
+            for k, u in d["unit"].items():
+                units.setdefault(k, u)
+    wide = pd.concat(frames, axis=1)
+    wide.insert(0, "unit", [units.get(k, "") for k in wide.index])
+    wide = wide.reset_index().rename(columns={"index": "metric"})
+    return markdown_table(wide, float_format="{:.4g}")
+
+
+# ---------------------------------------------------------------------------------------------
+# Parameters (resolved model YAML) and provenance records
+# ---------------------------------------------------------------------------------------------
+_LEAF_KEYS = ("value", "unit", "source")
+
+
+def _scalar_text(v) -> str:
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+def flatten_parameters(obj, prefix: str = "") -> list[dict]:
+    """Flatten a nested parameter structure into rows ``parameter, value, unit, source``.
+
+    A mapping holding a ``value`` key is one parameter (its ``unit`` / ``source`` / ``note`` are
+    picked up); other mappings and lists of mappings are walked (list items named by their
+    ``name`` / ``level`` / ``id`` key when present, else by index); lists of scalars are joined.
+    """
+    rows: list[dict] = []
+    if isinstance(obj, Mapping):
+        if "value" in obj and not isinstance(obj["value"], (Mapping, list)):
+            src = obj.get("source", obj.get("sources", ""))
+            if isinstance(src, list):
+                src = "; ".join(map(str, src))
+            rows.append({"parameter": prefix or "value", "value": _scalar_text(obj["value"]),
+                         "unit": obj.get("unit", obj.get("units", "")) or "",
+                         "source": src or obj.get("note", "") or ""})
+            return rows
+        for k, v in obj.items():
+            rows.extend(flatten_parameters(v, f"{prefix}.{k}" if prefix else str(k)))
+        return rows
+    if isinstance(obj, list):
+        if all(not isinstance(x, (Mapping, list)) for x in obj):
+            rows.append({"parameter": prefix, "value": ", ".join(_scalar_text(x) for x in obj),
+                         "unit": "", "source": ""})
+            return rows
+        for i, item in enumerate(obj):
+            name = str(i)
+            if isinstance(item, Mapping):
+                for key in ("name", "level", "id", "type"):
+                    if key in item and not isinstance(item[key], (Mapping, list)):
+                        name = str(item[key])
+                        break
+            rows.extend(flatten_parameters(item, f"{prefix}[{name}]"))
+        return rows
+    rows.append({"parameter": prefix or "value", "value": "" if obj is None else _scalar_text(obj),
+                 "unit": "", "source": ""})
+    return rows
+
+
+def parameters_markdown(resolved: Mapping, source_name: str = "") -> str:
+    """Markdown tables of a resolved model (one bold-titled table per top-level key)."""
+    if not isinstance(resolved, Mapping) or not resolved:
+        return note("The resolved model file is empty or not a mapping.", "warning")
+    parts = []
+    if source_name:
+        parts.append(f"Parameters as resolved for this run, read from `{source_name}`.\n")
+    scalars = {k: v for k, v in resolved.items() if not isinstance(v, (Mapping, list))}
+    if scalars:
+        parts.append(_param_rows_table(flatten_parameters(scalars)))
+    for key, value in resolved.items():
+        if key in scalars:
+            continue
+        rows = flatten_parameters(value)
+        parts.append(f"**{escape_markdown(key)}**\n")
+        parts.append(_param_rows_table(rows))
+    return "\n".join(parts)
+
+
+def _param_rows_table(rows: list[dict]) -> str:
+    df = pd.DataFrame(rows, columns=["parameter", "value", "unit", "source"]).astype(str)
+    for c in ("unit", "source"):
+        if (df[c].str.strip() == "").all():
+            df = df.drop(columns=c)
+    return markdown_table(df)
+
+
+_PROVENANCE_ORDER = ("title", "name", "description", "citation", "reference", "doi", "url",
+                     "figure", "table", "figure_table", "obtained", "how_obtained", "method", "kind",
+                     "units", "sign_convention", "signs", "frame", "licence", "license",
+                     "script", "derived_by", "derivation_script", "source_files", "sources",
+                     "files", "notes")
+
+
+def _humanise(key: str) -> str:
+    return str(key).replace("_", " ").strip().capitalize()
+
+
+def _provenance_value(key: str, value) -> str:
+    if isinstance(value, Mapping) or (isinstance(value, list) and any(isinstance(x, (Mapping, list))
+                                                                     for x in value)):
+        import yaml
+        dumped = yaml.safe_dump(value, sort_keys=False, allow_unicode=True).rstrip()
+        return "\n\n  ```yaml\n" + "\n".join("  " + ln for ln in dumped.splitlines()) + "\n  ```"
+    code = any(w in str(key).lower() for w in ("script", "file", "path"))
+
+    def fmt(x):
+        s = " ".join(str(x).split())
+        if code and "`" not in s and not _URL_RE.fullmatch(s):
+            return f"`{s}`"
+        return escape_markdown(s)
+
+    if isinstance(value, list):
+        if not value:
+            return NA_REP
+        return "\n" + "\n".join(f"  - {fmt(x)}" for x in value)
+    if _is_missing(value) or value == "":
+        return NA_REP
+    return fmt(value)
+
+
+def provenance_markdown(records: Mapping[str, Mapping]) -> str:
+    """One ``##`` section per dataset (key = dataset folder name, value = its provenance record),
+    listing citation, how the data were obtained, licence, derivation script and every other
+    field of the record."""
+    if not records:
+        return not_available("Provenance records (reference_data/*/provenance.yaml)")
+    parts = []
+    for name in sorted(records):
+        rec = records[name]
+        parts.append(f"## {escape_markdown(name)}\n")
+        if not isinstance(rec, Mapping):
+            parts.append(note(f"provenance.yaml of {name} is not a mapping.", "warning"))
+            continue
+        keys = [k for k in _PROVENANCE_ORDER if k in rec] + [k for k in rec if k not in _PROVENANCE_ORDER]
+        items = [f"- **{escape_markdown(_humanise(k))}:** {_provenance_value(k, rec[k])}" for k in keys]
+        lacking = [w for w, alts in (("citation", ("citation", "reference")),
+                                     ("licence", ("licence", "license")),
+                                     ("script", ("script", "derived_by", "derivation_script")))
+                   if not any(a in rec for a in alts)]
+        parts.append("\n".join(items) + "\n")
+        if lacking:
+            parts.append(note(f"Record of {name} lacks: {', '.join(lacking)}.", "warning"))
+    return "\n".join(parts)
+
+
+def figure_status_table(status: Mapping[str, bool]) -> str:
+    """Markdown table figure name -> produced / placeholder."""
+    df = pd.DataFrame([{"figure": k, "status": "produced" if v else "placeholder (not produced in this run)"}
+                       for k, v in status.items()])
+    return markdown_table(df)
+

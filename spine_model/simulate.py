@@ -1,0 +1,217 @@
+"""Run a built model: dynamic (implicit generalized-alpha) or static; extract the results contract.
+
+A solve that fails, or whose states become non-finite or leave physically possible bounds,
+raises :class:`SimulationError`; nothing is returned that could pass for a result.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import exudyn as exu
+from exudyn.itemInterface import SensorBody, SensorObject
+
+from spine_model import laws
+from spine_model.builder import BuiltModel
+from spine_model.parameters import DISC_LEVELS
+
+
+class SimulationError(RuntimeError):
+    """The simulation diverged, did not converge, or produced non-physical states."""
+
+
+# bounds no intact spine reaches: beyond them the solution has diverged
+MAX_LEVEL_ROTATION_DEG = 90.0
+MAX_HEAD_DISPLACEMENT_MM = 500.0
+
+
+@dataclass
+class SolverSettings:
+    end_time: float = 0.3  # [s]
+    step_size: float = 1e-4  # [s]
+    output_period: float = 5e-4  # [s]
+    spectral_radius: float = 0.8
+    newton_tolerance: float = 1e-8
+
+
+def rotation_vector(matrix: np.ndarray) -> np.ndarray:
+    """Rotation vector (axis * angle, rad) of a rotation matrix; valid for any angle < pi."""
+    cos_angle = np.clip(0.5 * (np.trace(matrix) - 1.0), -1.0, 1.0)
+    angle = np.arccos(cos_angle)
+    skew = np.array([matrix[2, 1] - matrix[1, 2], matrix[0, 2] - matrix[2, 0], matrix[1, 0] - matrix[0, 1]])
+    if angle < 1e-8:
+        return 0.5 * skew
+    return angle / (2.0 * np.sin(angle)) * skew
+
+
+def _add_body_sensors(built: BuiltModel) -> dict[str, tuple[int, int]]:
+    sensors = {}
+    for name, index in built.body_index.items():
+        position = built.mbs.AddSensor(SensorBody(bodyNumber=index, storeInternal=True,
+                                                      outputVariableType=exu.OutputVariableType.Position))
+        rotation = built.mbs.AddSensor(SensorBody(bodyNumber=index, storeInternal=True,
+                                                      outputVariableType=exu.OutputVariableType.RotationMatrix))
+        sensors[name] = (position, rotation)
+    return sensors
+
+
+def _add_connector_sensors(built: BuiltModel) -> dict[str, int]:
+    return {level: built.mbs.AddSensor(SensorObject(objectNumber=index, storeInternal=True,
+                                                        outputVariableType=exu.OutputVariableType.ForceLocal))
+            for level, index in built.connectors.items()}
+
+
+def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
+    ss = exu.SimulationSettings()
+    ss.timeIntegration.numberOfSteps = int(round(settings.end_time / settings.step_size))
+    ss.timeIntegration.endTime = settings.end_time
+    ss.timeIntegration.generalizedAlpha.spectralRadius = settings.spectral_radius
+    ss.timeIntegration.newton.useModifiedNewton = True
+    ss.timeIntegration.newton.relativeTolerance = settings.newton_tolerance
+    ss.timeIntegration.verboseMode = 0
+    ss.solution.file.write = False
+    ss.solution.sensors.writePeriod = settings.output_period
+    ss.parallel.numberOfThreads = 1
+    ss.displayComputationTime = False
+    ss.displayStatistics = False
+    return ss
+
+
+def body_poses(built: BuiltModel, sensors) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """Time [s], CG positions [n,3] and rotation matrices [n,3,3] per body (the fixed body included)."""
+    positions, rotations = {}, {}
+    time_s = None
+    for name, (position_sensor, rotation_sensor) in sensors.items():
+        position = built.mbs.GetSensorStoredData(position_sensor)
+        rotation = built.mbs.GetSensorStoredData(rotation_sensor)
+        time_s = position[:, 0]
+        positions[name] = position[:, 1:4]
+        rotations[name] = rotation[:, 1:10].reshape(-1, 3, 3)
+    fixed = built.options.fixed_body
+    n = len(time_s)
+    positions[fixed] = np.tile(built.cg[fixed], (n, 1))
+    rotations[fixed] = np.tile(np.eye(3), (n, 1, 1))
+    return time_s, positions, rotations
+
+
+def relative_rotations(rotations: dict[str, np.ndarray], upper: str, lower: str) -> np.ndarray:
+    """Rotation vector [n,3] (rad) of upper relative to lower, in the lower body's frame."""
+    relative = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])
+    return np.array([rotation_vector(m) for m in relative])
+
+
+def point_trajectory(positions, rotations, built: BuiltModel, body: str, point_global0: np.ndarray) -> np.ndarray:
+    local = point_global0 - built.cg[body]
+    return positions[body] + np.einsum("nij,j->ni", rotations[body], local)
+
+
+def check_finite_and_bounded(frame: pd.DataFrame, context: str) -> None:
+    values = frame.to_numpy(dtype=float)
+    if not np.all(np.isfinite(values)):
+        bad = frame.columns[~np.all(np.isfinite(values), axis=0)].tolist()
+        raise SimulationError(f"{context}: non-finite results in {bad[:5]}: the simulation diverged")
+    rotation_columns = [c for c in frame.columns if c.startswith(("rotation_", "lateral_bending_", "axial_rotation_"))]
+    if rotation_columns:
+        peak = frame[rotation_columns].abs().to_numpy().max()
+        if peak > MAX_LEVEL_ROTATION_DEG:
+            raise SimulationError(f"{context}: an intervertebral rotation reached {peak:.0f} deg "
+                                  f"(> {MAX_LEVEL_ROTATION_DEG} deg): the simulation diverged")
+    head_columns = [c for c in ("head_x_mm", "head_y_mm", "head_z_mm") if c in frame.columns]
+    if head_columns:
+        peak = frame[head_columns].abs().to_numpy().max()
+        if peak > MAX_HEAD_DISPLACEMENT_MM:
+            raise SimulationError(f"{context}: head displacement reached {peak:.0f} mm: the simulation diverged")
+
+
+def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "simulation") -> dict:
+    """Integrate in time; returns poses, connector forces and run statistics. Raises on failure."""
+    sensors = _add_body_sensors(built)
+    connector_sensors = _add_connector_sensors(built)
+    built.mbs.Assemble()
+    ss = _dynamic_settings(settings)
+    start = time.perf_counter()
+    try:
+        success = built.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    except Exception as error:  # Exudyn raises on Newton failure / user-function errors
+        raise SimulationError(f"{context}: the solver stopped: {error}") from error
+    wall = time.perf_counter() - start
+    if success is False:
+        raise SimulationError(f"{context}: the solver did not converge")
+    time_s, positions, rotations = body_poses(built, sensors)
+    if abs(time_s[-1] - settings.end_time) > 0.5 * settings.output_period:
+        raise SimulationError(f"{context}: the solver stopped at t = {time_s[-1]:.4f} s before "
+                              f"the end time {settings.end_time} s")
+    forces = {level: built.mbs.GetSensorStoredData(sensor)[:, 1:7] for level, sensor in connector_sensors.items()}
+    return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
+            "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
+
+
+def ligament_elongations(built: BuiltModel, positions, rotations) -> dict[str, np.ndarray]:
+    """Elongation [m] beyond the reference length per ligament, key '<kind>_<level>'."""
+    out = {}
+    for ligament in built.ligaments:
+        top = point_trajectory(positions, rotations, built, ligament.upper, ligament.upper_point)
+        bottom = point_trajectory(positions, rotations, built, ligament.lower, ligament.lower_point)
+        out[f"{ligament.kind}_{ligament.level}"] = np.linalg.norm(top - bottom, axis=1) - ligament.reference_length
+    return out
+
+
+def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: str = "C0") -> pd.DataFrame:
+    """The results-contract time series (see report/contract.md) from a dynamic run."""
+    time_s, positions, rotations = run["time_s"], run["positions"], run["rotations"]
+    fixed = built.options.fixed_body
+    columns: dict[str, np.ndarray] = {"time_ms": time_s * 1e3}
+    if base_acceleration is not None:
+        columns["t1_accel_g"] = np.array([base_acceleration(t)[0] for t in time_s]) / 9.81
+    if head_body in positions:
+        relative = relative_rotations(rotations, head_body, fixed)
+        columns["head_rotation_deg"] = np.degrees(relative[:, 1])
+        columns["head_lateral_bending_deg"] = np.degrees(relative[:, 0])
+        columns["head_axial_rotation_deg"] = np.degrees(relative[:, 2])
+        displacement = (positions[head_body] - positions[head_body][0]) * 1e3
+        columns["head_x_mm"], columns["head_y_mm"], columns["head_z_mm"] = displacement.T
+    bodies = [b for b in built.cg]
+    for upper, lower in zip(bodies[:-1], bodies[1:]):
+        level = f"{upper}-{lower}"
+        relative = relative_rotations(rotations, upper, lower)
+        columns[f"rotation_{level}_deg"] = np.degrees(relative[:, 1])
+        columns[f"lateral_bending_{level}_deg"] = np.degrees(relative[:, 0])
+        columns[f"axial_rotation_{level}_deg"] = np.degrees(relative[:, 2])
+    for level, force in run["connector_forces"].items():
+        if level in DISC_LEVELS:
+            columns[f"disc_axial_{level}_N"] = force[:, 2]
+    for key, elongation in ligament_elongations(built, positions, rotations).items():
+        ligament = next(l for l in built.ligaments if f"{l.kind}_{l.level}" == key)
+        columns[f"ligament_ratio_{key}"] = np.array(
+            [laws.ligament_failure_ratio(e, ligament.failure_elongation) for e in elongation])
+    return pd.DataFrame(columns)
+
+
+
+def run_static(built: BuiltModel, load_steps: int, context: str = "static solve") -> dict:
+    """Static equilibrium under loads ramped by the load factor (user-function loads see t = factor).
+
+    Returns the load factors and the poses at every load step.
+    """
+    sensors = _add_body_sensors(built)
+    built.mbs.Assemble()
+    ss = exu.SimulationSettings()
+    ss.staticSolver.numberOfLoadSteps = load_steps
+    ss.staticSolver.newton.relativeTolerance = 1e-10
+    ss.staticSolver.newton.absoluteTolerance = 1e-12
+    ss.staticSolver.verboseMode = 0
+    ss.solution.file.write = False
+    ss.displayComputationTime = False
+    ss.displayStatistics = False
+    try:
+        success = built.mbs.SolveStatic(ss)
+    except Exception as error:
+        raise SimulationError(f"{context}: the static solver stopped: {error}") from error
+    if success is False:
+        raise SimulationError(f"{context}: the static solver did not converge")
+    factors, positions, rotations = body_poses(built, sensors)
+    if len(factors) != load_steps + 1 or abs(factors[-1] - 1.0) > 1e-9:
+        raise SimulationError(f"{context}: the static solver stopped at load factor {factors[-1]:.3f}")
+    return {"load_factor": factors, "positions": positions, "rotations": rotations}

@@ -1,0 +1,334 @@
+"""Tests of the report layer: spine_model.figures, spine_model.reporting and the report build.
+
+Fast tests use small synthetic DataFrames (their values are arbitrary shapes, not reference
+data). The test marked ``slow`` renders the report inputs from a synthetic ``results/`` tree and
+builds the Jupyter Book with warnings as errors, once with every input and once with the optional
+inputs missing.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from spine_model import figures as F  # noqa: E402
+from spine_model import reporting as R  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+RENDER_SCRIPT = REPO / "workflow" / "scripts" / "render_report_inputs.py"
+LEVELS = list(F.SAGITTAL_LEVELS)
+PEAKS = (2.5, 4.5, 6.5, 8.5)
+
+
+# ---------------------------------------------------------------------------------------------
+# Synthetic results (shapes only; not reference data)
+# ---------------------------------------------------------------------------------------------
+def synthetic_timeseries(peak: float = 8.5, n: int = 301) -> pd.DataFrame:
+    t = np.linspace(0.0, 300.0, n)
+    d = {
+        "time_ms": t,
+        "t1_accel_g": np.where(t <= 105.0, peak * (1.0 - np.abs(t - 52.5) / 52.5), 0.0),
+        "head_rotation_deg": -5.0 * peak * np.sin(np.pi * t / 300.0),
+        "head_x_mm": -10.0 * peak * np.sin(np.pi * t / 300.0),
+        "head_y_mm": np.zeros_like(t),
+        "head_z_mm": -7.0 * peak * np.sin(np.pi * t / 300.0),
+    }
+    for i, lv in enumerate(LEVELS):
+        d[f"rotation_{lv}_deg"] = (3 - i) * np.sin(np.pi * t / 120.0) * (t < 120) - peak * np.sin(np.pi * t / 300.0)
+        d[f"lateral_bending_{lv}_deg"] = np.zeros_like(t)
+        d[f"axial_rotation_{lv}_deg"] = np.zeros_like(t)
+    for lv in LEVELS[2:]:
+        d[f"disc_axial_{lv}_N"] = 10.0 * peak * np.sin(np.pi * t / 150.0)
+    return pd.DataFrame(d)
+
+
+def synthetic_metrics(peak: float) -> pd.DataFrame:
+    rows = []
+    for i, lv in enumerate(LEVELS):
+        rows.append((f"max_flexion_{lv}_deg", 0.3 * peak / (i + 1), "deg"))
+        rows.append((f"max_extension_{lv}_deg", 1.1 * peak, "deg"))
+    rows += [("peak_head_extension_deg", 5.0 * peak, "deg"), ("time_peak_head_extension_ms", 130.0, "ms"),
+             ("min_head_z_mm", -7.0 * peak, "mm"), ("time_min_head_z_ms", 150.0, "ms"),
+             ("min_head_x_mm", -10.0 * peak, "mm")]
+    return pd.DataFrame(rows, columns=["metric", "value", "unit"])
+
+
+def synthetic_calibration() -> pd.DataFrame:
+    rows = []
+    for direction in ("flexion_extension", "lateral_bending", "axial_rotation"):
+        for lv in LEVELS[:7]:
+            for m in (-1.0, -0.66, -0.33, -0.004, 0.003, 0.33, 0.66, 1.0):
+                ref = 4.0 * np.sign(m) * abs(m) ** 0.5 + (1.0 if m > 0 else -1.0)
+                rows.append((lv, direction, m, 4.0 * m, ref))
+    return pd.DataFrame(rows, columns=["level", "direction", "moment_Nm", "model_rotation_deg",
+                                       "reference_rotation_deg"])
+
+
+def synthetic_validation() -> pd.DataFrame:
+    return pd.DataFrame([
+        ("whiplash_8.5g_none", "min_head_z_mm", "mm", -59.5, -60.0, -70.0, -50.0,
+         "paper text (Fig 9 discussion)", "pass"),
+        ("whiplash_8.5g_none", "time_peak_head_extension_ms", "ms", 180.0, 130.0, 115.0, 145.0,
+         "paper text", "fail"),
+        ("whiplash_8.5g_none", "max_extension_C5-C6_deg", "deg", 12.0, np.nan, np.nan, np.nan,
+         "Panjabi group curves (not public)", "no-data"),
+        ("calibration", "rom_flexion_C3-C4_deg", "deg", 4.2, 4.45, 3.5, 5.5,
+         "reference_data/panjabi2001 | digitised", "pass"),
+    ], columns=R.VALIDATION_COLUMNS)
+
+
+def write_results_tree(root: Path, complete: bool = True) -> None:
+    """A synthetic results/ tree (+ reference_data/). complete=False leaves the optional inputs
+    out: only validation.csv and a few cases are written, no figures."""
+    res = root / "results"
+    (res / "summary").mkdir(parents=True)
+    synthetic_validation().to_csv(res / "summary" / "validation.csv", index=False)
+    peaks = PEAKS if complete else (8.5,)
+    for p in peaks:
+        case = res / "cases" / f"whiplash_{p}g_none"
+        case.mkdir(parents=True)
+        synthetic_timeseries(p).to_csv(case / "timeseries.csv", index=False)
+        synthetic_metrics(p).to_csv(case / "metrics.csv", index=False)
+    if not complete:
+        return
+    calib = synthetic_calibration()
+    calib.to_csv(res / "summary" / "calibration.csv", index=False)
+    pd.DataFrame([(lv, "flexion_extension", 0.4, 0.1, -0.2, "k_flexion", 1.2, "Nm/deg")
+                  for lv in LEVELS[:7]],
+                 columns=["level", "direction", "rms_error_deg", "rom_error_pos_deg",
+                          "rom_error_neg_deg", "parameter", "value", "unit"]
+                 ).to_csv(res / "summary" / "calibration_errors.csv", index=False)
+    t1 = []
+    for q in ("max_tension", "max_compression"):
+        for m in ("none", "passive", "active"):
+            for i, lv in enumerate(LEVELS[2:7]):
+                t1.append((m, q, lv, 100.0 - 10 * i if m == "none" else np.nan, 90.0 - 10 * i))
+    (res / "tables").mkdir()
+    pd.DataFrame(t1, columns=["muscles", "quantity", "level", "model_N", "paper_N"]).to_csv(
+        res / "tables" / "table1_disc_forces.csv", index=False)
+    (res / "model").mkdir()
+    (res / "model" / "resolved_model_whiplash_8.5g_none.yaml").write_text(
+        "gravity_m_s2: {value: 0.0, unit: m/s^2, source: paper (no gravity)}\n"
+        "discs:\n  C2-C3:\n    k_flexion: {value: 1.5, unit: Nm/rad, source: calibrated to Panjabi 2001}\n")
+    figs = res / "figures"
+    ts = {p: synthetic_timeseries(p) for p in PEAKS}
+    F.save_figure(F.plot_input_pulses({f"{p} g": ts[p] for p in PEAKS}), figs / "fig07_input_pulses")
+    F.save_figure(F.plot_head_kinematics(ts[8.5], "8.5 g", experiment_note=F.EXPERIMENT_NOTE_FIG9),
+                  figs / "fig09_head_kinematics_8.5g")
+    F.save_figure(F.plot_calibration(calib, "flexion_extension"), figs / "calibration_flexion_extension")
+    ref = root / "reference_data" / "panjabi2001_cervical"
+    ref.mkdir(parents=True)
+    (ref / "provenance.yaml").write_text(
+        "citation: Panjabi MM et al. (2001) Spine 26(24):2692-2700\n"
+        "figure: mean moment-rotation curves\nobtained: digitised corridor (SAFER HBM)\n"
+        "licence: Apache-2.0\nscript: scripts/derive_panjabi2001.py\n"
+        "url: https://github.com/saferhbm/validation\nunits: {moment: Nm, rotation: deg}\n")
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures
+# ---------------------------------------------------------------------------------------------
+def _labelled_lines(ax):
+    return [ln for ln in ax.get_lines() if not ln.get_label().startswith("_")]
+
+
+def test_plot_input_pulses():
+    pulses = {f"{p} g": synthetic_timeseries(p)[["time_ms", "t1_accel_g"]] for p in PEAKS}
+    fig = F.plot_input_pulses(pulses)
+    assert isinstance(fig, Figure)
+    (ax,) = fig.axes
+    assert len(_labelled_lines(ax)) == 4
+    assert "ms" in ax.get_xlabel() and "(g" in ax.get_ylabel()
+    assert ax.get_title() == "T1 acceleration profiles"
+    assert ax.get_legend() is not None
+
+
+def test_plot_head_kinematics_with_note():
+    fig = F.plot_head_kinematics(synthetic_timeseries(), "Head, 8.5 g", experiment_note=F.EXPERIMENT_NOTE_FIG9)
+    assert len(fig.axes) == 2
+    top, bottom = fig.axes
+    assert len(_labelled_lines(top)) == 1 and len(_labelled_lines(bottom)) == 2
+    assert "deg" in top.get_ylabel() and "mm" in bottom.get_ylabel() and "ms" in bottom.get_xlabel()
+    texts = " ".join(t.get_text().replace("\n", " ") for t in top.texts)
+    assert "not publicly available" in texts
+    # no note requested: no text in the axes, and nothing but model curves drawn
+    fig2 = F.plot_head_kinematics(synthetic_timeseries(), "Head")
+    assert not fig2.axes[0].texts
+
+
+def test_plot_head_kinematics_missing_column():
+    with pytest.raises(ValueError, match="head_z_mm"):
+        F.plot_head_kinematics(synthetic_timeseries().drop(columns="head_z_mm"), "x")
+
+
+def test_plot_intervertebral_rotations_bands():
+    fig = F.plot_intervertebral_rotations(synthetic_timeseries())
+    (ax,) = fig.axes
+    assert [ln.get_label() for ln in _labelled_lines(ax)] == LEVELS
+    labels = [p.get_label() for p in ax.patches]
+    assert "S-shape (paper: ~60 ms)" in labels and "C-shape transition" in labels
+    assert "ms" in ax.get_xlabel() and "deg" in ax.get_ylabel()
+
+
+def test_plot_max_rotation_vs_pulse():
+    fig = F.plot_max_rotation_vs_pulse({p: synthetic_metrics(p) for p in PEAKS}, "C2-C3")
+    (ax,) = fig.axes
+    lines = _labelled_lines(ax)
+    assert len(lines) == 2
+    np.testing.assert_allclose(lines[0].get_xdata(), PEAKS)
+    np.testing.assert_allclose(lines[1].get_ydata(), [1.1 * p for p in PEAKS])
+    assert all(ln.get_marker() not in (None, "None", "") for ln in lines)
+    assert "(g)" in ax.get_xlabel() and "deg" in ax.get_ylabel()
+    assert any("not publicly available" in t.get_text().replace("\n", " ") for t in ax.texts)
+
+
+def test_plot_calibration_subplots_and_hollow_neutral_zone():
+    calib = synthetic_calibration()
+    fig = F.plot_calibration(calib, "flexion-extension")
+    assert len(fig.axes) == 7
+    for ax in fig.axes:
+        assert "deg" in ax.get_xlabel() and "Nm" in ax.get_ylabel()
+        model, ref, nz = _labelled_lines(ax)
+        assert model.get_label() == "model"
+        assert len(ref.get_xdata()) == 6 and len(nz.get_xdata()) == 2
+        assert nz.get_markerfacecolor() == "none"
+    with pytest.raises(ValueError, match="direction"):
+        F.plot_calibration(calib, "torsion")
+
+
+def test_save_figure_png_svg_atomic(tmp_path):
+    fig = F.plot_input_pulses({"8.5 g": synthetic_timeseries()})
+    written = F.save_figure(fig, tmp_path / "sub" / "fig09_head_kinematics_8.5g")
+    names = sorted(p.name for p in (tmp_path / "sub").iterdir())
+    assert names == ["fig09_head_kinematics_8.5g.png", "fig09_head_kinematics_8.5g.svg"]
+    assert [p.name for p in written] == ["fig09_head_kinematics_8.5g.png", "fig09_head_kinematics_8.5g.svg"]
+    png = (tmp_path / "sub" / "fig09_head_kinematics_8.5g.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert b"<svg" in (tmp_path / "sub" / "fig09_head_kinematics_8.5g.svg").read_bytes()[:500]
+    # a trailing .png is ignored, reruns overwrite in place and leave no temporary file
+    F.save_figure(fig, tmp_path / "sub" / "fig09_head_kinematics_8.5g.png")
+    assert sorted(p.name for p in (tmp_path / "sub").iterdir()) == names
+
+
+# ---------------------------------------------------------------------------------------------
+# Reporting
+# ---------------------------------------------------------------------------------------------
+def test_markdown_table_escapes_and_formats():
+    df = pd.DataFrame({"name": ["a|b", "c*d"], "x": [1.23456, np.nan], "n": [3, 4]})
+    md = R.markdown_table(df, float_format="{:.2f}")
+    lines = md.strip().splitlines()
+    assert lines[0] == "| name | x | n |"
+    assert lines[1] == "| :--- | ---: | ---: |"
+    assert lines[2] == "| a\\|b | 1.23 | 3 |"
+    assert lines[3] == f"| c\\*d | {R.NA_REP} | 4 |"
+    # every row has the same number of unescaped cell separators
+    counts = {ln.replace("\\|", "").count("|") for ln in lines}
+    assert counts == {4}
+    assert R.markdown_table(df, float_format="%.1f").splitlines()[2] == "| a\\|b | 1.2 | 3 |"
+    assert "No rows" in R.markdown_table(df.iloc[0:0])
+
+
+def test_validation_table_marks_fail_rows():
+    v = synthetic_validation()
+    md = R.validation_table(v)
+    rows = md.strip().splitlines()[2:]
+    assert len(rows) == 4
+    fail_rows = [r for r in rows if "FAIL" in r]
+    assert len(fail_rows) == 1 and "time\\_peak\\_head\\_extension\\_ms" in fail_rows[0]
+    assert all("FAIL" not in r for r in rows if "min\\_head\\_z" in r)
+    one = R.validation_table(v, case="calibration")
+    assert one.splitlines()[0].startswith("| quantity |") and len(one.strip().splitlines()) == 3
+    assert "**FAIL**" in R.validation_table(v, style="bold")
+    with pytest.raises(ValueError, match="status"):
+        R.validation_table(v.drop(columns="status"))
+
+
+def test_pass_fail_summary_counts():
+    counts = R.pass_fail_counts(synthetic_validation())
+    row = counts.set_index("case").loc["whiplash_8.5g_none"]
+    assert (row["pass"], row["fail"], row["no-data"], row["total"]) == (1, 1, 1, 3)
+    assert counts.iloc[-1]["case"] == "all" and counts.iloc[-1]["total"] == 4
+    text = R.pass_fail_summary(synthetic_validation())
+    assert "4 compared quantities" in text and "**1 FAIL**" in text
+
+
+def test_validation_groups():
+    g = R.validation_groups(synthetic_validation())
+    assert len(g["whiplash"]) == 3 and len(g["calibration"]) == 1
+    assert len(g["findings"]) == 2 and g["other"].empty
+
+
+def test_table1_and_parameters_and_provenance():
+    t1 = pd.DataFrame([("none", "max_tension", "C2-C3", 88.0, 95.0),
+                       ("passive", "max_tension", "C2-C3", np.nan, 223.0)],
+                      columns=["muscles", "quantity", "level", "model_N", "paper_N"])
+    md = R.table1_markdown(t1)
+    assert "| max tension | none | 88 / 95 |" in md and f"{R.NA_REP} / 223" in md
+    p = R.parameters_markdown({"discs": {"C2-C3": {"k": {"value": 2.0, "unit": "Nm/rad", "source": "fit"}}}})
+    assert "| C2-C3.k | 2 | Nm/rad | fit |" in p
+    prov = R.provenance_markdown({"ds": {"citation": "X (2001)", "licence": "CC-BY",
+                                         "script": "scripts/a.py", "url": "https://e.org/a_b"}})
+    assert prov.startswith("## ds") and "`scripts/a.py`" in prov and "<https://e.org/a_b>" in prov
+
+
+# ---------------------------------------------------------------------------------------------
+# Render script + book build (slow)
+# ---------------------------------------------------------------------------------------------
+def _run_render(root: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(RENDER_SCRIPT), "--results", str(root / "results"),
+         "--reference-data", str(root / "reference_data"), "--out", str(root / "report" / "_generated")],
+        cwd=REPO, capture_output=True, text=True, timeout=300)
+
+
+def _build_book(root: Path) -> subprocess.CompletedProcess:
+    jb = Path(sys.executable).with_name("jupyter-book")
+    cmd = [str(jb)] if jb.exists() else [sys.executable, "-m", "jupyter_book"]
+    env = {**os.environ, "no_proxy": "*", "http_proxy": "http://127.0.0.1:9", "https_proxy": "http://127.0.0.1:9"}
+    return subprocess.run(cmd + ["build", str(root / "report"), "--warningiserror", "--nitpick",
+                                 "--keep-going", "--all"],
+                          capture_output=True, text=True, timeout=600, env=env)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("complete", [True, False], ids=["all-inputs", "optional-missing"])
+def test_render_and_build_book(tmp_path, complete):
+    write_results_tree(tmp_path, complete=complete)
+    shutil.copytree(REPO / "report", tmp_path / "report",
+                    ignore=shutil.ignore_patterns("_build", "_generated"))
+    r = _run_render(tmp_path)
+    assert r.returncode == 0, r.stderr
+    gen = tmp_path / "report" / "_generated"
+    for name in ("validation_all.md", "validation_whiplash.md", "validation_findings.md",
+                 "calibration_errors.md", "table1.md", "metrics_8.5g.md", "parameters.md",
+                 "provenance.md"):
+        assert (gen / name).is_file(), name
+    assert (gen / "figures" / "fig10_intervertebral_rotations_8.5g.png").is_file()
+    if not complete:
+        assert "not available in this run" in (gen / "table1.md").read_text()
+    assert not list(gen.rglob("*.tmp"))
+
+    b = _build_book(tmp_path)
+    log = b.stdout + b.stderr
+    assert b.returncode == 0, log[-5000:]
+    assert "WARNING" not in log, log[-5000:]
+    html = tmp_path / "report" / "_build" / "html"
+    assert (html / "index.html").is_file()
+    intro = (html / "intro.html").read_text(encoding="utf-8")
+    assert "time_peak_head_extension_ms" in intro and "FAIL" in intro
+    assert "4 compared quantities" in intro
+    whiplash = " ".join((html / "whiplash.html").read_text(encoding="utf-8").split())
+    assert "not publicly available" in whiplash
+    if complete:
+        assert "Panjabi MM et al. (2001)" in (html / "provenance.html").read_text(encoding="utf-8")

@@ -1,0 +1,444 @@
+"""Tests of the curated reference datasets in reference_data/ (fast, < 10 s).
+
+* the derivation script reproduces the committed files byte for byte (needs ../shared);
+* every dataset folder carries a provenance.yaml with the required keys, whose source SHA-1s match
+  ../shared, and no committed file is a verbatim copy of a source file;
+* physics / consistency checks on the data themselves (these can fail if a derivation goes wrong).
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from spine_model.laws import ligament_elastic_force
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+RD = REPO / "reference_data"
+SCRIPT = REPO / "scripts" / "derive_reference_data.py"
+
+#: folders written by scripts/derive_reference_data.py
+DERIVED_DATASETS = [
+    "panjabi2001_cervical_flexibility",
+    "panjabi2001_abstract",
+    "moroney1988_segment_loads",
+    "mattucci2015_ligaments",
+    "paper_table1",
+    "paper_findings",
+]
+REQUIRED_KEYS = ["citation", "figure_table", "obtained", "units", "sign_convention", "licence",
+                 "source_files", "derivation"]
+LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
+DIRECTIONS = ["flexion_extension", "lateral_bending", "axial_rotation"]
+LIGAMENTS = ["ALL", "PLL", "LF", "ISL", "CL"]
+
+needs_shared = pytest.mark.skipif(
+    not (SHARED / "reference_sources").is_dir(),
+    reason=f"{SHARED}/reference_sources not found (the derivation needs ../shared beside the repo)")
+
+
+def _sha1(path: Path) -> str:
+    return hashlib.sha1(path.read_bytes()).hexdigest()
+
+
+def _provenance(folder: Path) -> dict:
+    return yaml.safe_load((folder / "provenance.yaml").read_text(encoding="utf-8"))
+
+
+def _law_N(d_mm, k_N_per_mm, toe_mm):
+    """The project's law in mm / N units."""
+    return np.array([ligament_elastic_force(float(d) * 1e-3, k_N_per_mm * 1e3, toe_mm * 1e-3)
+                     for d in np.atleast_1d(d_mm)])
+
+
+# =============================================================================================
+# reproducibility and provenance
+# =============================================================================================
+@pytest.fixture(scope="module")
+def derived(tmp_path_factory) -> Path:
+    if not (SHARED / "reference_sources").is_dir():
+        pytest.skip(f"{SHARED}/reference_sources not found")
+    out = tmp_path_factory.mktemp("reference_data")
+    res = subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(out)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    return out
+
+
+@needs_shared
+def test_derivation_reproduces_committed_files_byte_for_byte(derived):
+    for name in DERIVED_DATASETS:
+        new = sorted(p.name for p in (derived / name).iterdir())
+        committed = sorted(p.name for p in (RD / name).iterdir())
+        assert new == committed, f"{name}: derived files {new} != committed {committed}"
+        for fname in new:
+            a, b = (derived / name / fname).read_bytes(), (RD / name / fname).read_bytes()
+            assert a == b, f"{name}/{fname} differs from a fresh derivation: rerun the script"
+
+
+@needs_shared
+def test_rerun_is_deterministic(derived, tmp_path):
+    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path)],
+                   check=True, capture_output=True, timeout=120)
+    for name in DERIVED_DATASETS:
+        for p in (derived / name).iterdir():
+            assert p.read_bytes() == (tmp_path / name / p.name).read_bytes(), f"{name}/{p.name}"
+
+
+def test_script_refuses_missing_shared(tmp_path):
+    res = subprocess.run([sys.executable, str(SCRIPT), "--shared", str(tmp_path / "nope"),
+                          "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
+    assert res.returncode != 0 and "reference_sources" in res.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_every_dataset_folder_has_provenance_with_required_keys():
+    folders = [p for p in sorted(RD.iterdir()) if p.is_dir()]
+    assert {f.name for f in folders} >= set(DERIVED_DATASETS)
+    for folder in folders:
+        assert (folder / "provenance.yaml").is_file(), f"{folder.name}: no provenance.yaml"
+        prov = _provenance(folder)
+        missing = [k for k in REQUIRED_KEYS if not prov.get(k)]
+        assert not missing, f"{folder.name}/provenance.yaml lacks {missing}"
+        for entry in prov["source_files"]:
+            assert set(entry) >= {"path", "sha1"} and re.fullmatch(r"[0-9a-f]{40}", entry["sha1"])
+        assert {"script", "function"} <= set(prov["derivation"])
+
+
+def test_derivation_function_named_in_provenance_exists():
+    text = SCRIPT.read_text(encoding="utf-8")
+    for name in DERIVED_DATASETS:
+        fn = _provenance(RD / name)["derivation"]["function"]
+        assert re.search(rf"^def {fn}\(", text, re.M), f"{name}: {fn} not in {SCRIPT.name}"
+
+
+@needs_shared
+def test_source_sha1_match_shared_and_no_verbatim_copies():
+    for name in DERIVED_DATASETS:
+        prov = _provenance(RD / name)
+        src = {}
+        for entry in prov["source_files"]:
+            path = SHARED / entry["path"]
+            assert path.is_file(), f"{name}: source {entry['path']} missing"
+            assert _sha1(path) == entry["sha1"], f"{name}: {entry['path']} changed since derivation"
+            src[entry["sha1"]] = entry["path"]
+        for p in (RD / name).iterdir():
+            assert _sha1(p) not in src, f"{name}/{p.name} is a verbatim copy of {src[_sha1(p)]}"
+
+
+# =============================================================================================
+# Panjabi 2001 flexibility
+# =============================================================================================
+@pytest.fixture(scope="module")
+def flex() -> pd.DataFrame:
+    return pd.read_csv(RD / "panjabi2001_cervical_flexibility" / "flexibility.csv")
+
+
+def _rot_at(branch: pd.DataFrame, target: float) -> float:
+    """Rotation at ``target`` Nm: interpolation, or extrapolation from the two outermost points."""
+    b = branch.sort_values("moment_Nm")
+    m, r = b.moment_Nm.to_numpy(), b.rotation_deg.to_numpy()
+    if target > m[-1]:
+        return r[-1] + (r[-1] - r[-2]) / (m[-1] - m[-2]) * (target - m[-1])
+    if target < m[0]:
+        return r[0] + (r[1] - r[0]) / (m[1] - m[0]) * (target - m[0])
+    return float(np.interp(target, m, r))
+
+
+@pytest.fixture(scope="module")
+def rom(flex) -> dict:
+    out = {}
+    for (lv, dr), g in flex.groupby(["level", "direction"]):
+        br = g[~g.neutral_zone]
+        plus = _rot_at(br[br.moment_Nm > 0], 1.0)
+        minus = _rot_at(br[br.moment_Nm < 0], -1.0)
+        out[(lv, dr)] = (plus, minus, plus - minus)
+    return out
+
+
+def test_panjabi_layout(flex):
+    assert list(flex.columns) == ["level", "direction", "point", "moment_Nm", "rotation_deg",
+                                  "neutral_zone"]
+    assert set(flex.level) == set(LEVELS) and set(flex.direction) == set(DIRECTIONS)
+    assert flex.neutral_zone.dtype == bool
+    assert (flex.neutral_zone == (flex.moment_Nm.abs() < 0.05)).all()
+    for (lv, dr), g in flex.groupby(["level", "direction"]):
+        assert list(g.point) == list(range(1, len(g) + 1)), (lv, dr)
+        assert g.moment_Nm.iloc[0] > 0.95 and g.moment_Nm.iloc[-1] < -0.95, (lv, dr)  # +1 -> -1 Nm
+        assert 2 <= g.neutral_zone.sum() <= 3, (lv, dr)
+    assert flex.moment_Nm.abs().max() < 1.05
+
+
+def test_panjabi_rotation_increases_with_moment_on_each_branch(flex):
+    """Each loading branch (one moment sign, neutral-zone points excluded) is strictly monotone,
+    has the sign of its moment, and lies outside the neutral zone."""
+    for (lv, dr), g in flex.groupby(["level", "direction"]):
+        nz = g[g.neutral_zone].rotation_deg
+        for sign in (1, -1):
+            br = g[(~g.neutral_zone) & (np.sign(g.moment_Nm) == sign)].sort_values("moment_Nm")
+            assert len(br) >= 3, (lv, dr, sign)
+            assert (np.diff(br.rotation_deg) > 0).all(), f"{lv} {dr}: not monotone ({sign:+d} branch)"
+            assert (np.sign(br.rotation_deg) == sign).all(), (lv, dr, sign)
+            if sign > 0:
+                assert br.rotation_deg.min() > nz.max(), (lv, dr)
+            else:
+                assert br.rotation_deg.max() < nz.min(), (lv, dr)
+
+
+def test_panjabi_rom_file_matches_curves(rom):
+    tab = pd.read_csv(RD / "panjabi2001_cervical_flexibility" / "rom_1Nm.csv")
+    assert len(tab) == len(LEVELS) * len(DIRECTIONS)
+    for r in tab.itertuples():
+        plus, minus, total = rom[(r.level, r.direction)]
+        assert r.rotation_at_plus_1Nm_deg == pytest.approx(plus, abs=1.5e-3)
+        assert r.rotation_at_minus_1Nm_deg == pytest.approx(minus, abs=1.5e-3)
+        assert r.rom_deg == pytest.approx(total, abs=2e-3)
+        assert r.rom_deg > 0
+
+
+@pytest.fixture(scope="module")
+def abstract() -> dict:
+    v = pd.read_csv(RD / "panjabi2001_abstract" / "values.csv")
+    return dict(zip(v.finding, v.value))
+
+
+def test_panjabi_abstract_values(abstract):
+    assert abstract == {"largest_flexion": 12.3, "largest_extension": 20.2, "axial_rotation": 56.7,
+                        "mean_lateral_bending_rom": 7.9}
+
+
+def test_panjabi_rom_agrees_with_abstract_where_comparable(rom, abstract):
+    """C1-C2 flexion and C0-C1 extension (one side, at +-1 Nm) and the mean over C0-C1..C6-C7 of
+    the both-sides lateral bending ROM agree with the abstract within 0.5 deg; the largest flexion
+    and extension are at the levels the abstract names."""
+    fe = {lv: rom[(lv, "flexion_extension")] for lv in LEVELS}
+    assert max(LEVELS, key=lambda lv: fe[lv][0]) == "C1-C2"
+    assert min(LEVELS, key=lambda lv: fe[lv][1]) == "C0-C1"
+    assert abs(fe["C1-C2"][0] - abstract["largest_flexion"]) <= 0.5
+    assert abs(-fe["C0-C1"][1] - abstract["largest_extension"]) <= 0.5
+    lb_mean = np.mean([rom[(lv, "lateral_bending")][2] for lv in LEVELS])
+    assert abs(lb_mean - abstract["mean_lateral_bending_rom"]) <= 0.5
+
+
+def test_panjabi_c1c2_axial_rotation_is_the_both_sides_rom_but_off_by_about_2_deg(rom, abstract):
+    """Known discrepancy, recorded in the provenance: the abstract's 56.7 deg C1-C2 axial rotation
+    can only be the both-sides ROM (one side is 22 deg left, 33 deg right), but the digitised
+    average curves give about 54.8 deg, 1.9 deg less: NOT within 0.5 deg. Guard the size of the
+    gap (< 5 %) so a broken derivation still fails."""
+    plus, minus, total = rom[("C1-C2", "axial_rotation")]
+    stated = abstract["axial_rotation"]
+    assert abs(plus - stated) > 10 and abs(-minus - stated) > 10
+    assert 0.5 < abs(total - stated) < 0.05 * stated
+    # and it is still the largest axial rotation of all levels
+    assert max(LEVELS, key=lambda lv: rom[(lv, "axial_rotation")][2]) == "C1-C2"
+
+
+# =============================================================================================
+# Mattucci 2015 ligaments
+# =============================================================================================
+@pytest.fixture(scope="module")
+def corridors() -> pd.DataFrame:
+    return pd.read_csv(RD / "mattucci2015_ligaments" / "corridors.csv")
+
+
+@pytest.fixture(scope="module")
+def laws() -> pd.DataFrame:
+    return pd.read_csv(RD / "mattucci2015_ligaments" / "ligament_laws.csv").set_index("ligament")
+
+
+@pytest.fixture(scope="module")
+def failures() -> pd.DataFrame:
+    return pd.read_csv(RD / "mattucci2015_ligaments" / "failure_points.csv")
+
+
+def test_corridor_layout(corridors, laws):
+    assert list(corridors.columns) == ["ligament", "displacement_mm", "force_mean_N", "force_sd_N",
+                                       "n_specimens"]
+    assert list(dict.fromkeys(corridors.ligament)) == LIGAMENTS
+    for lig, g in corridors.groupby("ligament", sort=False):
+        assert len(g) == 40 and g.displacement_mm.iloc[0] == 0.0
+        assert (np.diff(g.displacement_mm) > 0).all()
+        n = g.n_specimens.to_numpy()
+        assert n[0] == laws.loc[lig, "n_specimens"]
+        assert (np.diff(n) <= 0).all() and n[-1] >= 0.8 * n[0], lig  # grid ends at the 10th pct
+        assert (g.force_sd_N >= 0).all()
+
+
+def test_corridor_mean_rises_with_elongation(corridors):
+    """Wherever the same specimens contribute (n constant), the mean force rises strictly."""
+    for lig, g in corridors.groupby("ligament", sort=False):
+        m, n = g.force_mean_N.to_numpy(), g.n_specimens.to_numpy()
+        same = n[1:] == n[:-1]
+        assert (np.diff(m)[same] > 0).all(), lig
+        assert abs(m[0]) < 1.0 and m[-1] > 20.0, lig
+
+
+def test_ligament_law_parameters_positive_and_within_fit_range(laws, corridors):
+    for lig in LIGAMENTS + ["SSL"]:
+        assert laws.loc[lig, "stiffness_N_per_mm"] > 0 and laws.loc[lig, "toe_elongation_mm"] > 0, lig
+        assert laws.loc[lig, "failure_force_N"] > 0
+        assert laws.loc[lig, "failure_elongation_mm"] > laws.loc[lig, "toe_elongation_mm"], lig
+    for lig, g in corridors.groupby("ligament", sort=False):
+        assert laws.loc[lig, "toe_elongation_mm"] < g.displacement_mm.max(), lig
+
+
+def test_fitted_laws_reproduce_corridor_mean(laws, corridors):
+    """The law (spine_model.laws) with the committed parameters reproduces its mean corridor.
+
+    Bound: RMSE below 10 % of the corridor's peak mean force and below the mean between-specimen
+    SD. The fit is to the mean corridor itself (two parameters for a smooth curve; its RMSE is 1-5 %
+    of the peak), so 10 % is loose enough for rounding yet fails for a wrong law, wrong units or a
+    wrong parameter by more than ~10 %; the SD bound says the law's error is smaller than the
+    specimens' spread, i.e. the law is a representative average ligament.
+    """
+    for lig, g in corridors.groupby("ligament", sort=False):
+        k, toe = laws.loc[lig, "stiffness_N_per_mm"], laws.loc[lig, "toe_elongation_mm"]
+        res = _law_N(g.displacement_mm, k, toe) - g.force_mean_N.to_numpy()
+        rmse = math.sqrt(np.mean(res ** 2))
+        assert rmse == pytest.approx(laws.loc[lig, "fit_rmse_N"], abs=0.02), lig
+        assert rmse < 0.10 * g.force_mean_N.max(), lig
+        assert rmse < g.force_sd_N.mean(), lig
+
+
+def test_fitted_laws_are_least_squares_optima(laws, corridors):
+    """A 2 % change of either parameter makes the fit worse (the committed values are a minimum)."""
+    for lig, g in corridors.groupby("ligament", sort=False):
+        k, toe = laws.loc[lig, "stiffness_N_per_mm"], laws.loc[lig, "toe_elongation_mm"]
+        d, f = g.displacement_mm.to_numpy(), g.force_mean_N.to_numpy()
+
+        def sse(kk, tt):
+            return float(np.sum((_law_N(d, kk, tt) - f) ** 2))
+
+        best = sse(k, toe)
+        for kk, tt in [(1.02 * k, toe), (0.98 * k, toe), (k, 1.02 * toe), (k, 0.98 * toe)]:
+            assert sse(kk, tt) > best, (lig, kk, tt)
+
+
+def test_failure_points(laws, failures, corridors):
+    assert not failures.source_file.str.contains(r"\(x\)", regex=True).any(), "(x) files must be excluded"
+    for lig in LIGAMENTS:
+        g = failures[failures.ligament == lig]
+        assert len(g) == laws.loc[lig, "n_specimens"]
+        assert laws.loc[lig, "failure_elongation_mm"] == pytest.approx(g.failure_elongation_mm.median(),
+                                                                        abs=1e-3)
+        assert laws.loc[lig, "failure_force_N"] == pytest.approx(g.failure_force_N.median(), abs=0.01)
+        # the maximum force of the full curve is at least the force where the no-failure curve stops
+        assert (g.failure_force_N >= g.nofailure_end_force_N - 0.01).all(), lig
+        # failure lies at or beyond damage onset. Not strictly: for most specimens the No_Failure
+        # curve ends exactly at the peak-force point (see provenance notes), so the medians can tie.
+        assert laws.loc[lig, "failure_elongation_mm"] >= g.nofailure_max_displacement_mm.median() - 1e-9, lig
+        # and well beyond the corridor (which ends at the 10th percentile of damage onset)
+        assert laws.loc[lig, "failure_elongation_mm"] > corridors[corridors.ligament == lig].displacement_mm.max()
+
+
+def test_ssl_mapping_from_bilinear_compilation(laws):
+    """SSL: linear slope = E_large A / L, law force at the transition elongation eps_t L equals the
+    bilinear force E_small A eps_t, and the law reaches the stated failure load at failure_elongation."""
+    comp = pd.read_csv(RD / "mattucci2015_ligaments" / "literature_compilation.csv").set_index("ligament")
+    assert list(comp.index) == ["ALL", "PLL", "LF", "ISL", "SSL"]
+    s = comp.loc["SSL"]
+    assert (s.e_small_MPa, s.transition_strain_pct, s.e_large_MPa, s.area_mm2, s.length_mm,
+            s.failure_load_N) == (8, 20, 15, 23, 11, 200)
+    k, toe = laws.loc["SSL", "stiffness_N_per_mm"], laws.loc["SSL", "toe_elongation_mm"]
+    assert k == pytest.approx(s.e_large_MPa * s.area_mm2 / s.length_mm, rel=1e-4)
+    eps_t = s.transition_strain_pct / 100.0
+    d_t = eps_t * s.length_mm
+    assert _law_N(d_t, k, toe)[0] == pytest.approx(s.e_small_MPa * s.area_mm2 * eps_t, rel=1e-3)
+    assert _law_N(laws.loc["SSL", "failure_elongation_mm"], k, toe)[0] == pytest.approx(200, rel=1e-3)
+    assert laws.loc["SSL", "failure_force_N"] == s.failure_load_N
+    assert "secondary" in laws.loc["SSL", "source"]
+    # the derived columns of every row follow the same mapping
+    for lig, r in comp.iterrows():
+        assert r.derived_stiffness_N_per_mm == pytest.approx(r.e_large_MPa * r.area_mm2 / r.length_mm,
+                                                              abs=1e-4)
+        dt = r.transition_strain_pct / 100 * r.length_mm
+        assert r.derived_toe_elongation_mm == pytest.approx(2 * dt * (1 - r.e_small_MPa / r.e_large_MPa),
+                                                             abs=1e-4)
+        assert r.derived_toe_within_transition == (r.derived_toe_elongation_mm <= dt)
+
+
+# =============================================================================================
+# seed paper: Table 1 and findings; Moroney loads
+# =============================================================================================
+TABLE1 = {  # the paper's Table 1, transcribed independently of the derivation script
+    ("none", "max_tension"): [95, 62, 25, 2, 0],
+    ("passive", "max_tension"): [223, 132, 64, 31, 0],
+    ("active", "max_tension"): [103, 47, 13, 3, 0],
+    ("none", "max_compression"): [224, 273, 281, 279, 265],
+    ("passive", "max_compression"): [257, 303, 294, 310, 289],
+    ("active", "max_compression"): [394, 417, 432, 423, 402],
+}
+DISC_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
+
+
+@pytest.fixture(scope="module")
+def table1() -> dict:
+    t = pd.read_csv(RD / "paper_table1" / "table1_disc_forces.csv")
+    assert list(t.columns) == ["muscles", "quantity", "level", "force_N"]
+    assert len(t) == 30 and t.force_N.notna().all()
+    out = {}
+    for (mu, q), g in t.groupby(["muscles", "quantity"], sort=False):
+        assert list(g.level) == DISC_LEVELS
+        out[(mu, q)] = list(g.force_N)
+    return out
+
+
+def test_table1_reproduces_paper_exactly(table1):
+    assert table1 == TABLE1
+
+
+def test_table1_trends_stated_in_paper(table1):
+    """The paper's statements on Table 1 hold in the data (non-strict where all are 0 N at C6-C7)."""
+    for mu in ("none", "passive", "active"):
+        t = table1[(mu, "max_tension")]
+        assert all(a >= b for a, b in zip(t, t[1:])) and t[0] > t[-1]
+    none, pas, act = (np.array(table1[(m, "max_tension")]) for m in ("none", "passive", "active"))
+    assert (pas >= none).all() and (pas[none > 0] > none[none > 0]).all()
+    assert (np.abs(act - none) <= np.abs(pas - none)).all()
+    cn, cp, ca = (np.array(table1[(m, "max_compression")]) for m in ("none", "passive", "active"))
+    assert (ca > cp).all() and (ca > cn).all()
+    assert (np.abs(cp - cn) < np.abs(ca - cn)).all()
+
+
+def test_findings():
+    f = pd.read_csv(RD / "paper_findings" / "findings.csv", dtype=str, keep_default_na=False)
+    assert list(f.columns) == ["finding_id", "case", "quantity", "statement", "stated_value", "unit",
+                               "quote"]
+    assert f.finding_id.is_unique and f.quantity.is_unique
+    assert set(f.case) == {"whiplash_8.5g", "whiplash_all_g", "whiplash_8.5g_muscles"}
+    for r in f.itertuples():
+        assert r.statement and r.quote
+        if r.stated_value:
+            assert r.unit, r.finding_id
+            assert all(re.fullmatch(r"\d+(\.\d+)?", p) for p in r.stated_value.split("..")), r.finding_id
+        else:
+            assert not r.unit, r.finding_id
+    val = dict(zip(f.quantity, f.stated_value))
+    assert val["head_z_displacement_min"] == "60" and val["s_shape_time"] == "60"
+    assert val["time_of_max_head_neck_extension"] == "130"
+    assert val["upper_levels_flexion_to_extension_window"] == "75..100"
+
+
+@needs_shared
+def test_finding_quotes_are_verbatim_in_seed():
+    seed = re.sub(r"\s+", " ", (SHARED / "seed" / "000_4ae7fde00765549f.txt").read_text(encoding="utf-8"))
+    f = pd.read_csv(RD / "paper_findings" / "findings.csv", dtype=str, keep_default_na=False)
+    for r in f.itertuples():
+        assert r.quote in seed, r.finding_id
+
+
+def test_moroney_loads():
+    t = pd.read_csv(RD / "moroney1988_segment_loads" / "loads.csv")
+    assert list(t.columns) == ["load", "value", "unit", "source"]
+    assert dict(zip(t.load, zip(t.value, t.unit))) == {
+        "compression_force": (73.6, "N"), "shear_force": (39.0, "N"), "moment": (2.16, "Nm")}
+    assert t.source.str.contains("Moroney").all()

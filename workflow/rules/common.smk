@@ -1,0 +1,47 @@
+# Shared helpers: config validation, case lists and target lists (no logic in rules or lambdas).
+from spine_model.config import validate_config, whiplash_cases, peak_label
+from spine_model.cases import SEGMENT_LOADS
+from spine_model.parameters import LEVELS
+
+validated = validate_config(config, origin="config (config/config.yaml and --config)")
+config.clear()
+config.update(validated)
+
+CALIBRATED = "results/calibration/calibrated_parameters.csv"
+NODES = "results/calibration/articulation_nodes.csv"
+WHIPLASH_CASES = whiplash_cases(config)
+TRIANGULAR_CASES = [f"whiplash_{peak_label(p)}_none" for p in config["whiplash"]["peaks_g"]]
+SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
+SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
+FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
+FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level in FLEXIBILITY_LEVELS]
+REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"]
+FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g",
+           "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
+           "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",
+           "fig16_max_rotation_C4-C5", "fig17_max_rotation_C5-C6", "fig18_max_rotation_C6-C7",
+           "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation"]
+
+
+def case_files(cases, name):
+    return [f"results/cases/{case}/{name}" for case in cases]
+
+
+def level_of_flexibility_case(wildcards):
+    tag = wildcards.level
+    return f"{tag[:2]}-{tag[2:]}"
+
+
+def measured_pulse_inputs(wildcards):
+    return [p["file"] for p in config["measured_pulses"] if p["name"] == wildcards.pulse]
+
+
+def all_targets():
+    targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
+    targets += case_files(FLEXIBILITY_CASES, "errors.csv")
+    targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
+                "results/tables/table1_disc_forces.csv"]
+    targets += [f"results/figures/{name}.png" for name in FIGURES]
+    if config["report"]["build"]:
+        targets.append("report/_build/html/index.html")
+    return targets

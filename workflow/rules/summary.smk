@@ -1,0 +1,40 @@
+# Summaries: calibration errors, validation table (paper findings, calibration), Table 1.
+
+
+rule calibration_summary:
+    input:
+        errors=case_files(FLEXIBILITY_CASES, "errors.csv"),
+    output:
+        errors="results/summary/calibration_errors.csv",
+        points="results/summary/calibration.csv",
+    log:
+        "logs/calibration_summary.log",
+    script:
+        "../scripts/summarise_calibration.py"
+
+
+rule table1:
+    input:
+        metrics="results/cases/whiplash_8.5g_none/metrics.csv",
+        paper="reference_data/paper_table1/table1_disc_forces.csv",
+    output:
+        table="results/tables/table1_disc_forces.csv",
+    log:
+        "logs/table1.log",
+    script:
+        "../scripts/make_table1.py"
+
+
+rule validation:
+    input:
+        metrics=case_files(TRIANGULAR_CASES, "metrics.csv"),
+        timeseries=case_files(TRIANGULAR_CASES, "timeseries.csv"),
+        calibration="results/summary/calibration_errors.csv",
+        table1="results/tables/table1_disc_forces.csv",
+        findings="reference_data/paper_findings/findings.csv",
+    output:
+        validation="results/summary/validation.csv",
+    log:
+        "logs/validation.log",
+    script:
+        "../scripts/make_validation.py"

@@ -1,0 +1,105 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the spine_model pipeline (config/config.yaml). Every key has a default.
+type: object
+additionalProperties: false
+properties:
+  whiplash:
+    description: Bench-top whiplash sled (paper Figs 7-18) - T1 translates along x, triangular pulse, no muscles.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      peaks_g:
+        description: Peak T1 accelerations [g] (1 g = 9.81 m/s^2); one case whiplash_<peak>g_none each.
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 50}
+        minItems: 1
+        default: [2.5, 4.5, 6.5, 8.5]
+      duration_ms:
+        description: Duration of the triangular pulse [ms] (paper - 105 ms).
+        type: number
+        exclusiveMinimum: 0
+        default: 105.0
+      peak_time_ms:
+        description: Time of the pulse peak [ms]; null = mid-pulse (symmetric triangle, the paper gives no peak time).
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+      end_time_ms:
+        description: Simulated time [ms] (at least 300 ms for the paper's figures).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2000
+        default: 300.0
+      gravity:
+        description: Apply gravity (-z, 9.81 m/s^2); the paper's bench-top cases have none.
+        type: boolean
+        default: false
+      muscles:
+        description: Muscle states to run (only 'none' exists until the musculature issue lands).
+        type: array
+        items: {enum: [none]}
+        default: [none]
+  measured_pulses:
+    description: Measured T1 pulses from CSV files (header time_ms|time_s and accel_g|accel_m_per_s2); one case whiplash_<name>_none each.
+    type: array
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, file]
+      properties:
+        name: {description: "Case label (letters, digits, underscore)", type: string, pattern: "^[A-Za-z0-9_]+$"}
+        file: {description: "Path of the CSV file (relative to the repository root)", type: string}
+        scale: {description: "Factor applied to the acceleration", type: number, default: 1.0}
+  segment:
+    description: Motion-segment load cases (paper Fig 6) - lower vertebra fixed, static.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      level: {description: "Motion segment", type: string, enum: [C2-C3, C3-C4, C4-C5, C5-C6, C6-C7, C7-T1], default: C3-C4}
+      moment_Nm: {description: "Pure moment [Nm] of the rotational loads (paper - 1.8 Nm)", type: number, exclusiveMinimum: 0, default: 1.8}
+      shear_force_N: {description: "Shear force [N] (Moroney 1988 - 39 N)", type: number, exclusiveMinimum: 0, default: 39.0}
+      axial_force_N: {description: "Tension / compression force [N] (Moroney 1988 - 73.6 N)", type: number, exclusiveMinimum: 0, default: 73.6}
+      load_steps: {description: "Static load steps", type: integer, minimum: 1, maximum: 200, default: 10}
+  calibration:
+    description: Calibration to Panjabi 2001 (+/-1 Nm pure moments, C0-C1 ... C6-C7).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      load_steps: {description: "Static load steps per +/- moment", type: integer, minimum: 3, maximum: 200, default: 12}
+  solver:
+    description: Time integration (implicit generalized-alpha, modified Newton).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      step_size_ms: {description: "Time step [ms]", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1}
+      output_period_ms: {description: "Output period of the time series [ms]", type: number, exclusiveMinimum: 0, default: 0.5}
+      spectral_radius: {description: "Generalized-alpha spectral radius (numerical damping)", type: number, minimum: 0, maximum: 1, default: 0.8}
+  model_overrides:
+    description: Model parameter overrides by name (see spine_model/data/parameters.csv), applied to every case.
+    type: object
+    default: {}
+    additionalProperties: {type: number}
+  tolerances:
+    description: Tolerance bands of the validation checks; each names where its band comes from.
+    type: object
+    default: {}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [lower, upper, source]
+      properties:
+        lower: {type: number}
+        upper: {type: number}
+        source: {type: string, minLength: 1}
+  report:
+    description: Report build options.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      build: {description: "Build the Jupyter Book", type: boolean, default: true}

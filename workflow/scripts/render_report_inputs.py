@@ -1,0 +1,267 @@
+"""Write the report's generated inputs: markdown fragments and figures in ``report/_generated/``.
+
+Thin wrapper around :mod:`spine_model.reporting` (fragments) and :mod:`spine_model.figures`
+(placeholder images). Reads the results contract; every input is optional: a missing file gives a
+fragment saying "not available in this run" and a missing figure a placeholder PNG, so the book
+always builds. A present but malformed file stops the run with an error naming the file.
+
+Snakemake (``script:`` directive), all optional::
+
+    params: results_dir="results", reference_dir="reference_data", figures_dir="results/figures",
+            out_dir="report/_generated"
+    output: "report/_generated/manifest.json"   # out_dir defaults to the folder of output[0]
+
+Manual run::
+
+    python workflow/scripts/render_report_inputs.py --results results \
+        --reference-data reference_data --out report/_generated
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+# Snakemake runs a copy of this script from .snakemake/scripts/: find the package from the
+# working directory (the repo) or from this file's location.
+for _p in (Path.cwd(), Path(__file__).resolve().parents[2]):
+    if (_p / "spine_model" / "__init__.py").exists() and str(_p) not in sys.path:
+        sys.path.insert(0, str(_p))
+
+import pandas as pd  # noqa: E402
+import yaml  # noqa: E402
+
+from spine_model import reporting as R  # noqa: E402
+
+WHIPLASH_PEAKS = ("2.5", "4.5", "6.5", "8.5")
+VALIDATION_GROUPS = ("whiplash", "calibration", "nbdl", "findings", "other")
+FIGURES = (
+    "fig03_model_views",
+    "fig07_input_pulses",
+    "fig08_posture_8.5g",
+    "fig09_head_kinematics_8.5g",
+    "fig10_intervertebral_rotations_8.5g",
+    "fig11_head_kinematics_6.5g",
+    "fig12_head_kinematics_4.5g",
+    "fig13_head_kinematics_2.5g",
+    "fig14_max_rotation_C2-C3",
+    "fig15_max_rotation_C3-C4",
+    "fig16_max_rotation_C4-C5",
+    "fig17_max_rotation_C5-C6",
+    "fig18_max_rotation_C6-C7",
+    "calibration_flexion_extension",
+    "calibration_lateral_bending",
+    "calibration_axial_rotation",
+)
+RESOLVED_MODEL = Path("model") / "resolved_model_whiplash_8.5g_none.yaml"
+
+
+class InputError(RuntimeError):
+    """A present input file that cannot be read (names the file)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# I/O helpers
+# ---------------------------------------------------------------------------------------------
+def write_atomic(path: Path, text: str) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def copy_atomic(src: Path, dst: Path) -> Path:
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{dst.name}.", suffix=".tmp", dir=dst.parent)
+    os.close(fd)
+    try:
+        shutil.copyfile(src, tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, dst)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return dst
+
+
+def read_csv(path: Path, required: list[str] | None = None) -> pd.DataFrame | None:
+    """The table at ``path``, or None when the file does not exist."""
+    if not path.is_file():
+        return None
+    try:
+        df = pd.read_csv(path)
+    except Exception as exc:  # noqa: BLE001 - re-raised with the file name
+        raise InputError(f"{path}: cannot be read as CSV ({exc})") from exc
+    if required:
+        missing = [c for c in required if c not in df.columns]
+        if missing:
+            raise InputError(f"{path}: missing column(s) {missing}; found {list(df.columns)}")
+    return df
+
+
+def read_yaml(path: Path):
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return yaml.safe_load(fh)
+    except yaml.YAMLError as exc:
+        raise InputError(f"{path}: invalid YAML ({exc})") from exc
+
+
+# ---------------------------------------------------------------------------------------------
+# Fragments
+# ---------------------------------------------------------------------------------------------
+def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
+    """Write every fragment and figure; returns the manifest (also written as manifest.json)."""
+    results_dir, reference_dir, out_dir = Path(results_dir), Path(reference_dir), Path(out_dir)
+    figures_dir = Path(figures_dir) if figures_dir else results_dir / "figures"
+    manifest: dict = {"fragments": {}, "figures": {}}
+
+    def put(name: str, text: str, available: bool) -> None:
+        write_atomic(out_dir / name, text)
+        manifest["fragments"][name] = "generated" if available else "placeholder"
+
+    # validation ---------------------------------------------------------------------------
+    vpath = results_dir / "summary" / "validation.csv"
+    validation = read_csv(vpath, R.VALIDATION_COLUMNS)
+    if validation is None:
+        missing = R.not_available("Validation results (results/summary/validation.csv)")
+        put("validation_summary.md", missing, False)
+        put("validation_all.md", missing, False)
+        for g in VALIDATION_GROUPS:
+            put(f"validation_{g}.md", missing, False)
+    else:
+        put("validation_summary.md", R.pass_fail_summary(validation), True)
+        put("validation_all.md", R.validation_table(validation), True)
+        groups = R.validation_groups(validation)
+        for g, df in groups.items():
+            put(f"validation_{g}.md", R.validation_table(df), True)
+            if g not in VALIDATION_GROUPS:
+                manifest.setdefault("extra_groups", []).append(g)
+
+    # calibration --------------------------------------------------------------------------
+    epath = results_dir / "summary" / "calibration_errors.csv"
+    errors = read_csv(epath, ["level", "direction", "rms_error_deg"])
+    put("calibration_errors.md",
+        R.calibration_errors_table(errors) if errors is not None
+        else R.not_available("Calibration errors (results/summary/calibration_errors.csv)"),
+        errors is not None)
+
+    # table 1 ------------------------------------------------------------------------------
+    tpath = results_dir / "tables" / "table1_disc_forces.csv"
+    table1 = read_csv(tpath, ["muscles", "quantity", "level", "model_N", "paper_N"])
+    put("table1.md",
+        R.table1_markdown(table1) if table1 is not None
+        else R.not_available("Disc force table (results/tables/table1_disc_forces.csv)"),
+        table1 is not None)
+
+    # metrics per whiplash case --------------------------------------------------------------
+    metrics = {}
+    for peak in WHIPLASH_PEAKS:
+        case = f"whiplash_{peak}g_none"
+        df = read_csv(results_dir / "cases" / case / "metrics.csv", ["metric", "value"])
+        if df is not None:
+            metrics[f"{peak} g"] = df
+        put(f"metrics_{peak}g.md",
+            R.metrics_table(df) if df is not None
+            else R.not_available(f"Metrics of {case} (results/cases/{case}/metrics.csv)"),
+            df is not None)
+    put("metrics_whiplash.md",
+        R.metrics_comparison(metrics) if metrics
+        else R.not_available("Metrics of the whiplash cases"), bool(metrics))
+
+    # parameters ----------------------------------------------------------------------------
+    ppath = results_dir / RESOLVED_MODEL
+    if ppath.is_file():
+        put("parameters.md", R.parameters_markdown(read_yaml(ppath), f"results/{RESOLVED_MODEL.as_posix()}"),
+            True)
+    else:
+        put("parameters.md",
+            R.not_available(f"Resolved model parameters (results/{RESOLVED_MODEL.as_posix()})"), False)
+
+    # provenance ----------------------------------------------------------------------------
+    records = {}
+    if reference_dir.is_dir():
+        for rec in sorted(reference_dir.glob("*/provenance.yaml")):
+            records[rec.parent.name] = read_yaml(rec)
+    put("provenance.md", R.provenance_markdown(records), bool(records))
+
+    # figures -------------------------------------------------------------------------------
+    fig_out = out_dir / "figures"
+    fig_out.mkdir(parents=True, exist_ok=True)
+    status = {}
+    placeholder_needed = []
+    for name in FIGURES:
+        src = figures_dir / f"{name}.png"
+        if src.is_file():
+            copy_atomic(src, fig_out / f"{name}.png")
+            status[name] = True
+        else:
+            placeholder_needed.append(name)
+            status[name] = False
+    if placeholder_needed:
+        from spine_model import figures as F  # matplotlib only when needed
+        for name in placeholder_needed:
+            F.save_figure(F.placeholder_figure(name), fig_out / name, formats=("png",))
+    manifest["figures"] = {k: ("copied" if v else "placeholder") for k, v in status.items()}
+    put("figures_status.md", R.figure_status_table(status), True)
+
+    write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    return manifest
+
+
+# ---------------------------------------------------------------------------------------------
+# Entry points
+# ---------------------------------------------------------------------------------------------
+def _from_snakemake(sm) -> dict:
+    params = sm.params
+    results_dir = getattr(params, "results_dir", "results")
+    reference_dir = getattr(params, "reference_dir", "reference_data")
+    figures_dir = getattr(params, "figures_dir", None)
+    out_dir = getattr(params, "out_dir", None)
+    if out_dir is None:
+        if len(sm.output):
+            first = Path(sm.output[0])
+            out_dir = first.parent if first.suffix else first
+        else:
+            out_dir = Path("report") / "_generated"
+    return render(results_dir, reference_dir, out_dir, figures_dir)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", default="results", help="results folder (default: results)")
+    ap.add_argument("--reference-data", default="reference_data",
+                    help="folder with <dataset>/provenance.yaml (default: reference_data)")
+    ap.add_argument("--figures", default=None, help="figure folder (default: <results>/figures)")
+    ap.add_argument("--out", default="report/_generated",
+                    help="output folder (default: report/_generated)")
+    args = ap.parse_args(argv)
+    try:
+        manifest = render(args.results, args.reference_data, args.out, args.figures)
+    except InputError as exc:
+        print(f"render_report_inputs: {exc}", file=sys.stderr)
+        return 2
+    n_ph = sum(v == "placeholder" for v in manifest["fragments"].values())
+    n_fig = sum(v == "placeholder" for v in manifest["figures"].values())
+    print(f"render_report_inputs: {len(manifest['fragments'])} fragments ({n_ph} placeholders), "
+          f"{len(manifest['figures'])} figures ({n_fig} placeholders) -> {args.out}")
+    return 0
+
+
+if "snakemake" in globals():
+    _from_snakemake(globals()["snakemake"])
+elif __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,10 @@
+"""Snakemake adapter: +/-1 Nm flexibility case of one level (spine_model.pipeline.write_flexibility_case)."""
+from pathlib import Path
+
+from spine_model.logs import redirect_to_log
+from spine_model.pipeline import write_flexibility_case
+
+with redirect_to_log(snakemake.log[0]):
+    errors = write_flexibility_case(snakemake.config, snakemake.params.level, Path(snakemake.output.errors).parent,
+                                    Path(snakemake.input.calibrated), Path(snakemake.input.nodes))
+    print(errors.to_string())

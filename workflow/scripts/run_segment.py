@@ -1,0 +1,11 @@
+"""Snakemake adapter: one motion-segment load case (spine_model.pipeline.write_segment_case)."""
+from pathlib import Path
+
+from spine_model.logs import redirect_to_log
+from spine_model.pipeline import write_segment_case
+
+with redirect_to_log(snakemake.log[0]):
+    out_dir = Path(snakemake.output.metrics).parent
+    metrics = write_segment_case(snakemake.config, snakemake.wildcards.load, out_dir,
+                                 Path(snakemake.input.calibrated), Path(snakemake.input.nodes))
+    print(metrics.to_string())
