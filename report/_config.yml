@@ -48,5 +48,6 @@ sphinx:
       use_issues_button: false
       use_edit_page_button: false
     html_show_sourcelink: false
-    numfig: true
-    numfig_secnum_depth: 0
+    # Figures are not numbered: their captions name the paper figure they correspond to, and a
+    # running book number ("Fig. 5") next to "Fig 7 of the paper" would only confuse.
+    numfig: false

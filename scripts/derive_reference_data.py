@@ -148,8 +148,10 @@ def source_entry(shared: Path, rel: str) -> dict:
 
 
 def derivation(function: str) -> dict:
-    return {"script": SCRIPT, "function": function,
-            "command": "python scripts/derive_reference_data.py --shared ../shared --out reference_data"}
+    """The derivation keys of a provenance record (top level, so the report finds the script)."""
+    return {"derivation_script": SCRIPT, "derivation_function": function,
+            "derivation_command": "python scripts/derive_reference_data.py --shared ../shared "
+                                  "--out reference_data"}
 
 
 def _norm_ws(text: str) -> str:
@@ -329,7 +331,7 @@ def derive_panjabi2001_cervical_flexibility(shared: Path, out: Path) -> None:
                    "published in Panjabi et al. 2001.",
         "source_files": [source_entry(shared, f"{PANJABI_DIR}/{f}") for _, f in PANJABI_FILES]
                         + [source_entry(shared, SAFER_README)],
-        "derivation": derivation("derive_panjabi2001_cervical_flexibility"),
+        **derivation("derive_panjabi2001_cervical_flexibility"),
         "files": {
             "flexibility.csv": "level,direction,point,moment_Nm,rotation_deg,neutral_zone; one row per "
                                "digitised point in source row order (from +1 Nm through the neutral "
@@ -416,7 +418,7 @@ def derive_panjabi2001_abstract(shared: Path, out: Path) -> None:
                         + [source_entry(shared, f"{PANJABI_DIR}/{f}") for _, f in PANJABI_FILES],
         "source_files_note": "values.csv is read from notes/literature.md only; the Panjabi curve files "
                              "are read for cross_check_with_digitised_curves.",
-        "derivation": derivation("derive_panjabi2001_abstract"),
+        **derivation("derive_panjabi2001_abstract"),
         "files": {"values.csv": "finding,level,direction,value,unit,as_listed,obtained,source; "
                                 "as_listed = the cell of literature.md the value was read from."},
     }
@@ -454,7 +456,7 @@ def derive_moroney1988_segment_loads(shared: Path, out: Path) -> None:
                            "the statement.",
         "licence": "facts stated in a published abstract; shared/notes/literature.md is project notes.",
         "source_files": [source_entry(shared, LITERATURE)],
-        "derivation": derivation("derive_moroney1988_segment_loads"),
+        **derivation("derive_moroney1988_segment_loads"),
         "files": {"loads.csv": "load,value,unit,source; value as stated (text, not reformatted)."},
         "notes": ["The same abstract (as listed) says removing the posterior elements cuts stiffness "
                   "by up to 50 %; not tabulated here (not a load)."],
@@ -596,6 +598,7 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
     corridor_rows, law_rows, fail_rows = [], [], []
     used_files, excluded, specimen_counts, notes_join, truncation = [], [], {}, [], {}
     diagnostics: dict[str, dict] = {}
+    medians: dict[str, list[str]] = {}
     for lig, prefix, _ in MATTUCCI_TYPES:
         nf_files = _mattucci_files(shared, prefix, "No_Failure")
         full_files = _mattucci_files(shared, prefix, "Full_Curves")
@@ -624,7 +627,7 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
             back_steps.append(float(-min(0.0, np.diff(a[:, 0]).min())))
             fail_rows.append([lig, meta["specimen"], meta["side"], meta["level"],
                               f"{nf.parent.name}/{nf.name}", fmt(a[:, 0].max(), 3),
-                              fmt(a[-1, 1], 2), fmt(b[i, 0], 3), fmt(b[i, 1], 2)])
+                              fmt(a[-1, 0], 3), fmt(a[-1, 1], 2), fmt(b[i, 0], 3), fmt(b[i, 1], 2)])
             used_files += [f"{MATTUCCI_DIR}/{nf.parent.name}/{nf.name}",
                            f"{MATTUCCI_DIR}/{full.parent.name}/{full.name}"]
         specimen_counts[lig] = len(curves)
@@ -647,13 +650,16 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
             corridor_rows.append([lig, fmt(x, 4), fmt(m, 3), fmt(s, 3), str(int(k))])
 
         k_fit, toe_fit, rmse = fit_ligament_law(grid, mean)
-        fails = np.array([[float(r[7]), float(r[8])] for r in fail_rows if r[0] == lig])
+        fails = np.array([[float(r[8]), float(r[9])] for r in fail_rows if r[0] == lig])
         pooled_d = np.concatenate([c[:, 0] for c in curves])
         pooled_f = np.concatenate([c[:, 1] for c in curves])
         pk, pt, prmse = fit_ligament_law(pooled_d, pooled_f, law=_law_force_vectorised)
         if not np.allclose(_law_force_vectorised(pooled_d, pk, pt), law_force_N(pooled_d, pk, pt)):
             raise AssertionError("vectorised law differs from spine_model.laws.ligament_elastic_force")
         fail_d_med = float(np.median(fails[:, 0]))
+        medians[lig] = [fmt(fail_d_med, 4),
+                        fmt(float(np.median([float(r[6]) for r in fail_rows if r[0] == lig])), 4),
+                        fmt(float(np.median(dmax)), 4)]
         fail_f_med = float(np.median(fails[:, 1]))
         diagnostics[lig] = {
             "specimens": len(curves),
@@ -678,8 +684,8 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                                "law_force_N": float(fmt(float(law_force_N([fail_d_med], k_fit, toe_fit)[0]), 2)),
                                "median_failure_force_N": float(fmt(fail_f_med, 2))},
         }
-        law_rows.append([lig, fmt(k_fit, 3), fmt(toe_fit, 4), fmt(fail_d_med, 3),
-                         fmt(fail_f_med, 2), str(len(curves)), fmt(rmse, 3),
+        law_rows.append([lig, fmt(k_fit, 3), fmt(toe_fit, 4), fmt(fail_d_med, 4),
+                         fmt(fail_f_med, 3), str(len(curves)), fmt(rmse, 3),
                          "Mattucci & Cronin 2015 quasi-static specimens (ARCGen data): law fitted to "
                          "the mean corridor; failure = median over specimens of the Full-curve "
                          "maximum-force point"])
@@ -698,8 +704,8 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                           fmt(mp["stiffness"], 4), fmt(mp["toe"], 4), fmt(fail_d, 4),
                           "true" if mp["toe"] <= mp["d_t"] else "false", bmc_src])
         if lig == "SSL":
-            law_rows.append([lig, fmt(mp["stiffness"], 3), fmt(mp["toe"], 4), fmt(fail_d, 3),
-                             v["failure_load_N"], "", "",
+            law_rows.append([lig, fmt(mp["stiffness"], 3), fmt(mp["toe"], 4), fmt(fail_d, 4),
+                             fmt(float(v["failure_load_N"]), 3), "", "",
                              bmc_src + "; bilinear FE values mapped onto the law (not fitted); "
                              "failure_elongation = law elongation at the stated failure load"])
 
@@ -711,7 +717,8 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                "failure_force_N", "n_specimens", "fit_rmse_N", "source"], law_rows)
     write_csv(d / "failure_points.csv",
               ["ligament", "specimen", "side", "level", "source_file", "nofailure_max_displacement_mm",
-               "nofailure_end_force_N", "failure_elongation_mm", "failure_force_N"], fail_rows)
+               "nofailure_end_displacement_mm", "nofailure_end_force_N", "failure_elongation_mm",
+               "failure_force_N"], fail_rows)
     write_csv(d / "literature_compilation.csv",
               ["ligament", "e_small_MPa", "transition_strain_pct", "e_large_MPa", "area_mm2",
                "length_mm", "failure_load_N", "derived_transition_elongation_mm",
@@ -759,7 +766,7 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                       "fits and failure points).",
             "files": excluded,
         },
-        "derivation": derivation("derive_mattucci2015_ligaments"),
+        **derivation("derive_mattucci2015_ligaments"),
         "specimens_used": specimen_counts,
         "fit_diagnostics": diagnostics,
         "files": {
@@ -805,7 +812,12 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                 "failure_elongation = failure_load / stiffness + toe / 2."),
             "failure_points.csv": (
                 "ligament,specimen,side,level,source_file,nofailure_max_displacement_mm,"
-                "nofailure_end_force_N,failure_elongation_mm,failure_force_N: per included specimen; "
+                "nofailure_end_displacement_mm,nofailure_end_force_N,failure_elongation_mm,"
+                "failure_force_N: per included specimen. nofailure_max_displacement_mm = largest "
+                "displacement of the No_Failure curve (its coverage, used for the corridor grid); "
+                "nofailure_end_displacement_mm / _force_N = its last point (damage onset; can lie "
+                "slightly below the maximum because the displacement steps back near the end); "
+                "failure_* = the maximum-force point of the Full curve. "
                 "specimen id, side (capsular A/B) and level parsed from the file name (level "
                 "'C7-T1csv' read as C7-T1; PLL 'C3-C5' and specimen ids C080886 / S090253 kept as "
                 "in the source names)."),
@@ -821,9 +833,14 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
         "notes": [
             f"Truncation of the No_Failure curves: for {n_same} of the {n_total} included specimens "
             "the No_Failure curve ends exactly at the maximum-force point of the Full curve, so "
-            "'damage onset' coincides with peak force there and the median failure elongation is "
-            "close to (not clearly above) the median maximum no-failure displacement. Per type: "
+            "'damage onset' coincides with peak force there. Per type: "
             + ", ".join(f"{k} {truncation[k]}/{specimen_counts[k]}" for k in specimen_counts) + ".",
+            "Median failure elongation vs median damage-onset displacement (end of No_Failure) vs "
+            "median maximum No_Failure displacement, mm: "
+            + "; ".join(f"{k} {medians[k][0]} / {medians[k][1]} / {medians[k][2]}" for k in medians)
+            + ". The failure elongation is therefore not clearly beyond damage onset in this data "
+            "set; the maximum displacement can exceed the end because the displacement steps back "
+            "near the end.",
             *notes_join,
             "CL = capsular ligament of one facet joint (A / B = the two sides): the model's JC "
             "per side.",
@@ -886,7 +903,7 @@ def derive_paper_table1(shared: Path, out: Path) -> None:
                            "105 ms, 8.5 g peak (1 g = 9.8 m/s^2 in the paper), no gravity.",
         "licence": "quoted from the seed paper for comparison (no licence stated in shared/seed).",
         "source_files": [source_entry(shared, SEED)],
-        "derivation": derivation("derive_paper_table1"),
+        **derivation("derive_paper_table1"),
         "files": {"table1_disc_forces.csv": "muscles (none|passive|active),quantity "
                                             "(max_tension|max_compression),level (C2-C3..C6-C7),"
                                             "force_N (integer text as printed)"},
@@ -1022,7 +1039,7 @@ def derive_paper_findings(shared: Path, out: Path) -> None:
         "licence": "short verbatim quotations of the seed paper for comparison (no licence stated in "
                    "shared/seed).",
         "source_files": [source_entry(shared, SEED)],
-        "derivation": derivation("derive_paper_findings"),
+        **derivation("derive_paper_findings"),
         "files": {"findings.csv": (
             "finding_id,case,quantity,statement,stated_value,unit,quote. case: whiplash_8.5g = "
             "bench-top sled (T1 along x only, triangular 105 ms pulse, no gravity), 8.5 g, muscles "

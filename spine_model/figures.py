@@ -166,7 +166,7 @@ def plot_head_kinematics(ts: pd.DataFrame, title: str, experiment_note: str | No
     _zero_line(ax_rot)
     _style_axes(ax_rot, "", "Head rotation rel. T1 (deg)")
     _legend(ax_rot, loc="lower left")
-    add_note(ax_rot, experiment_note, loc="upper center", wrap=95, headroom=0.3)
+    add_note(ax_rot, experiment_note, loc="upper center", wrap=120, headroom=0.3)
 
     ax_tr.plot(t, ts["head_x_mm"], color=STYLE["colors"]["head_x"], linewidth=STYLE["linewidth"],
                label="head x (anterior +)")

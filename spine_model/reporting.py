@@ -369,22 +369,45 @@ def flatten_parameters(obj, prefix: str = "") -> list[dict]:
     return rows
 
 
+def _is_records(value) -> bool:
+    scalar = (str, int, float, bool, type(None))
+    return (isinstance(value, list) and bool(value) and all(isinstance(x, Mapping) for x in value)
+            and all(isinstance(v, scalar) for x in value for v in x.values()))
+
+
 def parameters_markdown(resolved: Mapping, source_name: str = "") -> str:
-    """Markdown tables of a resolved model (one bold-titled table per top-level key)."""
+    """Markdown tables of a resolved model.
+
+    Top-level scalars and ``{value, unit, source}`` entries form a first table; each other
+    top-level key gets a bold title and a table: lists of flat records (geometry tables) as they
+    are, folded in a dropdown when long; nested mappings flattened to ``parameter, value, unit,
+    source`` rows (:func:`flatten_parameters`).
+    """
     if not isinstance(resolved, Mapping) or not resolved:
         return note("The resolved model file is empty or not a mapping.", "warning")
+
+    def is_leaf(v):
+        return not isinstance(v, (Mapping, list)) or (
+            isinstance(v, Mapping) and "value" in v and not isinstance(v["value"], (Mapping, list)))
+
     parts = []
     if source_name:
         parts.append(f"Parameters as resolved for this run, read from `{source_name}`.\n")
-    scalars = {k: v for k, v in resolved.items() if not isinstance(v, (Mapping, list))}
+    scalars = {k: v for k, v in resolved.items() if is_leaf(v)}
     if scalars:
         parts.append(_param_rows_table(flatten_parameters(scalars)))
     for key, value in resolved.items():
         if key in scalars:
             continue
-        rows = flatten_parameters(value)
         parts.append(f"**{escape_markdown(key)}**\n")
-        parts.append(_param_rows_table(rows))
+        if not value:
+            parts.append("*none*\n")
+        elif _is_records(value):
+            cols = list(dict.fromkeys(k for x in value for k in x))
+            table = markdown_table(pd.DataFrame([{c: x.get(c) for c in cols} for x in value]))
+            parts.append(_fold(table.rstrip(), str(key), len(value)) + "\n")
+        else:
+            parts.append(_param_rows_table(flatten_parameters(value)))
     return "\n".join(parts)
 
 
@@ -396,38 +419,74 @@ def _param_rows_table(rows: list[dict]) -> str:
     return markdown_table(df)
 
 
-_PROVENANCE_ORDER = ("title", "name", "description", "citation", "reference", "doi", "url",
+_PROVENANCE_ORDER = ("dataset", "title", "name", "description", "citation", "citation_note",
+                     "citation_data", "citation_secondary", "reference", "doi", "url",
                      "figure", "table", "figure_table", "obtained", "how_obtained", "method", "kind",
                      "units", "sign_convention", "signs", "frame", "licence", "license",
-                     "script", "derived_by", "derivation_script", "source_files", "sources",
-                     "files", "notes")
+                     "script", "derived_by", "derivation_script", "derivation_function",
+                     "derivation_command", "files", "source_files", "sources", "notes")
+_ACRONYMS = {"url": "URL", "doi": "DOI", "sha1": "SHA-1", "sha256": "SHA-256", "md5": "MD5"}
+_CODE_TOKENS = {"script", "scripts", "function", "command", "file", "files", "path", "paths"}
+_LONG_BLOCK = 12
+"""Nested values longer than this (lines / rows) are folded into a dropdown."""
 
 
 def _humanise(key: str) -> str:
-    return str(key).replace("_", " ").strip().capitalize()
+    k = str(key).strip()
+    return _ACRONYMS.get(k.lower(), k.replace("_", " ").capitalize())
+
+
+def _is_code_key(key: str) -> bool:
+    return any(t in _CODE_TOKENS for t in str(key).lower().split("_"))
+
+
+def _inline(x, code: bool) -> str:
+    s = " ".join(str(x).split())
+    if code and s and "`" not in s and not _URL_RE.fullmatch(s):
+        return f"`{s}`"
+    return escape_markdown(s)
+
+
+def _indent(text: str, n: int = 2) -> str:
+    return "\n".join((" " * n + ln) if ln else "" for ln in text.splitlines())
+
+
+def _fold(body: str, title: str, n_items: int) -> str:
+    """``body`` as is when short, else inside a collapsed sphinx-design dropdown."""
+    if n_items <= _LONG_BLOCK:
+        return body
+    return f"````{{dropdown}} {escape_markdown(title)} ({n_items} entries)\n{body}\n````"
 
 
 def _provenance_value(key: str, value) -> str:
-    if isinstance(value, Mapping) or (isinstance(value, list) and any(isinstance(x, (Mapping, list))
-                                                                     for x in value)):
+    """Markdown for one field of a provenance record, to follow ``- **Key:**``."""
+    code = _is_code_key(key)
+    scalar = (str, int, float, bool, type(None))
+    if isinstance(value, Mapping) and all(isinstance(v, scalar) for v in value.values()):
+        if not value:
+            return NA_REP
+        items = "\n".join(f"- {_inline(k, True)}: {_inline(v, _is_code_key(k))}"
+                          for k, v in value.items())
+        return "\n\n" + _indent(_fold(items, _humanise(key), len(value)))
+    if isinstance(value, list) and value and all(isinstance(x, Mapping) for x in value) and all(
+            isinstance(v, scalar) for x in value for v in x.values()):
+        cols = list(dict.fromkeys(k for x in value for k in x))
+        table = markdown_table(pd.DataFrame([{c: x.get(c) for c in cols} for x in value]).astype(object))
+        return "\n\n" + _indent(_fold(table.rstrip(), _humanise(key), len(value)))
+    if isinstance(value, (Mapping, list)) and any(isinstance(x, (Mapping, list)) for x in
+                                                   (value.values() if isinstance(value, Mapping) else value)):
         import yaml
-        dumped = yaml.safe_dump(value, sort_keys=False, allow_unicode=True).rstrip()
-        return "\n\n  ```yaml\n" + "\n".join("  " + ln for ln in dumped.splitlines()) + "\n  ```"
-    code = any(w in str(key).lower() for w in ("script", "file", "path"))
-
-    def fmt(x):
-        s = " ".join(str(x).split())
-        if code and "`" not in s and not _URL_RE.fullmatch(s):
-            return f"`{s}`"
-        return escape_markdown(s)
-
+        dumped = yaml.safe_dump(value, sort_keys=False, allow_unicode=True, width=100).rstrip()
+        block = f"```yaml\n{dumped}\n```"
+        return "\n\n" + _indent(_fold(block, _humanise(key), len(dumped.splitlines())))
     if isinstance(value, list):
         if not value:
             return NA_REP
-        return "\n" + "\n".join(f"  - {fmt(x)}" for x in value)
+        items = "\n".join(f"- {_inline(x, code)}" for x in value)
+        return "\n\n" + _indent(_fold(items, _humanise(key), len(value)))
     if _is_missing(value) or value == "":
         return NA_REP
-    return fmt(value)
+    return _inline(value, code)
 
 
 def provenance_markdown(records: Mapping[str, Mapping]) -> str:

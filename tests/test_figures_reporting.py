@@ -7,6 +7,7 @@ inputs missing.
 """
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -20,6 +21,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
+import yaml  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from spine_model import figures as F  # noqa: E402
@@ -118,15 +120,29 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
     pd.DataFrame(t1, columns=["muscles", "quantity", "level", "model_N", "paper_N"]).to_csv(
         res / "tables" / "table1_disc_forces.csv", index=False)
     (res / "model").mkdir()
-    (res / "model" / "resolved_model_whiplash_8.5g_none.yaml").write_text(
-        "gravity_m_s2: {value: 0.0, unit: m/s^2, source: paper (no gravity)}\n"
-        "discs:\n  C2-C3:\n    k_flexion: {value: 1.5, unit: Nm/rad, source: calibrated to Panjabi 2001}\n")
+    resolved = {  # layout of spine_model.parameters.ResolvedModel.to_dict()
+        "overrides": {},
+        "parameters": {"disc.C2-C3.k_flexion": {"value": 1.5, "unit": "Nm/rad",
+                                                "source": "calibrated to Panjabi 2001 | fit"}},
+        "articulation_nodes": [{"level": "C0-C1", "axis": "flexion", "angle_rad": 0.01 * i,
+                                "moment_Nm": 0.1 * i} for i in range(15)],
+    }
+    (res / "model" / "resolved_model_whiplash_8.5g_none.yaml").write_text(yaml.safe_dump(resolved))
     figs = res / "figures"
     ts = {p: synthetic_timeseries(p) for p in PEAKS}
+    met = {p: synthetic_metrics(p) for p in PEAKS}
     F.save_figure(F.plot_input_pulses({f"{p} g": ts[p] for p in PEAKS}), figs / "fig07_input_pulses")
-    F.save_figure(F.plot_head_kinematics(ts[8.5], "8.5 g", experiment_note=F.EXPERIMENT_NOTE_FIG9),
-                  figs / "fig09_head_kinematics_8.5g")
-    F.save_figure(F.plot_calibration(calib, "flexion_extension"), figs / "calibration_flexion_extension")
+    for num, p in ((9, 8.5), (11, 6.5), (12, 4.5), (13, 2.5)):
+        note = F.EXPERIMENT_NOTE_FIG9 if p == 8.5 else None
+        F.save_figure(F.plot_head_kinematics(ts[p], f"{p} g", experiment_note=note),
+                      figs / f"fig{num:02d}_head_kinematics_{p}g")
+    F.save_figure(F.plot_intervertebral_rotations(ts[8.5]), figs / "fig10_intervertebral_rotations_8.5g")
+    for num, lv in zip(range(14, 19), LEVELS[2:7]):
+        F.save_figure(F.plot_max_rotation_vs_pulse(met, lv), figs / f"fig{num}_max_rotation_{lv}")
+    for direction in ("flexion_extension", "lateral_bending", "axial_rotation"):
+        F.save_figure(F.plot_calibration(calib, direction), figs / f"calibration_{direction}")
+    for name in ("fig03_model_views", "fig08_posture_8.5g"):  # drawn by the model's own code
+        F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)
     (ref / "provenance.yaml").write_text(
@@ -301,6 +317,16 @@ def _build_book(root: Path) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, timeout=600, env=env)
 
 
+def test_render_rejects_malformed_input_naming_the_file(tmp_path):
+    (tmp_path / "results" / "summary").mkdir(parents=True)
+    bad = tmp_path / "results" / "summary" / "validation.csv"
+    synthetic_validation().drop(columns="status").to_csv(bad, index=False)
+    r = _run_render(tmp_path)
+    assert r.returncode == 2
+    assert str(bad) in r.stderr and "status" in r.stderr
+    assert not (tmp_path / "report" / "_generated" / "manifest.json").exists()
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("complete", [True, False], ids=["all-inputs", "optional-missing"])
 def test_render_and_build_book(tmp_path, complete):
@@ -315,7 +341,12 @@ def test_render_and_build_book(tmp_path, complete):
                  "provenance.md"):
         assert (gen / name).is_file(), name
     assert (gen / "figures" / "fig10_intervertebral_rotations_8.5g.png").is_file()
-    if not complete:
+    manifest = json.loads((gen / "manifest.json").read_text())
+    if complete:
+        assert set(manifest["figures"].values()) == {"copied"}
+        assert set(manifest["fragments"].values()) == {"generated"}
+    else:
+        assert set(manifest["figures"].values()) == {"placeholder"}
         assert "not available in this run" in (gen / "table1.md").read_text()
     assert not list(gen.rglob("*.tmp"))
 
@@ -332,3 +363,5 @@ def test_render_and_build_book(tmp_path, complete):
     assert "not publicly available" in whiplash
     if complete:
         assert "Panjabi MM et al. (2001)" in (html / "provenance.html").read_text(encoding="utf-8")
+        model = (html / "model.html").read_text(encoding="utf-8")
+        assert "disc.C2-C3.k_flexion" in model and "articulation_nodes (15 entries)" in model

@@ -21,7 +21,7 @@ def test_ligament_toe_is_continuous_in_force_and_slope():
     below = laws.ligament_elastic_force(TOE - eps, K, TOE)
     above = laws.ligament_elastic_force(TOE + eps, K, TOE)
     assert above == pytest.approx(below, abs=3 * K * eps)  # no jump: only the slope times 2 eps
-    assert above == pytest.approx(K * TOE / 2, rel=1e-6)
+    assert laws.ligament_elastic_force(TOE, K, TOE) == pytest.approx(K * TOE / 2, rel=1e-12)
     slope_below = laws.ligament_tangent_stiffness(TOE - eps, K, TOE)
     slope_above = laws.ligament_tangent_stiffness(TOE + eps, K, TOE)
     assert slope_above == pytest.approx(slope_below, rel=1e-5)

@@ -19,9 +19,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.laws import ligament_elastic_force
-
 REPO = Path(__file__).resolve().parents[1]
+if str(REPO) not in sys.path:  # importable without an installed package or a conftest
+    sys.path.insert(0, str(REPO))
+
+from spine_model.laws import ligament_elastic_force  # noqa: E402
 SHARED = REPO.parent / "shared"
 RD = REPO / "reference_data"
 SCRIPT = REPO / "scripts" / "derive_reference_data.py"
@@ -36,7 +38,7 @@ DERIVED_DATASETS = [
     "paper_findings",
 ]
 REQUIRED_KEYS = ["citation", "figure_table", "obtained", "units", "sign_convention", "licence",
-                 "source_files", "derivation"]
+                 "source_files", "derivation_script", "derivation_function"]
 LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
 DIRECTIONS = ["flexion_extension", "lateral_bending", "axial_rotation"]
 LIGAMENTS = ["ALL", "PLL", "LF", "ISL", "CL"]
@@ -111,13 +113,12 @@ def test_every_dataset_folder_has_provenance_with_required_keys():
         assert not missing, f"{folder.name}/provenance.yaml lacks {missing}"
         for entry in prov["source_files"]:
             assert set(entry) >= {"path", "sha1"} and re.fullmatch(r"[0-9a-f]{40}", entry["sha1"])
-        assert {"script", "function"} <= set(prov["derivation"])
 
 
 def test_derivation_function_named_in_provenance_exists():
     text = SCRIPT.read_text(encoding="utf-8")
     for name in DERIVED_DATASETS:
-        fn = _provenance(RD / name)["derivation"]["function"]
+        fn = _provenance(RD / name)["derivation_function"]
         assert re.search(rf"^def {fn}\(", text, re.M), f"{name}: {fn} not in {SCRIPT.name}"
 
 
@@ -333,9 +334,12 @@ def test_failure_points(laws, failures, corridors):
         assert laws.loc[lig, "failure_force_N"] == pytest.approx(g.failure_force_N.median(), abs=0.01)
         # the maximum force of the full curve is at least the force where the no-failure curve stops
         assert (g.failure_force_N >= g.nofailure_end_force_N - 0.01).all(), lig
-        # failure lies at or beyond damage onset. Not strictly: for most specimens the No_Failure
-        # curve ends exactly at the peak-force point (see provenance notes), so the medians can tie.
-        assert laws.loc[lig, "failure_elongation_mm"] >= g.nofailure_max_displacement_mm.median() - 1e-9, lig
+        # failure lies at or beyond damage onset (the end of the No_Failure curve). Not strictly:
+        # for most specimens the No_Failure curve ends exactly at the peak-force point (see the
+        # provenance notes), so the medians tie (they do for all five types).
+        assert laws.loc[lig, "failure_elongation_mm"] >= g.nofailure_end_displacement_mm.median() - 1e-6, lig
+        # per specimen, the peak force is at most a few data points before damage onset
+        assert (g.failure_elongation_mm >= g.nofailure_end_displacement_mm - 0.1).all(), lig
         # and well beyond the corridor (which ends at the 10th percentile of damage onset)
         assert laws.loc[lig, "failure_elongation_mm"] > corridors[corridors.ligament == lig].displacement_mm.max()
 

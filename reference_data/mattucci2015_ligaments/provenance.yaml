@@ -359,10 +359,9 @@ excluded_source_files:
   - reference_sources/arcgen_nbdl15g_matlab/Mattucci_Ligament_Data/Capsular_Quasi_Full_Curves/C090033_A_C7-T1_(x).csv
   - reference_sources/arcgen_nbdl15g_matlab/Mattucci_Ligament_Data/Capsular_Quasi_No_Failure/C090278_A_C3-C4_(x).csv
   - reference_sources/arcgen_nbdl15g_matlab/Mattucci_Ligament_Data/Capsular_Quasi_Full_Curves/C090278_A_C3-C4_(x).csv
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_mattucci2015_ligaments
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_mattucci2015_ligaments
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 specimens_used:
   ALL: 12
   PLL: 13
@@ -538,10 +537,13 @@ files:
     not fitted: stiffness = E_large A / L, toe = 2 eps_t L (1 - E_small/E_large) (the law''s linear branch
     equals the bilinear large-strain branch; since toe <= eps_t L for SSL this is the same as the law''s
     force at eps_t L being E_small A eps_t), failure_elongation = failure_load / stiffness + toe / 2.'
-  failure_points.csv: 'ligament,specimen,side,level,source_file,nofailure_max_displacement_mm,nofailure_end_force_N,failure_elongation_mm,failure_force_N:
-    per included specimen; specimen id, side (capsular A/B) and level parsed from the file name (level
-    ''C7-T1csv'' read as C7-T1; PLL ''C3-C5'' and specimen ids C080886 / S090253 kept as in the source
-    names).'
+  failure_points.csv: 'ligament,specimen,side,level,source_file,nofailure_max_displacement_mm,nofailure_end_displacement_mm,nofailure_end_force_N,failure_elongation_mm,failure_force_N:
+    per included specimen. nofailure_max_displacement_mm = largest displacement of the No_Failure curve
+    (its coverage, used for the corridor grid); nofailure_end_displacement_mm / _force_N = its last point
+    (damage onset; can lie slightly below the maximum because the displacement steps back near the end);
+    failure_* = the maximum-force point of the Full curve. specimen id, side (capsular A/B) and level
+    parsed from the file name (level ''C7-T1csv'' read as C7-T1; PLL ''C3-C5'' and specimen ids C080886
+    / S090253 kept as in the source names).'
   literature_compilation.csv: 'ligament,e_small_MPa,transition_strain_pct,e_large_MPa,area_mm2,length_mm,failure_load_N
     (stated values, text as listed), then derived_* columns by the same mapping as the SSL row: derived_transition_elongation_mm
     = eps_t L, derived_stiffness_N_per_mm, derived_toe_elongation_mm, derived_failure_elongation_mm; derived_toe_within_transition
@@ -550,8 +552,12 @@ files:
 notes:
 - 'Truncation of the No_Failure curves: for 66 of the 72 included specimens the No_Failure curve ends
   exactly at the maximum-force point of the Full curve, so ''damage onset'' coincides with peak force
-  there and the median failure elongation is close to (not clearly above) the median maximum no-failure
-  displacement. Per type: ALL 8/12, PLL 13/13, LF 14/14, ISL 9/11, CL 22/22.'
+  there. Per type: ALL 8/12, PLL 13/13, LF 14/14, ISL 9/11, CL 22/22.'
+- 'Median failure elongation vs median damage-onset displacement (end of No_Failure) vs median maximum
+  No_Failure displacement, mm: ALL 4.5305 / 4.5305 / 4.5305; PLL 2.2870 / 2.2870 / 2.2870; LF 6.0730 /
+  6.0730 / 6.0728; ISL 6.7620 / 6.7620 / 6.7620; CL 4.2075 / 4.2075 / 4.2150. The failure elongation is
+  therefore not clearly beyond damage onset in this data set; the maximum displacement can exceed the
+  end because the displacement steps back near the end.'
 - Capsular_Quasi_Full_Curves/C090033_A_C3-C4.csv starts at 4.225 mm, where Capsular_Quasi_No_Failure/C090033_A_C3-C4.csv
   ends; the two were joined (No_Failure then Full) to find the maximum force.
 - 'CL = capsular ligament of one facet joint (A / B = the two sides): the model''s JC per side.'

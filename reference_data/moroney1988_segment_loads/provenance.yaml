@@ -19,10 +19,9 @@ licence: facts stated in a published abstract; shared/notes/literature.md is pro
 source_files:
 - path: notes/literature.md
   sha1: d3e1f06e7382372151ba343475a40f26d72d086e
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_moroney1988_segment_loads
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_moroney1988_segment_loads
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 files:
   loads.csv: load,value,unit,source; value as stated (text, not reformatted).
 notes:

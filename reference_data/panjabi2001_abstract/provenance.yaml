@@ -40,10 +40,9 @@ source_files:
   sha1: cbc30922722ccf69e4d16899e2a87a7c9a0d2d1e
 source_files_note: values.csv is read from notes/literature.md only; the Panjabi curve files are read
   for cross_check_with_digitised_curves.
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_panjabi2001_abstract
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_panjabi2001_abstract
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 files:
   values.csv: finding,level,direction,value,unit,as_listed,obtained,source; as_listed = the cell of literature.md
     the value was read from.

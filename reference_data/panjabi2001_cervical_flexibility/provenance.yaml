@@ -35,10 +35,9 @@ source_files:
   sha1: cbc30922722ccf69e4d16899e2a87a7c9a0d2d1e
 - path: reference_sources/saferhbm_validation/README.md
   sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_panjabi2001_cervical_flexibility
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_panjabi2001_cervical_flexibility
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 files:
   flexibility.csv: 'level,direction,point,moment_Nm,rotation_deg,neutral_zone; one row per digitised point
     in source row order (from +1 Nm through the neutral zone to -1 Nm). neutral_zone = true where |M|

@@ -20,10 +20,9 @@ licence: short verbatim quotations of the seed paper for comparison (no licence 
 source_files:
 - path: seed/000_4ae7fde00765549f.txt
   sha1: d7f2d3831daa1bc5111b861b8186e8ffdea9faba
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_paper_findings
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_paper_findings
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 files:
   findings.csv: 'finding_id,case,quantity,statement,stated_value,unit,quote. case: whiplash_8.5g = bench-top
     sled (T1 along x only, triangular 105 ms pulse, no gravity), 8.5 g, muscles none; whiplash_all_g =

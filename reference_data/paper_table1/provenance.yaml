@@ -20,10 +20,9 @@ licence: quoted from the seed paper for comparison (no licence stated in shared/
 source_files:
 - path: seed/000_4ae7fde00765549f.txt
   sha1: d7f2d3831daa1bc5111b861b8186e8ffdea9faba
-derivation:
-  script: scripts/derive_reference_data.py
-  function: derive_paper_table1
-  command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
+derivation_script: scripts/derive_reference_data.py
+derivation_function: derive_paper_table1
+derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
 files:
   table1_disc_forces.csv: muscles (none|passive|active),quantity (max_tension|max_compression),level (C2-C3..C6-C7),force_N
     (integer text as printed)

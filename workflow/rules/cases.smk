@@ -10,6 +10,7 @@ rule whiplash:
         metrics="results/cases/whiplash_{pulse}_{muscles}/metrics.csv",
         timeseries="results/cases/whiplash_{pulse}_{muscles}/timeseries.csv",
         poses="results/cases/whiplash_{pulse}_{muscles}/poses.csv",
+        model="results/cases/whiplash_{pulse}_{muscles}/model.yaml",
     wildcard_constraints:
         pulse="[A-Za-z0-9_.]+?",
         muscles="none",

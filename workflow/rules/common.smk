@@ -1,4 +1,5 @@
 # Shared helpers: config validation, case lists and target lists (no logic in rules or lambdas).
+from pathlib import Path
 from spine_model.config import validate_config, whiplash_cases, peak_label
 from spine_model.cases import SEGMENT_LOADS
 from spine_model.parameters import LEVELS
@@ -15,7 +16,7 @@ SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
 SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
 FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
 FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level in FLEXIBILITY_LEVELS]
-REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"]
+REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"] + sorted(str(p) for p in Path("report").glob("*.md"))
 FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g",
            "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
            "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",

@@ -24,4 +24,4 @@ rule report:
     log:
         "logs/report.log",
     shell:
-        "rm -rf report/_build && jupyter-book build report --warningiserror --nitpicky --keep-going > {log} 2>&1"
+        "rm -rf report/_build && jupyter-book build report --warningiserror --nitpick --keep-going > {log} 2>&1"

@@ -9,15 +9,17 @@ Snakemake (``script:`` directive), all optional::
 
     params: results_dir="results", reference_dir="reference_data", figures_dir="results/figures",
             out_dir="report/_generated"
-    output: "report/_generated/manifest.json"   # out_dir defaults to the folder of output[0]
+    output: "report/_generated/.complete"   # out_dir defaults to the folder of output[0]; a stamp
+                                            # output is written with a one-line summary
+    log: "logs/report_inputs.log"           # optional
 
 Manual run::
 
     python workflow/scripts/render_report_inputs.py --results results \
         --reference-data reference_data --out report/_generated
 """
-from __future__ import annotations
 
+# No `from __future__` import here: Snakemake prepends its preamble to this file.
 import argparse
 import json
 import os
@@ -57,7 +59,7 @@ FIGURES = (
     "calibration_lateral_bending",
     "calibration_axial_rotation",
 )
-RESOLVED_MODEL = Path("model") / "resolved_model_whiplash_8.5g_none.yaml"
+RESOLVED_MODEL = Path("cases") / "whiplash_8.5g_none" / "model.yaml"
 
 
 class InputError(RuntimeError):
@@ -226,18 +228,50 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
 # Entry points
 # ---------------------------------------------------------------------------------------------
 def _from_snakemake(sm) -> dict:
+    """Run from a Snakemake ``script:`` rule.
+
+    The output folder is ``params.out_dir`` if given, else the folder of ``output[0]`` (a stamp
+    such as ``report/_generated/.complete`` or ``manifest.json``), or ``output[0]`` itself when it
+    is a ``directory()`` output. Declared output files that rendering did not write (stamps) are
+    written afterwards with a short summary. Messages go to ``log[0]`` when a log is declared.
+    """
     params = sm.params
     results_dir = getattr(params, "results_dir", "results")
     reference_dir = getattr(params, "reference_dir", "reference_data")
     figures_dir = getattr(params, "figures_dir", None)
     out_dir = getattr(params, "out_dir", None)
+    outputs = [Path(p) for p in sm.output]
     if out_dir is None:
-        if len(sm.output):
-            first = Path(sm.output[0])
-            out_dir = first.parent if first.suffix else first
+        if outputs:
+            first = outputs[0]
+            out_dir = first if (first.is_dir() or first.name == "_generated") else first.parent
         else:
             out_dir = Path("report") / "_generated"
-    return render(results_dir, reference_dir, out_dir, figures_dir)
+
+    def run() -> dict:
+        manifest = render(results_dir, reference_dir, out_dir, figures_dir)
+        summary = _summary(manifest, out_dir)
+        print(summary)
+        for path in outputs:
+            if not path.exists():
+                write_atomic(path, summary + "\n")
+        return manifest
+
+    if len(sm.log):
+        try:
+            from spine_model.logs import redirect_to_log
+        except ImportError:  # pragma: no cover - older package layout
+            return run()
+        with redirect_to_log(sm.log[0]):
+            return run()
+    return run()
+
+
+def _summary(manifest: dict, out_dir) -> str:
+    n_ph = sum(v == "placeholder" for v in manifest["fragments"].values())
+    n_fig = sum(v == "placeholder" for v in manifest["figures"].values())
+    return (f"render_report_inputs: {len(manifest['fragments'])} fragments ({n_ph} placeholders), "
+            f"{len(manifest['figures'])} figures ({n_fig} placeholders) -> {out_dir}")
 
 
 def main(argv=None) -> int:
@@ -254,10 +288,7 @@ def main(argv=None) -> int:
     except InputError as exc:
         print(f"render_report_inputs: {exc}", file=sys.stderr)
         return 2
-    n_ph = sum(v == "placeholder" for v in manifest["fragments"].values())
-    n_fig = sum(v == "placeholder" for v in manifest["figures"].values())
-    print(f"render_report_inputs: {len(manifest['fragments'])} fragments ({n_ph} placeholders), "
-          f"{len(manifest['figures'])} figures ({n_fig} placeholders) -> {args.out}")
+    print(_summary(manifest, args.out))
     return 0
 
 

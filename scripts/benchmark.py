@@ -1,0 +1,76 @@
+"""Benchmark: seconds per case (one whiplash, one segment case) and the whole pipeline from clean.
+
+Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline]
+Writes rows: case, simulated_s, steps, wall_s, cores, note. The whole-pipeline row runs
+`snakemake --cores 2` in a temporary copy of the repository (so results/ here is untouched).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+from spine_model.cases import run_whiplash, segment_response  # noqa: E402
+from spine_model.config import load_config  # noqa: E402
+from spine_model.io import atomic_write_csv  # noqa: E402
+from spine_model.pipeline import model_for, solver_settings  # noqa: E402
+from spine_model.pulses import triangular_pulse  # noqa: E402
+
+
+def bench_cases(config: dict) -> list[dict]:
+    model = model_for(config)
+    settings = solver_settings(config)
+    rows = []
+    _, _, info = run_whiplash(model, triangular_pulse(8.5, 105.0), settings, case="whiplash_8.5g_none")
+    rows.append({"case": "whiplash_8.5g_none", "simulated_s": settings.end_time, "steps": info["steps"],
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                 "note": f"solver only, h = {settings.step_size * 1e3:g} ms, generalized-alpha, one thread"})
+    start = time.perf_counter()
+    segment = config["segment"]
+    segment_response(model, segment["level"], "extension", segment["shear_force_N"], segment["moment_Nm"],
+                     segment["load_steps"])
+    rows.append({"case": f"segment_{segment['level'].replace('-', '')}_extension", "simulated_s": 0.0,
+                 "steps": segment["load_steps"], "wall_s": round(time.perf_counter() - start, 3), "cores": 1,
+                 "note": "static, build + solve"})
+    return rows
+
+
+def bench_pipeline() -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp) / "repo"
+        shutil.copytree(REPO, copy, ignore=shutil.ignore_patterns(".venv", "results", "logs", ".snakemake",
+                                                                   "_build", "_generated", ".git"))
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--quiet"], cwd=copy, check=True,
+                       env={**os.environ, "PATH": f"{Path(sys.executable).parent}:{os.environ['PATH']}"})
+        wall = time.perf_counter() - start
+    return {"case": "pipeline (snakemake --cores 2, from clean, report included)", "simulated_s": float("nan"),
+            "steps": float("nan"), "wall_s": round(wall, 1), "cores": 2, "note": "after installation"}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--out", default=str(REPO / "results" / "benchmark.csv"))
+    parser.add_argument("--skip-pipeline", action="store_true")
+    args = parser.parse_args()
+    config = load_config(REPO / "config" / "config.yaml")
+    rows = bench_cases(config)
+    if not args.skip_pipeline:
+        rows.append(bench_pipeline())
+    table = pd.DataFrame(rows)
+    atomic_write_csv(Path(args.out), table)
+    print(table.to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,168 @@
+"""Validation rows (results/summary/validation.csv): the paper's findings and the calibration.
+
+Each row: case, quantity, unit, model, reference, lower, upper, source, status, where status is
+``pass`` (lower <= model <= upper), ``fail`` or ``no-data`` (no reference exists; model value
+reported alone). Bands come from the config's ``tolerances`` section (each with its source).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from spine_model.config import peak_label
+from spine_model.parameters import DISC_LEVELS, LEVELS
+
+COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status"]
+UPPER_LEVELS = ["C0-C1", "C1-C2", "C2-C3"]  # paper: "upper levels of the spine (C0-C3)"
+LOWER_LEVELS = ["C5-C6", "C6-C7", "C7-T1"]  # paper: "lower levels (C5-T1)"
+TABLE1_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
+
+
+def status(model: float, lower: float, upper: float) -> str:
+    if model is None or (isinstance(model, float) and math.isnan(model)):
+        return "fail"
+    if lower is None or upper is None or (isinstance(lower, float) and math.isnan(lower)):
+        return "no-data"
+    return "pass" if lower <= model <= upper else "fail"
+
+
+def row(case, quantity, unit, model, reference, band, finding="", source=None) -> dict:
+    lower, upper = (band["lower"], band["upper"]) if band else (float("nan"), float("nan"))
+    text = source if source is not None else band["source"]
+    if finding:
+        text = f"{finding}: {text}"
+    return {"case": case, "quantity": quantity, "unit": unit, "model": float(model),
+            "reference": reference, "lower": lower, "upper": upper, "source": text,
+            "status": status(float(model), lower, upper) if band else "no-data"}
+
+
+def value_at(series: pd.DataFrame, column: str, time_ms: float) -> float:
+    return float(np.interp(time_ms, series["time_ms"], series[column]))
+
+
+def net_rotation(series: pd.DataFrame, levels: list[str]) -> np.ndarray:
+    return series[[f"rotation_{level}_deg" for level in levels]].sum(axis=1).to_numpy()
+
+
+def flexion_to_extension_time(series: pd.DataFrame, levels: list[str], after_ms: float) -> float:
+    """First time after ``after_ms`` at which the net rotation of ``levels`` turns from + to -."""
+    time = series["time_ms"].to_numpy()
+    net = net_rotation(series, levels)
+    for i in range(1, len(time)):
+        if time[i] > after_ms and net[i - 1] > 0 >= net[i]:
+            return float(np.interp(0.0, [net[i], net[i - 1]], [time[i], time[i - 1]]))
+    return float("nan")
+
+
+def whiplash_findings(series: pd.DataFrame, metrics: pd.DataFrame, tolerances: dict, case: str,
+                      pulse_end_ms: float) -> list[dict]:
+    """The paper's testable statements about the 8.5 g response (reference_data/paper_findings F01-F10)."""
+    metric = dict(zip(metrics["metric"], metrics["value"]))
+    rows = [
+        row(case, "minimum head z (vertical) displacement", "mm", metric["min_head_z_mm"], -60.0,
+            tolerances["head_drop_8.5g_mm"], "F01"),
+        row(case, "head x at the end of the pulse", "mm", value_at(series, "head_x_mm", pulse_end_ms), "< 0",
+            tolerances["head_x_at_pulse_end_mm"], "F02"),
+        row(case, "head z at the end of the pulse", "mm", value_at(series, "head_z_mm", pulse_end_ms), "< 0",
+            tolerances["head_z_at_pulse_end_mm"], "F02"),
+        row(case, "net rotation C0-C1..C2-C3 at 60 ms (S-shape, upper flexed)", "deg",
+            float(np.interp(60.0, series["time_ms"], net_rotation(series, UPPER_LEVELS))), "> 0",
+            tolerances["s_shape_upper_flexion_deg"], "F03/F04"),
+        row(case, "net rotation C5-C6..C7-T1 at 60 ms (S-shape, lower extended)", "deg",
+            float(np.interp(60.0, series["time_ms"], net_rotation(series, LOWER_LEVELS))), "< 0",
+            tolerances["s_shape_lower_extension_deg"], "F03/F04"),
+        row(case, "time the upper levels (C0-C3) turn from flexion to extension", "ms",
+            flexion_to_extension_time(series, UPPER_LEVELS, 30.0), "75..100",
+            tolerances["c_shape_transition_ms"], "F05"),
+    ]
+    peak_index = int(np.argmin(series["head_rotation_deg"].to_numpy()))
+    extended = sum(series[f"rotation_{level}_deg"].iloc[peak_index] < 0 for level in LEVELS)
+    rows.append(row(case, "levels in extension at peak head extension (C-shape)", "levels", extended, 8,
+                    tolerances["c_shape_levels_extended"], "F05/F08"))
+    rows.append(row(case, "time of maximum head extension", "ms", metric["time_peak_head_extension_ms"], 130.0,
+                    tolerances["time_peak_head_extension_ms"], "F06"))
+    peak = metric["peak_head_extension_deg"]
+    remaining = abs(series["head_rotation_deg"].iloc[-1]) / peak if peak > 0 else float("nan")
+    rows.append(row(case, "head rotation remaining at the end / peak extension", "-", remaining, "almost 0",
+                    tolerances["head_rebound_fraction"], "F07"))
+    retracted = np.nonzero(series["head_x_mm"].to_numpy() <= -10.0)[0]
+    rotation_at_retraction = series["head_rotation_deg"].iloc[retracted[0]] if len(retracted) else float("nan")
+    rows.append(row(case, "head rotation when head x first reaches -10 mm", "deg", rotation_at_retraction, 0.0,
+                    tolerances["initial_head_rotation_deg"], "F09"))
+    flexed_first = series["rotation_C2-C3_deg"].to_numpy()
+    first_sign = np.sign(flexed_first[np.argmax(np.abs(flexed_first) > 0.1)]) if np.any(np.abs(flexed_first) > 0.1) else 0
+    rows.append(row(case, "sign of the first C2-C3 rotation beyond 0.1 deg (+1 = flexion)", "-", first_sign, 1,
+                    {"lower": 1, "upper": 1, "source": "paper: C2-C3 is initially forced into flexion"}, "F10"))
+    return rows
+
+
+def monotonic_fraction(values: list[float]) -> float:
+    steps = [b > a for a, b in zip(values[:-1], values[1:])]
+    return sum(steps) / len(steps) if steps else float("nan")
+
+
+def pulse_level_findings(metrics_by_peak: dict[float, pd.DataFrame], tolerances: dict) -> list[dict]:
+    """F11: peaks grow with the pulse level (head rotation, head x and z translation, per level)."""
+    peaks = sorted(metrics_by_peak)
+    if len(peaks) < 2:
+        return []
+    case = "whiplash_" + "/".join(peak_label(p) for p in peaks) + "_none"
+    quantities = [("peak_head_extension_deg", 1, "peak head extension"),
+                  ("min_head_x_mm", -1, "peak posterior head translation"),
+                  ("min_head_z_mm", -1, "peak head drop")]
+    quantities += [(f"max_extension_{level}_deg", 1, f"max extension {level}") for level in LEVELS]
+    rows = []
+    for metric, sign, label in quantities:
+        values = [sign * float(metrics_by_peak[p].set_index("metric").loc[metric, "value"]) for p in peaks]
+        rows.append(row(case, f"fraction of pulse steps increasing: {label}", "-", monotonic_fraction(values),
+                        "1", tolerances["monotonic_fraction"], "F11"))
+    return rows
+
+
+def table1_findings(table1: pd.DataFrame, tolerances: dict, case: str) -> list[dict]:
+    """F12 on our model: maximum disc tension non-increasing from C2-C3 to C6-C7."""
+    ours = table1[(table1["muscles"] == "none") & (table1["quantity"] == "max_tension")].set_index("level")
+    values = [ours.loc[level, "model_N"] for level in TABLE1_LEVELS]
+    fraction = sum(b <= a for a, b in zip(values[:-1], values[1:])) / (len(values) - 1)
+    return [row(case, "fraction of level steps C2-C3..C6-C7 with non-increasing max disc tension", "-",
+                fraction, "1", tolerances["tension_trend_fraction"], "F12")]
+
+
+def calibration_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
+    """Rotation at +1 and -1 Nm per level and direction vs Panjabi 2001, plus the RMS error."""
+    band = tolerances["calibration_rom_error_deg"]
+    rows = []
+    for _, error in errors.iterrows():
+        case = f"segment_{error['level'].replace('-', '')}_flexibility"
+        for sign, label in (("pos", "+1 Nm"), ("neg", "-1 Nm")):
+            reference = error[f"reference_rom_{sign}_deg"]
+            rows.append({"case": case, "quantity": f"rotation at {label} ({error['direction']})", "unit": "deg",
+                         "model": error[f"model_rom_{sign}_deg"], "reference": reference,
+                         "lower": reference + band["lower"], "upper": reference + band["upper"],
+                         "source": f"Panjabi et al. 2001 (reference_data/panjabi2001_cervical_flexibility); band: {band['source']}",
+                         "status": status(error[f"model_rom_{sign}_deg"], reference + band["lower"],
+                                          reference + band["upper"])})
+        rows.append({"case": case, "quantity": f"RMS rotation error over the loading points ({error['direction']})",
+                     "unit": "deg", "model": error["rms_error_deg"], "reference": 0.0, "lower": 0.0,
+                     "upper": band["upper"], "source": f"Panjabi et al. 2001; band: {band['source']}",
+                     "status": status(error["rms_error_deg"], 0.0, band["upper"])})
+    return rows
+
+
+def table1(metrics_none: pd.DataFrame, paper: pd.DataFrame) -> pd.DataFrame:
+    """Our maximum disc tension / compression at 8.5 g beside the paper's Table 1 (paper's model)."""
+    metric = dict(zip(metrics_none["metric"], metrics_none["value"]))
+    rows = []
+    for _, ref in paper.iterrows():
+        level, quantity = ref["level"], ref["quantity"]
+        name = "max_disc_tension" if quantity == "max_tension" else "max_disc_compression"
+        model = metric.get(f"{name}_{level}_N", float("nan")) if ref["muscles"] == "none" else float("nan")
+        rows.append({"muscles": ref["muscles"], "quantity": quantity, "level": level,
+                     "model_N": model, "paper_N": ref["force_N"]})
+    return pd.DataFrame(rows)
+
+
+def to_frame(rows: list[dict]) -> pd.DataFrame:
+    return pd.DataFrame(rows, columns=COLUMNS)

@@ -1,0 +1,59 @@
+"""Bench-top whiplash response: the paper's findings as tolerance-band regression tests.
+
+The bands are the config's (config/config.yaml, ``tolerances``), each with its stated source, so
+the tests and the report judge against the same numbers.
+"""
+import numpy as np
+import pandas as pd
+import pytest
+
+from spine_model import validation
+from spine_model.cases import run_whiplash
+from spine_model.config import REPO, load_config
+from spine_model.pulses import triangular_pulse
+from spine_model.simulate import SolverSettings
+
+CONFIG = load_config(REPO / "config" / "config.yaml")
+TOLERANCES = CONFIG["tolerances"]
+REGRESSION = REPO / "tests" / "regression" / "whiplash_8.5g_none_metrics.csv"
+
+
+def findings(whiplash_8g5):
+    series, metrics, _ = whiplash_8g5
+    rows = validation.whiplash_findings(series, metrics, TOLERANCES, "whiplash_8.5g_none", 105.0)
+    return {r["quantity"]: r for r in rows}
+
+
+@pytest.mark.parametrize("quantity", [
+    "minimum head z (vertical) displacement",
+    "head x at the end of the pulse",
+    "head z at the end of the pulse",
+    "net rotation C0-C1..C2-C3 at 60 ms (S-shape, upper flexed)",
+    "net rotation C5-C6..C7-T1 at 60 ms (S-shape, lower extended)",
+    "time the upper levels (C0-C3) turn from flexion to extension",
+    "time of maximum head extension",
+])
+def test_paper_finding_at_8g5(whiplash_8g5, quantity):
+    row = findings(whiplash_8g5)[quantity]
+    assert row["status"] == "pass", (f"{quantity}: model {row['model']:.3g} {row['unit']} outside "
+                                     f"[{row['lower']}, {row['upper']}] ({row['source']})")
+
+
+def test_regression_against_stored_metrics(whiplash_8g5):
+    """Key 8.5 g metrics against the stored values (tests/regression), 2 % or 0.5 unit tolerance."""
+    _, metrics, _ = whiplash_8g5
+    stored = pd.read_csv(REGRESSION).set_index("metric")["value"]
+    current = metrics.set_index("metric")["value"]
+    for name, value in stored.items():
+        assert current[name] == pytest.approx(value, rel=0.02, abs=0.5), name
+
+
+def test_response_grows_with_pulse_level(model):
+    coarse = SolverSettings(end_time=0.2, step_size=2e-4, output_period=1e-3)
+    peaks = {}
+    for peak in (2.5, 4.5, 6.5):
+        _, metrics, _ = run_whiplash(model, triangular_pulse(peak, 105.0), coarse, case=f"{peak}g")
+        peaks[peak] = metrics.set_index("metric")["value"]
+    for name, sign in [("peak_head_extension_deg", 1), ("min_head_x_mm", -1), ("min_head_z_mm", -1)]:
+        values = [sign * peaks[p][name] for p in sorted(peaks)]
+        assert np.all(np.diff(values) > 0), (name, values)

@@ -1,0 +1,26 @@
+"""Snakemake adapter: results/summary/validation.csv from the findings and the calibration."""
+from pathlib import Path
+
+import pandas as pd
+
+from spine_model import validation
+from spine_model.io import atomic_write_csv
+from spine_model.logs import redirect_to_log
+
+with redirect_to_log(snakemake.log[0]):
+    config = snakemake.config
+    tolerances = config["tolerances"]
+    metrics = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.metrics}
+    series = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.timeseries}
+    peaks = {float(name.split("_")[1][:-1]): frame for name, frame in metrics.items()}
+    rows = []
+    if "whiplash_8.5g_none" in series:
+        rows += validation.whiplash_findings(series["whiplash_8.5g_none"], metrics["whiplash_8.5g_none"],
+                                             tolerances, "whiplash_8.5g_none", config["whiplash"]["duration_ms"])
+        rows += validation.table1_findings(pd.read_csv(snakemake.input.table1), tolerances, "whiplash_8.5g_none")
+    rows += validation.pulse_level_findings(peaks, tolerances)
+    rows += validation.calibration_rows(pd.read_csv(snakemake.input.calibration), tolerances)
+    table = validation.to_frame(rows)
+    atomic_write_csv(snakemake.output.validation, table, float_format="%.4g")
+    print(table.to_string())
+    print(table["status"].value_counts().to_string())
