@@ -464,6 +464,40 @@ def derive_moroney1988_segment_loads(shared: Path, out: Path) -> None:
     write_yaml(d / "provenance.yaml", prov)
 
 
+def derive_ivancic2008_capsular_laxity(shared: Path, out: Path) -> None:
+    """Capsular ligament elongation at 5 N per level (control spines), Ivancic et al. 2008 Table 2."""
+    d = out / "ivancic2008_capsular_laxity"
+    text = (shared / LITERATURE).read_text(encoding="utf-8")
+    cells = _literature_row(text, "capsular ligament elongation at 5 N, control spines (mm, SD)")
+    if "Ivancic" not in cells[2]:
+        raise ValueError(f"{LITERATURE}: capsular laxity row not attributed to Ivancic: {cells[2]}")
+    rows = []
+    for m in re.finditer(r"C(\d)/([CT]?)(\d) (\d+(?:\.\d+)?) \((\d+(?:\.\d+)?)\)", cells[1]):
+        upper, lower_prefix, lower, mean, sd = m.groups()
+        level = f"C{upper}-{lower_prefix or 'C'}{lower}"
+        rows.append([level, mean, sd, "Ivancic et al. 2008, Clin Biomech 23:159-165, Table 2 (control spines), "
+                     "read from shared/notes/literature.md"])
+    if len(rows) != 6:
+        raise ValueError(f"{LITERATURE}: expected 6 levels C2/3..C7/T1 in '{cells[1]}', found {len(rows)}")
+    write_csv(d / "elongation_at_5N.csv", ["level", "elongation_mean_mm", "elongation_sd_mm", "source"], rows)
+    prov = {
+        "dataset": "ivancic2008_capsular_laxity",
+        "description": "Capsular ligament elongation needed to reach 5 N (laxity) per level, control "
+                       "(non-whiplash) spines; used to set the capsule slack of the model.",
+        "citation": "Ivancic PC, et al. (2008) Clin Biomech 23:159-165",
+        "citation_note": CITATION_NOTE,
+        "figure_table": "Table 2",
+        "obtained": f"stated in the paper's table, read from shared/notes/literature.md ('{cells[1]}')",
+        "units": {"elongation_mean_mm": "mm", "elongation_sd_mm": "mm"},
+        "sign_convention": "elongation beyond the neutral length, positive",
+        "licence": "facts stated in a published table; shared/notes/literature.md is project notes.",
+        "source_files": [source_entry(shared, LITERATURE)],
+        **derivation("derive_ivancic2008_capsular_laxity"),
+        "files": {"elongation_at_5N.csv": "level,elongation_mean_mm,elongation_sd_mm,source"},
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
 # =============================================================================================
 # Mattucci & Cronin 2015: cervical ligament force-displacement curves
 # =============================================================================================
@@ -1065,6 +1099,7 @@ DATASETS = [
     derive_panjabi2001_cervical_flexibility,
     derive_panjabi2001_abstract,
     derive_moroney1988_segment_loads,
+    derive_ivancic2008_capsular_laxity,
     derive_mattucci2015_ligaments,
     derive_paper_table1,
     derive_paper_findings,

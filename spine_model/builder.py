@@ -11,7 +11,10 @@ Elements
 - C0-C1, C1-C2: no disc; a 6-DOF bushing at the HYOID joint centre with stiff translations and a
   nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.articulation_moment`);
 - ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
-  tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`).
+  tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`);
+- facet joints (left/right) at C2-C3 ... C7-T1: frictionless, compression-only contact normal to
+  the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
+  that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
 
 The fixed body (T1 in whiplash cases, the lower vertebra in segment cases) is the ground. A base
 acceleration a(t) of the fixed body is applied as the d'Alembert load -m a(t) on every free body,
@@ -32,13 +35,16 @@ from spine_model.parameters import BODIES, DISC_LEVELS, ARTICULATION_LEVELS, Res
 # (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
 LIGAMENT_ATTACHMENTS = [
     ("ALL", "body_anterior_inferior", "body_anterior_superior"),
-    ("PLL", "body_posterior_inferior", "body_posterior_superior"),
-    ("LF", "lamina_inferior", "lamina_superior"),
+    ("PLL", "body_posterior_inferior", "posterior_wall_superior"),
+    ("LF", "lamina_middle", "lamina_superior"),
     ("ISL", "spinous_inferior", "spinous_superior"),
     ("SSL", "spinous_tip", "spinous_tip"),
     ("JC_left", "facet_inferior_left", "facet_superior_left"),
     ("JC_right", "facet_inferior_right", "facet_superior_right"),
 ]
+# facet joints: frictionless contact at the midpoint of the facet centres, normal = the lower
+# vertebra's superior facet normal (landmarks facet_superior_normal_<side>)
+FACET_SIDES = ["left", "right"]
 AXES = ["x", "y", "z"]  # rotation axes: x lateral bending (+ = right), y flexion (+), z axial rotation (+ = left)
 
 Vector3Function = Callable[[float], np.ndarray]
@@ -66,7 +72,7 @@ class Ligament:
     lower: str
     upper_point: np.ndarray  # global position at t = 0 [m]
     lower_point: np.ndarray
-    reference_length: float  # [m], unstrained at t = 0
+    reference_length: float  # [m], geometric length at t = 0 plus the level's slack
     stiffness: float  # [N/m] linear region
     toe_elongation: float  # [m]
     damping_time: float  # [s]
@@ -87,22 +93,31 @@ class BuiltModel:
     connector_frames: dict[str, np.ndarray]  # level -> 3x3 joint frame (columns = joint axes, global)
     ligaments: list[Ligament]
     ligament_parameters: dict[int, list]  # object index -> [k, d_toe, tau], read by the user function
+    facets: list  # FacetContact
     articulation_laws: dict[str, dict]
     keep_alive: list = field(default_factory=list)  # user functions must outlive the system
 
 
 def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray, np.ndarray]:
-    """Disc centre (midpoint of the adjacent end-plate centres) and frame (z along their line)."""
+    """Disc centre and frame, defined relative to the upper vertebra (as in the paper).
+
+    z axis: normal (sagittal plane, pointing up) to the upper vertebra's inferior end-plate line
+    (posterior-inferior -> anterior-inferior rim); centre: half the end-plate gap below the
+    upper inferior end-plate centre along z. The upper vertebra's inferior end plate is used
+    because the coarse HYOID meshes truncate the posterior-superior corners (geometry provenance).
+    """
     top = model.landmark(upper, "endplate_inferior_centre")
     bottom = model.landmark(lower, "endplate_superior_centre")
-    axis_z = top - bottom
-    if np.linalg.norm(axis_z) < 1e-4:
-        raise ModelParameterError(f"landmarks.csv: end plates of {upper}-{lower} coincide; disc axis undefined")
-    axis_z = axis_z / np.linalg.norm(axis_z)
-    axis_y = np.array([0.0, 1.0, 0.0]) - axis_z[1] * axis_z
-    axis_y /= np.linalg.norm(axis_y)
+    plate = model.landmark(upper, "body_anterior_inferior") - model.landmark(upper, "body_posterior_inferior")
+    plate[1] = 0.0
+    plate /= np.linalg.norm(plate)
+    axis_z = np.array([-plate[2], 0.0, plate[0]])
+    gap = float((top - bottom) @ axis_z)
+    if gap <= 0.0:
+        raise ModelParameterError(f"landmarks.csv: the end plates of {upper}-{lower} overlap (gap {gap * 1e3:.2f} mm)")
+    axis_y = np.array([0.0, 1.0, 0.0])
     axis_x = np.cross(axis_y, axis_z)
-    return 0.5 * (top + bottom), np.column_stack([axis_x, axis_y, axis_z])
+    return top - 0.5 * gap * axis_z, np.column_stack([axis_x, axis_y, axis_z])
 
 
 def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
@@ -111,6 +126,7 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
     for level in levels:
         upper, lower = level.split("-")
         scale = model.value(f"ligament.{level}.stiffness_scale")
+        slack = model.value(f"ligament.{level}.slack")
         for kind, upper_landmark, lower_landmark in LIGAMENT_ATTACHMENTS:
             law_type = kind.split("_")[0]
             p_upper = model.landmark(upper, upper_landmark)
@@ -121,12 +137,55 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
                                           f"{length * 1e3:.2f} mm; attachments must be >= 0.5 mm apart")
             ligaments.append(Ligament(
                 level=level, kind=kind, law_type=law_type, upper=upper, lower=lower,
-                upper_point=p_upper, lower_point=p_lower, reference_length=length,
+                upper_point=p_upper, lower_point=p_lower, reference_length=length + slack,
                 stiffness=scale * model.value(f"ligament.{law_type}.stiffness"),
                 toe_elongation=model.value(f"ligament.{law_type}.toe_elongation"),
                 damping_time=model.value("ligament.damping_time"),
                 failure_elongation=model.value(f"ligament.{law_type}.failure_elongation")))
     return ligaments
+
+
+@dataclass
+class FacetContact:
+    level: str
+    side: str
+    upper: str
+    lower: str
+    point: np.ndarray  # contact point (global, t = 0) [m]
+    frame: np.ndarray  # 3x3, columns = contact axes (z = facet normal of the lower vertebra)
+    gap: float  # [m] closure before the surfaces touch
+    stiffness: float  # [N/m]
+    toe_closure: float  # [m]
+    damping_time: float  # [s]
+    object_index: int = -1
+
+
+def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
+    contacts = []
+    for level in levels:
+        upper, lower = level.split("-")
+        for side in FACET_SIDES:
+            point = 0.5 * (model.landmark(upper, f"facet_inferior_{side}") + model.landmark(lower, f"facet_superior_{side}"))
+            normal = model.landmark(lower, f"facet_superior_normal_{side}")
+            normal = normal / np.linalg.norm(normal)
+            axis_x = np.cross([0.0, 1.0, 0.0], normal)
+            axis_x /= np.linalg.norm(axis_x)
+            frame = np.column_stack([axis_x, np.cross(normal, axis_x), normal])
+            contacts.append(FacetContact(
+                level=level, side=side, upper=upper, lower=lower, point=point, frame=frame,
+                gap=model.value(f"facet.{level}.gap"), stiffness=model.value("facet.stiffness"),
+                toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
+    return contacts
+
+
+def _facet_user_function(contact: FacetContact):
+    def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     stiffness, damping, rotJ0, rotJ1, offset):
+        normal = laws.facet_contact_force(displacement[2], velocity[2], contact.gap, contact.stiffness,
+                                          contact.toe_closure, contact.damping_time)
+        return [0.0, 0.0, normal, 0.0, 0.0, 0.0]  # frictionless: no tangential force, no moment
+
+    return force_torque
 
 
 def articulation_laws(model: ResolvedModel, level: str) -> dict:
@@ -137,7 +196,7 @@ def articulation_laws(model: ResolvedModel, level: str) -> dict:
 
 
 def _articulation_user_function(law: dict):
-    angles_moments = [law["laws"][axis] for axis in AXES]
+    nodes = [(*law["laws"][axis], laws.articulation_node_slopes(*law["laws"][axis])) for axis in AXES]
     k_translation = law["k_translation"]
     tau = law["damping_time"]
 
@@ -146,13 +205,9 @@ def _articulation_user_function(law: dict):
         out = [0.0] * 6
         for i in range(3):
             out[i] = k_translation * (displacement[i] + tau * velocity[i])
-        for i, (angles, moments) in enumerate(angles_moments):
-            angle = rotation[i]
-            moment = laws.articulation_moment(angle, angles, moments)
-            # tangent stiffness by central difference of the piecewise-linear law (viscous term)
-            slope = (laws.articulation_moment(angle + 1e-4, angles, moments)
-                     - laws.articulation_moment(angle - 1e-4, angles, moments)) / 2e-4
-            out[3 + i] = moment + tau * slope * angularVelocity[i]
+        for i, (angles, moments, slopes) in enumerate(nodes):
+            moment, tangent = laws.articulation_moment(rotation[i], angles, moments, slopes)
+            out[3 + i] = moment + tau * tangent * angularVelocity[i]  # Kelvin-Voigt on the tangent
         return out
 
     return force_torque
@@ -212,6 +267,11 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     def item(name: str) -> int:
         return ground if name == options.fixed_body else body_index[name]
 
+    def local(name: str, point: np.ndarray) -> list:
+        """Marker position in the body frame: free bodies have their origin at the CG, the ground
+        (fixed body) at the global origin."""
+        return list(point if name == options.fixed_body else point - cg[name])
+
     connectors: dict[str, int] = {}
     frames: dict[str, np.ndarray] = {}
     laws_used: dict[str, dict] = {}
@@ -227,7 +287,7 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
             connectors[level] = mbs.CreateRigidBodySpringDamper(
                 name=f"articulation_{level}", itemNumbers=[item(lower), item(upper)],
-                localPosition0=list(centre - cg[lower]), localPosition1=list(centre - cg[upper]),
+                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
                 stiffness=stiffness, damping=np.zeros((6, 6)), rotationMatrixJoint=frame,
                 useGlobalFrame=False, springForceTorqueUserFunction=user_function)
         elif level in DISC_LEVELS:
@@ -239,7 +299,7 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             damping = laws.disc_damping_matrix(stiffness, model.value("disc.damping_time"))
             connectors[level] = mbs.CreateRigidBodySpringDamper(
                 name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
-                localPosition0=list(centre - cg[lower]), localPosition1=list(centre - cg[upper]),
+                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
                 stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
         else:  # pragma: no cover - LEVELS is the union of both
             raise ModelParameterError(f"no element defined for level {level}")
@@ -257,13 +317,23 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         index = mbs.CreateSpringDamper(
             name=f"ligament_{ligament.kind}_{ligament.level}",
             itemNumbers=[item(ligament.lower), item(ligament.upper)],
-            localPosition0=list(ligament.lower_point - cg[ligament.lower]),
-            localPosition1=list(ligament.upper_point - cg[ligament.upper]),
+            localPosition0=local(ligament.lower, ligament.lower_point),
+            localPosition1=local(ligament.upper, ligament.upper_point),
             referenceLength=ligament.reference_length, stiffness=ligament.stiffness, damping=0.0,
             springForceUserFunction=ligament_user_function)
         ligament.object_index = int(index)
         ligament_parameters[int(index)] = [ligament.stiffness, ligament.toe_elongation, ligament.damping_time]
 
+    facets = facet_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []
+    for facet in facets:
+        user_function = _facet_user_function(facet)
+        keep_alive.append(user_function)
+        facet.object_index = int(mbs.CreateRigidBodySpringDamper(
+            name=f"facet_{facet.side}_{facet.level}", itemNumbers=[item(facet.lower), item(facet.upper)],
+            localPosition0=local(facet.lower, facet.point), localPosition1=local(facet.upper, facet.point),
+            stiffness=np.diag([0, 0, facet.stiffness, 0, 0, 0]), damping=np.zeros((6, 6)),
+            rotationMatrixJoint=facet.frame, useGlobalFrame=False, springForceTorqueUserFunction=user_function))
+
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors, frames,
-                      ligaments, ligament_parameters, laws_used, keep_alive)
+                      ligaments, ligament_parameters, facets, laws_used, keep_alive)

@@ -5,7 +5,9 @@
   directly from the data; the neutral-zone points (rotation at zero load after unloading) cannot
   be represented by an elastic law without laxity and are excluded.
 - C2-C3 ... C6-C7: least-squares fit, in three sequential steps, of
-  (1) the disc flexion stiffness and the level's ligament stiffness scale to the six
+  (1) the disc flexion stiffness, the level's ligament slack (elongation before the
+      measured ligament laws engage, same for all ligaments of the level) and the facet gap
+      (closure before the stiff facet contact engages) to the six
       flexion / extension points, (2) the disc lateral-bending stiffness to the six lateral
       bending points, (3) the disc axial-rotation stiffness to the six axial-rotation points.
 - C7-T1 (no Panjabi data): takes the C6-C7 values, stated as such in the source column.
@@ -23,6 +25,7 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from spine_model.cases import DIRECTION_AXIS, flexibility_curve
+from spine_model.simulate import SimulationError
 from spine_model.parameters import (ARTICULATION_LEVELS, DIRECTIONS, Parameter, ResolvedModel,
                                     resolve_model)
 
@@ -32,6 +35,7 @@ CALIBRATED_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
 DISC_PARAMETER = {"flexion_extension": "k_flexion", "lateral_bending": "k_lateral_bending",
                   "axial_rotation": "k_axial_rotation"}
 AXIS_NAME = {0: "x", 1: "y", 2: "z"}
+SLACK_STARTS = [1e-4, 5e-4, 1e-3, 2e-3, 3.5e-3]  # [m] start values of the ligament slack fit
 
 
 def load_reference(path: Path) -> pd.DataFrame:
@@ -80,7 +84,7 @@ def _with_values(model: ResolvedModel, values: dict[str, float]) -> ResolvedMode
 def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_steps: int) -> dict[str, float]:
     """Sequential least-squares fit of one disc level; returns the fitted parameter values."""
     fitted: dict[str, float] = {}
-    steps = [("flexion_extension", [f"disc.{level}.k_flexion", f"ligament.{level}.stiffness_scale"]),
+    steps = [("flexion_extension", [f"disc.{level}.k_flexion", f"ligament.{level}.slack", f"facet.{level}.gap"]),
              ("lateral_bending", [f"disc.{level}.k_lateral_bending"]),
              ("axial_rotation", [f"disc.{level}.k_axial_rotation"])]
     for direction, names in steps:
@@ -88,15 +92,30 @@ def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_st
         moments, measured = data["moment_Nm"].to_numpy(), data["rotation_deg"].to_numpy()
         lower = np.log([model.parameters[n].min for n in names])
         upper = np.log([model.parameters[n].max for n in names])
-        start = np.clip(np.log([model.value(n) for n in names]), lower + 1e-6, upper - 1e-6)
 
         def residual(log_values):
             trial = _with_values(model, {**fitted, **dict(zip(names, np.exp(log_values)))})
-            return model_rotations(trial, level, direction, moments, load_steps) - measured
+            try:
+                return model_rotations(trial, level, direction, moments, load_steps) - measured
+            except SimulationError:
+                # a trial the static solver cannot equilibrate is a bad trial, not a result:
+                # steer the optimiser away from it (the final values are re-checked below)
+                return np.full(len(measured), 1e3)
 
-        solution = least_squares(residual, start, bounds=(lower, upper), x_scale=1.0, diff_step=1e-3,
-                                 xtol=1e-6, ftol=1e-8, max_nfev=60)
+        # the slack makes the problem multimodal (ligaments engaged or not within +/-1 Nm):
+        # start from several slacks and keep the best local optimum
+        starts = [np.log([model.value(n) if not n.endswith(".slack") else slack for n in names])
+                  for slack in SLACK_STARTS] if len(names) > 1 else [np.log([model.value(n) for n in names])]
+        solution = None
+        for start in starts:
+            start = np.clip(start, lower + 1e-6, upper - 1e-6)
+            trial = least_squares(residual, start, bounds=(lower, upper), x_scale=1.0, diff_step=1e-3,
+                                  xtol=1e-6, ftol=1e-8, max_nfev=60)
+            if solution is None or trial.cost < solution.cost:
+                solution = trial
         fitted.update(dict(zip(names, np.exp(solution.x))))
+        # the accepted values must solve cleanly (raises SimulationError otherwise)
+        model_rotations(_with_values(model, fitted), level, direction, moments, load_steps)
     return fitted
 
 
@@ -115,7 +134,7 @@ def calibrate(reference_path: Path, load_steps: int = 12, base_model: ResolvedMo
             rows.append(_parameter_row(model.parameters[name], value,
                                        f"calibrated: fit to Panjabi 2001 {level} ({REFERENCE}); see calibration_errors.csv"))
     for name_template in ["disc.{}.k_flexion", "disc.{}.k_lateral_bending", "disc.{}.k_axial_rotation",
-                          "ligament.{}.stiffness_scale"]:
+                          "ligament.{}.slack", "facet.{}.gap"]:
         source = model.parameters[name_template.format("C6-C7")]
         rows.append(_parameter_row(model.parameters[name_template.format("C7-T1")], source.value,
                                    "no C7-T1 data in Panjabi 2001: value of C6-C7 (calibrated)"))

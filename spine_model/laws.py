@@ -54,6 +54,18 @@ def ligament_force(elongation: float, elongation_rate: float, stiffness: float,
     return max(0.0, elastic + viscous)
 
 
+def facet_contact_force(separation: float, separation_rate: float, gap: float, stiffness: float,
+                        toe_closure: float, damping_time: float) -> float:
+    """Normal force [N] of a frictionless facet contact, signed as a spring force (<= 0 pushes).
+
+    ``separation`` [m] is the relative normal displacement of the two articular surfaces at the
+    contact point (0 in the neutral posture, positive when they open). The surfaces touch once
+    the closure -separation exceeds ``gap``; beyond it the ligament law, mirrored, applies:
+    quadratic toe (cartilage) over ``toe_closure`` then linear with ``stiffness``.
+    """
+    return -ligament_force(-separation - gap, -separation_rate, stiffness, toe_closure, damping_time)
+
+
 def ligament_failure_ratio(elongation: float, failure_elongation: float) -> float:
     """Elongation / failure elongation [-] (0 when slack); >= 1 means the failure elongation is reached."""
     return max(0.0, elongation) / failure_elongation
@@ -91,22 +103,51 @@ def bushing_force(stiffness_matrix: np.ndarray, damping_matrix: np.ndarray,
 # ---------------------------------------------------------------------------------------------
 # Upper cervical articulations (C0-C1, C1-C2): no disc; a nonlinear rotational law per axis.
 # ---------------------------------------------------------------------------------------------
-def articulation_moment(angle: float, angles: np.ndarray, moments: np.ndarray) -> float:
-    """Moment [Nm] of a nonlinear rotational articulation at ``angle`` [rad].
+def articulation_node_slopes(angles: np.ndarray, moments: np.ndarray) -> np.ndarray:
+    """Node slopes [Nm/rad] of the monotone C1 cubic (Fritsch-Carlson) through the law's nodes.
 
-    The law is the piecewise-linear curve through nodes (angles[i], moments[i]) that must be
-    strictly increasing in both and pass through (0, 0); beyond the end nodes it continues with
-    the slope of the last segment (the joint keeps stiffening, it never softens).
+    Interior slopes: harmonic mean of the adjacent secants (0 where a secant is 0), which keeps the
+    cubic monotone; end slopes: the end secants, so the linear continuation is C1.
     """
     angles = np.asarray(angles, dtype=float)
     moments = np.asarray(moments, dtype=float)
+    secants = np.diff(moments) / np.diff(angles)
+    slopes = np.empty_like(angles)
+    slopes[0], slopes[-1] = secants[0], secants[-1]
+    left, right = secants[:-1], secants[1:]
+    h_left, h_right = np.diff(angles)[:-1], np.diff(angles)[1:]
+    w1, w2 = 2 * h_right + h_left, h_right + 2 * h_left
+    with np.errstate(divide="ignore", invalid="ignore"):
+        harmonic = (w1 + w2) / (w1 / left + w2 / right)
+    slopes[1:-1] = np.where(left * right > 0, harmonic, 0.0)
+    return slopes
+
+
+def articulation_moment(angle: float, angles: np.ndarray, moments: np.ndarray,
+                        slopes: np.ndarray | None = None) -> tuple[float, float]:
+    """Moment [Nm] and tangent stiffness [Nm/rad] of a nonlinear rotational articulation.
+
+    The law passes through the nodes (angles[i], moments[i]) (strictly increasing, through the
+    origin) as a monotone C1 cubic (:func:`articulation_node_slopes`); beyond the end nodes it
+    continues linearly with the end secant slope (the joint keeps stiffening, it never softens).
+    C1 continuity keeps Newton iterations on the law well behaved.
+    """
+    angles = np.asarray(angles, dtype=float)
+    moments = np.asarray(moments, dtype=float)
+    if slopes is None:
+        slopes = articulation_node_slopes(angles, moments)
     if angle <= angles[0]:
-        slope = (moments[1] - moments[0]) / (angles[1] - angles[0])
-        return float(moments[0] + slope * (angle - angles[0]))
+        return float(moments[0] + slopes[0] * (angle - angles[0])), float(slopes[0])
     if angle >= angles[-1]:
-        slope = (moments[-1] - moments[-2]) / (angles[-1] - angles[-2])
-        return float(moments[-1] + slope * (angle - angles[-1]))
-    return float(np.interp(angle, angles, moments))
+        return float(moments[-1] + slopes[-1] * (angle - angles[-1])), float(slopes[-1])
+    i = int(np.searchsorted(angles, angle)) - 1
+    h = angles[i + 1] - angles[i]
+    s = (angle - angles[i]) / h
+    h00, h10, h01, h11 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+    moment = h00 * moments[i] + h10 * h * slopes[i] + h01 * moments[i + 1] + h11 * h * slopes[i + 1]
+    d00, d10, d01, d11 = 6 * s**2 - 6 * s, 3 * s**2 - 4 * s + 1, -6 * s**2 + 6 * s, 3 * s**2 - 2 * s
+    stiffness = (d00 * moments[i] + d01 * moments[i + 1]) / h + d10 * slopes[i] + d11 * slopes[i + 1]
+    return float(moment), float(stiffness)
 
 
 def check_articulation_nodes(angles, moments, name: str = "articulation") -> None:

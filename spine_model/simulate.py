@@ -190,28 +190,39 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
 
 
 
-def run_static(built: BuiltModel, load_steps: int, context: str = "static solve") -> dict:
+def run_static(built: BuiltModel, load_steps: int, context: str = "static solve", retries: int = 2) -> dict:
     """Static equilibrium under loads ramped by the load factor (user-function loads see t = factor).
 
-    Returns the load factors and the poses at every load step.
+    Newton can cycle where a ligament engages within a load step (the laws are only C1), so a
+    failed solve is repeated from the unloaded state with 4x more load steps, ``retries`` times;
+    then it raises. Returns the load factors and the poses at every converged load step.
     """
     sensors = _add_body_sensors(built)
     built.mbs.Assemble()
-    ss = exu.SimulationSettings()
-    ss.staticSolver.numberOfLoadSteps = load_steps
-    ss.staticSolver.newton.relativeTolerance = 1e-10
-    ss.staticSolver.newton.absoluteTolerance = 1e-12
-    ss.staticSolver.verboseMode = 0
-    ss.solution.file.write = False
-    ss.displayComputationTime = False
-    ss.displayStatistics = False
-    try:
-        success = built.mbs.SolveStatic(ss)
-    except Exception as error:
-        raise SimulationError(f"{context}: the static solver stopped: {error}") from error
-    if success is False:
-        raise SimulationError(f"{context}: the static solver did not converge")
+    error_text = ""
+    for attempt in range(retries + 1):
+        ss = exu.SimulationSettings()
+        ss.staticSolver.numberOfLoadSteps = load_steps * 4 ** attempt
+        # residuals are forces [N] / moments [Nm]: 1e-8 is far below any load of interest, and above
+        # the round-off floor (~1e-12) that a purely relative goal can fall under after step reduction
+        ss.staticSolver.newton.relativeTolerance = 1e-8
+        ss.staticSolver.newton.absoluteTolerance = 1e-8
+        ss.staticSolver.newton.maxIterations = 50
+        ss.staticSolver.verboseMode = 0
+        ss.solution.file.write = False
+        ss.displayComputationTime = False
+        ss.displayStatistics = False
+        try:
+            if built.mbs.SolveStatic(ss) is not False:
+                break
+            error_text = "did not converge"
+        except Exception as error:  # Exudyn raises SolverError when Newton fails at the minimum step
+            error_text = str(error)
+    else:
+        raise SimulationError(f"{context}: the static solver failed with {load_steps}..{ss.staticSolver.numberOfLoadSteps} "
+                              f"load steps: {error_text}")
     factors, positions, rotations = body_poses(built, sensors)
-    if len(factors) != load_steps + 1 or abs(factors[-1] - 1.0) > 1e-9:
+    # the solver may insert intermediate load steps (step reduction): keep every converged step
+    if abs(factors[-1] - 1.0) > 1e-9:
         raise SimulationError(f"{context}: the static solver stopped at load factor {factors[-1]:.3f}")
     return {"load_factor": factors, "positions": positions, "rotations": rotations}

@@ -69,13 +69,19 @@ def test_articulation_law_interpolates_and_keeps_stiffening():
     angles = np.radians([-20, -19, 0, 6, 7])
     moments = np.array([-1.0, -0.33, 0.0, 0.33, 1.0])
     laws.check_articulation_nodes(angles, moments)
-    assert laws.articulation_moment(0.0, angles, moments) == 0.0
-    assert laws.articulation_moment(np.radians(6), angles, moments) == pytest.approx(0.33)
-    # beyond the last node the last slope continues: 2 deg past 7 deg adds 2 * 0.67 Nm
-    assert laws.articulation_moment(np.radians(9), angles, moments) == pytest.approx(1.0 + 2 * 0.67)
-    assert laws.articulation_moment(np.radians(-21), angles, moments) == pytest.approx(-1.0 - 0.67)
-    values = [laws.articulation_moment(a, angles, moments) for a in np.radians(np.linspace(-25, 10, 100))]
-    assert np.all(np.diff(values) > 0)
+    for a, m in zip(angles, moments):  # passes through every node
+        assert laws.articulation_moment(a, angles, moments)[0] == pytest.approx(m, abs=1e-12)
+    # beyond the last node the last secant slope continues: 2 deg past 7 deg adds 2 * 0.67 Nm
+    assert laws.articulation_moment(np.radians(9), angles, moments)[0] == pytest.approx(1.0 + 2 * 0.67)
+    assert laws.articulation_moment(np.radians(-21), angles, moments)[0] == pytest.approx(-1.0 - 0.67)
+    grid = np.radians(np.linspace(-25, 10, 2000))
+    values = np.array([laws.articulation_moment(a, angles, moments) for a in grid])
+    assert np.all(np.diff(values[:, 0]) > 0)  # monotone: never softens into negative stiffness
+    assert np.all(values[:, 1] >= 0)
+    # the returned stiffness is the derivative, and it is continuous (C1 law)
+    numeric = np.gradient(values[:, 0], grid)
+    assert np.allclose(numeric[1:-1], values[1:-1, 1], rtol=2e-2, atol=0.5)
+    assert np.max(np.abs(np.diff(values[:, 1]))) < 0.05 * np.max(values[:, 1])
 
 
 @pytest.mark.parametrize("angles, moments", [
