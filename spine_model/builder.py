@@ -72,7 +72,7 @@ class Ligament:
     lower: str
     upper_point: np.ndarray  # global position at t = 0 [m]
     lower_point: np.ndarray
-    reference_length: float  # [m], geometric length at t = 0 plus the level's slack
+    reference_length: float  # [m], geometric length at t = 0 plus the level's slack (ALL: all_slack)
     stiffness: float  # [N/m] linear region
     toe_elongation: float  # [m]
     damping_time: float  # [s]
@@ -127,6 +127,7 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
         upper, lower = level.split("-")
         scale = model.value(f"ligament.{level}.stiffness_scale")
         slack = model.value(f"ligament.{level}.slack")
+        anterior_slack = model.value(f"ligament.{level}.all_slack")
         for kind, upper_landmark, lower_landmark in LIGAMENT_ATTACHMENTS:
             law_type = kind.split("_")[0]
             p_upper = model.landmark(upper, upper_landmark)
@@ -137,7 +138,8 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
                                           f"{length * 1e3:.2f} mm; attachments must be >= 0.5 mm apart")
             ligaments.append(Ligament(
                 level=level, kind=kind, law_type=law_type, upper=upper, lower=lower,
-                upper_point=p_upper, lower_point=p_lower, reference_length=length + slack,
+                upper_point=p_upper, lower_point=p_lower,
+                reference_length=length + (anterior_slack if law_type == "ALL" else slack),
                 stiffness=scale * model.value(f"ligament.{law_type}.stiffness"),
                 toe_elongation=model.value(f"ligament.{law_type}.toe_elongation"),
                 damping_time=model.value("ligament.damping_time"),

@@ -84,7 +84,8 @@ def _with_values(model: ResolvedModel, values: dict[str, float]) -> ResolvedMode
 def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_steps: int) -> dict[str, float]:
     """Sequential least-squares fit of one disc level; returns the fitted parameter values."""
     fitted: dict[str, float] = {}
-    steps = [("flexion_extension", [f"disc.{level}.k_flexion", f"ligament.{level}.slack", f"facet.{level}.gap"]),
+    steps = [("flexion_extension", [f"disc.{level}.k_flexion", f"ligament.{level}.slack", f"ligament.{level}.all_slack",
+                                    f"facet.{level}.gap"]),
              ("lateral_bending", [f"disc.{level}.k_lateral_bending"]),
              ("axial_rotation", [f"disc.{level}.k_axial_rotation"])]
     for direction, names in steps:
@@ -104,7 +105,7 @@ def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_st
 
         # the slack makes the problem multimodal (ligaments engaged or not within +/-1 Nm):
         # start from several slacks and keep the best local optimum
-        starts = [np.log([model.value(n) if not n.endswith(".slack") else slack for n in names])
+        starts = [np.log([slack if n.endswith("slack") else model.value(n) for n in names])
                   for slack in SLACK_STARTS] if len(names) > 1 else [np.log([model.value(n) for n in names])]
         solution = None
         for start in starts:
@@ -134,7 +135,7 @@ def calibrate(reference_path: Path, load_steps: int = 12, base_model: ResolvedMo
             rows.append(_parameter_row(model.parameters[name], value,
                                        f"calibrated: fit to Panjabi 2001 {level} ({REFERENCE}); see calibration_errors.csv"))
     for name_template in ["disc.{}.k_flexion", "disc.{}.k_lateral_bending", "disc.{}.k_axial_rotation",
-                          "ligament.{}.slack", "facet.{}.gap"]:
+                          "ligament.{}.slack", "ligament.{}.all_slack", "facet.{}.gap"]:
         source = model.parameters[name_template.format("C6-C7")]
         rows.append(_parameter_row(model.parameters[name_template.format("C7-T1")], source.value,
                                    "no C7-T1 data in Panjabi 2001: value of C6-C7 (calibrated)"))

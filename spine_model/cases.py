@@ -146,8 +146,7 @@ def segment_response(model: ResolvedModel, level: str, load: str, force_N: float
         "translation_z_mm": translation[:, 2],
         "rotation_x_deg": rotation[:, 0], "rotation_y_deg": rotation[:, 1], "rotation_z_deg": rotation[:, 2],
     })
-    check_finite_and_bounded(frame.rename(columns=lambda c: c.replace("rotation_", "rotation_seg_")),
-                             f"segment {level} {load}")
+    check_finite_and_bounded(frame.select_dtypes("number"), f"segment {level} {load}")
     return frame
 
 

@@ -70,6 +70,14 @@ def plot_model_views(model: ResolvedModel):
         c = model.joint_centre(level) * 1e3
         sagittal.plot(c[0], c[2], "D", color="tab:cyan", ms=5, label="articulation" if level == "C0-C1" else None)
         oblique.scatter(c[0], c[1], c[2], color="tab:cyan", marker="D", s=12)
+    from spine_model.builder import facet_definitions
+    for facet in facet_definitions(model, DISC_LEVELS):
+        c, n = facet.point * 1e3, facet.frame[:, 2] * 4.0
+        label = "facet contact (normal)" if (facet.level, facet.side) == (DISC_LEVELS[0], "left") else None
+        sagittal.annotate("", xy=(c[0] + n[0], c[2] + n[2]), xytext=(c[0], c[2]),
+                          arrowprops={"arrowstyle": "->", "color": "tab:olive"})
+        sagittal.plot(c[0], c[2], "o", color="tab:olive", ms=3, label=label)
+        oblique.scatter(c[0], c[1], c[2], color="tab:olive", s=8)
     seen = set()
     for ligament in ligaments:
         a, b = ligament.upper_point * 1e3, ligament.lower_point * 1e3
@@ -82,7 +90,7 @@ def plot_model_views(model: ResolvedModel):
     sagittal.set_xlabel("x anterior [mm]")
     sagittal.set_ylabel("z superior [mm]")
     sagittal.set_title("sagittal view (from the left)")
-    sagittal.legend(fontsize=7, loc="lower left")
+    sagittal.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     oblique.set_xlabel("x [mm]")
     oblique.set_ylabel("y left [mm]")
     oblique.set_zlabel("z [mm]")

@@ -149,3 +149,27 @@ def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
                       "# Upper cervical articulation laws from the Panjabi 2001 loading branches (spine_model.calibration).\n"
                       + nodes.to_csv(index=False, lineterminator="\n"))
     return table
+
+
+SENSITIVITY_METRICS = ["peak_head_extension_deg", "time_peak_head_extension_ms", "min_head_x_mm", "min_head_z_mm"]
+
+
+def write_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
+                      articulation_nodes: Path | None = None) -> pd.DataFrame:
+    """8.5 g case once per config ``sensitivity`` entry (plus the baseline); one row per run."""
+    pulse = triangular_pulse(8.5, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
+    settings = solver_settings(config)
+    rows = []
+    for entry in [{"label": "baseline", "overrides": {}}] + config["sensitivity"]:
+        overrides = {**config.get("model_overrides", {}), **entry["overrides"]}
+        model = resolve_model(overrides, calibrated=calibrated, articulation_nodes=articulation_nodes)
+        _, metrics, _ = run_whiplash(model, pulse, settings, case=f"sensitivity {entry['label']}")
+        values = dict(zip(metrics["metric"], metrics["value"]))
+        levels = [m for m in values if m.startswith("max_extension_")]
+        rows.append({"label": entry["label"],
+                     "overrides": "; ".join(f"{k} = {v:g}" for k, v in entry["overrides"].items()) or "-",
+                     **{m: values[m] for m in SENSITIVITY_METRICS},
+                     "max_level_extension_deg": max(values[m] for m in levels)})
+    table = pd.DataFrame(rows)
+    atomic_write_csv(Path(out), table)
+    return table

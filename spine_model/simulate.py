@@ -74,8 +74,8 @@ def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = settings.output_period
     ss.parallel.numberOfThreads = 1
-    ss.displayComputationTime = False
-    ss.displayStatistics = False
+    ss.show.computationTime = False
+    ss.show.statistics = False
     return ss
 
 
@@ -167,7 +167,10 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
         columns["t1_accel_g"] = np.array([base_acceleration(t)[0] for t in time_s]) / 9.81
     if head_body in positions:
         relative = relative_rotations(rotations, head_body, fixed)
-        columns["head_rotation_deg"] = np.degrees(relative[:, 1])
+        # sagittal head angle from the relative rotation matrix, unwrapped in time: equal to the
+        # rotation vector's y component for planar motion below 180 deg, and still honest beyond it
+        matrices = np.einsum("nji,njk->nik", rotations[fixed], rotations[head_body])
+        columns["head_rotation_deg"] = np.degrees(np.unwrap(np.arctan2(matrices[:, 0, 2], matrices[:, 0, 0])))
         columns["head_lateral_bending_deg"] = np.degrees(relative[:, 0])
         columns["head_axial_rotation_deg"] = np.degrees(relative[:, 2])
         displacement = (positions[head_body] - positions[head_body][0]) * 1e3
@@ -210,8 +213,8 @@ def run_static(built: BuiltModel, load_steps: int, context: str = "static solve"
         ss.staticSolver.newton.maxIterations = 50
         ss.staticSolver.verboseMode = 0
         ss.solution.file.write = False
-        ss.displayComputationTime = False
-        ss.displayStatistics = False
+        ss.show.computationTime = False
+        ss.show.statistics = False
         try:
             if built.mbs.SolveStatic(ss) is not False:
                 break

@@ -64,9 +64,9 @@ def test_segment_moments_rotate_in_their_direction(model):
 def test_diverging_simulation_raises_and_writes_nothing(tmp_path):
     from spine_model.config import validate_config
     from spine_model.pipeline import write_whiplash_case
-    config = validate_config({"whiplash": {"peaks_g": [500.0], "end_time_ms": 150.0},
+    config = validate_config({"whiplash": {"peaks_g": [45.0], "end_time_ms": 150.0},
                               "solver": {"step_size_ms": 0.5}})
-    out = tmp_path / "whiplash_500.0g_none"
+    out = tmp_path / "whiplash_45.0g_none"
     with pytest.raises(SimulationError):
         write_whiplash_case(config, out.name, out)
     assert not out.exists()

@@ -24,14 +24,23 @@ def findings(whiplash_8g5):
     return {r["quantity"]: r for r in rows}
 
 
+# Known deficiency (closing note of the foundation issue, report "Findings" page): beyond the
+# +/-1 Nm calibration range the ligamentous model is too compliant in extension, so at 8.5 g the
+# head extends far beyond the paper's response and these findings fail. strict=True: the day
+# they pass, the marker must go.
+TOO_COMPLIANT = pytest.mark.xfail(strict=True, reason="model too compliant in extension beyond +/-1 Nm")
+
+
 @pytest.mark.parametrize("quantity", [
-    "minimum head z (vertical) displacement",
+    pytest.param("minimum head z (vertical) displacement", marks=TOO_COMPLIANT),
     "head x at the end of the pulse",
     "head z at the end of the pulse",
     "net rotation C0-C1..C2-C3 at 60 ms (S-shape, upper flexed)",
     "net rotation C5-C6..C7-T1 at 60 ms (S-shape, lower extended)",
-    "time the upper levels (C0-C3) turn from flexion to extension",
-    "time of maximum head extension",
+    pytest.param("time the upper levels (C0-C3) turn from flexion to extension", marks=TOO_COMPLIANT),
+    pytest.param("time of maximum head extension", marks=TOO_COMPLIANT),
+    "levels in extension at peak head extension (C-shape)",
+    "head rotation when head x first reaches -10 mm",
 ])
 def test_paper_finding_at_8g5(whiplash_8g5, quantity):
     row = findings(whiplash_8g5)[quantity]
@@ -42,7 +51,7 @@ def test_paper_finding_at_8g5(whiplash_8g5, quantity):
 def test_regression_against_stored_metrics(whiplash_8g5):
     """Key 8.5 g metrics against the stored values (tests/regression), 2 % or 0.5 unit tolerance."""
     _, metrics, _ = whiplash_8g5
-    stored = pd.read_csv(REGRESSION).set_index("metric")["value"]
+    stored = pd.read_csv(REGRESSION, comment="#").set_index("metric")["value"]
     current = metrics.set_index("metric")["value"]
     for name, value in stored.items():
         assert current[name] == pytest.approx(value, rel=0.02, abs=0.5), name

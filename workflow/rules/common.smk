@@ -41,7 +41,7 @@ def all_targets():
     targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
-                "results/tables/table1_disc_forces.csv"]
+                "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
     targets += [f"results/figures/{name}.png" for name in FIGURES]
     if config["report"]["build"]:
         targets.append("report/_build/html/index.html")

@@ -38,3 +38,15 @@ rule validation:
         "logs/validation.log",
     script:
         "../scripts/make_validation.py"
+
+
+rule sensitivity:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+    output:
+        table="results/summary/sensitivity.csv",
+    log:
+        "logs/sensitivity.log",
+    script:
+        "../scripts/run_sensitivity.py"

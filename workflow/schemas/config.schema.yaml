@@ -84,6 +84,17 @@ properties:
     type: object
     default: {}
     additionalProperties: {type: number}
+  sensitivity:
+    description: One-at-a-time sensitivity runs of the 8.5 g case (results/summary/sensitivity.csv); each has a label and model overrides.
+    type: array
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [label, overrides]
+      properties:
+        label: {description: "Row label", type: string, minLength: 1}
+        overrides: {description: "Model parameter overrides by name", type: object, additionalProperties: {type: number}}
   tolerances:
     description: Tolerance bands of the validation checks; each names where its band comes from.
     type: object

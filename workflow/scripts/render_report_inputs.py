@@ -169,6 +169,28 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
         else R.not_available("Disc force table (results/tables/table1_disc_forces.csv)"),
         table1 is not None)
 
+    # sensitivity of the 8.5 g case ------------------------------------------------------------
+    spath = results_dir / "summary" / "sensitivity.csv"
+    sensitivity = read_csv(spath, ["label", "overrides", "peak_head_extension_deg"])
+    put("sensitivity.md",
+        R.markdown_table(sensitivity, float_format="{:.1f}") if sensitivity is not None
+        else R.not_available("Sensitivity runs (results/summary/sensitivity.csv)"), sensitivity is not None)
+
+    # motion segment C3-C4 (Fig 6 loads) ---------------------------------------------------------
+    segment_rows = []
+    for case_dir in sorted((results_dir / "cases").glob("segment_*_*")):
+        if case_dir.name.endswith("_flexibility"):
+            continue
+        df = read_csv(case_dir / "metrics.csv", ["metric", "value"])
+        if df is not None:
+            values = dict(zip(df["metric"], df["value"]))
+            segment_rows.append({"case": case_dir.name, **{k: values.get(k) for k in (
+                "load", "translation_x_mm", "translation_y_mm", "translation_z_mm",
+                "rotation_x_deg", "rotation_y_deg", "rotation_z_deg")}})
+    put("segment_loads.md",
+        R.markdown_table(pd.DataFrame(segment_rows), float_format="{:.3g}") if segment_rows
+        else R.not_available("Motion segment cases (results/cases/segment_*)"), bool(segment_rows))
+
     # metrics per whiplash case --------------------------------------------------------------
     metrics = {}
     for peak in WHIPLASH_PEAKS:

@@ -1,0 +1,50 @@
+"""End-to-end: the Snakemake pipeline on the small test configuration (slow, run in CI)."""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.mark.slow
+def test_pipeline_end_to_end(tmp_path):
+    """snakemake --cores 2 with config/test_config.yaml builds every target from a clean copy."""
+    copy = tmp_path / "repo"
+    shutil.copytree(REPO, copy, ignore=shutil.ignore_patterns(".venv", "results", "logs", ".snakemake", "_build",
+                                                               "_generated", ".git", "__pycache__"))
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/test_config.yaml"],
+                         cwd=copy, env=env, capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    assert (copy / "report/_build/html/index.html").is_file()
+    validation = pd.read_csv(copy / "results/summary/validation.csv")
+    assert set(validation["status"]) <= {"pass", "fail", "no-data"}
+    # one row per calibrated level and direction (rotation at +1 Nm), and the paper's findings
+    calibration = validation[validation["quantity"].str.startswith("rotation at +1 Nm")]
+    assert len(calibration) == 7 * 3
+    assert validation["source"].str.contains("F01").any()
+    # the test configuration (0.2 ms step) agrees with the production step (0.1 ms, stored
+    # regression values) within 3 % on the peak head translations
+    stored = pd.read_csv(REPO / "tests/regression/whiplash_8.5g_none_metrics.csv", comment="#").set_index("metric")
+    metrics = pd.read_csv(copy / "results/cases/whiplash_8.5g_none/metrics.csv").set_index("metric")
+    for name in ["min_head_x_mm", "min_head_z_mm"]:
+        assert metrics.loc[name, "value"] == pytest.approx(stored.loc[name, "value"], rel=0.03), name
+    for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7"]:
+        assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
+        assert (copy / f"results/figures/{figure}.svg").is_file()
+
+
+@pytest.mark.slow
+def test_bad_config_stops_the_pipeline_with_a_message(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("whiplash:\n  duration_ms: -105\n")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "-n", "--configfile", str(bad)],
+                         cwd=REPO, env=env, capture_output=True, text=True)
+    assert run.returncode != 0
+    assert "whiplash.duration_ms" in run.stdout + run.stderr
