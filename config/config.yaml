@@ -25,11 +25,11 @@ model_overrides: {}
 # One-at-a-time sensitivity of the 8.5 g response to the parameters that have no public data
 # (the assumptions of spine_model/data/parameters.csv).
 sensitivity:
-  - {label: "disc shear stiffness x10", overrides: {disc.k_shear_x: 1.0e6, disc.k_shear_y: 1.0e6}}
-  - {label: "facet contact stiffness x10", overrides: {facet.stiffness: 5.0e7}}
-  - {label: "facet contact stiffness x0.1", overrides: {facet.stiffness: 5.0e5}}
+  - {label: "disc shear stiffness x10", overrides: {disc.k_shear_x: 1.0e+6, disc.k_shear_y: 1.0e+6}}
+  - {label: "facet contact stiffness x10", overrides: {facet.stiffness: 5.0e+7}}
+  - {label: "facet contact stiffness x0.1", overrides: {facet.stiffness: 5.0e+5}}
   - {label: "all damping times x4 (20 ms)", overrides: {disc.damping_time: 0.02, ligament.damping_time: 0.02, articulation.damping_time: 0.02, facet.damping_time: 0.02}}
-  - {label: "disc axial stiffness x2", overrides: {disc.k_axial: 1.9016e6}}
+  - {label: "disc axial stiffness x2", overrides: {disc.k_axial: 1.9016e+6}}
 # Tolerance bands of the validation checks (results/summary/validation.csv). Each band says where
 # it comes from. The paper's statements are qualitative or "about"; their bands are engineering
 # choices stated here, not experimental scatter (no public per-level data of the bench-top tests).

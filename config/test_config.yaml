@@ -1,5 +1,6 @@
-# Small, fast configuration for the end-to-end test (tests/test_pipeline.py): coarser time step
-# (0.2 ms, shown to agree with 0.1 ms within the tolerance stated in the test) and fewer load steps.
+# Small, fast configuration for the end-to-end test (tests/test_pipeline.py): 0.2 ms time step
+# (the test checks it agrees with the production 0.1 ms within 3 % on the head translations)
+# and one sensitivity run. Use: snakemake --cores 2 --configfile config/test_config.yaml
 whiplash:
   peaks_g:
   - 2.5
@@ -20,12 +21,17 @@ segment:
   axial_force_N: 73.6
   load_steps: 10
 calibration:
-  load_steps: 6
+  load_steps: 12
 solver:
   step_size_ms: 0.2
   output_period_ms: 0.5
   spectral_radius: 0.8
 model_overrides: {}
+sensitivity:
+- label: disc shear stiffness x10
+  overrides:
+    disc.k_shear_x: 1000000.0
+    disc.k_shear_y: 1000000.0
 tolerances:
   head_drop_8.5g_mm:
     lower: -75.0

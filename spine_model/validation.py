@@ -151,6 +151,25 @@ def calibration_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
     return rows
 
 
+def capsule_laxity_rows(model, laxity: pd.DataFrame, tolerances: dict) -> list[dict]:
+    """Capsule (JC) elongation at 5 N in the model (slack + law) vs Ivancic et al. 2008 Table 2."""
+    from spine_model import laws
+    k, toe = model.value("ligament.JC.stiffness"), model.value("ligament.JC.toe_elongation")
+    law_elongation = float(np.sqrt(2.0 * toe * 5.0 / k)) if 5.0 < k * toe / 2 else 5.0 / k + toe / 2
+    assert abs(laws.ligament_elastic_force(law_elongation, k, toe) - 5.0) < 1e-6
+    rows = []
+    for _, ref in laxity.iterrows():
+        level = ref["level"]
+        model_mm = (model.value(f"ligament.{level}.slack") + law_elongation) * 1e3
+        band = {"lower": 0.0, "upper": ref["elongation_mean_mm"] + 2 * ref["elongation_sd_mm"],
+                "source": "Ivancic et al. 2008 Table 2 (reference_data/ivancic2008_capsular_laxity); band: 0 to "
+                          "mean + 2 SD (engineering choice)"}
+        rows.append(row(f"segment_{level.replace('-', '')}_flexibility",
+                        "capsular ligament elongation at 5 N (calibrated slack + JC law)", "mm", model_mm,
+                        ref["elongation_mean_mm"], band))
+    return rows
+
+
 def table1(metrics_none: pd.DataFrame, paper: pd.DataFrame) -> pd.DataFrame:
     """Our maximum disc tension / compression at 8.5 g beside the paper's Table 1 (paper's model)."""
     metric = dict(zip(metrics_none["metric"], metrics_none["value"]))

@@ -61,13 +61,33 @@ def test_segment_moments_rotate_in_their_direction(model):
         assert sign * response[f"rotation_{axis}_deg"].iloc[-1] > 0.5, load
 
 
-def test_diverging_simulation_raises_and_writes_nothing(tmp_path):
+@pytest.mark.parametrize("spike", [float("nan"), 1e7])
+def test_diverging_simulation_raises_and_writes_nothing(tmp_path, monkeypatch, spike):
+    """A pulse the solver cannot follow (NaN, or a 1e6 g spike) must raise, never write results."""
+    import spine_model.pipeline as pipeline
     from spine_model.config import validate_config
-    from spine_model.pipeline import write_whiplash_case
-    config = validate_config({"whiplash": {"peaks_g": [45.0], "end_time_ms": 150.0},
-                              "solver": {"step_size_ms": 0.5}})
-    out = tmp_path / "whiplash_45.0g_none"
+    bad = Pulse(np.array([0.0, 0.01, 0.011, 0.012]), np.array([0.0, 0.0, spike, 0.0]), "bad")
+    monkeypatch.setattr(pipeline, "pulse_for", lambda config, label: bad)
+    config = validate_config({"whiplash": {"end_time_ms": 150.0}})
+    out = tmp_path / "whiplash_8.5g_none"
     with pytest.raises(SimulationError):
-        write_whiplash_case(config, out.name, out)
+        pipeline.write_whiplash_case(config, out.name, out)
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_measured_pulse_case_runs_from_csv(tmp_path):
+    """A case driven by a CSV pulse named in the config writes the whole results contract."""
+    from spine_model.config import validate_config
+    from spine_model.pipeline import write_whiplash_case
+    pulse = tmp_path / "sled.csv"
+    pulse.write_text("time_ms,accel_g\n0,0\n20,2\n40,0\n")
+    config = validate_config({"whiplash": {"end_time_ms": 105.0},
+                              "measured_pulses": [{"name": "sled", "file": str(pulse)}]})
+    out = tmp_path / "whiplash_sled_none"
+    write_whiplash_case(config, out.name, out)
+    assert sorted(p.name for p in out.iterdir()) == ["metrics.csv", "model.yaml", "poses.csv", "run.csv",
+                                                      "timeseries.csv"]
+    series = pd.read_csv(out / "timeseries.csv")
+    assert np.interp(20.0, series["time_ms"], series["t1_accel_g"]) == pytest.approx(2.0, rel=1e-6)
+    assert series["head_x_mm"].min() < -1.0  # the head lags behind T1

@@ -34,6 +34,12 @@ def test_pipeline_end_to_end(tmp_path):
     metrics = pd.read_csv(copy / "results/cases/whiplash_8.5g_none/metrics.csv").set_index("metric")
     for name in ["min_head_x_mm", "min_head_z_mm"]:
         assert metrics.loc[name, "value"] == pytest.approx(stored.loc[name, "value"], rel=0.03), name
+    # the pipeline's calibration step reproduces the committed calibrated table
+    fresh = pd.read_csv(copy / "results/calibration/calibrated_parameters.csv", comment="#").set_index("name")
+    committed = pd.read_csv(REPO / "spine_model/data/calibrated_parameters.csv", comment="#").set_index("name")
+    assert list(fresh.index) == list(committed.index)
+    for name in committed.index:
+        assert fresh.loc[name, "value"] == pytest.approx(committed.loc[name, "value"], rel=1e-3), name
     for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7"]:
         assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
         assert (copy / f"results/figures/{figure}.svg").is_file()

@@ -32,6 +32,9 @@ rule validation:
         calibration="results/summary/calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
         findings="reference_data/paper_findings/findings.csv",
+        laxity="reference_data/ivancic2008_capsular_laxity/elongation_at_5N.csv",
+        calibrated=CALIBRATED,
+        nodes=NODES,
     output:
         validation="results/summary/validation.csv",
     log:

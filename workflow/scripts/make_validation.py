@@ -6,6 +6,7 @@ import pandas as pd
 from spine_model import validation
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
+from spine_model.parameters import resolve_model
 
 with redirect_to_log(snakemake.log[0]):
     config = snakemake.config
@@ -20,6 +21,9 @@ with redirect_to_log(snakemake.log[0]):
         rows += validation.table1_findings(pd.read_csv(snakemake.input.table1), tolerances, "whiplash_8.5g_none")
     rows += validation.pulse_level_findings(peaks, tolerances)
     rows += validation.calibration_rows(pd.read_csv(snakemake.input.calibration), tolerances)
+    model = resolve_model(config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
+                          articulation_nodes=Path(snakemake.input.nodes))
+    rows += validation.capsule_laxity_rows(model, pd.read_csv(snakemake.input.laxity), tolerances)
     table = validation.to_frame(rows)
     atomic_write_csv(snakemake.output.validation, table, float_format="%.4g")
     print(table.to_string())
