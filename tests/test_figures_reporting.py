@@ -119,7 +119,15 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
     (res / "tables").mkdir()
     pd.DataFrame(t1, columns=["muscles", "quantity", "level", "model_N", "paper_N"]).to_csv(
         res / "tables" / "table1_disc_forces.csv", index=False)
-    (res / "model").mkdir()
+    pd.DataFrame([("baseline", "-", 60.0, 130.0, -150.0, -60.0, 12.0)],
+                 columns=["label", "overrides", "peak_head_extension_deg", "time_peak_head_extension_ms",
+                          "min_head_x_mm", "min_head_z_mm", "max_level_extension_deg"]
+                 ).to_csv(res / "summary" / "sensitivity.csv", index=False)
+    segment = res / "cases" / "segment_C3C4_extension"
+    segment.mkdir(parents=True)
+    pd.DataFrame({"metric": ["translation_x_mm", "rotation_y_deg", "load"], "value": [-0.1, -3.0, -1.8],
+                  "unit": ["mm", "deg", "Nm"]}).to_csv(segment / "metrics.csv", index=False)
+    resolved_dir = res / "cases" / "whiplash_8.5g_none"
     resolved = {  # layout of spine_model.parameters.ResolvedModel.to_dict()
         "overrides": {},
         "parameters": {"disc.C2-C3.k_flexion": {"value": 1.5, "unit": "Nm/rad",
@@ -127,7 +135,7 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
         "articulation_nodes": [{"level": "C0-C1", "axis": "flexion", "angle_rad": 0.01 * i,
                                 "moment_Nm": 0.1 * i} for i in range(15)],
     }
-    (res / "model" / "resolved_model_whiplash_8.5g_none.yaml").write_text(yaml.safe_dump(resolved))
+    (resolved_dir / "model.yaml").write_text(yaml.safe_dump(resolved))
     figs = res / "figures"
     ts = {p: synthetic_timeseries(p) for p in PEAKS}
     met = {p: synthetic_metrics(p) for p in PEAKS}
