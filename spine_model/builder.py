@@ -1,13 +1,14 @@
 """Build an Exudyn multibody system from a :class:`~spine_model.parameters.ResolvedModel`.
 
 Frames: global x anterior, y left, z superior, origin at the centre of the T1 superior end plate
-(upright HYOID posture). Every body's reference frame is parallel to the global frame with its
-origin at the body CG, so initial body rotations are identity and local = global - CG.
+(upright HYOID posture). Every free body's reference frame is parallel to the global frame with
+its origin at the body CG, so initial body rotations are identity and local = global - CG; the
+fixed body is the ground (origin at the global origin).
 
 Elements
 - discs C2-C3 ... C7-T1: 6-DOF linear viscoelastic bushings (Exudyn RigidBodySpringDamper,
-  intrinsic large-rotation formulation) at the midpoint between the adjacent end-plate centres,
-  joint z axis along the line joining them;
+  intrinsic large-rotation formulation) at a fixed offset from the upper vertebra (see
+  :func:`disc_frame`);
 - C0-C1, C1-C2: no disc; a 6-DOF bushing at the HYOID joint centre with stiff translations and a
   nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.articulation_moment`);
 - ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
@@ -60,7 +61,7 @@ class BuildOptions:
     gravity: float = 0.0  # [m/s^2] along -z
     body_forces: dict[str, Vector3Function] = field(default_factory=dict)   # [N] at the CG, global
     body_torques: dict[str, Vector3Function] = field(default_factory=dict)  # [Nm], global
-    ligaments: bool = True
+    ligaments: bool = True  # ligaments and facet contacts (False: discs and articulations only)
 
 
 @dataclass

@@ -6,12 +6,10 @@ caller (the Snakemake scripts), which writes them atomically.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
-from spine_model import G_STANDARD
 from spine_model.builder import BuildOptions, build, disc_frame
 from spine_model.parameters import BODIES, DISC_LEVELS, LEVELS, ResolvedModel
 from spine_model.pulses import Pulse

@@ -8,7 +8,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from spine_model.builder import LIGAMENT_ATTACHMENTS, disc_frame  # noqa: E402
+from spine_model.builder import disc_frame  # noqa: E402
 from spine_model.parameters import BODIES, DISC_LEVELS, ResolvedModel  # noqa: E402
 
 OUTLINE = ["body_anterior_superior", "body_anterior_inferior", "body_posterior_inferior", "body_posterior_superior"]
@@ -34,7 +34,13 @@ def body_outlines(model: ResolvedModel) -> dict[str, list[np.ndarray]]:
             points = _points(model, body, names)
             if points is not None:
                 lines.append(np.vstack([points, points[:1]]) if closed else points)
-        if not lines:  # C0, C1: all their landmarks as a closed polygon ordered by angle around the CG
+        if body == "C0":  # head: circle of its sagittal radius of gyration around the CG (from the inertia)
+            data = model.body(body)
+            radius = float(np.sqrt(data["inertia"][1, 1] / data["mass"]))
+            angle = np.linspace(0.0, 2.0 * np.pi, 73)
+            lines.append(np.column_stack([data["cg"][0] + radius * np.cos(angle), np.zeros_like(angle),
+                                          data["cg"][2] + radius * np.sin(angle)]))
+        if len(lines) <= (1 if body == "C0" else 0):  # C0, C1: landmarks as a closed polygon around the CG
             rows = model.landmarks[model.landmarks["body"] == body]
             points = rows[["x_m", "y_m", "z_m"]].to_numpy(float)
             cg = model.body(body)["cg"]

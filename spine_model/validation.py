@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from spine_model.config import peak_label
-from spine_model.parameters import DISC_LEVELS, LEVELS
+from spine_model.parameters import LEVELS
 
 COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status"]
 UPPER_LEVELS = ["C0-C1", "C1-C2", "C2-C3"]  # paper: "upper levels of the spine (C0-C3)"

@@ -5,8 +5,8 @@ import pytest
 
 from spine_model.builder import BuildOptions, build
 from spine_model.cases import run_whiplash, segment_response
-from spine_model.pulses import Pulse, triangular_pulse
-from spine_model.simulate import SimulationError, SolverSettings, run_dynamic, timeseries
+from spine_model.pulses import Pulse
+from spine_model.simulate import SimulationError, SolverSettings, run_dynamic
 
 SHORT = SolverSettings(end_time=0.05, step_size=2e-4, output_period=1e-3)
 
