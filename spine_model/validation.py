@@ -183,5 +183,19 @@ def table1(metrics_none: pd.DataFrame, paper: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def findings_not_checked(findings: pd.DataFrame, checked: set[str], reason: str) -> list[dict]:
+    """A no-data row for every paper finding not checked in this run, so none is dropped silently."""
+    rows = []
+    for _, finding in findings.iterrows():
+        if finding["finding_id"] in checked:
+            continue
+        rows.append({"case": finding["case"], "quantity": finding["statement"], "unit": "", "model": float("nan"),
+                     "reference": finding["stated_value"] if isinstance(finding["stated_value"], str) else "",
+                     "lower": float("nan"), "upper": float("nan"),
+                     "source": f"{finding['finding_id']}: paper (reference_data/paper_findings); not checked: {reason}",
+                     "status": "no-data"})
+    return rows
+
+
 def to_frame(rows: list[dict]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=COLUMNS)
