@@ -90,12 +90,9 @@ class BuiltModel:
     body_index: dict[str, int]  # free bodies: Exudyn object index; the fixed body is the ground
     ground: int
     cg: dict[str, np.ndarray]
-    connectors: dict[str, int]  # level -> connector object index
-    connector_frames: dict[str, np.ndarray]  # level -> 3x3 joint frame (columns = joint axes, global)
+    connectors: dict[str, int]  # level -> disc / articulation connector object index
     ligaments: list[Ligament]
-    ligament_parameters: dict[int, list]  # object index -> [k, d_toe, tau], read by the user function
     facets: list  # FacetContact
-    articulation_laws: dict[str, dict]
     keep_alive: list = field(default_factory=list)  # user functions must outlive the system
 
 
@@ -276,15 +273,12 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         return list(point if name == options.fixed_body else point - cg[name])
 
     connectors: dict[str, int] = {}
-    frames: dict[str, np.ndarray] = {}
-    laws_used: dict[str, dict] = {}
     levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
     for level in levels:
         upper, lower = level.split("-")
         if level in ARTICULATION_LEVELS:
             centre, frame = model.joint_centre(level), np.eye(3)
             law = articulation_laws(model, level)
-            laws_used[level] = law
             user_function = _articulation_user_function(law)
             keep_alive.append(user_function)
             stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
@@ -306,7 +300,6 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
                 stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
         else:  # pragma: no cover - LEVELS is the union of both
             raise ModelParameterError(f"no element defined for level {level}")
-        frames[level] = frame
 
     ligaments = ligament_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []
     ligament_parameters: dict[int, list] = {}
@@ -338,5 +331,5 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             rotationMatrixJoint=facet.frame, useGlobalFrame=False, springForceTorqueUserFunction=user_function))
 
     mbs.Assemble()
-    return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors, frames,
-                      ligaments, ligament_parameters, facets, laws_used, keep_alive)
+    return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
+                      ligaments, facets, keep_alive)

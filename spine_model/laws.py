@@ -27,6 +27,15 @@ def ligament_elastic_force(elongation: float, stiffness: float, toe_elongation: 
     return stiffness * (elongation - 0.5 * toe_elongation)
 
 
+def ligament_elongation_at_force(force: float, stiffness: float, toe_elongation: float) -> float:
+    """Inverse of :func:`ligament_elastic_force`: the elongation [m] at which the law carries ``force`` [N]."""
+    if force <= 0.0:
+        return 0.0
+    if force < stiffness * toe_elongation / 2.0:
+        return float(np.sqrt(2.0 * toe_elongation * force / stiffness))
+    return force / stiffness + toe_elongation / 2.0
+
+
 def ligament_tangent_stiffness(elongation: float, stiffness: float, toe_elongation: float) -> float:
     """Slope dF/dd [N/m] of :func:`ligament_elastic_force`."""
     if elongation <= 0.0:

@@ -148,13 +148,13 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
             "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
 
 
-def ligament_elongations(built: BuiltModel, positions, rotations) -> dict[str, np.ndarray]:
-    """Elongation [m] beyond the reference length per ligament, key '<kind>_<level>'."""
-    out = {}
+def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]:
+    """(ligament, elongation [m] beyond its reference length over time) for every ligament."""
+    out = []
     for ligament in built.ligaments:
         top = point_trajectory(positions, rotations, built, ligament.upper, ligament.upper_point)
         bottom = point_trajectory(positions, rotations, built, ligament.lower, ligament.lower_point)
-        out[f"{ligament.kind}_{ligament.level}"] = np.linalg.norm(top - bottom, axis=1) - ligament.reference_length
+        out.append((ligament, np.linalg.norm(top - bottom, axis=1) - ligament.reference_length))
     return out
 
 
@@ -185,9 +185,8 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
     for level, force in run["connector_forces"].items():
         if level in DISC_LEVELS:
             columns[f"disc_axial_{level}_N"] = force[:, 2]
-    for key, elongation in ligament_elongations(built, positions, rotations).items():
-        ligament = next(l for l in built.ligaments if f"{l.kind}_{l.level}" == key)
-        columns[f"ligament_ratio_{key}"] = np.array(
+    for ligament, elongation in ligament_elongations(built, positions, rotations):
+        columns[f"ligament_ratio_{ligament.kind}_{ligament.level}"] = np.array(
             [laws.ligament_failure_ratio(e, ligament.failure_elongation) for e in elongation])
     return pd.DataFrame(columns)
 

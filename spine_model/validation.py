@@ -154,9 +154,8 @@ def calibration_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
 def capsule_laxity_rows(model, laxity: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Capsule (JC) elongation at 5 N in the model (slack + law) vs Ivancic et al. 2008 Table 2."""
     from spine_model import laws
-    k, toe = model.value("ligament.JC.stiffness"), model.value("ligament.JC.toe_elongation")
-    law_elongation = float(np.sqrt(2.0 * toe * 5.0 / k)) if 5.0 < k * toe / 2 else 5.0 / k + toe / 2
-    assert abs(laws.ligament_elastic_force(law_elongation, k, toe) - 5.0) < 1e-6
+    law_elongation = laws.ligament_elongation_at_force(5.0, model.value("ligament.JC.stiffness"),
+                                                       model.value("ligament.JC.toe_elongation"))
     rows = []
     for _, ref in laxity.iterrows():
         level = ref["level"]

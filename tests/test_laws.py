@@ -46,6 +46,12 @@ def test_ligament_rate_dependence_increases_force_when_stretching():
     assert laws.ligament_force(2e-3, 0.7, K, TOE, 0.0) == pytest.approx(quasi_static)
 
 
+@pytest.mark.parametrize("force", [0.0, 5.0, K * TOE / 2, 200.0])
+def test_elongation_at_force_inverts_the_law(force):
+    d = laws.ligament_elongation_at_force(force, K, TOE)
+    assert laws.ligament_elastic_force(d, K, TOE) == pytest.approx(force, abs=1e-9)
+
+
 def test_failure_ratio():
     assert laws.ligament_failure_ratio(-1e-3, 4e-3) == 0.0
     assert laws.ligament_failure_ratio(2e-3, 4e-3) == pytest.approx(0.5)
