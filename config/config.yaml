@@ -82,6 +82,10 @@ tolerances:
     lower: 1.0
     upper: 1.0
     source: "paper Table 1 (paper's model): maximum disc tension decreases from C2-C3 to C6-C7"
+  published_peak_factor:
+    lower: 1.0
+    upper: 2.0
+    source: "engineering choice: within a factor of 2 of the Yale bench-top peak (a different set-up: pulses, head, muscle force replication), indicative only"
   calibration_rom_error_deg:
     lower: -1.5
     upper: 1.5

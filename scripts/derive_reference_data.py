@@ -464,6 +464,56 @@ def derive_moroney1988_segment_loads(shared: Path, out: Path) -> None:
     write_yaml(d / "provenance.yaml", prov)
 
 
+def derive_yale_benchtop_peaks(shared: Path, out: Path) -> None:
+    """Published peak loads of the Yale bench-top whiplash model (abstracts listed in literature.md)."""
+    d = out / "yale_benchtop_peaks"
+    text = (shared / LITERATURE).read_text(encoding="utf-8")
+    spec = [  # (row label, quantity, regex on the value cell, unit, location)
+        ("highest axial tension peak", "axial_tension_peak", r"(\d+(?:\.\d+)?) N at the head", "N", "head (upper neck)"),
+        ("axial compression peaks", "axial_compression_peak", r"up to (\d+(?:\.\d+)?) N at C5", "N", "C5"),
+        ("highest posterior shear peak", "posterior_shear_peak", r"(\d+(?:\.\d+)?) N at T1", "N", "T1"),
+        ("peak extension moment, lower cervical spine", "extension_moment_peak", r"(\d+(?:\.\d+)?) Nm at C7",
+         "Nm", "C7-T1"),
+        ("peak facet compression", "facet_compression_peak", r"(\d+(?:\.\d+)?) mm at C4", "mm", "C4-C5"),
+    ]
+    rows = []
+    # the Ivancic 2006 rows say "same": their source is the row that opens that block
+    same_source = _literature_row(text, "T1 accelerations used (later papers)")[2]
+    for label, quantity, pattern, unit, location in spec:
+        cells = _literature_row(text, label)
+        match = re.search(pattern, cells[1])
+        if not match:
+            raise ValueError(f"{LITERATURE}: '{pattern}' not found in row '{label}': '{cells[1]}'")
+        source = cells[2]
+        if source == "same":
+            source = same_source
+        else:
+            same_source = source
+        condition = "T1 peaks 3.5-8 g (highest over the pulses)" if "Ivancic" in source else "5 g T1"
+        rows.append([quantity, match.group(1), unit, location, condition,
+                     f"{source}, read from shared/notes/literature.md"])
+    write_csv(d / "peaks.csv", ["quantity", "value", "unit", "location", "condition", "source"], rows)
+    prov = {
+        "dataset": "yale_benchtop_peaks",
+        "description": "Peak loads and facet compression measured in the Yale bench-top whiplash model "
+                       "(Panjabi group), stated in the abstracts listed in notes/literature.md. The set-up "
+                       "differs from the paper's simulations (other pulses; the source papers' models), so the "
+                       "comparison is indicative only.",
+        "citation": ["Ivancic PC, Panjabi MM, Ito S (2006) Traffic Inj Prev 7(4):389-399",
+                     "Pearson AM, et al. (2004) Spine 29(4):390-397"],
+        "citation_note": CITATION_NOTE,
+        "figure_table": "abstracts",
+        "obtained": "stated in the abstracts, read from shared/notes/literature.md",
+        "units": {"N": "force", "Nm": "moment", "mm": "facet compression"},
+        "sign_convention": "magnitudes of peaks",
+        "licence": "facts stated in published abstracts; shared/notes/literature.md is project notes.",
+        "source_files": [source_entry(shared, LITERATURE)],
+        **derivation("derive_yale_benchtop_peaks"),
+        "files": {"peaks.csv": "quantity,value,unit,location,condition,source"},
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
 def derive_ivancic2008_capsular_laxity(shared: Path, out: Path) -> None:
     """Capsular ligament elongation at 5 N per level (control spines), Ivancic et al. 2008 Table 2."""
     d = out / "ivancic2008_capsular_laxity"
@@ -1100,6 +1150,7 @@ DATASETS = [
     derive_panjabi2001_abstract,
     derive_moroney1988_segment_loads,
     derive_ivancic2008_capsular_laxity,
+    derive_yale_benchtop_peaks,
     derive_mattucci2015_ligaments,
     derive_paper_table1,
     derive_paper_findings,

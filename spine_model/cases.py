@@ -83,6 +83,16 @@ def whiplash_metrics(series: pd.DataFrame) -> pd.DataFrame:
         force = series[f"disc_axial_{level}_N"].to_numpy()
         add(f"max_disc_tension_{level}_N", max(0.0, force.max()), "N")
         add(f"max_disc_compression_{level}_N", max(0.0, -force.min()), "N")
+    for level in DISC_LEVELS:
+        shear = series[f"disc_shear_x_{level}_N"].to_numpy()
+        add(f"max_disc_anterior_shear_{level}_N", max(0.0, shear.max()), "N")
+        add(f"max_disc_posterior_shear_{level}_N", max(0.0, -shear.min()), "N")
+        closures = series.filter(regex=f"^facet_closure_.*_{level}_mm$").to_numpy()
+        add(f"max_facet_closure_{level}_mm", max(0.0, closures.max()), "mm")
+    for level in ("C0-C1", "C1-C2"):
+        force = series[f"articulation_axial_{level}_N"].to_numpy()
+        add(f"max_articulation_tension_{level}_N", max(0.0, force.max()), "N")
+        add(f"max_articulation_compression_{level}_N", max(0.0, -force.min()), "N")
     ratios = [c for c in series.columns if c.startswith("ligament_ratio_")]
     if ratios:
         add("max_ligament_failure_ratio", series[ratios].to_numpy().max(), "-")

@@ -158,6 +158,19 @@ def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]
     return out
 
 
+def facet_closures(built: BuiltModel, positions, rotations) -> list[tuple]:
+    """(facet, closure [m] over time): approach of the two articular surfaces along the lower
+    vertebra's facet normal at the contact point (positive = closing; the contact engages once
+    the closure exceeds the facet gap)."""
+    out = []
+    for facet in built.facets:
+        top = point_trajectory(positions, rotations, built, facet.upper, facet.point)
+        bottom = point_trajectory(positions, rotations, built, facet.lower, facet.point)
+        normal = np.einsum("nij,j->ni", rotations[facet.lower], facet.frame[:, 2])
+        out.append((facet, -np.einsum("ni,ni->n", top - bottom, normal)))
+    return out
+
+
 def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: str = "C0") -> pd.DataFrame:
     """The results-contract time series (see report/contract.md) from a dynamic run."""
     time_s, positions, rotations = run["time_s"], run["positions"], run["rotations"]
@@ -185,6 +198,11 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
     for level, force in run["connector_forces"].items():
         if level in DISC_LEVELS:
             columns[f"disc_axial_{level}_N"] = force[:, 2]
+            columns[f"disc_shear_x_{level}_N"] = force[:, 0]
+        else:  # articulations: joint frame = global axes at t = 0
+            columns[f"articulation_axial_{level}_N"] = force[:, 2]
+    for facet, closure in facet_closures(built, positions, rotations):
+        columns[f"facet_closure_{facet.side}_{facet.level}_mm"] = closure * 1e3
     for ligament, elongation in ligament_elongations(built, positions, rotations):
         columns[f"ligament_ratio_{ligament.kind}_{ligament.level}"] = np.array(
             [laws.ligament_failure_ratio(e, ligament.failure_elongation) for e in elongation])

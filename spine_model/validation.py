@@ -169,6 +169,44 @@ def capsule_laxity_rows(model, laxity: pd.DataFrame, tolerances: dict) -> list[d
     return rows
 
 
+def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.DataFrame, model,
+                        tolerances: dict) -> list[dict]:
+    """Model peaks beside the Yale bench-top peak loads (different set-up: indicative only).
+
+    Ivancic 2006 values (highest over T1 3.5-8 g) are compared with the 8.5 g case; Pearson 2004
+    (5 g) with the case nearest to 5 g. The extension moment is not an output yet (no-data row).
+    """
+    band_factor = tolerances["published_peak_factor"]
+    reference = peaks.set_index("quantity")
+    by_peak = {p: dict(zip(m["metric"], m["value"])) for p, m in metrics_by_peak.items()}
+    if 8.5 not in by_peak:
+        return []
+    high = by_peak[8.5]
+    nearest_5g = min(by_peak, key=lambda p: abs(p - 5.0))
+    gap_c4c5 = model.value("facet.C4-C5.gap") * 1e3
+    comparisons = [
+        ("axial_tension_peak", "max upper neck (C0-C1) axial tension", high["max_articulation_tension_C0-C1_N"], 8.5),
+        ("axial_compression_peak", "max disc compression at C5 (max of C4-C5, C5-C6)",
+         max(high["max_disc_compression_C4-C5_N"], high["max_disc_compression_C5-C6_N"]), 8.5),
+        ("posterior_shear_peak", "max posterior shear, C7-T1 disc", high["max_disc_posterior_shear_C7-T1_N"], 8.5),
+        ("facet_compression_peak", "max facet penetration beyond the gap, C4-C5",
+         max(0.0, by_peak[nearest_5g]["max_facet_closure_C4-C5_mm"] - gap_c4c5), nearest_5g),
+    ]
+    rows = []
+    for quantity, label, value, pulse in comparisons:
+        ref = reference.loc[quantity]
+        band = {"lower": float(ref["value"]) / band_factor["upper"], "upper": float(ref["value"]) * band_factor["upper"],
+                "source": f"{ref['source']} ({ref['condition']}); band: {band_factor['source']}"}
+        rows.append(row(f"whiplash_{peak_label(pulse)}_none", label, ref["unit"], value, float(ref["value"]), band,
+                        "published peak"))
+    ref = reference.loc["extension_moment_peak"]
+    rows.append({"case": "whiplash_8.5g_none", "quantity": "max extension moment at C7-T1", "unit": "Nm",
+                 "model": float("nan"), "reference": float(ref["value"]), "lower": float("nan"),
+                 "upper": float("nan"), "source": f"published peak: {ref['source']}; intersegmental moments are "
+                 "not an output yet", "status": "no-data"})
+    return rows
+
+
 def table1(metrics_none: pd.DataFrame, paper: pd.DataFrame) -> pd.DataFrame:
     """Our maximum disc tension / compression at 8.5 g beside the paper's Table 1 (paper's model)."""
     metric = dict(zip(metrics_none["metric"], metrics_none["value"]))

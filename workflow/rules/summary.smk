@@ -33,6 +33,7 @@ rule validation:
         table1="results/tables/table1_disc_forces.csv",
         findings="reference_data/paper_findings/findings.csv",
         laxity="reference_data/ivancic2008_capsular_laxity/elongation_at_5N.csv",
+        peaks="reference_data/yale_benchtop_peaks/peaks.csv",
         calibrated=CALIBRATED,
         nodes=NODES,
     output:

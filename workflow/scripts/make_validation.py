@@ -24,6 +24,7 @@ with redirect_to_log(snakemake.log[0]):
     model = resolve_model(config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
                           articulation_nodes=Path(snakemake.input.nodes))
     rows += validation.capsule_laxity_rows(model, pd.read_csv(snakemake.input.laxity), tolerances)
+    rows += validation.published_peak_rows(peaks, pd.read_csv(snakemake.input.peaks), model, tolerances)
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
                                             "needs the muscle states (not implemented yet)")
