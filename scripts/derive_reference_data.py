@@ -1145,6 +1145,341 @@ def derive_paper_findings(shared: Path, out: Path) -> None:
 
 
 # =============================================================================================
+# NBDL 15 g frontal volunteers (Ewing & Thomas 1972), head and T1 kinematics
+# =============================================================================================
+def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
+    """NBDL 15 g frontal sled volunteers (paper Fig 4): per-subject head and T1 curves + mean +-1 SD.
+
+    Reads the ARCGen csv conversions (one file per channel, 7 subjects; one point-wise mean / +-1 SD
+    file per channel), checks the common time base, recomputes the mean and SD from the subjects,
+    records every run of exact zeros (the ARCGen script replaced NaN by 0), checks the frames of
+    the accelerations against the displacements, and writes one wide table per body.
+    """
+    from scipy.signal import savgol_filter
+
+    d = out / "nbdl15g_frontal"
+    src_dir = "reference_sources/arcgen_nbdl15g_matlab/csv"
+    subjects = ["PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"]
+    stats = ["mean", "mean_minus_1SD", "mean_plus_1SD"]
+    # (body, source channel, output column, quantity, unit)
+    channels = [
+        ("head", "XAccel", "x_accel_g", "linear acceleration, x", "g"),
+        ("head", "ZAccel", "z_accel_g", "linear acceleration, z", "g"),
+        ("head", "YrotAccel", "y_rot_accel_rad_per_s2", "angular acceleration about y", "rad/s^2"),
+        ("head", "XDisp", "x_disp_mm", "displacement, x", "mm"),
+        ("head", "ZDisp", "z_disp_mm", "displacement, z", "mm"),
+        ("head", "YrotDisp", "y_rot_deg", "rotation about y", "deg"),
+        ("t1", "XAccel", "x_accel_g", "linear acceleration, x", "g"),
+        ("t1", "ZAccel", "z_accel_g", "linear acceleration, z", "g"),
+        ("t1", "XDisp", "x_disp_mm", "displacement, x", "mm"),
+        ("t1", "ZDisp", "z_disp_mm", "displacement, z", "mm"),
+        ("t1", "YrotDisp", "y_rot_deg", "rotation about y", "deg"),
+    ]
+    n_samples, dt_ms = 599, 0.5
+    t_ref = np.arange(n_samples) * dt_ms
+
+    def g6(x: float) -> str:  # 6 significant digits, never '-0'
+        s = f"{float(x):.6g}"
+        return "0" if float(s) == 0.0 else s
+
+    def read(rel: str, expect: list[str]) -> np.ndarray:
+        with open(shared / rel, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))
+        if rows[0] != ["time_ms"] + expect:
+            raise ValueError(f"{rel}: header {rows[0]} != {['time_ms'] + expect}")
+        a = np.array([[float(v) for v in r] for r in rows[1:]])
+        if a.shape != (n_samples, len(expect) + 1) or not np.allclose(a[:, 0], t_ref, atol=1e-9):
+            raise ValueError(f"{rel}: expected {n_samples} rows on t = 0..299 ms, dt = 0.5 ms")
+        if not np.isfinite(a).all():
+            raise ValueError(f"{rel}: non-finite values")
+        return a[:, 1:]
+
+    data, avg, sources = {}, {}, []
+    for body, chan, *_ in channels:
+        stem = f"{src_dir}/NBDL15g_{'Head' if body == 'head' else 'T1'}_{chan}"
+        data[body, chan] = read(stem + ".csv", subjects)
+        avg[body, chan] = read(stem + "_PointWiseAvg.csv",
+                               ["pointwise_mean", "mean_minus_1SD", "mean_plus_1SD"])
+        sources += [stem + ".csv", stem + "_PointWiseAvg.csv"]
+
+    # ---- point-wise statistics: recompute from the 7 subjects ---------------------------------
+    stat_check = {}
+    for key in data:
+        v, a = data[key], avg[key]
+        mean, sd = v.mean(axis=1), v.std(axis=1, ddof=1)
+        sd0 = v.std(axis=1)
+        err1 = max(np.abs(a[:, 0] - sd - a[:, 1]).max(), np.abs(a[:, 0] + sd - a[:, 2]).max())
+        err0 = max(np.abs(a[:, 0] - sd0 - a[:, 1]).max(), np.abs(a[:, 0] + sd0 - a[:, 2]).max())
+        stat_check[f"{key[0]} {key[1]}"] = {
+            "max_abs_diff_mean": f"{np.abs(mean - a[:, 0]).max():.1e}",
+            "max_abs_diff_sd_ddof1": f"{err1:.1e}",
+            "max_abs_diff_sd_ddof0": f"{err0:.1e}",
+            "channel_peak_abs": f"{np.abs(v).max():.4g}"}
+        if np.abs(mean - a[:, 0]).max() > 1e-6 * max(1.0, np.abs(v).max()):
+            raise ValueError(f"{key}: source mean is not the mean of the 7 subjects")
+
+    # ---- exact zeros (the ARCGen script replaced NaN by 0) -------------------------------------
+    zero_rows, zero_summary = [], {}
+    for body, chan, col, _, unit in channels:
+        v = data[body, chan]
+        for j, subj in enumerate(subjects):
+            x = v[:, j]
+            peak = float(np.abs(x).max())
+            steps = np.abs(np.diff(x))
+            quantum = float(steps[steps > 1e-6 * peak].min())  # digitising step (film: 0.0155 mm)
+            # some curves carry their own zero level as +-3e-13 (offset arithmetic): an exact 0
+            # inside such a curve did not come from the same arithmetic
+            own_zero = bool(((x != 0) & (np.abs(x) < 1e-9 * peak)).any())
+            z = np.concatenate([[False], x == 0.0, [False]])
+            starts = np.flatnonzero(~z[:-1] & z[1:])
+            ends = np.flatnonzero(z[:-1] & ~z[1:])  # exclusive
+            for i0, i1 in zip(starts, ends):
+                before = float(x[i0 - 1]) if i0 > 0 else None
+                after = float(x[i1]) if i1 < n_samples else None
+                if i0 == 0 and i1 == n_samples:
+                    raise ValueError(f"{body} {chan} {subj}: all zero")
+                if i0 == 0:
+                    kind = "leading"
+                    if abs(after) <= 3.01 * quantum:
+                        assess, why = "consistent", ("at rest before motion onset; the curve leaves 0 "
+                                                     "by at most 3 digitising steps")
+                    elif abs(after) <= 0.02 * peak:
+                        assess, why = "harmless", (
+                            "t = 0 reference or at rest before onset; the next sample is within 2 % "
+                            "of the peak, so a forced 0 or a replaced NaN cannot be told apart from "
+                            "a true 0 and does not matter")
+                    else:
+                        assess, why = "suspect", "the curve jumps from 0 to more than 2 % of its peak"
+                elif i1 == n_samples:
+                    kind, assess, why = "trailing", "suspect", ("zeros to the end of the record: a NaN "
+                                                                "replaced by 0 (artificial)")
+                else:
+                    kind = "embedded"
+                    near = max(abs(before), abs(after)) <= 3.01 * quantum
+                    straddle = before * after < 0 and abs(before + after) / 2 <= abs(after - before)
+                    if own_zero:
+                        assess = "harmless" if near else "suspect"
+                        why = ("exact 0 in a curve whose own zero level is +-3e-13: probably a NaN "
+                               "replaced by 0; " + ("the neighbours are within 3 digitising steps "
+                                                    "of 0, so the error is at most that" if near
+                                                    else "the neighbours are not near 0"))
+                    elif near or straddle:
+                        assess, why = "consistent", ("the quantised curve touches or crosses 0 here")
+                    else:
+                        assess, why = "suspect", "the curve jumps to 0 and back: probably a replaced NaN"
+                key = f"{kind} {assess}"
+                zero_summary[key] = zero_summary.get(key, 0) + 1
+                zero_rows.append([body, col, subj, kind, f"{t_ref[i0]:g}", f"{t_ref[i1 - 1]:g}",
+                                  str(i1 - i0), "" if before is None else g6(before),
+                                  "" if after is None else g6(after), g6(quantum), assess, why])
+    zero_summary = {k: zero_summary[k] for k in sorted(zero_summary)}
+    not_consistent = [f"{r[0]} {r[1]} {r[2]} {r[4]}-{r[5]} ms ({r[10]})" for r in zero_rows
+                      if r[10] != "consistent" and r[3] != "leading"]
+    longest_lead = {}
+    for r in zero_rows:
+        if r[3] == "leading":
+            longest_lead[f"{r[0]} {r[1]}"] = max(longest_lead.get(f"{r[0]} {r[1]}", 0.0), float(r[5]))
+    longest_lead_text = ", ".join(f"{k} {v:g} ms" for k, v in longest_lead.items() if v > 0)
+    n_suspect = sum(r[10] == "suspect" for r in zero_rows)
+
+    # ---- frames: accelerations vs second derivatives of the displacements ---------------------
+    def dd_g(x_mm: np.ndarray) -> np.ndarray:
+        return savgol_filter(x_mm, 41, 3, deriv=2, delta=dt_ms * 1e-3, axis=0) * 1e-3 / 9.80665
+
+    def smooth(a: np.ndarray) -> np.ndarray:
+        return savgol_filter(a, 41, 3, axis=0)
+
+    win = (t_ref >= 30) & (t_ref <= 200)
+    sled = np.median(smooth(data["t1", "XAccel"]) - dd_g(data["t1", "XDisp"]), axis=1)
+    plateau = (t_ref >= 115) & (t_ref <= 155)
+    spread = float(np.sqrt(np.mean(((smooth(data["t1", "XAccel"]) - dd_g(data["t1", "XDisp"]))
+                                    - sled[:, None])[win] ** 2)))
+    frame_check = {}
+    for body in ["head", "t1"]:
+        r = np.radians(data[body, "YrotDisp"])
+        ax, az = smooth(data[body, "XAccel"]), smooth(data[body, "ZAccel"])
+        ddx, ddz = dd_g(data[body, "XDisp"]), dd_g(data[body, "ZDisp"])
+        res = {}
+        for name, (gx, gz) in {
+                "as_given (sled axes)": (ax, az),
+                "rotated by +y_rot (head/T1 anatomical axes)": (ax * np.cos(r) + az * np.sin(r),
+                                                               -ax * np.sin(r) + az * np.cos(r)),
+                "rotated by -y_rot": (ax * np.cos(r) - az * np.sin(r), ax * np.sin(r) + az * np.cos(r))
+        }.items():
+            ex, ez = (gx - ddx - sled[:, None])[win], (gz - ddz)[win]
+            res[name] = f"x {np.sqrt(np.mean(ex ** 2)):.2f} g, z {np.sqrt(np.mean(ez ** 2)):.2f} g"
+        frame_check[body] = res
+
+    # ---- units of the head angular acceleration: integrate twice, compare with the rotation ---
+    from scipy.integrate import cumulative_trapezoid
+    alpha = data["head", "YrotAccel"]
+    omega = cumulative_trapezoid(alpha, dx=dt_ms * 1e-3, axis=0, initial=0.0)
+    angle_deg = np.degrees(cumulative_trapezoid(omega, dx=dt_ms * 1e-3, axis=0, initial=0.0))
+    early = t_ref <= 150
+    alpha_err = np.abs(angle_deg - data["head", "YrotDisp"])[early].max(axis=0)
+
+    def rng(body: str, chan: str, which: str, lo_t: float = 0.0, hi_t: float = 299.0) -> str:
+        m = (t_ref >= lo_t) & (t_ref <= hi_t)
+        x = data[body, chan][m]
+        e = x.max(axis=0) if which == "max" else x.min(axis=0)
+        a, b = sorted([e.min(), e.max()], key=abs)
+        return f"{a:+.0f}..{b:+.0f}"
+
+    def t_rng(body: str, chan: str) -> str:
+        tt = t_ref[data[body, chan].argmax(axis=0)]
+        return f"{tt.min():g}-{tt.max():g} ms"
+
+    # ---- tables ---------------------------------------------------------------------------------
+    files = {}
+    for body in ["head", "t1"]:
+        chans = [c for c in channels if c[0] == body]
+        header = ["subject", "time_ms"] + [c[2] for c in chans]
+        rows = []
+        for k, subj in enumerate(subjects + stats):
+            for i in range(n_samples):
+                vals = [(data[body, c[1]][i, k] if k < 7 else avg[body, c[1]][i, k - 7]) for c in chans]
+                rows.append([subj, f"{t_ref[i]:g}"] + [g6(x) for x in vals])
+        write_csv(d / f"{body}.csv", header, rows)
+        files[f"{body}.csv"] = (
+            f"{','.join(header)}; one row per subject and sample: 7 subjects (NBDL test ids) "
+            "then mean, mean_minus_1SD, mean_plus_1SD (the source's point-wise statistics), "
+            "599 samples each, t = 0..299 ms, dt = 0.5 ms; values rounded to 6 significant digits.")
+    peak_rows = []
+    for body, chan, col, _, unit in channels:
+        for k, subj in enumerate(subjects + ["mean"]):
+            x = data[body, chan][:, k] if k < 7 else avg[body, chan][:, 0]
+            peak_rows.append([body, col, unit, subj, g6(x.min()), f"{t_ref[x.argmin()]:g}",
+                              g6(x.max()), f"{t_ref[x.argmax()]:g}"])
+    write_csv(d / "peaks.csv", ["body", "channel", "unit", "subject", "min", "t_min_ms", "max",
+                                "t_max_ms"], peak_rows)
+    files["peaks.csv"] = ("body,channel,unit,subject,min,t_min_ms,max,t_max_ms: extremes of each "
+                          "subject's curve and of the point-wise mean over 0..299 ms (first "
+                          "occurrence), from the source values.")
+    write_csv(d / "zero_flags.csv",
+              ["body", "channel", "subject", "kind", "t_start_ms", "t_end_ms", "n_samples",
+               "value_before", "value_after", "quantum", "assessment", "reason"], zero_rows)
+    files["zero_flags.csv"] = (
+        "every run of exact zeros in a subject curve: kind leading (starts at t = 0) / embedded / "
+        "trailing (reaches 299 ms); value_before / value_after = the neighbouring non-zero samples; "
+        "quantum = the smallest non-zero step of that curve (the digitising resolution, "
+        "0.0155 mm for the film displacements); assessment consistent / suspect.")
+
+    prov = {
+        "dataset": "nbdl15g_frontal",
+        "description": "NBDL 15 g frontal (-Gx) sled tests of 7 volunteers: head and T1 linear "
+                       "accelerations, displacements and rotations, head angular acceleration, per "
+                       "subject and the point-wise mean +-1 SD (the seed paper's Fig 4 comparison).",
+        "citation": [
+            "Ewing CL, Thomas DJ (1972) Human Head and Neck Response to Impact Acceleration. NAMRL "
+            "Monograph 21, Naval Aerospace Medical Research Laboratory, Pensacola.",
+            "Data via the NHTSA Biomechanics Test Database, as packaged in ARCGen (test case "
+            "'NBDL 15g Frontal'): Hartlen DC, Cronin DS (2022) Arc-length re-parametrization and "
+            "signal registration to determine a characteristic average and statistical response "
+            "corridors of biomechanical data. Front Bioeng Biotechnol."],
+        "citation_note": "As given in shared/" + ARCGEN_README + ".",
+        "figure_table": "seed paper Fig 4 (NBDL 15 g frontal volunteer corridors); ARCGen test case "
+                        "'NBDL 15g Frontal', 11 channels.",
+        "obtained": "measured (NBDL volunteer tests); ARCGen .mat files (IMMC-UWaterloo/ARCGen commit "
+                    "3c1aa17) converted to csv in shared/ with scipy.io.loadmat (10 significant "
+                    "digits); here reformatted into one wide table per body, rounded to 6 "
+                    "significant digits, no resampling, no filtering.",
+        "units": {
+            "time_ms": "ms (0..299, dt 0.5 ms, one common time base for all subjects, checked)",
+            "x_accel_g, z_accel_g": (
+                "g (plot labels of the ARCGen scripts). Plausible: T1 x_accel minus the second "
+                f"derivative of T1 x_disp gives a sled pulse of {np.median(sled[plateau]):.1f} g "
+                "(median over 115-155 ms) for the nominal 15 g test."),
+            "y_rot_accel_rad_per_s2": (
+                "rad/s^2. The ARCGen-Python label says rad/s^2, the MATLAB script deg/s^2. "
+                "Decided by the data: integrating y_rot_accel twice as rad/s^2 (trapezoid, from "
+                "rest at t = 0) reproduces the measured head y_rot (deg) within "
+                f"{alpha_err.max():.1f} deg over 0-150 ms in every subject (per subject: "
+                + ", ".join(f"{e:.1f}" for e in alpha_err) + " deg); as deg/s^2 it would give "
+                f"{np.abs(angle_deg[early]).max() / np.degrees(1):.1f} deg instead of "
+                f"{np.abs(data['head', 'YrotDisp'][early]).max():.0f} deg. Peaks "
+                + rng("head", "YrotAccel", "max") + " / " + rng("head", "YrotAccel", "min")
+                + " rad/s^2."),
+            "x_disp_mm, z_disp_mm": "mm (film analysis; quantised in steps of 0.0155 mm)",
+            "y_rot_deg": "deg"},
+        "sign_convention": {
+            "axes": "right-handed: x anterior, y left, z superior (NBDL anatomical convention; "
+                    "the same as spine_model's frame). Inferred from the data, not stated in the "
+                    "source.",
+            "rotation": "+y rotation = flexion (chin toward chest).",
+            "verified_with_data": (
+                "in all 7 subjects (ranges over the subjects of each subject's extreme) the head "
+                f"moves forward (x_disp max {rng('head', 'XDisp', 'max')} mm) and down (z_disp min "
+                f"{rng('head', 'ZDisp', 'min')} mm), flexes (y_rot max {rng('head', 'YrotDisp', 'max')}"
+                f" deg at {t_rng('head', 'YrotDisp')}); the T1 moves forward (x_disp max "
+                f"{rng('t1', 'XDisp', 'max')} mm) and flexes (y_rot max {rng('t1', 'YrotDisp', 'max')}"
+                " deg); x accelerations are negative during the pulse (min over 50-200 ms: head "
+                f"{rng('head', 'XAccel', 'min', 50, 200)} g, T1 {rng('t1', 'XAccel', 'min', 50, 200)} g)."
+                f" The T1 rises (z_disp max {rng('t1', 'ZDisp', 'max')} mm at {t_rng('t1', 'ZDisp')})."),
+            "frames": (
+                "Not documented in the source. Displacements and rotations: relative to the sled "
+                "(a ground-fixed displacement would be metres at sled speed; confirmed by (1)). "
+                "Accelerations: the data say they are ABSOLUTE (inertial) accelerations with "
+                "components along the SLED axes, not along the head / T1 anatomical axes: "
+                "(1) T1 x_accel minus the second derivative of T1 x_disp is the same curve in all 7 "
+                f"subjects (within {spread:.1f} g of the median over 30-200 ms, rms), below "
+                f"{np.abs(sled[t_ref < 30]).max():.1f} g before 30 ms, a plateau of "
+                f"{np.median(sled[plateau]):.1f} g (median over 115-155 ms) and below "
+                f"{np.abs(sled[t_ref > 215]).max():.1f} g after 215 ms, i.e. the sled deceleration; "
+                "(2) rotating the accelerations by the head / T1 angle (head up to "
+                f"{data['head', 'YrotDisp'].max():.0f} deg) makes them disagree more with the second "
+                "derivatives of the displacements (see frame_check). Use x/z accelerations as "
+                "sled-axis components; "
+                "y_rot_accel is frame independent for planar motion."),
+        },
+        "licence": "GPL-3.0 (ARCGen repository; its LICENSE in shared/reference_sources/"
+                   "arcgen_nbdl15g_matlab/); the underlying NBDL data are public US-government data "
+                   "(NHTSA Biomechanics Test Database).",
+        "source_files": [source_entry(shared, p) for p in sources + [ARCGEN_README]],
+        **derivation("derive_nbdl15g_frontal"),
+        "files": files,
+        "subjects": subjects,
+        "pointwise_statistics": {
+            "source": "the mean / mean-1SD / mean+1SD files are the source's point-wise statistics "
+                      "over the 7 subjects at each sample (not ARCGen arc-length corridors)",
+            "recomputed": "mean and sample SD (ddof = 1) recomputed from the 7 subject curves; "
+                          "max |difference| per channel below (source values at 10 significant "
+                          "digits). The SD is the sample SD (ddof 1); ddof 0 does not match.",
+            "per_channel": stat_check},
+        "zero_check": {
+            "why": "the ARCGen preprocessing script replaced NaN by 0, so exact zeros may be "
+                   "artificial",
+            "runs": zero_summary,
+            "finding": (
+                ("No suspect zeros. " if n_suspect == 0 else f"{n_suspect} SUSPECT zero runs, see "
+                 "zero_flags.csv. ")
+                + "No trailing zeros: every curve is non-zero at 299 ms. The t = 0 sample is 0 in all "
+                "77 curves (the offset reference; the next sample is within 2 % of the peak). "
+                "Leading zero runs (at rest before motion onset; last zero sample, longest over the "
+                "subjects: " + longest_lead_text + ") end with a step of 1-10 digitising steps "
+                "(0.0155 mm) or smoothly (T1 y_rot: < 0.05 deg); whether a forced 0 or a replaced "
+                "NaN, the error is below 0.2 mm / 0.05 deg. Most embedded zeros are where a "
+                "quantised displacement touches or crosses 0; not clearly genuine: "
+                + ("; ".join(not_consistent) or "none") + (
+                    " - these are exact zeros in the one curve whose own zero level is +-3e-13 "
+                    "(probably missing film frames filled with 0), but the neighbours are within 3 "
+                    "digitising steps (0.05 mm) of 0, so the error is negligible."
+                    if not_consistent and n_suspect == 0 else ".")),
+            "rows_in_zero_flags_csv": len(zero_rows),
+        },
+        "frame_check": {
+            "method": "Savitzky-Golay (41 samples = 20 ms, cubic) second derivative of the "
+                      "displacements and the same smoothing of the accelerations; sled pulse = "
+                      "median over subjects of (T1 x_accel - T1 x_disp''); rms over 30-200 ms and "
+                      "all subjects of a_x - x'' - sled and a_z - z'' for three frame hypotheses",
+            "rms_residual": frame_check,
+            "conclusion": "the as-given (sled-axis) hypothesis has the smallest residual for head "
+                          "and T1",
+        },
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
 DATASETS = [
     derive_panjabi2001_cervical_flexibility,
     derive_panjabi2001_abstract,
@@ -1154,6 +1489,7 @@ DATASETS = [
     derive_mattucci2015_ligaments,
     derive_paper_table1,
     derive_paper_findings,
+    derive_nbdl15g_frontal,
 ]
 
 

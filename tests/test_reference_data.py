@@ -446,3 +446,193 @@ def test_moroney_loads():
     assert dict(zip(t.load, zip(t.value, t.unit))) == {
         "compression_force": (73.6, "N"), "shear_force": (39.0, "N"), "moment": (2.16, "Nm")}
     assert t.source.str.contains("Moroney").all()
+
+
+# =============================================================================================
+# NBDL 15 g frontal volunteers (Ewing & Thomas 1972), head and T1
+# =============================================================================================
+NBDL = RD / "nbdl15g_frontal"
+NBDL_SUBJECTS = ["PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"]
+NBDL_STATS = ["mean", "mean_minus_1SD", "mean_plus_1SD"]
+NBDL_COLUMNS = {
+    "head": ["x_accel_g", "z_accel_g", "y_rot_accel_rad_per_s2", "x_disp_mm", "z_disp_mm", "y_rot_deg"],
+    "t1": ["x_accel_g", "z_accel_g", "x_disp_mm", "z_disp_mm", "y_rot_deg"],
+}
+NBDL_T = np.arange(599) * 0.5
+
+
+@pytest.fixture(scope="module")
+def nbdl() -> dict:
+    """{body: {subject: DataFrame indexed by sample}} from the committed tables."""
+    out = {}
+    for body in NBDL_COLUMNS:
+        df = pd.read_csv(NBDL / f"{body}.csv")
+        out[body] = {s: g.reset_index(drop=True) for s, g in df.groupby("subject", sort=False)}
+    return out
+
+
+def _nbdl_matrix(nbdl, body, col, subjects=NBDL_SUBJECTS) -> np.ndarray:
+    return np.column_stack([nbdl[body][s][col].to_numpy() for s in subjects])
+
+
+def _dd_g(x_mm):
+    """Second time derivative in g of displacements in mm: Savitzky-Golay, 41 samples (20 ms), cubic."""
+    from scipy.signal import savgol_filter
+    return savgol_filter(x_mm, 41, 3, deriv=2, delta=0.5e-3, axis=0) * 1e-3 / 9.80665
+
+
+def _smooth(a):
+    from scipy.signal import savgol_filter
+    return savgol_filter(a, 41, 3, axis=0)
+
+
+@needs_shared
+def test_nbdl_derivation_reproduces_committed_files_and_no_verbatim_copies(derived):
+    new = sorted(p.name for p in (derived / NBDL.name).iterdir())
+    assert new == sorted(p.name for p in NBDL.iterdir())
+    assert new == ["head.csv", "peaks.csv", "provenance.yaml", "t1.csv", "zero_flags.csv"]
+    for fname in new:
+        assert (derived / NBDL.name / fname).read_bytes() == (NBDL / fname).read_bytes(), fname
+    prov = _provenance(NBDL)
+    assert prov["derivation_function"] == "derive_nbdl15g_frontal"
+    assert not [k for k in REQUIRED_KEYS if not prov.get(k)]
+    src = {}
+    for entry in prov["source_files"]:
+        assert _sha1(SHARED / entry["path"]) == entry["sha1"], entry["path"]
+        src[entry["sha1"]] = entry["path"]
+    assert len(src) == 23  # 11 channels x (subjects, point-wise average) + README
+    for p in NBDL.iterdir():
+        assert _sha1(p) not in src, f"{p.name} is a verbatim copy of {src[_sha1(p)]}"
+
+
+def test_nbdl_layout(nbdl):
+    for body, cols in NBDL_COLUMNS.items():
+        df = pd.read_csv(NBDL / f"{body}.csv")
+        assert list(df.columns) == ["subject", "time_ms"] + cols
+        assert list(nbdl[body]) == NBDL_SUBJECTS + NBDL_STATS
+        for s, g in nbdl[body].items():
+            assert len(g) == 599, (body, s)
+            np.testing.assert_allclose(g.time_ms.to_numpy(), NBDL_T, atol=0, rtol=0)
+            assert np.isfinite(g[cols].to_numpy()).all(), (body, s)
+            assert (g[cols].iloc[0] == 0).all(), (body, s)  # the t = 0 reference
+
+
+def test_nbdl_signs_and_units(nbdl):
+    """Frontal deceleration: head forward (+x) and down (-z), flexion (+y rot); T1 decelerates."""
+    hx, hz, hr = (_nbdl_matrix(nbdl, "head", c) for c in ["x_disp_mm", "z_disp_mm", "y_rot_deg"])
+    assert (hx.max(axis=0) > 140).all() and (hx.max(axis=0) < 350).all() and (hx.min(axis=0) > -1).all()
+    assert (hz.min(axis=0) < -150).all() and (hz.min(axis=0) > -250).all()
+    assert (hr.max(axis=0) > 77).all() and (hr.max(axis=0) < 95).all()
+    t_peak = NBDL_T[hr.argmax(axis=0)]
+    assert ((t_peak > 150) & (t_peak < 175)).all()
+    t1a = _nbdl_matrix(nbdl, "t1", "x_accel_g")
+    assert (t1a.min(axis=0) < -20).all() and (t1a.min(axis=0) > -45).all()  # g, not m/s^2
+    assert ((NBDL_T[t1a.argmin(axis=0)] > 75) & (NBDL_T[t1a.argmin(axis=0)] < 160)).all()
+    ha = _nbdl_matrix(nbdl, "head", "x_accel_g")
+    assert (ha.min(axis=0) < -20).all() and (ha.max(axis=0) < 5).all()
+    t1x, t1r = _nbdl_matrix(nbdl, "t1", "x_disp_mm"), _nbdl_matrix(nbdl, "t1", "y_rot_deg")
+    assert (t1x.max(axis=0) > 80).all() and (t1r.max(axis=0) > 15).all() and (t1r.max(axis=0) < 30).all()
+
+
+def test_nbdl_head_angular_acceleration_is_rad_per_s2(nbdl):
+    """Integrated twice as rad/s^2 it reproduces the head rotation (deg) to 1.5 deg up to 150 ms
+    (the trapezoid integration of a 0.5 ms signal, and the film-rotation noise, stay well below
+    that); in deg/s^2 it would give about 1.5 deg."""
+    from scipy.integrate import cumulative_trapezoid
+    alpha = _nbdl_matrix(nbdl, "head", "y_rot_accel_rad_per_s2")
+    omega = cumulative_trapezoid(alpha, dx=0.5e-3, axis=0, initial=0.0)
+    angle = np.degrees(cumulative_trapezoid(omega, dx=0.5e-3, axis=0, initial=0.0))
+    early = NBDL_T <= 150
+    err = np.abs(angle - _nbdl_matrix(nbdl, "head", "y_rot_deg"))[early]
+    assert err.max() < 1.5, err.max(axis=0)
+
+
+def test_nbdl_t1_x_acceleration_vs_second_derivative_of_displacement(nbdl):
+    """The displacements are relative to the sled, the accelerations absolute, so
+    T1 x_accel = (T1 x_disp)'' + sled acceleration. Checked: (a) sign - at each subject's T1 x_accel
+    minimum, (x_disp)'' is negative too; (b) magnitude - the difference a - x'' is the same sled
+    pulse in every subject: rms distance from the subjects' median below 2 g over 30-200 ms
+    (the 20 ms smoothing of a 0.0155 mm-quantised displacement and the sharp 80-100 ms peaks give
+    about 0.7 g; a subject with a unit or sign error would be off by 10 g or more), and that pulse
+    is a deceleration of 10-17 g (the nominal 15 g test) over 115-155 ms and below 1.5 g before
+    30 ms and after 215 ms, when the sled is not braking."""
+    a = _nbdl_matrix(nbdl, "t1", "x_accel_g")
+    dd = _dd_g(_nbdl_matrix(nbdl, "t1", "x_disp_mm"))
+    diff = _smooth(a) - dd
+    sled = np.median(diff, axis=1)
+    win = (NBDL_T >= 30) & (NBDL_T <= 200)
+    assert np.all(np.sqrt(np.mean((diff - sled[:, None])[win] ** 2, axis=0)) < 2.0)
+    i = np.argmin(_smooth(a)[(NBDL_T >= 50)], axis=0) + np.flatnonzero(NBDL_T >= 50)[0]
+    assert np.all(dd[i, range(7)] < -3.0)
+    plateau = (NBDL_T >= 115) & (NBDL_T <= 155)
+    assert -17 < np.median(sled[plateau]) < -10 and np.all(sled[plateau] < -8)
+    assert np.abs(sled[(NBDL_T < 30) | (NBDL_T > 215)]).max() < 1.5
+
+
+def test_nbdl_accelerations_are_in_sled_axes_not_anatomical(nbdl):
+    """Rotating the head accelerations by the head angle (up to 94 deg) into the sled frame makes
+    the residual against x'' + sled and z'' at least 1.5 times worse: the given components are
+    along the sled axes."""
+    sled = np.median(_smooth(_nbdl_matrix(nbdl, "t1", "x_accel_g"))
+                     - _dd_g(_nbdl_matrix(nbdl, "t1", "x_disp_mm")), axis=1)
+    r = np.radians(_nbdl_matrix(nbdl, "head", "y_rot_deg"))
+    ax, az = (_smooth(_nbdl_matrix(nbdl, "head", c)) for c in ["x_accel_g", "z_accel_g"])
+    ddx, ddz = (_dd_g(_nbdl_matrix(nbdl, "head", c)) for c in ["x_disp_mm", "z_disp_mm"])
+    win = (NBDL_T >= 30) & (NBDL_T <= 200)
+
+    def rms(gx, gz):
+        return float(np.sqrt(np.mean((gx - ddx - sled[:, None])[win] ** 2)
+                             + np.mean((gz - ddz)[win] ** 2)))
+    as_given = rms(ax, az)
+    for s in (+1, -1):
+        rotated = rms(ax * np.cos(r) + s * az * np.sin(r), -s * ax * np.sin(r) + az * np.cos(r))
+        assert rotated > 1.5 * as_given, (as_given, rotated)
+
+
+def test_nbdl_mean_and_sd_are_pointwise_statistics_of_the_subjects(nbdl):
+    """Recomputed from the committed (6-significant-digit) subject values: the mean and the sample
+    SD (ddof 1) agree with the committed statistics within 2e-5 x the channel's peak |value|
+    (each committed value carries a rounding error <= 5e-6 relative; the source files agree to
+    1e-7)."""
+    for body, cols in NBDL_COLUMNS.items():
+        for col in cols:
+            v = _nbdl_matrix(nbdl, body, col)
+            mean, lo, hi = (nbdl[body][s][col].to_numpy() for s in NBDL_STATS)
+            tol = 2e-5 * np.abs(v).max() + 1e-9
+            assert np.abs(v.mean(axis=1) - mean).max() < tol, (body, col)
+            sd = v.std(axis=1, ddof=1)
+            assert np.abs(mean - sd - lo).max() < 2 * tol, (body, col)
+            assert np.abs(mean + sd - hi).max() < 2 * tol, (body, col)
+
+
+@needs_shared
+def test_nbdl_committed_values_match_source_to_6_significant_digits(nbdl):
+    src = SHARED / "reference_sources/arcgen_nbdl15g_matlab/csv"
+    for body, name in [("head", "Head"), ("t1", "T1")]:
+        for col, chan in zip(NBDL_COLUMNS[body], (["XAccel", "ZAccel", "YrotAccel", "XDisp", "ZDisp",
+                                                    "YrotDisp"] if body == "head" else
+                                                   ["XAccel", "ZAccel", "XDisp", "ZDisp", "YrotDisp"])):
+            s = pd.read_csv(src / f"NBDL15g_{name}_{chan}.csv")
+            a = pd.read_csv(src / f"NBDL15g_{name}_{chan}_PointWiseAvg.csv")
+            ref = np.column_stack([s[NBDL_SUBJECTS].to_numpy(), a.iloc[:, 1:].to_numpy()])
+            got = _nbdl_matrix(nbdl, body, col, NBDL_SUBJECTS + NBDL_STATS)
+            np.testing.assert_allclose(got, ref, rtol=5.01e-6, atol=1e-12, err_msg=f"{body} {col}")
+
+
+def test_nbdl_zero_flags_list_every_exact_zero_run(nbdl):
+    flags = pd.read_csv(NBDL / "zero_flags.csv")
+    assert set(flags.assessment) <= {"consistent", "harmless", "suspect"}
+    assert not (flags.kind == "trailing").any()
+    assert not (flags.assessment == "suspect").any(), flags[flags.assessment == "suspect"]
+    n = 0
+    for body, cols in NBDL_COLUMNS.items():
+        for col in cols:
+            for s in NBDL_SUBJECTS:
+                x = nbdl[body][s][col].to_numpy()
+                z = np.concatenate([[False], x == 0, [False]])
+                starts = NBDL_T[np.flatnonzero(~z[:-1] & z[1:])]
+                f = flags[(flags.body == body) & (flags.channel == col) & (flags.subject == s)]
+                np.testing.assert_array_equal(np.sort(f.t_start_ms.to_numpy()), starts)
+                n += len(starts)
+                assert x[-1] != 0
+    assert n == len(flags) == _provenance(NBDL)["zero_check"]["rows_in_zero_flags_csv"]
