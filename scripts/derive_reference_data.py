@@ -364,6 +364,14 @@ def _literature_row(text: str, first_cell: str) -> list[str]:
     raise ValueError(f"{LITERATURE}: no table row starting with '{first_cell}'")
 
 
+def _attributed_literature_row(shared: Path, first_cell: str, author: str) -> list[str]:
+    """The literature.md table row starting with ``first_cell``; its source cell must name ``author``."""
+    cells = _literature_row((shared / LITERATURE).read_text(encoding="utf-8"), first_cell)
+    if author not in cells[2]:
+        raise ValueError(f"{LITERATURE}: row '{first_cell}' is not attributed to {author}: {cells[2]}")
+    return cells
+
+
 def read_panjabi_abstract(shared: Path) -> list[dict]:
     text = (shared / LITERATURE).read_text(encoding="utf-8")
     spec = [  # (row label in literature.md, finding id, direction)
@@ -427,10 +435,7 @@ def derive_panjabi2001_abstract(shared: Path, out: Path) -> None:
 
 def derive_moroney1988_segment_loads(shared: Path, out: Path) -> None:
     d = out / "moroney1988_segment_loads"
-    text = (shared / LITERATURE).read_text(encoding="utf-8")
-    cells = _literature_row(text, "lower cervical motion segments")
-    if "Moroney" not in cells[2]:
-        raise ValueError(f"{LITERATURE}: motion-segment row not attributed to Moroney: {cells[2]}")
+    cells = _attributed_literature_row(shared, "lower cervical motion segments", "Moroney")
     found = []
     for load, pattern, unit in [("compression_force", r"(\d+(?:\.\d+)?) N compression", "N"),
                                 ("shear_force", r"(\d+(?:\.\d+)?) N shear", "N"),
@@ -517,10 +522,8 @@ def derive_yale_benchtop_peaks(shared: Path, out: Path) -> None:
 def derive_ivancic2008_capsular_laxity(shared: Path, out: Path) -> None:
     """Capsular ligament elongation at 5 N per level (control spines), Ivancic et al. 2008 Table 2."""
     d = out / "ivancic2008_capsular_laxity"
-    text = (shared / LITERATURE).read_text(encoding="utf-8")
-    cells = _literature_row(text, "capsular ligament elongation at 5 N, control spines (mm, SD)")
-    if "Ivancic" not in cells[2]:
-        raise ValueError(f"{LITERATURE}: capsular laxity row not attributed to Ivancic: {cells[2]}")
+    cells = _attributed_literature_row(shared, "capsular ligament elongation at 5 N, control spines (mm, SD)",
+                                       "Ivancic")
     rows = []
     for m in re.finditer(r"C(\d)/([CT]?)(\d) (\d+(?:\.\d+)?) \((\d+(?:\.\d+)?)\)", cells[1]):
         upper, lower_prefix, lower, mean, sd = m.groups()

@@ -104,17 +104,23 @@ class ResolvedModel:
         except KeyError:
             raise ModelParameterError(_unknown_message(name, self.parameters)) from None
 
+    def __post_init__(self):
+        # point lookups by key: the builder asks for dozens of them per build, and the
+        # calibration builds the model hundreds of times
+        self._landmark_points = _unique_points(self.landmarks, ["body", "landmark"], "landmarks.csv")
+        self._joint_points = _unique_points(self.joints, ["level"], "joints.csv")
+
     def landmark(self, body: str, landmark: str) -> np.ndarray:
-        rows = self.landmarks[(self.landmarks["body"] == body) & (self.landmarks["landmark"] == landmark)]
-        if len(rows) != 1:
-            raise ModelParameterError(f"landmarks.csv: expected exactly one '{landmark}' on {body}, found {len(rows)}")
-        return rows[["x_m", "y_m", "z_m"]].to_numpy(dtype=float)[0]
+        try:
+            return self._landmark_points[(body, landmark)].copy()
+        except KeyError:
+            raise ModelParameterError(f"landmarks.csv: no landmark '{landmark}' on {body}") from None
 
     def joint_centre(self, level: str) -> np.ndarray:
-        rows = self.joints[self.joints["level"] == level]
-        if len(rows) != 1:
-            raise ModelParameterError(f"joints.csv: expected exactly one row for level {level}")
-        return rows[["x_m", "y_m", "z_m"]].to_numpy(dtype=float)[0]
+        try:
+            return self._joint_points[(level,)].copy()
+        except KeyError:
+            raise ModelParameterError(f"joints.csv: no row for level {level}") from None
 
     def body(self, name: str) -> dict:
         rows = self.bodies[self.bodies["body"] == name]
@@ -154,6 +160,17 @@ class ResolvedModel:
     def write_yaml(self, path: Path) -> None:
         from spine_model.io import atomic_write_text
         atomic_write_text(path, yaml.safe_dump(self.to_dict(), sort_keys=False, width=120))
+
+
+def _unique_points(table: pd.DataFrame, keys: list[str], origin: str) -> dict[tuple, np.ndarray]:
+    """{key tuple: xyz [m]}; a duplicated key is an error naming the table."""
+    points: dict[tuple, np.ndarray] = {}
+    for row in table.itertuples(index=False):
+        key = tuple(getattr(row, k) for k in keys)
+        if key in points:
+            raise ModelParameterError(f"{origin}: duplicate row for {key}")
+        points[key] = np.array([row.x_m, row.y_m, row.z_m], dtype=float)
+    return points
 
 
 def _unknown_message(name: str, known: Mapping) -> str:

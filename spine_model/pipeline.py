@@ -15,8 +15,8 @@ import pandas as pd
 from spine_model import calibration
 from spine_model.cases import SEGMENT_LOAD_LABELS, flexibility_curve, run_whiplash, segment_response
 from spine_model.config import peak_label
-from spine_model.io import atomic_write_csv
-from spine_model.parameters import ResolvedModel, resolve_model
+from spine_model.io import atomic_write_csv, atomic_write_text
+from spine_model.parameters import DATA_DIR, ResolvedModel, resolve_model
 from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse
 from spine_model.simulate import SolverSettings
 
@@ -133,7 +133,6 @@ def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: 
 
 def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
     """Run the calibration; writes calibrated_parameters.csv and articulation_nodes.csv."""
-    from spine_model.parameters import DATA_DIR
     nodes = calibration.articulation_nodes(calibration.load_reference(REPO / calibration.REFERENCE))
     base = resolve_model(config.get("model_overrides", {}), calibrated=DATA_DIR / "calibration_start.csv",
                          articulation_nodes=nodes)
@@ -143,7 +142,6 @@ def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
     out_dir = Path(out_dir)
     header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}); "
               f"{wall:.0f} s on this machine.\n")
-    from spine_model.io import atomic_write_text
     atomic_write_text(out_dir / "calibrated_parameters.csv", header + table.to_csv(index=False, lineterminator="\n"))
     atomic_write_text(out_dir / "articulation_nodes.csv",
                       "# Upper cervical articulation laws from the Panjabi 2001 loading branches (spine_model.calibration).\n"
