@@ -9,6 +9,20 @@ whiplash:
   gravity: false                  # paper: "No gravitational effect is taken into consideration"
   muscles: [none]
 measured_pulses: []               # e.g. [{name: sled_run1, file: my_pulse.csv, scale: 1.0}]
+nbdl:                             # NBDL 15 g frontal volunteers (reference_data/nbdl15g_frontal)
+  subjects: [mean, PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]
+  end_time_ms: 299.0              # the data end at 299 ms
+  gravity: true                   # the volunteers sat upright in gravity
+  postural_hold: true             # tonic muscles stand-in (spine_model.cases.postural_torques)
+  input_cfc: 60.0                 # SAE J211 CFC for sled kinematics
+lateral:                          # paper Fig 5; no public data: pulse shape = NBDL 15 g sled pulse scaled
+  peak_g: 7.0
+  sides: [left, right]
+  end_time_ms: 250.0
+  gravity: true
+vertical:                         # axial loading head-T1; no public cervical data here (model only)
+  max_force_N: 250.0              # covers the 223 N compression peak of the Yale bench-top tests (Ivancic 2006)
+  load_steps: 25
 segment:
   level: C3-C4
   moment_Nm: 1.8                  # paper Fig 6
@@ -92,5 +106,17 @@ tolerances:
     lower: -1.5
     upper: 1.5
     source: "engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)"
+  iso18571_overall:
+    lower: 0.58
+    upper: 1.0
+    source: "ISO/TS 18571:2014 grades: > 0.58 is 'fair' or better; required of every ISO score (engineering choice of the minimum grade)"
+  nbdl_peak_sd:
+    lower: -2.0
+    upper: 2.0
+    source: "experimental scatter: within the mean +/- 2 SD of the 7 NBDL volunteers' peaks (values in SD units)"
+  lateral_mirror_error_mm:
+    lower: 0.0
+    upper: 0.001
+    source: "bilateral symmetry: a pulse to the right mirrors a pulse to the left; 1 micrometre allows round-off only"
 report:
   build: true

@@ -1,6 +1,8 @@
 # Small, fast configuration for the end-to-end test (tests/test_pipeline.py): 0.2 ms time step
-# (the test checks it agrees with the production 0.1 ms within 3 % on the head translations)
-# and one sensitivity run. Use: snakemake --cores 2 --configfile config/test_config.yaml
+# (the test checks it agrees with the production 0.1 ms: within 3 % on the head translations and
+# with the same pass / fail status on every validation row it shares with the stored production
+# run), one sensitivity run and two NBDL inputs (the mean and one subject).
+# Use: snakemake --cores 2 --configfile config/test_config.yaml
 whiplash:
   peaks_g:
   - 2.5
@@ -14,6 +16,24 @@ whiplash:
   muscles:
   - none
 measured_pulses: []
+nbdl:
+  subjects:
+  - mean
+  - PID1635
+  end_time_ms: 299.0
+  gravity: true
+  postural_hold: true
+  input_cfc: 60.0
+lateral:
+  peak_g: 7.0
+  sides:
+  - left
+  - right
+  end_time_ms: 250.0
+  gravity: true
+vertical:
+  max_force_N: 250.0
+  load_steps: 25
 segment:
   level: C3-C4
   moment_Nm: 1.8
@@ -90,5 +110,17 @@ tolerances:
     lower: -1.5
     upper: 1.5
     source: 'engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)'
+  iso18571_overall:
+    lower: 0.58
+    upper: 1.0
+    source: 'ISO/TS 18571:2014 grades: > 0.58 is ''fair'' or better; required of every ISO score (engineering choice of the minimum grade)'
+  nbdl_peak_sd:
+    lower: -2.0
+    upper: 2.0
+    source: 'experimental scatter: within the mean +/- 2 SD of the 7 NBDL volunteers'' peaks (values in SD units)'
+  lateral_mirror_error_mm:
+    lower: 0.0
+    upper: 0.001
+    source: 'bilateral symmetry: a pulse to the right mirrors a pulse to the left; 1 micrometre allows round-off only'
 report:
   build: true

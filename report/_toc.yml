@@ -8,6 +8,14 @@ parts:
       - file: calibration
       - file: whiplash
       - file: findings
+  - caption: Validation against experiments
+    chapters:
+      - file: validation
+      - file: nbdl_frontal
+      - file: lateral
+      - file: segment
+      - file: ligaments
+      - file: vertical
   - caption: Appendices
     chapters:
       - file: provenance

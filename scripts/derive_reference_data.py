@@ -94,6 +94,8 @@ MATTUCCI_TYPES = [
 CORRIDOR_POINTS = 40
 CORRIDOR_END_PERCENTILE = 10.0
 TOE_CANDIDATES = 1000
+SPECIMEN_DISPLACEMENT_DECIMALS = 4  # specimens.csv: as corridors.csv (displacement 4, force 3)
+SPECIMEN_FORCE_DECIMALS = 3
 
 
 # =============================================================================================
@@ -682,7 +684,7 @@ def bilinear_to_law(e_small_MPa: float, eps_t: float, e_large_MPa: float, area_m
 
 def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
     d = out / "mattucci2015_ligaments"
-    corridor_rows, law_rows, fail_rows = [], [], []
+    corridor_rows, law_rows, fail_rows, specimen_rows = [], [], [], []
     used_files, excluded, specimen_counts, notes_join, truncation = [], [], {}, [], {}
     diagnostics: dict[str, dict] = {}
     medians: dict[str, list[str]] = {}
@@ -715,6 +717,10 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
             fail_rows.append([lig, meta["specimen"], meta["side"], meta["level"],
                               f"{nf.parent.name}/{nf.name}", fmt(a[:, 0].max(), 3),
                               fmt(a[-1, 0], 3), fmt(a[-1, 1], 2), fmt(b[i, 0], 3), fmt(b[i, 1], 2)])
+            # the No_Failure curve as recorded (order kept, no resampling), rounded like corridors.csv
+            specimen_rows += [[lig, meta["specimen"], meta["side"], meta["level"], str(j + 1),
+                               fmt(x, SPECIMEN_DISPLACEMENT_DECIMALS), fmt(f, SPECIMEN_FORCE_DECIMALS)]
+                              for j, (x, f) in enumerate(a)]
             used_files += [f"{MATTUCCI_DIR}/{nf.parent.name}/{nf.name}",
                            f"{MATTUCCI_DIR}/{full.parent.name}/{full.name}"]
         specimen_counts[lig] = len(curves)
@@ -806,6 +812,9 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
               ["ligament", "specimen", "side", "level", "source_file", "nofailure_max_displacement_mm",
                "nofailure_end_displacement_mm", "nofailure_end_force_N", "failure_elongation_mm",
                "failure_force_N"], fail_rows)
+    write_csv(d / "specimens.csv",
+              ["ligament", "specimen", "side", "level", "point", "elongation_mm", "force_N"],
+              specimen_rows)
     write_csv(d / "literature_compilation.csv",
               ["ligament", "e_small_MPa", "transition_strain_pct", "e_large_MPa", "area_mm2",
                "length_mm", "failure_load_N", "derived_transition_elongation_mm",
@@ -817,9 +826,10 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
     prov = {
         "dataset": "mattucci2015_ligaments",
         "description": "Quasi-static tensile force-displacement response of human cervical spine "
-                       "ligaments (ALL, PLL, LF, ISL, CL; C2-C3..C7-T1), per-type mean +- SD corridors, "
-                       "the fit of the project's ligament law to each mean corridor, and failure "
-                       "points; SSL and a literature compilation from a secondary source.",
+                       "ligaments (ALL, PLL, LF, ISL, CL; C2-C3..C7-T1): the per-specimen curves, "
+                       "per-type mean +- SD corridors, the fit of the project's ligament law to each "
+                       "mean corridor, and failure points; SSL and a literature compilation from a "
+                       "secondary source.",
         "citation": MATTUCCI_CITATION,
         "citation_note": CITATION_NOTE,
         "citation_data": "Data as distributed with ARCGen (IMMC-UWaterloo/ARCGen, commit "
@@ -830,10 +840,12 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
         "figure_table": "per-specimen raw curves of Mattucci & Cronin 2015 (the data behind the "
                         "paper's average curves); BMC 2010 11:151 Table 3 for the compilation.",
         "obtained": "measured: per-specimen quasi-static tensile tests (the source folder name says "
-                    "'Quasi'; loading rate not recorded in shared/). Corridors resampled and law "
-                    "parameters fitted here. SSL / literature_compilation: stated in a secondary "
+                    "'Quasi'; loading rate not recorded in shared/). Specimen curves only rounded, "
+                    "corridors resampled and law parameters fitted here. SSL / "
+                    "literature_compilation: stated in a secondary "
                     "compilation (finite-element input values), read from shared/notes/literature.md.",
         "units": {"displacement_mm": "mm (ligament elongation from the test's zero)",
+                  "elongation_mm": "mm (specimens.csv; the same quantity as displacement_mm)",
                   "force_*_N": "N", "stiffness_N_per_mm": "N/mm (law is SI: x1000 for N/m)",
                   "toe_elongation_mm": "mm (x0.001 for m)", "failure_elongation_mm": "mm",
                   "failure_force_N": "N", "fit_rmse_N": "N", "e_*_MPa": "MPa",
@@ -908,6 +920,20 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                 "specimen id, side (capsular A/B) and level parsed from the file name (level "
                 "'C7-T1csv' read as C7-T1; PLL 'C3-C5' and specimen ids C080886 / S090253 kept as "
                 "in the source names)."),
+            "specimens.csv": (
+                "ligament,specimen,side,level,point,elongation_mm,force_N: the per-specimen "
+                "force-elongation curves behind corridors.csv, long format, one row per recorded "
+                "point: the *_No_Failure curve (truncated at damage onset) of every included specimen "
+                "(the same specimens, order and file-name parsing as failure_points.csv, whose "
+                "source_file names the curve; '(x)' files excluded), points in recorded order "
+                "(point = 1-based index in the source file), not sorted, not resampled, not "
+                f"smoothed; elongation rounded to {SPECIMEN_DISPLACEMENT_DECIMALS} and force to "
+                f"{SPECIMEN_FORCE_DECIMALS} decimals (as corridors.csv). As measured: every curve "
+                "starts at (0, 0), but the recorded elongation steps back or repeats in places "
+                "(fit_diagnostics.largest_backward_displacement_step_mm) and a few forces near the "
+                "start are slightly negative (fit_diagnostics.lowest_force_N). The post-damage part "
+                "of the *_Full_Curves files is not included (its maximum-force point is in "
+                "failure_points.csv)."),
             "literature_compilation.csv": (
                 "ligament,e_small_MPa,transition_strain_pct,e_large_MPa,area_mm2,length_mm,"
                 "failure_load_N (stated values, text as listed), then derived_* columns by the same "

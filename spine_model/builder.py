@@ -17,9 +17,12 @@ Elements
   the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
 
-The fixed body (T1 in whiplash cases, the lower vertebra in segment cases) is the ground. A base
-acceleration a(t) of the fixed body is applied as the d'Alembert load -m a(t) on every free body,
-which is exact for a translating (non-rotating) base: all outputs are relative to the base.
+The base body (``fixed_body``: T1 in whiplash cases, the lower vertebra in segment cases) is
+either the ground or, with ``driven_base``, a free rigid body whose pose is prescribed by a generic
+joint to the ground (``base_motion``: displacement and rotation relative to its initial pose), used
+when the base must rotate (NBDL T1 motion). A base acceleration a(t) of a translating base is
+applied instead as the d'Alembert load -m a(t) on every free body, which is exact for a
+non-rotating base: all outputs are then relative to the base.
 """
 from __future__ import annotations
 
@@ -56,12 +59,22 @@ class BuildOptions:
     """What to build: which bodies, which is fixed, and the loads."""
 
     bodies: list[str] = field(default_factory=lambda: list(BODIES))
-    fixed_body: str = "T1"
+    fixed_body: str = "T1"  # the base: ground-fixed, or driven (driven_base)
     base_acceleration: Vector3Function | None = None  # [m/s^2] of the fixed body, global frame
+    # driven base: the base body is free and held by a generic joint at its CG whose offsets are
+    # base_motion(t) = [x, y, z, rot_x, rot_y, rot_z] ([m], [rad], global axes, relative to t = 0;
+    # None = held at its initial pose). The rotation offsets are the joint's Tait-Bryan angles, exact
+    # for rotation about one axis (the NBDL T1 sagittal rotation).
+    driven_base: bool = False
+    base_motion: Callable[[float], np.ndarray] | None = None
     gravity: float = 0.0  # [m/s^2] along -z
     body_forces: dict[str, Vector3Function] = field(default_factory=dict)   # [N] at the CG, global
     body_torques: dict[str, Vector3Function] = field(default_factory=dict)  # [Nm], global
     ligaments: bool = True  # ligaments and facet contacts (False: discs and articulations only)
+    vertical_guide: str | None = None  # a body held to pure vertical translation (axial column tests)
+    # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
+    # called once after all other elements; bodies missing from body_index are ground-fixed
+    musculature: object | None = None
 
 
 @dataclass
@@ -235,7 +248,7 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     for name in order:
         data = model.body(name)
         cg[name] = data["cg"]
-        if name == options.fixed_body:
+        if name == options.fixed_body and not options.driven_base:
             continue
         inertia = exu.utilities.RigidBodyInertia(mass=data["mass"], inertiaTensor=data["inertia"])
         body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(data["cg"]),
@@ -264,13 +277,32 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mbs.CreateTorque(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
                              loadVectorUserFunction=body_torque)
 
+    if options.driven_base:
+        base_motion = options.base_motion
+
+        def base_offset(mbs_, t, itemNumber, parameters):
+            return [0.0] * 6 if base_motion is None else [float(v) for v in base_motion(t)]
+
+        keep_alive.append(base_offset)
+        mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
+                               position=list(cg[options.fixed_body]), useGlobalFrame=True,
+                               constrainedAxes=[1] * 6, offsetUserFunction=base_offset, show=False)
+    elif options.base_motion is not None:
+        raise ModelParameterError("build options: base_motion needs driven_base=True")
+    if options.vertical_guide is not None:
+        if options.vertical_guide not in body_index or options.vertical_guide == options.fixed_body:
+            raise ModelParameterError(f"build options: vertical_guide '{options.vertical_guide}' is not a free body")
+        mbs.CreateGenericJoint(name="vertical_guide", itemNumbers=[ground, body_index[options.vertical_guide]],
+                               position=list(cg[options.vertical_guide]), useGlobalFrame=True,
+                               constrainedAxes=[1, 1, 0, 1, 1, 1], show=False)
+
     def item(name: str) -> int:
-        return ground if name == options.fixed_body else body_index[name]
+        return body_index[name] if name in body_index else ground
 
     def local(name: str, point: np.ndarray) -> list:
         """Marker position in the body frame: free bodies have their origin at the CG, the ground
-        (fixed body) at the global origin."""
-        return list(point if name == options.fixed_body else point - cg[name])
+        (a ground-fixed base) at the global origin."""
+        return list(point - cg[name] if name in body_index else point)
 
     connectors: dict[str, int] = {}
     levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
@@ -329,6 +361,9 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             localPosition0=local(facet.lower, facet.point), localPosition1=local(facet.upper, facet.point),
             stiffness=np.diag([0, 0, facet.stiffness, 0, 0, 0]), damping=np.zeros((6, 6)),
             rotationMatrixJoint=facet.frame, useGlobalFrame=False, springForceTorqueUserFunction=user_function))
+
+    if options.musculature is not None:
+        options.musculature.attach(mbs, body_index, cg, keep_alive)
 
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,

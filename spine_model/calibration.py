@@ -3,7 +3,11 @@
 - C0-C1, C1-C2 (no disc): the articulation's moment-angle nodes are the loading branches of the
   Panjabi curves (points with |M| >= 0.05 Nm, plus the origin), i.e. the law is identified
   directly from the data; the neutral-zone points (rotation at zero load after unloading) cannot
-  be represented by an elastic law without laxity and are excluded.
+  be represented by an elastic law without laxity and are excluded. Lateral bending and axial
+  rotation are made bilaterally symmetric (:func:`symmetric_branches`): a mean model of a
+  bilaterally symmetric anatomy must mirror a left load onto a right one, and the left / right
+  differences of the mean curves (up to 10.7 deg at C1-C2 in axial rotation) are not anatomical.
+  Flexion and extension stay as measured.
 - C2-C3 ... C6-C7: least-squares fit, in three sequential steps, of
   (1) the disc flexion stiffness, the level's ligament slack (elongation before the
       measured ligament laws engage, same for all ligaments of the level) and the facet gap
@@ -43,8 +47,27 @@ def load_reference(path: Path) -> pd.DataFrame:
     return reference[reference["moment_Nm"].abs() >= NEUTRAL_ZONE_MOMENT].copy()
 
 
+SYMMETRIC_DIRECTIONS = ("lateral_bending", "axial_rotation")
+
+
+def symmetric_branches(angles: np.ndarray, moments: np.ndarray, what: str) -> tuple[np.ndarray, np.ndarray]:
+    """Mirror-symmetric nodes from a positive and a negative loading branch: the i-th smallest
+    positive point and the i-th smallest negative point (by |moment|) become +/- their mean
+    magnitudes. Raises unless both branches have the same number of points."""
+    positive, negative = moments > 0, moments < 0
+    if positive.sum() != negative.sum():
+        raise ValueError(f"{what}: {positive.sum()} positive and {negative.sum()} negative points; "
+                         "cannot pair them for a symmetric law")
+    order_pos = np.argsort(moments[positive])
+    order_neg = np.argsort(-moments[negative])
+    mean_angles = 0.5 * (angles[positive][order_pos] - angles[negative][order_neg])
+    mean_moments = 0.5 * (moments[positive][order_pos] - moments[negative][order_neg])
+    return np.concatenate([-mean_angles[::-1], mean_angles]), np.concatenate([-mean_moments[::-1], mean_moments])
+
+
 def articulation_nodes(reference: pd.DataFrame) -> pd.DataFrame:
-    """Moment-angle nodes (project signs, rad) for C0-C1 and C1-C2 from the loading branches."""
+    """Moment-angle nodes (project signs, rad) for C0-C1 and C1-C2 from the loading branches
+    (lateral bending and axial rotation made symmetric, see the module text)."""
     rows = []
     for level in ARTICULATION_LEVELS:
         for direction in DIRECTIONS:
@@ -52,11 +75,15 @@ def articulation_nodes(reference: pd.DataFrame) -> pd.DataFrame:
             data = reference[(reference["level"] == level) & (reference["direction"] == direction)]
             angles = np.radians(panjabi_sign * data["rotation_deg"].to_numpy())
             moments = panjabi_sign * data["moment_Nm"].to_numpy()
+            source = f"Panjabi 2001 {direction} loading branch ({REFERENCE}); origin added"
+            if direction in SYMMETRIC_DIRECTIONS:
+                angles, moments = symmetric_branches(angles, moments, f"{level} {direction}")
+                source = (f"Panjabi 2001 {direction} loading branches ({REFERENCE}), mean of left and right "
+                          "magnitudes (bilateral symmetry); origin added")
             nodes = sorted(zip(np.append(angles, 0.0), np.append(moments, 0.0)))
             for angle, moment in nodes:
                 rows.append({"level": level, "axis": AXIS_NAME[axis], "angle_rad": round(float(angle), 8),
-                             "moment_Nm": round(float(moment), 8),
-                             "source": f"Panjabi 2001 {direction} loading branch ({REFERENCE}); origin added"})
+                             "moment_Nm": round(float(moment), 8), "source": source})
     return pd.DataFrame(rows)
 
 

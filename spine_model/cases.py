@@ -13,8 +13,9 @@ import pandas as pd
 from spine_model.builder import BuildOptions, build, disc_frame
 from spine_model.parameters import BODIES, DISC_LEVELS, LEVELS, ResolvedModel
 from spine_model.pulses import Pulse
+from spine_model import G_STANDARD
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations,
-                                  point_trajectory, run_dynamic, run_static, timeseries)
+                                  point_trajectory, run_dynamic, run_static, static_coordinates, timeseries)
 
 # Motion-segment loads of the paper's Fig 6: name -> (kind, axis index, sign). Signs per the
 # paper's caption: +AS anterior shear (+x), +LLS left lateral shear (+y), +TNS tension (+z),
@@ -52,6 +53,156 @@ def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, g
     info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
             "poses": pose_table(built, run)}
     return series, whiplash_metrics(series), info
+
+
+def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> dict[str, np.ndarray]:
+    """Constant torques [Nm, global] per body that hold the upright posture against gravity.
+
+    A ligamentous neck cannot carry the head: under gravity alone the model's static equilibrium
+    has the head hanging in about 70 deg of flexion. The volunteers hold it upright with tonic
+    muscle activity, which is not modelled in the cases without muscles; it is represented here as
+    a pure moment pair at every level (on the upper body +M, on the lower body -M) equal to the
+    gravity moment of all bodies above that level about the level's element centre (disc centre or
+    articulation centre) in the upright posture. With these, the upright posture is (nearly) a
+    static equilibrium: only the elements' small axial / shear deflections remain. No parameter is
+    added: the moments follow from the masses, CGs and element centres.
+    """
+    order = [b for b in BODIES if BODIES.index(b) <= BODIES.index(base)]
+    weight = np.array([0.0, 0.0, -gravity])
+    torques = {body: np.zeros(3) for body in order}
+    for index in range(len(order) - 1):
+        upper, lower = order[index], order[index + 1]
+        level = f"{upper}-{lower}"
+        centre = disc_frame(model, upper, lower)[0] if level in DISC_LEVELS else model.joint_centre(level)
+        above = order[:index + 1]
+        gravity_moment = sum(np.cross(model.body(b)["cg"] - centre, model.body(b)["mass"] * weight) for b in above)
+        torques[upper] -= gravity_moment  # the pair cancels the gravity moment the level would carry
+        torques[lower] += gravity_moment
+    return torques
+
+
+def gravity_equilibrium(model: ResolvedModel, gravity: float, load_steps: int = 10, context: str = "gravity",
+                        postural_hold: bool = True):
+    """Static equilibrium of the head-neck (T1 held by the driven-base joint at its initial pose)
+    under gravity, with the postural moments (:func:`postural_torques`) unless ``postural_hold`` is
+    False: the posture a dynamic run with gravity starts from, at rest. Returns
+    (position coordinates, static result, built model)."""
+    torques = postural_torques(model, gravity) if postural_hold else {}
+    # static solve: user-function loads see t = load factor and ramp with gravity
+    built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity,
+                                      body_torques={b: (lambda factor, v=v: factor * v) for b, v in torques.items()}))
+    result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
+    return static_coordinates(built), result, built
+
+
+def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
+                     case: str = "nbdl", postural_hold: bool = True) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """NBDL frontal: T1 driven by the measured T1 motion (:class:`spine_model.nbdl.T1Motion`), gravity
+    on, starting at rest from the static equilibrium under gravity with the postural moments that
+    stand in for the volunteers' tonic neck muscles (:func:`postural_torques`). No muscles.
+
+    The time series holds the results contract plus sled-frame channels compared with the
+    volunteers: head CG and occipital-condyle (C0-C1 joint centre, on the head) displacements,
+    head angle, head CG absolute accelerations (sled axes) and head angular acceleration.
+    """
+    coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
+    torques = postural_torques(model, gravity) if postural_hold else {}
+    built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, base_motion=motion,
+                                      gravity=gravity, body_torques={b: (lambda t, v=v: v) for b, v in torques.items()}))
+    run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
+    series = timeseries(built, run)
+    time_s, positions, rotations = run["time_s"], run["positions"], run["rotations"]
+    sled = np.column_stack([motion.sled_position(time_s), np.zeros_like(time_s), np.zeros_like(time_s)])
+    condyle = point_trajectory(positions, rotations, built, "C0", model.joint_centre("C0-C1"))
+    extra = {}
+    for name, track in (("head", positions["C0"]), ("oc", condyle), ("t1", positions["T1"])):
+        in_sled = (track - sled - (track[0] - sled[0])) * 1e3
+        extra[f"{name}_x_sled_mm"], extra[f"{name}_z_sled_mm"] = in_sled[:, 0], in_sled[:, 2]
+    head_angle = np.unwrap(np.arctan2(rotations["C0"][:, 0, 2], rotations["C0"][:, 0, 0]))
+    t1_angle = np.arctan2(rotations["T1"][:, 0, 2], rotations["T1"][:, 0, 0])
+    extra["head_angle_deg"] = np.degrees(head_angle - head_angle[0])
+    extra["t1_angle_deg"] = np.degrees(t1_angle - t1_angle[0])
+    linear, angular = run["accelerations"]["C0"]
+    # the model frame is inertial, gravity is a load: the CG acceleration is the absolute one
+    extra["head_accel_x_g"], extra["head_accel_z_g"] = linear[:, 0] / G_STANDARD, linear[:, 2] / G_STANDARD
+    extra["head_angular_accel_y_rad_per_s2"] = angular[:, 1]
+    series = pd.concat([series, pd.DataFrame(extra)], axis=1)
+    check_finite_and_bounded(series, case)
+    equilibrium_angle = np.degrees(np.arctan2(equilibrium["rotations"]["C0"][-1, 0, 2],
+                                              equilibrium["rotations"]["C0"][-1, 0, 0]))
+    head_drop = (equilibrium["positions"]["C0"][-1] - model.body("C0")["cg"]) * 1e3
+    metrics = pd.DataFrame([
+        {"metric": "gravity_head_flexion_deg", "value": float(equilibrium_angle), "unit": "deg"},
+        {"metric": "gravity_head_x_mm", "value": float(head_drop[0]), "unit": "mm"},
+        {"metric": "gravity_head_z_mm", "value": float(head_drop[2]), "unit": "mm"},
+        {"metric": "peak_head_flexion_deg", "value": float(extra["head_angle_deg"].max()), "unit": "deg"},
+        {"metric": "time_peak_head_flexion_ms", "value": float(series["time_ms"].iloc[np.argmax(extra["head_angle_deg"])]), "unit": "ms"},
+        {"metric": "max_head_x_sled_mm", "value": float(extra["head_x_sled_mm"].max()), "unit": "mm"},
+        {"metric": "min_head_z_sled_mm", "value": float(extra["head_z_sled_mm"].min()), "unit": "mm"},
+        {"metric": "min_head_accel_x_g", "value": float(extra["head_accel_x_g"].min()), "unit": "g"},
+    ])
+    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
+            "poses": pose_table(built, run)}
+    return series, metrics, info
+
+
+def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
+                case: str = "lateral") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on with the postural
+    moments (:func:`postural_torques`), from the static equilibrium at rest. No muscles. The time
+    series adds the head CG absolute acceleration (global axes) in g."""
+    coordinates, _, _ = gravity_equilibrium(model, gravity, context=case)
+    torques = postural_torques(model, gravity)
+    built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True,
+                                      base_acceleration=pulse, gravity=gravity,
+                                      body_torques={b: (lambda t, v=v: v) for b, v in torques.items()}))
+    run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
+    series = timeseries(built, run, base_acceleration=pulse)
+    linear, _ = run["accelerations"]["C0"]
+    # the model frame moves with T1 (d'Alembert loads): absolute = relative + T1 acceleration
+    base = np.array([pulse(t) for t in run["time_s"]])
+    absolute = (linear + base) / G_STANDARD
+    series = pd.concat([series, pd.DataFrame({"head_accel_x_g": absolute[:, 0], "head_accel_y_g": absolute[:, 1],
+                                              "head_accel_z_g": absolute[:, 2]})], axis=1)
+    check_finite_and_bounded(series, case)
+    time_ms = series["time_ms"].to_numpy()
+    metrics = pd.DataFrame([
+        {"metric": "peak_abs_head_accel_y_g", "value": float(np.abs(absolute[:, 1]).max()), "unit": "g"},
+        {"metric": "time_peak_abs_head_accel_y_ms", "value": float(time_ms[np.argmax(np.abs(absolute[:, 1]))]), "unit": "ms"},
+        {"metric": "peak_abs_head_y_mm", "value": float(series["head_y_mm"].abs().max()), "unit": "mm"},
+        {"metric": "peak_abs_head_lateral_bending_deg", "value": float(series["head_lateral_bending_deg"].abs().max()), "unit": "deg"},
+        {"metric": "max_abs_head_rotation_deg", "value": float(series["head_rotation_deg"].abs().max()), "unit": "deg"},
+    ])
+    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
+            "poses": pose_table(built, run)}
+    return series, metrics, info
+
+
+def vertical_loading(model: ResolvedModel, max_force_N: float, direction: str, load_steps: int = 20) -> pd.DataFrame:
+    """Axial loading of the whole cervical spine, T1 fixed: a vertical force at the head CG, the head
+    guided so that it only translates vertically (no rotation, no horizontal motion: the
+    end condition of axial column tests with a constrained head). ``direction`` 'compression'
+    (force down) or 'tension'. Returns load steps: force [N] (tension +), head z displacement [mm]
+    (up +), and per level the sagittal rotation [deg] (the curvature change)."""
+    if direction not in ("compression", "tension"):
+        raise ValueError(f"vertical loading direction must be 'compression' or 'tension', got {direction!r}")
+    if not max_force_N > 0:
+        raise ValueError(f"vertical loading force must be > 0 N, got {max_force_N}")
+    sign = -1.0 if direction == "compression" else 1.0
+    force = np.array([0.0, 0.0, sign * max_force_N])
+    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", body_forces={"C0": lambda factor: factor * force},
+                           vertical_guide="C0")
+    built = build(model, options)
+    result = run_static(built, load_steps, context=f"vertical loading {direction}")
+    head = result["positions"]["C0"]
+    frame = {"force_N": result["load_factor"] * sign * max_force_N,
+             "head_z_mm": (head[:, 2] - head[0, 2]) * 1e3}
+    order = list(BODIES)
+    for upper, lower in zip(order[:-1], order[1:]):
+        frame[f"rotation_{upper}-{lower}_deg"] = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, 1])
+    frame = pd.DataFrame(frame)
+    check_finite_and_bounded(frame, f"vertical loading {direction}")
+    return frame
 
 
 def whiplash_metrics(series: pd.DataFrame) -> pd.DataFrame:

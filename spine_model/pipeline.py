@@ -10,10 +10,12 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
-from spine_model import calibration
-from spine_model.cases import SEGMENT_LOAD_LABELS, flexibility_curve, run_whiplash, segment_response
+from spine_model import G_STANDARD, calibration, nbdl
+from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
+                               segment_response, vertical_loading)
 from spine_model.config import peak_label
 from spine_model.io import atomic_write_csv, atomic_write_text
 from spine_model.parameters import DATA_DIR, ResolvedModel, resolve_model
@@ -171,3 +173,88 @@ def write_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
     table = pd.DataFrame(rows)
     atomic_write_csv(Path(out), table)
     return table
+
+
+# ---------------------------------------------------------------------------------------------
+# Validation cases: NBDL 15 g frontal, 7 g lateral, vertical loading (paper Figs 4, 5, text)
+# ---------------------------------------------------------------------------------------------
+NBDL_DIR = REPO / "reference_data" / "nbdl15g_frontal"
+
+
+def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
+    settings = solver_settings(config)
+    settings.end_time = end_time_ms * 1e-3
+    return settings
+
+
+def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path | None = None,
+                    articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR) -> dict:
+    """NBDL 15 g frontal with the T1 motion of one volunteer (or of the mean); writes timeseries,
+    metrics, the T1 input actually applied (input.csv), run info and the model."""
+    nbdl_config = config["nbdl"]
+    model = model_for(config, calibrated, articulation_nodes)
+    _, t1 = nbdl.read_nbdl(reference_dir)
+    motion = nbdl.t1_motion(nbdl.subject_rows(t1, subject), subject, cfc=nbdl_config["input_cfc"])
+    settings = _nbdl_settings(config, nbdl_config["end_time_ms"])
+    series, metrics, info = run_nbdl_frontal(model, motion, settings, gravity=G_STANDARD if nbdl_config["gravity"] else 0.0,
+                                             case=out_dir.name, postural_hold=nbdl_config["postural_hold"])
+    time_s = series["time_ms"].to_numpy() * 1e-3
+    applied = np.array([motion(t) for t in time_s])
+    inputs = pd.DataFrame({"time_ms": series["time_ms"], "t1_x_inertial_mm": applied[:, 0] * 1e3,
+                           "t1_z_mm": applied[:, 2] * 1e3, "t1_rotation_y_deg": np.degrees(applied[:, 4]),
+                           "sled_x_mm": motion.sled_position(time_s) * 1e3})
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "timeseries.csv", series)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        atomic_write_csv(tmp / "input.csv", inputs)
+        atomic_write_csv(tmp / "poses.csv", info["poses"])
+        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
+            "case": out_dir.name, "subject": subject, "simulated_s": info["simulated_seconds"],
+            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
+        model.write_yaml(tmp / "model.yaml")
+    return info
+
+
+def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path | None = None,
+                       articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR) -> dict:
+    """The 7 g lateral case toward one side (pulse shape: a labelled assumption, see
+    :func:`spine_model.nbdl.lateral_pulse_shape`); writes timeseries, metrics, pulse, model."""
+    lateral = config["lateral"]
+    model = model_for(config, calibrated, articulation_nodes)
+    _, t1 = nbdl.read_nbdl(reference_dir)
+    pulse = nbdl.lateral_pulse_shape(nbdl.subject_rows(t1, nbdl.MEAN), lateral["peak_g"], side)
+    settings = _nbdl_settings(config, lateral["end_time_ms"])
+    series, metrics, info = run_lateral(model, pulse, settings, gravity=G_STANDARD if lateral["gravity"] else 0.0,
+                                        case=out_dir.name)
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "timeseries.csv", series)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        atomic_write_csv(tmp / "pulse.csv", pd.DataFrame({"time_ms": pulse.time_s * 1e3,
+                                                          "accel_y_g": pulse.acceleration / G_STANDARD}))
+        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
+            "case": out_dir.name, "pulse": pulse.label, "simulated_s": info["simulated_seconds"],
+            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
+        model.write_yaml(tmp / "model.yaml")
+    return info
+
+
+def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated: Path | None = None,
+                        articulation_nodes: Path | None = None) -> pd.DataFrame:
+    """Axial compression or tension of head-T1 (T1 fixed, head guided vertically): the
+    force-displacement curve and the secant stiffness at the maximum force."""
+    vertical = config["vertical"]
+    model = model_for(config, calibrated, articulation_nodes)
+    curve = vertical_loading(model, vertical["max_force_N"], direction, vertical["load_steps"])
+    final = curve.iloc[-1]
+    metrics = pd.DataFrame([
+        {"metric": "max_force_N", "value": abs(final["force_N"]), "unit": "N"},
+        {"metric": "head_z_at_max_force_mm", "value": final["head_z_mm"], "unit": "mm"},
+        {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final["head_z_mm"]), "unit": "N/mm"},
+        {"metric": "max_abs_level_rotation_deg",
+         "value": curve.filter(like="rotation_").abs().to_numpy().max(), "unit": "deg"},
+    ])
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "curve.csv", curve)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        model.write_yaml(tmp / "model.yaml")
+    return metrics

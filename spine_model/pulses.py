@@ -26,16 +26,21 @@ class PulseError(ValueError):
 
 @dataclass(frozen=True)
 class Pulse:
-    """Tabulated x-acceleration (linear interpolation, zero outside the samples)."""
+    """Tabulated base acceleration along one global axis (linear interpolation, zero outside the
+    samples); the whiplash pulses act along x (anterior), the lateral NBDL pulse along y (left)."""
 
     time_s: np.ndarray
-    acceleration: np.ndarray  # [m/s^2], +x anterior
+    acceleration: np.ndarray  # [m/s^2] along `axis`
     label: str
+    axis: int = 0  # 0 x anterior, 1 y left, 2 z superior
 
     def __call__(self, t: float) -> np.ndarray:
-        return np.array([self.x(t), 0.0, 0.0])
+        vector = np.zeros(3)
+        vector[self.axis] = self.value(t)
+        return vector
 
-    def x(self, t: float) -> float:
+    def value(self, t: float) -> float:
+        """Acceleration [m/s^2] along the pulse axis at time t [s]."""
         if t < self.time_s[0] or t > self.time_s[-1]:
             return 0.0
         return float(np.interp(t, self.time_s, self.acceleration))

@@ -24,6 +24,7 @@ NOT_AVAILABLE = "not available in this run"
 
 VALIDATION_COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source",
                       "status"]
+OPTIONAL_VALIDATION_COLUMNS = ["score", "relative_error"]  # shown when present
 STATUSES = ("pass", "fail", "no-data")
 
 LEVEL_ORDER = ("C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")
@@ -162,7 +163,8 @@ def validation_table(validation_df: pd.DataFrame, case: str | None = None,
     df = validation_df
     if case is not None:
         df = df[df["case"] == case]
-    cols = [c for c in VALIDATION_COLUMNS if not (case is not None and c == "case")]
+    cols = [c for c in VALIDATION_COLUMNS + OPTIONAL_VALIDATION_COLUMNS
+            if c in df.columns and not (case is not None and c == "case")]
     df = df[cols].copy()
     df["status"] = df["status"].map(lambda s: status_markup(s, style))
     return markdown_table(df, float_format=float_format, raw_columns=["status"],
@@ -207,12 +209,15 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
 
     - ``whiplash``: case starts with ``whiplash``;
     - ``calibration``: case mentions calibration, flexibility or a motion segment;
-    - ``nbdl``: case mentions ``nbdl``;
+    - ``segment``: a motion-segment case (``segment_...``) that is not a flexibility case;
+    - ``nbdl``: an NBDL 15 g frontal case (``nbdl15g...``);
+    - ``lateral``: a lateral impact case (case mentions ``lateral``);
+    - ``vertical``: a vertical loading case (``vertical...``);
     - ``findings``: the source cites the paper (``paper``, ``finding``, ``stated``), i.e. the
       paper's stated findings and its own model values;
     - ``other``: none of the above;
     - plus every name listed (comma separated) in an optional ``group`` column.
-    Always returns the five fixed keys (possibly empty frames).
+    Always returns the fixed keys (possibly empty frames).
     """
     check_validation_columns(validation_df)
     df = validation_df
@@ -221,7 +226,10 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
     masks = {
         "whiplash": case.str.startswith("whiplash"),
         "calibration": case.str.contains(r"calib|flexib|segment", regex=True),
-        "nbdl": case.str.contains("nbdl", regex=False),
+        "segment": case.str.startswith("segment") & ~case.str.contains("flexib", regex=False),
+        "nbdl": case.str.startswith("nbdl15g"),
+        "lateral": case.str.contains("lateral", regex=False),
+        "vertical": case.str.startswith("vertical"),
         "findings": source.str.contains(r"(?i)paper|finding|stated", regex=True),
     }
     groups = {name: df[m] for name, m in masks.items()}
@@ -520,3 +528,42 @@ def figure_status_table(status: Mapping[str, bool]) -> str:
                        for k, v in status.items()])
     return markdown_table(df)
 
+
+
+ISO_COMPONENTS = ("corridor", "phase", "magnitude", "slope", "overall")
+
+
+def iso_score_table(validation_df: pd.DataFrame) -> pd.DataFrame:
+    """The ISO 18571 rows of the validation table pivoted: one row per case and compared channel,
+    one column per score component, plus the ISO grade of the overall score."""
+    from spine_model.rating import iso18571_rating
+
+    rows = validation_df[validation_df["quantity"].astype(str).str.startswith("ISO 18571 ")]
+    if rows.empty:
+        return pd.DataFrame(columns=["case", "channel", *ISO_COMPONENTS, "grade"])
+    split = rows["quantity"].str.removeprefix("ISO 18571 ").str.split(": ", n=1, expand=True)
+    table = pd.DataFrame({"case": rows["case"].to_numpy(), "component": split[0].to_numpy(),
+                          "channel": split[1].to_numpy(), "score": rows["model"].astype(float).to_numpy()})
+    pivot = table.pivot_table(index=["case", "channel"], columns="component", values="score", sort=False)
+    pivot = pivot.reindex(columns=[c for c in ISO_COMPONENTS if c in pivot.columns]).reset_index()
+    pivot["grade"] = pivot["overall"].map(iso18571_rating) if "overall" in pivot else ""
+    return pivot
+
+
+def iso_score_summary(validation_df: pd.DataFrame, mean_case: str = "nbdl15g_frontal_mean") -> pd.DataFrame:
+    """Per channel: overall ISO score of the mean-input case, and the worst and best subject case."""
+    table = iso_score_table(validation_df)
+    if table.empty or "overall" not in table:
+        return pd.DataFrame(columns=["channel", "mean input", "worst subject", "worst score", "best subject",
+                                     "best score"])
+    rows = []
+    for channel, group in table.groupby("channel", sort=False):
+        mean = group[group["case"] == mean_case]["overall"]
+        subjects = group[group["case"] != mean_case]
+        item = {"channel": channel, "mean input": float(mean.iloc[0]) if len(mean) else float("nan")}
+        if len(subjects):
+            worst, best = subjects.loc[subjects["overall"].idxmin()], subjects.loc[subjects["overall"].idxmax()]
+            item.update({"worst subject": worst["case"], "worst score": worst["overall"],
+                         "best subject": best["case"], "best score": best["overall"]})
+        rows.append(item)
+    return pd.DataFrame(rows)

@@ -13,7 +13,7 @@ import pandas as pd
 import exudyn as exu
 from exudyn.itemInterface import SensorBody, SensorObject
 
-from spine_model import laws
+from spine_model import G_STANDARD, laws
 from spine_model.builder import BuiltModel
 from spine_model.parameters import DISC_LEVELS
 
@@ -22,8 +22,12 @@ class SimulationError(RuntimeError):
     """The simulation diverged, did not converge, or produced non-physical states."""
 
 
-# bounds no intact spine reaches: beyond them the solution has diverged
-MAX_LEVEL_ROTATION_DEG = 90.0
+# Divergence guards, far beyond any physiological motion (intervertebral ranges are < 25 deg):
+# beyond them the solution has diverged, or the model left any range where its laws mean anything.
+# 150 deg, not 90: the ligamentous model without muscles reaches about 90 deg at C1-C2 in the
+# NBDL 15 g frontal case, a result to be reported as a failed validation, not an error; the
+# rotation vector used for the level angles is unique only below 180 deg.
+MAX_LEVEL_ROTATION_DEG = 150.0
 MAX_HEAD_DISPLACEMENT_MM = 500.0
 
 
@@ -90,9 +94,10 @@ def body_poses(built: BuiltModel, sensors) -> tuple[np.ndarray, dict[str, np.nda
         positions[name] = position[:, 1:4]
         rotations[name] = rotation[:, 1:10].reshape(-1, 3, 3)
     fixed = built.options.fixed_body
-    n = len(time_s)
-    positions[fixed] = np.tile(built.cg[fixed], (n, 1))
-    rotations[fixed] = np.tile(np.eye(3), (n, 1, 1))
+    if fixed not in positions:  # a ground-fixed base
+        n = len(time_s)
+        positions[fixed] = np.tile(built.cg[fixed], (n, 1))
+        rotations[fixed] = np.tile(np.eye(3), (n, 1, 1))
     return time_s, positions, rotations
 
 
@@ -125,11 +130,29 @@ def check_finite_and_bounded(frame: pd.DataFrame, context: str) -> None:
             raise SimulationError(f"{context}: head displacement reached {peak:.0f} mm: the simulation diverged")
 
 
-def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "simulation") -> dict:
-    """Integrate in time; returns poses, connector forces and run statistics. Raises on failure."""
+def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "simulation",
+                initial_coordinates: np.ndarray | None = None, acceleration_bodies: tuple[str, ...] = ()) -> dict:
+    """Integrate in time; returns poses, connector forces and run statistics. Raises on failure.
+
+    ``initial_coordinates``: position coordinates (ODE2) to start from, e.g. a static equilibrium
+    of the same model (:func:`static_coordinates`), at rest. ``acceleration_bodies``: bodies whose
+    CG linear acceleration and angular acceleration (global frame) are recorded as
+    ``accelerations[body] = (linear [n,3] m/s^2, angular [n,3] rad/s^2)``.
+    """
     sensors = _add_body_sensors(built)
     connector_sensors = _add_connector_sensors(built)
+    acceleration_sensors = {
+        body: tuple(built.mbs.AddSensor(SensorBody(bodyNumber=built.body_index[body], storeInternal=True,
+                                                   outputVariableType=kind))
+                    for kind in (exu.OutputVariableType.Acceleration, exu.OutputVariableType.AngularAcceleration))
+        for body in acceleration_bodies}
     built.mbs.Assemble()
+    if initial_coordinates is not None:
+        current = built.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+        if len(current) != len(initial_coordinates):
+            raise SimulationError(f"{context}: {len(initial_coordinates)} initial coordinates for a system "
+                                  f"with {len(current)}")
+        built.mbs.systemData.SetODE2Coordinates(list(initial_coordinates), configuration=exu.ConfigurationType.Initial)
     ss = _dynamic_settings(settings)
     start = time.perf_counter()
     try:
@@ -144,8 +167,10 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
         raise SimulationError(f"{context}: the solver stopped at t = {time_s[-1]:.4f} s before "
                               f"the end time {settings.end_time} s")
     forces = {level: built.mbs.GetSensorStoredData(sensor)[:, 1:7] for level, sensor in connector_sensors.items()}
+    accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
+                     for body, pair in acceleration_sensors.items()}
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
-            "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
+            "accelerations": accelerations, "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
 
 
 def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]:
@@ -177,7 +202,10 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
     fixed = built.options.fixed_body
     columns: dict[str, np.ndarray] = {"time_ms": time_s * 1e3}
     if base_acceleration is not None:
-        columns["t1_accel_g"] = np.array([base_acceleration(t)[0] for t in time_s]) / 9.81
+        base = np.array([base_acceleration(t) for t in time_s]) / G_STANDARD
+        columns["t1_accel_g"] = base[:, 0]
+        if np.any(base[:, 1] != 0.0):
+            columns["t1_accel_y_g"] = base[:, 1]
     if head_body in positions:
         relative = relative_rotations(rotations, head_body, fixed)
         # sagittal head angle from the relative rotation matrix, unwrapped in time: equal to the
@@ -186,7 +214,9 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
         columns["head_rotation_deg"] = np.degrees(np.unwrap(np.arctan2(matrices[:, 0, 2], matrices[:, 0, 0])))
         columns["head_lateral_bending_deg"] = np.degrees(relative[:, 0])
         columns["head_axial_rotation_deg"] = np.degrees(relative[:, 2])
-        displacement = (positions[head_body] - positions[head_body][0]) * 1e3
+        # head CG relative to the base, along the base's initial axes (the global axes)
+        relative_position = positions[head_body] - positions[fixed]
+        displacement = (relative_position - relative_position[0]) * 1e3
         columns["head_x_mm"], columns["head_y_mm"], columns["head_z_mm"] = displacement.T
     bodies = [b for b in built.cg]
     for upper, lower in zip(bodies[:-1], bodies[1:]):
@@ -208,6 +238,11 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
             [laws.ligament_failure_ratio(e, ligament.failure_elongation) for e in elongation])
     return pd.DataFrame(columns)
 
+
+
+def static_coordinates(built: BuiltModel) -> np.ndarray:
+    """The position coordinates (ODE2) of the last solve, to start a dynamic run from."""
+    return np.array(built.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
 
 
 def run_static(built: BuiltModel, load_steps: int, context: str = "static solve", retries: int = 2) -> dict:

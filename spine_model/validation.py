@@ -1,8 +1,11 @@
 """Validation rows (results/summary/validation.csv): the paper's findings and the calibration.
 
-Each row: case, quantity, unit, model, reference, lower, upper, source, status, where status is
-``pass`` (lower <= model <= upper), ``fail`` or ``no-data`` (no reference exists; model value
-reported alone). Bands come from the config's ``tolerances`` section (each with its source).
+Each row: case, quantity, unit, model, reference, lower, upper, source, status, score,
+relative_error, where status is ``pass`` (lower <= model <= upper), ``fail`` or ``no-data`` (no
+reference exists; model value reported alone); ``score`` is the ISO/TS 18571 score of a
+time-history comparison (the row's model value, judged against the band), ``relative_error`` is
+(model - reference) / reference for a scalar comparison with a numeric reference. Bands come from
+the config's ``tolerances`` section (each with its source).
 """
 from __future__ import annotations
 
@@ -14,7 +17,8 @@ import pandas as pd
 from spine_model.config import peak_label
 from spine_model.parameters import LEVELS
 
-COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status"]
+COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status", "score",
+           "relative_error"]
 UPPER_LEVELS = ["C0-C1", "C1-C2", "C2-C3"]  # paper: "upper levels of the spine (C0-C3)"
 LOWER_LEVELS = ["C5-C6", "C6-C7", "C7-T1"]  # paper: "lower levels (C5-T1)"
 TABLE1_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
@@ -235,4 +239,139 @@ def findings_not_checked(findings: pd.DataFrame, checked: set[str], reason: str)
 
 
 def to_frame(rows: list[dict]) -> pd.DataFrame:
-    return pd.DataFrame(rows, columns=COLUMNS)
+    """The validation table: every row, with ``score`` (ISO 18571 rows) and ``relative_error``."""
+    return with_errors(pd.DataFrame(rows, columns=COLUMNS))
+
+
+# ---------------------------------------------------------------------------------------------
+# Time-history comparisons (NBDL 15 g frontal), lateral symmetry, vertical loading
+# ---------------------------------------------------------------------------------------------
+# model channel -> sign of the peak compared (+1 maximum, -1 minimum)
+NBDL_PEAK_SIGN = {"head_x_sled_mm": +1, "head_z_sled_mm": -1, "head_angle_deg": +1, "head_accel_x_g": -1,
+                  "head_accel_z_g": -1, "head_angular_accel_y_rad_per_s2": +1}
+NBDL_CITATION = "Ewing & Thomas 1972, NBDL 15 g frontal volunteers (reference_data/nbdl15g_frontal)"
+
+
+def subject_peak_band(reference: pd.DataFrame, subjects: list[str], column: str, sign: int, k_sd: dict) -> tuple:
+    """Mean and the band mean + k SD (k from the config band) of the subjects' peaks and peak times."""
+    peaks, times = [], []
+    for subject in subjects:
+        rows = reference[reference["subject"] == subject]
+        index = int(np.argmax(sign * rows[column].to_numpy()))
+        peaks.append(float(rows[column].iloc[index]))
+        times.append(float(rows["time_ms"].iloc[index]))
+    peaks, times = np.array(peaks), np.array(times)
+    value_band = {"lower": peaks.mean() + k_sd["lower"] * peaks.std(ddof=1),
+                  "upper": peaks.mean() + k_sd["upper"] * peaks.std(ddof=1), "source": k_sd["source"]}
+    time_band = {"lower": times.mean() + k_sd["lower"] * times.std(ddof=1),
+                 "upper": times.mean() + k_sd["upper"] * times.std(ddof=1), "source": k_sd["source"]}
+    return peaks.mean(), value_band, times.mean(), time_band
+
+
+def nbdl_rows(case: str, subject: str, series: pd.DataFrame, head_reference: pd.DataFrame, subjects: list[str],
+              tolerances: dict) -> list[dict]:
+    """ISO 18571 scores of every compared head channel against the volunteer (the mean curve for the
+    mean input), and the peak value and peak time against the volunteers' scatter."""
+    from spine_model import rating  # lazy: the ISO package loads numba
+    from spine_model.nbdl import COMPARED_CHANNELS
+
+    rows = []
+    target = head_reference[head_reference["subject"] == subject]
+    band_iso = tolerances["iso18571_overall"]
+    for channel, (_, column, unit, what) in COMPARED_CHANNELS.items():
+        sign = NBDL_PEAK_SIGN[channel]
+        scores = rating.iso18571_scores(target["time_ms"].to_numpy() * 1e-3, target[column].to_numpy(),
+                                        series["time_ms"].to_numpy() * 1e-3, series[channel].to_numpy())
+        for component in ("overall", "corridor", "phase", "magnitude", "slope"):
+            item = row(case, f"ISO 18571 {component}: {what}", "-", scores[component], "1 (identical)", band_iso,
+                       source=f"{band_iso['source']}; against {subject} of {NBDL_CITATION}")
+            item["score"] = scores[component]
+            rows.append(item)
+        peaks = rating.peak_errors(target["time_ms"].to_numpy(), target[column].to_numpy(),
+                                   series["time_ms"].to_numpy(), series[channel].to_numpy(), sign=sign)
+        mean_peak, value_band, mean_time, time_band = subject_peak_band(head_reference, subjects, column, sign,
+                                                                        tolerances["nbdl_peak_sd"])
+        kind = "maximum" if sign > 0 else "minimum"
+        item = row(case, f"{kind} {what}", unit, peaks["model_peak"], round(peaks["reference_peak"], 4), value_band,
+                   source=f"{value_band['source']} (7 volunteers' peaks, mean {mean_peak:.4g} {unit}); "
+                          f"reference = {subject}, {NBDL_CITATION}")
+        item["relative_error"] = peaks["relative_peak_error"]
+        rows.append(item)
+        item = row(case, f"time of the {kind} {what}", "ms", peaks["model_peak_time"],
+                   round(peaks["reference_peak_time"], 1), time_band,
+                   source=f"{time_band['source']} (7 volunteers' peak times, mean {mean_time:.4g} ms); "
+                          f"reference = {subject}, {NBDL_CITATION}")
+        item["relative_error"] = peaks["peak_time_error"] / peaks["reference_peak_time"] if peaks["reference_peak_time"] else float("nan")
+        rows.append(item)
+    return rows
+
+
+def lateral_rows(series_by_side: dict[str, pd.DataFrame], metrics_by_side: dict[str, pd.DataFrame],
+                 tolerances: dict) -> list[dict]:
+    """7 g lateral: model-only peaks (no public data) and the mirror symmetry of left and right."""
+    rows = []
+    for side, metrics in metrics_by_side.items():
+        values = dict(zip(metrics["metric"], metrics["value"]))
+        case = f"nbdl7g_lateral_{side}"
+        source = "no public NBDL 7 g lateral data in ../shared: model only (paper Fig 5 overlays experiment)"
+        rows.append(row(case, "peak |head CG lateral acceleration|", "g", values["peak_abs_head_accel_y_g"],
+                        "no data", None, source=source))
+        rows.append(row(case, "peak |head lateral displacement| relative to T1", "mm", values["peak_abs_head_y_mm"],
+                        "no data", None, source=source))
+    if {"left", "right"} <= set(series_by_side):
+        left, right = series_by_side["left"], series_by_side["right"]
+        mirror_error = float(max(np.abs(left["head_y_mm"] + right["head_y_mm"]).max(),
+                                 np.abs(left["head_x_mm"] - right["head_x_mm"]).max(),
+                                 np.abs(left["head_z_mm"] - right["head_z_mm"]).max()))
+        rows.append(row("nbdl7g_lateral", "mirror error: left vs mirrored right head CG path", "mm", mirror_error, 0.0,
+                        tolerances["lateral_mirror_error_mm"]))
+    return rows
+
+
+def vertical_rows(metrics_by_direction: dict[str, pd.DataFrame]) -> list[dict]:
+    """Vertical loading: model-only stiffness (no public head-T1 axial data in ../shared)."""
+    rows = []
+    for direction, metrics in metrics_by_direction.items():
+        values = dict(zip(metrics["metric"], metrics["value"]))
+        rows.append(row(f"vertical_{direction}", f"secant axial stiffness at {values['max_force_N']:g} N {direction}",
+                        "N/mm", values["secant_stiffness_N_per_mm"], "no data", None,
+                        source="no public whole-cervical-spine axial force-displacement data in ../shared: model only"))
+    return rows
+
+
+def segment_rows(comparison: pd.DataFrame, tolerances: dict) -> list[dict]:
+    """Paper Fig 6 chapter: rotation of the motion segment at the Panjabi 2001 +/-1 Nm moments, model
+    vs experiment (:func:`spine_model.validation_figures.segment_comparison_rows`); the 1.8 Nm
+    responses of Fig 6 have no public experimental counterpart here."""
+    band = tolerances["calibration_rom_error_deg"]
+    rows = []
+    for _, item in comparison.iterrows():
+        reference = float(item["panjabi_rotation_deg"])
+        entry = row(f"segment_{item['level'].replace('-', '')}",
+                    f"rotation at {item['moment_Nm']:+g} Nm, {item['direction']} ({item['load_label']}; Panjabi signs)",
+                    "deg", item["model_rotation_deg"], round(reference, 3),
+                    {"lower": reference + band["lower"], "upper": reference + band["upper"], "source": band["source"]},
+                    source=f"Panjabi et al. 2001 (reference_data/panjabi2001_cervical_flexibility), model from the "
+                           f"{item['model_source']}; band: {band['source']}")
+        entry["relative_error"] = item["relative_error"]
+        rows.append(entry)
+    return rows
+
+
+def with_errors(table: pd.DataFrame) -> pd.DataFrame:
+    """Fill ``relative_error`` (model - reference) / reference for every scalar row with a numeric,
+    non-zero reference that has none yet; ``score`` stays empty except for ISO 18571 rows."""
+    table = table.copy()
+    for column in ("score", "relative_error"):
+        if column not in table:
+            table[column] = np.nan
+    for index, item in table.iterrows():
+        if not math.isnan(item["relative_error"]) or item["quantity"].startswith("ISO 18571"):
+            continue
+        try:
+            reference = float(item["reference"])
+        except (TypeError, ValueError):
+            continue
+        if reference != 0.0 and math.isfinite(reference):
+            table.at[index, "relative_error"] = (float(item["model"]) - reference) / reference
+    return table

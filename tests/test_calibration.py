@@ -21,9 +21,17 @@ def test_every_level_and_direction_is_checked(errors):
 
 @pytest.mark.parametrize("level", ["C0-C1", "C1-C2"])
 def test_upper_cervical_laws_reproduce_the_curves(errors, level):
-    """The articulation laws are identified from the curves: only coupling errors remain."""
-    rows = errors[errors["level"] == level]
-    assert rows["rms_error_deg"].max() < 0.1
+    """The articulation laws are identified from the curves: flexion-extension as measured (only
+    coupling errors remain); lateral bending and axial rotation symmetric, so the model's ROM is
+    the mean of the measured left and right ROM (error = half their difference, opposite signs)."""
+    rows = errors[errors["level"] == level].set_index("direction")
+    assert rows.loc["flexion_extension", "rms_error_deg"] < 0.1
+    for direction in ("lateral_bending", "axial_rotation"):
+        row = rows.loc[direction]
+        assert row["model_rom_pos_deg"] == pytest.approx(-row["model_rom_neg_deg"], abs=0.05)
+        half_difference = 0.5 * (row["reference_rom_pos_deg"] + row["reference_rom_neg_deg"])
+        assert row["rom_error_pos_deg"] == pytest.approx(-half_difference, abs=0.1)
+        assert row["rom_error_neg_deg"] == pytest.approx(-half_difference, abs=0.1)
 
 
 def test_sagittal_fit_of_the_disc_levels(errors):
@@ -36,9 +44,10 @@ def test_range_of_motion_within_the_band_where_the_model_can_follow(errors):
 
     Linear symmetric discs give equal left and right bending; Panjabi's curves are asymmetric by
     up to 2.2 deg (C2-C3), so the negative lateral-bending ROM of C2-C3..C4-C5 is exempt and
-    checked against a wider, stated bound instead.
+    checked against a wider, stated bound instead. The symmetric upper cervical laws are checked
+    in test_upper_cervical_laws_reproduce_the_curves.
     """
-    for _, row in errors.iterrows():
+    for _, row in errors[~errors["level"].isin(["C0-C1", "C1-C2"])].iterrows():
         for sign in ("pos", "neg"):
             error = row[f"rom_error_{sign}_deg"]
             if row["direction"] == "lateral_bending":

@@ -25,7 +25,8 @@ def test_pipeline_end_to_end(tmp_path):
     validation = pd.read_csv(copy / "results/summary/validation.csv")
     assert set(validation["status"]) <= {"pass", "fail", "no-data"}
     # one row per calibrated level and direction (rotation at +1 Nm), and the paper's findings
-    calibration = validation[validation["quantity"].str.startswith("rotation at +1 Nm")]
+    calibration = validation[validation["quantity"].str.startswith("rotation at +1 Nm")
+                             & validation["case"].str.endswith("_flexibility")]
     assert len(calibration) == 7 * 3
     assert validation["source"].str.contains("F01").any()
     # the test configuration (0.2 ms step) agrees with the production step (0.1 ms, stored
@@ -40,7 +41,18 @@ def test_pipeline_end_to_end(tmp_path):
     assert list(fresh.index) == list(committed.index)
     for name in committed.index:
         assert fresh.loc[name, "value"] == pytest.approx(committed.loc[name, "value"], rel=1e-3), name
-    for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7"]:
+    # tolerance-band regression: every validated quantity keeps the status of the stored production
+    # run (a quantity leaving its band, or entering it, fails until the stored file is regenerated)
+    stored_status = pd.read_csv(REPO / "tests/regression/validation_status.csv", comment="#")
+    merged = validation.merge(stored_status, on=["case", "quantity"], suffixes=("", "_stored"))
+    assert len(merged) >= 0.9 * len(validation), "most rows of the test run must have a stored status"
+    changed = merged[merged["status"] != merged["status_stored"]]
+    assert changed.empty, changed[["case", "quantity", "model", "lower", "upper", "status", "status_stored"]].to_string()
+    assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4"} <= set(validation["case"])
+    assert validation["score"].notna().sum() >= 2 * 6 * 5  # ISO components of both NBDL cases
+    for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7",
+                   "fig04_nbdl15g_frontal", "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws",
+                   "vertical_loading"]:
         assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
         assert (copy / f"results/figures/{figure}.svg").is_file()
 

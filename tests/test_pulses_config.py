@@ -10,14 +10,14 @@ from spine_model.pulses import PulseError, read_pulse_csv, triangular_pulse
 
 def test_triangular_pulse_shape():
     pulse = triangular_pulse(8.5, 105.0)
-    assert pulse.x(0.0) == 0.0
-    assert pulse.x(0.0525) == pytest.approx(8.5 * G_STANDARD)
-    assert pulse.x(0.02625) == pytest.approx(0.5 * 8.5 * G_STANDARD)
-    assert pulse.x(0.105) == pytest.approx(0.0)
-    assert pulse.x(0.2) == 0.0
+    assert pulse.value(0.0) == 0.0
+    assert pulse.value(0.0525) == pytest.approx(8.5 * G_STANDARD)
+    assert pulse.value(0.02625) == pytest.approx(0.5 * 8.5 * G_STANDARD)
+    assert pulse.value(0.105) == pytest.approx(0.0)
+    assert pulse.value(0.2) == 0.0
     # velocity change of a triangle = peak * duration / 2
     t = np.linspace(0, 0.3, 30001)
-    dv = np.trapezoid([pulse.x(x) for x in t], t)
+    dv = np.trapezoid([pulse.value(x) for x in t], t)
     assert dv == pytest.approx(8.5 * G_STANDARD * 0.105 / 2, rel=1e-4)
 
 
@@ -32,9 +32,9 @@ def test_pulse_csv_reads_units(tmp_path):
     path = tmp_path / "sled.csv"
     path.write_text("# measured sled pulse\ntime_ms,accel_g\n0,0\n50,5\n100,0\n")
     pulse = read_pulse_csv(path)
-    assert pulse.x(0.05) == pytest.approx(5 * G_STANDARD)
+    assert pulse.value(0.05) == pytest.approx(5 * G_STANDARD)
     path.write_text("time_s,accel_m_per_s2\n0,0\n0.05,49.05\n0.1,0\n")
-    assert read_pulse_csv(path, scale=2.0).x(0.05) == pytest.approx(98.1)
+    assert read_pulse_csv(path, scale=2.0).value(0.05) == pytest.approx(98.1)
 
 
 @pytest.mark.parametrize("text, expected", [

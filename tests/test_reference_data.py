@@ -344,6 +344,84 @@ def test_failure_points(laws, failures, corridors):
         assert laws.loc[lig, "failure_elongation_mm"] > corridors[corridors.ligament == lig].displacement_mm.max()
 
 
+@pytest.fixture(scope="module")
+def specimens() -> pd.DataFrame:
+    return pd.read_csv(RD / "mattucci2015_ligaments" / "specimens.csv",
+                       dtype={"specimen": str, "side": str, "level": str}, keep_default_na=False)
+
+
+SPECIMEN_KEY = ["ligament", "specimen", "side", "level"]
+ROUND_MM, ROUND_N = 0.5e-4, 0.5e-3  # half a unit of the last decimal of specimens.csv
+
+
+def _curves(specimens: pd.DataFrame):
+    return specimens.groupby(SPECIMEN_KEY, sort=False)
+
+
+def test_mattucci_files_are_documented_in_provenance():
+    folder = RD / "mattucci2015_ligaments"
+    documented = set(_provenance(folder)["files"])
+    assert {p.name for p in folder.glob("*.csv")} == documented
+    assert "specimens.csv" in documented
+
+
+def test_specimens_layout_matches_failure_points(specimens, failures, laws):
+    assert list(specimens.columns) == SPECIMEN_KEY + ["point", "elongation_mm", "force_N"]
+    assert list(dict.fromkeys(specimens.ligament)) == LIGAMENTS
+    keys = [key for key, _ in _curves(specimens)]  # order of first appearance
+    fp = failures.fillna({"side": ""})
+    assert keys == [tuple(r) for r in fp[SPECIMEN_KEY].astype(str).itertuples(index=False)]
+    for lig in LIGAMENTS:
+        assert specimens[specimens.ligament == lig].groupby(SPECIMEN_KEY).ngroups == laws.loc[lig, "n_specimens"]
+    prov = _provenance(RD / "mattucci2015_ligaments")
+    for _, g in _curves(specimens):
+        assert list(g.point) == list(range(1, len(g) + 1))
+    for row, (_, g) in zip(fp.itertuples(index=False), _curves(specimens)):
+        # the curve is the No_Failure curve behind failure_points.csv (its last and largest elongation)
+        assert g.elongation_mm.iloc[-1] == pytest.approx(row.nofailure_end_displacement_mm, abs=6e-4)
+        assert g.elongation_mm.max() == pytest.approx(row.nofailure_max_displacement_mm, abs=6e-4)
+        assert g.force_N.iloc[-1] == pytest.approx(row.nofailure_end_force_N, abs=6e-3)
+    for lig in LIGAMENTS:
+        n = specimens[specimens.ligament == lig].groupby(SPECIMEN_KEY).size()
+        assert [n.min(), n.max()] == prov["fit_diagnostics"][lig]["points_per_specimen_min_max"]
+
+
+def test_specimen_curves_physics(specimens):
+    """Every curve starts at (0, 0) and ends in tension; elongation and force as recorded.
+
+    Strict monotonicity of elongation and non-negative force do NOT hold in the source data (they
+    are kept as measured, see provenance): 76 steps back (up to 0.078 mm, in the later part of the
+    curves) and 22 repeated elongations over 72 curves; negative forces (down to -1.65 N) at the
+    start of 15 curves. So this checks the documented bounds instead: no step back larger than
+    fit_diagnostics.largest_backward_displacement_step_mm, no elongation below the start, negative
+    forces only in the initial run before the force first becomes positive (a zero offset, not a
+    compression) and not below fit_diagnostics.lowest_force_N.
+    """
+    diag = _provenance(RD / "mattucci2015_ligaments")["fit_diagnostics"]
+    for (lig, spec, side, level), g in _curves(specimens):
+        name = f"{lig} {spec} {side} {level}"
+        e, f = g.elongation_mm.to_numpy(), g.force_N.to_numpy()
+        assert abs(e[0]) <= ROUND_MM and abs(f[0]) <= ROUND_N, f"{name}: starts at ({e[0]}, {f[0]})"
+        assert (e >= 0.0).all(), name
+        assert -np.diff(e).max() <= diag[lig]["largest_backward_displacement_step_mm"] + 2 * ROUND_MM, name
+        assert e[-1] > 1.0 and f[-1] > 10.0 and f.max() > 20.0, name  # ends loaded in tension
+        first_positive = int(np.argmax(f > 0.0))
+        assert (f[first_positive:] >= 0.0).all(), f"{name}: negative force after loading began"
+        assert f.min() >= diag[lig]["lowest_force_N"] - 0.005, name
+
+
+@needs_shared
+def test_specimens_are_the_source_curves_rounded(specimens, failures):
+    """Independent of the script's formatting: each curve equals its source No_Failure file
+    (same points, same order) to the rounding of specimens.csv."""
+    mdir = SHARED / "reference_sources" / "arcgen_nbdl15g_matlab" / "Mattucci_Ligament_Data"
+    for row, (_, g) in zip(failures.itertuples(index=False), _curves(specimens)):
+        src = np.loadtxt(mdir / row.source_file, delimiter=",", ndmin=2)
+        assert len(g) == len(src), row.source_file
+        assert np.abs(g.elongation_mm.to_numpy() - src[:, 0]).max() <= ROUND_MM + 1e-9, row.source_file
+        assert np.abs(g.force_N.to_numpy() - src[:, 1]).max() <= ROUND_N + 1e-9, row.source_file
+
+
 def test_ssl_mapping_from_bilinear_compilation(laws):
     """SSL: linear slope = E_large A / L, law force at the transition elongation eps_t L equals the
     bilinear force E_small A eps_t, and the law reaches the stated failure load at failure_elongation."""

@@ -21,6 +21,7 @@ rule flexibility:
         reference="reference_data/panjabi2001_cervical_flexibility/flexibility.csv",
     output:
         errors="results/cases/segment_{level}_flexibility/errors.csv",
+        curve="results/cases/segment_{level}_flexibility/curve.csv",
     params:
         level=level_of_flexibility_case,
     wildcard_constraints:

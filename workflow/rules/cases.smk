@@ -26,6 +26,7 @@ rule segment:
         nodes=NODES,
     output:
         metrics="results/cases/segment_{tag}_{load}/metrics.csv",
+        response="results/cases/segment_{tag}_{load}/response.csv",
     wildcard_constraints:
         tag=SEGMENT_LEVEL_TAG,
         load="|".join(SEGMENT_LOADS),

@@ -16,12 +16,17 @@ SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
 SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
 FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
 FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level in FLEXIBILITY_LEVELS]
+NBDL_CASES = [f"nbdl15g_frontal_{subject}" for subject in config["nbdl"]["subjects"]]
+LATERAL_CASES = [f"nbdl7g_lateral_{side}" for side in config["lateral"]["sides"]]
+VERTICAL_CASES = ["vertical_compression", "vertical_tension"]
 REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"] + sorted(str(p) for p in Path("report").glob("*.md"))
 FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g",
            "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
            "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",
            "fig16_max_rotation_C4-C5", "fig17_max_rotation_C5-C6", "fig18_max_rotation_C6-C7",
            "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation"]
+VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",
+                      f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading"]
 
 
 def case_files(cases, name):
@@ -40,9 +45,10 @@ def measured_pulse_inputs(wildcards):
 def all_targets():
     targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
+    targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
-    targets += [f"results/figures/{name}.png" for name in FIGURES]
+    targets += [f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES]
     if config["report"]["build"]:
         targets.append("report/_build/html/index.html")
     return targets

@@ -17,3 +17,23 @@ rule figures:
         "logs/figures.log",
     script:
         "../scripts/make_figures.py"
+
+
+rule validation_figures:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        nbdl=case_files(NBDL_CASES, "timeseries.csv"),
+        nbdl_head="reference_data/nbdl15g_frontal/head.csv",
+        lateral=case_files(LATERAL_CASES, "timeseries.csv"),
+        vertical=case_files(VERTICAL_CASES, "curve.csv"),
+        segment=case_files(SEGMENT_CASES, "response.csv"),
+        panjabi="reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv",
+        mattucci="reference_data/mattucci2015_ligaments/provenance.yaml",
+        validation="results/summary/validation.csv",
+    output:
+        [f"results/figures/{name}.png" for name in VALIDATION_FIGURES],
+    log:
+        "logs/validation_figures.log",
+    script:
+        "../scripts/make_validation_figures.py"

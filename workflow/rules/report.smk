@@ -7,7 +7,7 @@ rule report_inputs:
         calibration="results/summary/calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
         sensitivity="results/summary/sensitivity.csv",
-        figures=[f"results/figures/{name}.png" for name in FIGURES],
+        figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES],
     output:
         done="report/_generated/.complete",
     log:

@@ -36,6 +36,12 @@ rule validation:
         peaks="reference_data/yale_benchtop_peaks/peaks.csv",
         calibrated=CALIBRATED,
         nodes=NODES,
+        nbdl=case_files(NBDL_CASES, "timeseries.csv"),
+        nbdl_head="reference_data/nbdl15g_frontal/head.csv",
+        lateral_metrics=case_files(LATERAL_CASES, "metrics.csv"),
+        lateral=case_files(LATERAL_CASES, "timeseries.csv"),
+        vertical=case_files(VERTICAL_CASES, "metrics.csv"),
+        segment_curve=f"results/cases/segment_{SEGMENT_LEVEL_TAG}_flexibility/curve.csv",
     output:
         validation="results/summary/validation.csv",
     log:

@@ -52,6 +52,84 @@ properties:
         name: {description: "Case label (letters, digits, underscore)", type: string, pattern: "^[A-Za-z0-9_]+$"}
         file: {description: "Path of the CSV file (relative to the repository root)", type: string}
         scale: {description: "Factor applied to the acceleration", type: number, default: 1.0}
+  nbdl:
+    description: NBDL 15 g frontal volunteer cases (paper Fig 4) - T1 driven by the measured T1 motion, one case nbdl15g_frontal_<subject> per subject.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      subjects:
+        description: Inputs to run - 'mean' (the point-wise mean T1 motion) and/or NBDL test ids (PID1635 ... PID1644).
+        type: array
+        items: {enum: [mean, PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]}
+        minItems: 1
+        uniqueItems: true
+        default: [mean, PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]
+      end_time_ms:
+        description: Simulated time [ms]; the data end at 299 ms.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 299
+        default: 299.0
+      gravity:
+        description: Apply gravity (-z, 9.81 m/s^2); the volunteers sat upright in gravity.
+        type: boolean
+        default: true
+      postural_hold:
+        description: Hold the upright posture against gravity by constant moment pairs per level (stand-in for tonic muscles; spine_model.cases.postural_torques); false lets the ligamentous neck hang under gravity.
+        type: boolean
+        default: true
+      input_cfc:
+        description: SAE J211 channel frequency class [Hz] of the low-pass filter applied to the measured T1 inputs (60 = the class for sled kinematics).
+        type: number
+        exclusiveMinimum: 0
+        default: 60.0
+  lateral:
+    description: 7 g lateral case (paper Fig 5), toward the left and the right (one case nbdl7g_lateral_<side> each); no public lateral data - the pulse shape is a labelled assumption.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      peak_g:
+        description: Peak lateral T1 acceleration [g] (paper - 7 g).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 50
+        default: 7.0
+      sides:
+        description: Directions of the T1 acceleration; both are needed for the mirror-symmetry check.
+        type: array
+        items: {enum: [left, right]}
+        minItems: 1
+        uniqueItems: true
+        default: [left, right]
+      end_time_ms:
+        description: Simulated time [ms] (within the 299 ms of the pulse shape).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 299
+        default: 250.0
+      gravity:
+        description: Apply gravity (-z) with the postural moments.
+        type: boolean
+        default: true
+  vertical:
+    description: Vertical (axial) loading of head-T1, T1 fixed and the head guided vertically (cases vertical_compression, vertical_tension).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      max_force_N:
+        description: Largest axial force [N] (compression or tension).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5000
+        default: 250.0
+      load_steps:
+        description: Static load steps (the force-displacement curve has one point per step).
+        type: integer
+        minimum: 2
+        default: 25
   segment:
     description: Motion-segment load cases (paper Fig 6) - lower vertebra fixed, static.
     type: object

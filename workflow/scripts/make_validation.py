@@ -4,6 +4,7 @@ from pathlib import Path
 import pandas as pd
 
 from spine_model import validation
+from spine_model.validation_figures import segment_comparison_rows
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
 from spine_model.parameters import resolve_model
@@ -25,6 +26,22 @@ with redirect_to_log(snakemake.log[0]):
                           articulation_nodes=Path(snakemake.input.nodes))
     rows += validation.capsule_laxity_rows(model, pd.read_csv(snakemake.input.laxity), tolerances)
     rows += validation.published_peak_rows(peaks, pd.read_csv(snakemake.input.peaks), model, tolerances)
+    head_reference = pd.read_csv(snakemake.input.nbdl_head)
+    subjects = [s for s in dict.fromkeys(head_reference["subject"]) if s.startswith("PID")]
+    for path in snakemake.input.nbdl:
+        case = Path(path).parent.name
+        rows += validation.nbdl_rows(case, case.removeprefix("nbdl15g_frontal_"), pd.read_csv(path), head_reference,
+                                     subjects, tolerances)
+    def side_of(path):
+        return Path(path).parent.name.removeprefix("nbdl7g_lateral_")
+
+    rows += validation.lateral_rows({side_of(p): pd.read_csv(p) for p in snakemake.input.lateral},
+                                    {side_of(p): pd.read_csv(p) for p in snakemake.input.lateral_metrics}, tolerances)
+    rows += validation.vertical_rows({Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p)
+                                      for p in snakemake.input.vertical})
+    segment_level = config["segment"]["level"]
+    comparison = segment_comparison_rows(curve=pd.read_csv(snakemake.input.segment_curve), level=segment_level)
+    rows += validation.segment_rows(comparison, tolerances)
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
                                             "needs the muscle states (not implemented yet)")

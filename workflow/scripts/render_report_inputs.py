@@ -40,7 +40,7 @@ import yaml  # noqa: E402
 from spine_model import reporting as R  # noqa: E402
 
 WHIPLASH_PEAKS = ("2.5", "4.5", "6.5", "8.5")
-VALIDATION_GROUPS = ("whiplash", "calibration", "nbdl", "findings", "other")
+VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "findings", "other")
 FIGURES = (
     "fig03_model_views",
     "fig07_input_pulses",
@@ -58,7 +58,18 @@ FIGURES = (
     "calibration_flexion_extension",
     "calibration_lateral_bending",
     "calibration_axial_rotation",
+    "fig04_nbdl15g_frontal",
+    "fig04_nbdl15g_frontal_subjects",
+    "fig05_nbdl7g_lateral",
+    "fig06_segment_C3C4",
+    "ligament_laws",
+    "vertical_loading",
 )
+CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabulates
+    "metrics_nbdl.md": "nbdl15g_frontal_*",
+    "metrics_lateral.md": "nbdl7g_lateral_*",
+    "metrics_vertical.md": "vertical_*",
+}
 RESOLVED_MODEL = Path("cases") / "whiplash_8.5g_none" / "model.yaml"
 
 
@@ -152,6 +163,24 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
             put(f"validation_{g}.md", R.validation_table(df), True)
             if g not in VALIDATION_GROUPS:
                 manifest.setdefault("extra_groups", []).append(g)
+
+        put("iso_scores.md", R.markdown_table(R.iso_score_table(validation), float_format="{:.3f}",
+                                              empty_text="*No ISO 18571 scores in this run.*"), True)
+        put("iso_summary.md", R.markdown_table(R.iso_score_summary(validation), float_format="{:.3f}",
+                                               empty_text="*No ISO 18571 scores in this run.*"), True)
+    if validation is None:
+        for name in ("iso_scores.md", "iso_summary.md"):
+            put(name, R.not_available("ISO 18571 scores (results/summary/validation.csv)"), False)
+
+    # metrics of the validation cases, one column per case -----------------------------------
+    for fragment, pattern in CASE_METRICS.items():
+        tables = {}
+        for case_dir in sorted((results_dir / "cases").glob(pattern)):
+            df = read_csv(case_dir / "metrics.csv", ["metric", "value"])
+            if df is not None:
+                tables[case_dir.name] = df
+        put(fragment, R.metrics_comparison(tables) if tables
+            else R.not_available(f"Metrics of the cases results/cases/{pattern}"), bool(tables))
 
     # calibration --------------------------------------------------------------------------
     epath = results_dir / "summary" / "calibration_errors.csv"

@@ -1,0 +1,35 @@
+"""Snakemake adapter: figures of the validation cases (Figs 4, 5, 6, ligament laws, vertical loading)."""
+from pathlib import Path
+
+import pandas as pd
+
+from spine_model import experiment_figures, validation_figures
+from spine_model.figures import save_figure
+from spine_model.logs import redirect_to_log
+from spine_model.parameters import resolve_model
+
+with redirect_to_log(snakemake.log[0]):
+    out = Path(snakemake.output[0]).parent
+    reference = pd.read_csv(snakemake.input.nbdl_head)
+    nbdl = {Path(p).parent.name.removeprefix("nbdl15g_frontal_"): pd.read_csv(p) for p in snakemake.input.nbdl}
+    validation = pd.read_csv(snakemake.input.validation)
+    scores = validation[validation["case"] == "nbdl15g_frontal_mean"]
+    if "mean" in nbdl:
+        figure = experiment_figures.plot_nbdl_mean(nbdl["mean"], reference, scores)
+    else:
+        figure = experiment_figures.plot_nbdl_subjects({}, reference)
+    save_figure(figure, out / "fig04_nbdl15g_frontal")
+    save_figure(experiment_figures.plot_nbdl_subjects(nbdl, reference), out / "fig04_nbdl15g_frontal_subjects")
+    lateral = {Path(p).parent.name.removeprefix("nbdl7g_lateral_"): pd.read_csv(p) for p in snakemake.input.lateral}
+    save_figure(experiment_figures.plot_lateral(lateral), out / "fig05_nbdl7g_lateral")
+    vertical = {Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p) for p in snakemake.input.vertical}
+    save_figure(experiment_figures.plot_vertical(vertical), out / "vertical_loading")
+    level = snakemake.config["segment"]["level"]
+    prefix = f"segment_{level.replace('-', '')}_"
+    responses = {Path(p).parent.name.removeprefix(prefix): pd.read_csv(p) for p in snakemake.input.segment}
+    validation_figures.fig06_segment_bars(responses, Path(snakemake.input.panjabi),
+                                          out / f"fig06_segment_{level.replace('-', '')}", level=level)
+    model = resolve_model(snakemake.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
+                          articulation_nodes=Path(snakemake.input.nodes))
+    validation_figures.ligament_law_figure(model, Path(snakemake.input.mattucci).parent, out / "ligament_laws")
+    print("validation figures written to", out)

@@ -1,0 +1,11 @@
+"""Snakemake adapter: one 7 g lateral case (spine_model.pipeline.write_lateral_case)."""
+from pathlib import Path
+
+from spine_model.logs import redirect_to_log
+from spine_model.pipeline import write_lateral_case
+
+with redirect_to_log(snakemake.log[0]):
+    out_dir = Path(snakemake.output.metrics).parent
+    info = write_lateral_case(snakemake.config, snakemake.wildcards.side, out_dir, Path(snakemake.input.calibrated),
+                              Path(snakemake.input.nodes), reference_dir=Path(snakemake.input.t1).parent)
+    print(f"{out_dir.name}: {info['steps']} steps, {info['wall_seconds']:.2f} s wall")

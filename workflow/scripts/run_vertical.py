@@ -1,0 +1,11 @@
+"""Snakemake adapter: one vertical loading case (spine_model.pipeline.write_vertical_case)."""
+from pathlib import Path
+
+from spine_model.logs import redirect_to_log
+from spine_model.pipeline import write_vertical_case
+
+with redirect_to_log(snakemake.log[0]):
+    out_dir = Path(snakemake.output.metrics).parent
+    metrics = write_vertical_case(snakemake.config, snakemake.wildcards.direction, out_dir,
+                                  Path(snakemake.input.calibrated), Path(snakemake.input.nodes))
+    print(metrics.to_string(index=False))
