@@ -7,8 +7,14 @@ whiplash:
   peak_time_ms: null              # paper gives none: symmetric triangle (peak at 52.5 ms)
   end_time_ms: 300.0
   gravity: false                  # paper: "No gravitational effect is taken into consideration"
-  muscles: [none]
+  muscles: [none, passive, active]
 measured_pulses: []               # e.g. [{name: sled_run1, file: my_pulse.csv, scale: 1.0}]
+muscles:                          # excitation of the HYOID muscle set: every value a labelled ASSUMPTION
+  baseline: 0.0                   # passive: no neural drive (activation at the .osim minimum 0.01)
+  latency_ms: 70.0                # reflex latency after pulse onset ("initially unaware occupant")
+  rise_time_ms: 30.0              # linear rise of the excitation
+  level: 0.2                      # moderate co-contraction of every muscle
+  latency_sensitivity_ms: [40.0, 70.0, 100.0]
 nbdl:                             # NBDL 15 g frontal volunteers (reference_data/nbdl15g_frontal)
   subjects: [mean, PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]
   end_time_ms: 299.0              # the data end at 299 ms
@@ -106,6 +112,22 @@ tolerances:
     lower: -1.5
     upper: 1.5
     source: "engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)"
+  muscle_trend_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: "paper Table 1 and text (paper's model): the statement holds at every level C2-C3..C6-C7"
+  compression_similar_fraction:
+    lower: 0.0
+    upper: 0.25
+    source: "engineering choice: 'similar' compression = within 25 % of the no-muscle value (paper Table 1: passive is 4-15 % above none)"
+  muscle_head_rotation_change_deg:
+    lower: -10.0
+    upper: 10.0
+    source: "paper: muscles 'do not significantly alter the head and cervical spine rotations'; band +/-10 deg on the peak head extension (engineering choice)"
+  muscle_disc_force_change_N:
+    lower: 20.0
+    upper: 1.0e+6
+    source: "paper: disc forces 'considerably affected' by muscle tensioning; at least 20 N change at some level (engineering choice; the paper's Table 1 changes reach 128 N in tension, 170 N in compression)"
   iso18571_overall:
     lower: 0.58
     upper: 1.0

@@ -1,7 +1,7 @@
 # Small, fast configuration for the end-to-end test (tests/test_pipeline.py): 0.2 ms time step
 # (the test checks it agrees with the production 0.1 ms: within 3 % on the head translations and
 # with the same pass / fail status on every validation row it shares with the stored production
-# run), one sensitivity run and two NBDL inputs (the mean and one subject).
+# run), one sensitivity run, two NBDL inputs (the mean and one subject) and two reflex latencies.
 # Use: snakemake --cores 2 --configfile config/test_config.yaml
 whiplash:
   peaks_g:
@@ -15,7 +15,17 @@ whiplash:
   gravity: false
   muscles:
   - none
+  - passive
+  - active
 measured_pulses: []
+muscles:
+  baseline: 0.0
+  latency_ms: 70.0
+  rise_time_ms: 30.0
+  level: 0.2
+  latency_sensitivity_ms:
+  - 40.0
+  - 100.0
 nbdl:
   subjects:
   - mean
@@ -110,6 +120,24 @@ tolerances:
     lower: -1.5
     upper: 1.5
     source: 'engineering choice: model rotation at +/-1 Nm within 1.5 deg of the Panjabi 2001 mean (the digitised means carry no SD)'
+  muscle_trend_fraction:
+    lower: 1.0
+    upper: 1.0
+    source: 'paper Table 1 and text (paper''s model): the statement holds at every level C2-C3..C6-C7'
+  compression_similar_fraction:
+    lower: 0.0
+    upper: 0.25
+    source: 'engineering choice: ''similar'' compression = within 25 % of the no-muscle value (paper Table 1: passive is 4-15 % above none)'
+  muscle_head_rotation_change_deg:
+    lower: -10.0
+    upper: 10.0
+    source: 'paper: muscles ''do not significantly alter the head and cervical spine rotations''; band +/-10 deg on the peak head extension (engineering
+      choice)'
+  muscle_disc_force_change_N:
+    lower: 20.0
+    upper: 1000000.0
+    source: 'paper: disc forces ''considerably affected'' by muscle tensioning; at least 20 N change at some level (engineering choice; the paper''s Table
+      1 changes reach 128 N in tension, 170 N in compression)'
   iso18571_overall:
     lower: 0.58
     upper: 1.0

@@ -8,6 +8,7 @@ parts:
       - file: calibration
       - file: whiplash
       - file: findings
+      - file: musculature
   - caption: Validation against experiments
     chapters:
       - file: validation

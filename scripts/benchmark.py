@@ -20,10 +20,12 @@ import pandas as pd
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from spine_model.cases import run_whiplash, segment_response  # noqa: E402
+from spine_model import nbdl  # noqa: E402
+from spine_model.cases import run_lateral, run_nbdl_frontal, run_whiplash, segment_response, vertical_loading  # noqa: E402
 from spine_model.config import load_config  # noqa: E402
 from spine_model.io import atomic_write_csv  # noqa: E402
-from spine_model.pipeline import model_for, solver_settings  # noqa: E402
+from spine_model.musculature import run_whiplash_muscles  # noqa: E402
+from spine_model.pipeline import excitation_for, model_for, solver_settings  # noqa: E402
 from spine_model.pulses import triangular_pulse  # noqa: E402
 
 
@@ -35,6 +37,14 @@ def bench_cases(config: dict) -> list[dict]:
     rows.append({"case": "whiplash_8.5g_none", "simulated_s": settings.end_time, "steps": info["steps"],
                  "wall_s": round(info["wall_seconds"], 3), "cores": 1,
                  "note": f"solver only, h = {settings.step_size * 1e3:g} ms, generalized-alpha, one thread"})
+    for state in ("passive", "active"):
+        start = time.perf_counter()
+        _, _, info = run_whiplash_muscles(model, triangular_pulse(8.5, 105.0), settings, state, excitation_for(config),
+                                          case=f"whiplash_8.5g_{state}")
+        total = time.perf_counter() - start
+        rows.append({"case": f"whiplash_8.5g_{state}", "simulated_s": settings.end_time, "steps": info["steps"],
+                     "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                     "note": f"solver only, 72 muscles; {total:.1f} s with the static muscle equilibrium and set-up"})
     start = time.perf_counter()
     segment = config["segment"]
     segment_response(model, segment["level"], "extension", segment["shear_force_N"], segment["moment_Nm"],
@@ -42,6 +52,24 @@ def bench_cases(config: dict) -> list[dict]:
     rows.append({"case": f"segment_{segment['level'].replace('-', '')}_extension", "simulated_s": 0.0,
                  "steps": segment["load_steps"], "wall_s": round(time.perf_counter() - start, 3), "cores": 1,
                  "note": "static, build + solve"})
+    _, t1 = nbdl.read_nbdl(REPO / "reference_data" / "nbdl15g_frontal")
+    mean_rows = nbdl.subject_rows(t1, nbdl.MEAN)
+    nbdl_settings = solver_settings(config)
+    nbdl_settings.end_time = config["nbdl"]["end_time_ms"] * 1e-3
+    _, _, info = run_nbdl_frontal(model, nbdl.t1_motion(mean_rows, nbdl.MEAN), nbdl_settings, case="nbdl15g_frontal_mean")
+    rows.append({"case": "nbdl15g_frontal_mean", "simulated_s": nbdl_settings.end_time, "steps": info["steps"],
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                 "note": "solver only (after the static gravity equilibrium), driven T1, one thread"})
+    lateral_settings = solver_settings(config)
+    lateral_settings.end_time = config["lateral"]["end_time_ms"] * 1e-3
+    _, _, info = run_lateral(model, nbdl.lateral_pulse_shape(mean_rows, config["lateral"]["peak_g"], "left"),
+                             lateral_settings, case="nbdl7g_lateral_left")
+    rows.append({"case": "nbdl7g_lateral_left", "simulated_s": lateral_settings.end_time, "steps": info["steps"],
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "note": "solver only, one thread"})
+    start = time.perf_counter()
+    vertical_loading(model, config["vertical"]["max_force_N"], "compression", config["vertical"]["load_steps"])
+    rows.append({"case": "vertical_compression", "simulated_s": 0.0, "steps": config["vertical"]["load_steps"],
+                 "wall_s": round(time.perf_counter() - start, 3), "cores": 1, "note": "static, build + solve"})
     return rows
 
 

@@ -1509,6 +1509,577 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
 
 
 # =============================================================================================
+# Thoracic and lumbar segment data of the SAFER HBM validation catalogue
+# =============================================================================================
+SAFER_DIR = "reference_sources/saferhbm_validation"
+SAFER_COMMIT = "c8d9b769dde7121fdfb40a0823663146a59249b4"
+SAFER_LICENCE = ("Apache-2.0 (saferhbm/validation repository, LICENSE in "
+                 "shared/reference_sources/saferhbm_validation/); the underlying measurements are "
+                 "published in {}.")
+SAFER_CITATION_NOTE = ("Citation as given in shared/" + SAFER_README + " (no title is added where "
+                       "the README gives none).")
+PROJECT_FRAME = ("spine_model frame: x anterior, y left, z superior; rotations right-handed about "
+                 "these axes, so +rot_y = flexion, +rot_x = RIGHT lateral bending, +rot_z = LEFT "
+                 "axial rotation; forces / displacements of the upper vertebra relative to the lower: "
+                 "+z = tension (distraction), +x = anterior shear, +y = left shear.")
+LEVELS_THORACIC = [f"T{i}-T{i + 1}" for i in range(1, 12)]
+
+
+def _safer_obtained(what: str) -> str:
+    return (f"{what} as distributed in the SAFER HBM validation catalogue (saferhbm/validation "
+            f"commit {SAFER_COMMIT}); the catalogue README says almost all of its curves were "
+            "digitised by the SAFER team from the papers' figures (WebPlotDigitizer)")
+
+
+def _read_semicolon_table(path: Path) -> tuple[list[str], list[list[str]]]:
+    """';'-separated file with an optional UTF-8 BOM: (header cells, data rows as cell lists)."""
+    lines = path.read_text(encoding="utf-8-sig").splitlines()
+    head = [c.strip() for c in lines[0].split(";")]
+    rows = [[c.strip() for c in ln.split(";")] for ln in lines[1:] if ln.strip()]
+    return head, rows
+
+
+def _column_pairs(path: Path, xname: str, yname: str) -> tuple[dict[int, list[tuple[int, float, float]]],
+                                                               dict]:
+    """Column pairs ``<x>k;<y>k`` of a SAFER file: {k: [(row, x, y), ...]} (row = 1-based data row).
+
+    Blank cells end a curve; a value after a blank, or a half-filled pair, is an error. Returns also
+    format notes: header pairs without data, trailing empty header cells, cells written in
+    scientific notation (3 significant digits in these files).
+    """
+    head, rows = _read_semicolon_table(path)
+    trailing = 0
+    while head and head[-1] == "":
+        head.pop()
+        trailing += 1
+    if len(head) % 2:
+        raise ValueError(f"{path}: odd number of header cells {head}")
+    curves: dict[int, list[tuple[int, float, float]]] = {}
+    empty, sci, sci_rows = [], 0, set()
+    for j in range(0, len(head), 2):
+        mx, my = re.fullmatch(rf"{xname}(\d+)", head[j]), re.fullmatch(rf"{yname}(\d+)", head[j + 1])
+        if not mx or not my or mx.group(1) != my.group(1):
+            raise ValueError(f"{path}: unexpected header pair {head[j:j + 2]}")
+        k = int(mx.group(1))
+        pts, ended = [], False
+        for i, cells in enumerate(rows, start=1):
+            x = cells[j] if j < len(cells) else ""
+            y = cells[j + 1] if j + 1 < len(cells) else ""
+            if x == "" and y == "":
+                ended = True
+                continue
+            if x == "" or y == "" or ended:
+                raise ValueError(f"{path}: column pair {k}, data row {i}: gap or half-filled pair")
+            n_sci = sum(bool(re.search(r"[eE][+-]?\d", c)) for c in (x, y))
+            sci += n_sci
+            if n_sci:
+                sci_rows.add(i)
+            pts.append((i, float(x), float(y)))
+        if pts:
+            curves[k] = pts
+        else:
+            empty.append(f"{head[j]};{head[j + 1]}")
+    if list(curves) != sorted(curves):
+        raise ValueError(f"{path}: column pairs out of order")
+    return curves, {"empty_header_pairs": empty, "trailing_empty_header_cells": trailing,
+                    "cells_in_scientific_notation": sci, "scientific_rows": sorted(sci_rows)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Panjabi 1976: thoracic FSU axial tension / compression flexibility
+# ---------------------------------------------------------------------------------------------
+PANJABI1976_DIR = f"{SAFER_DIR}/Panjabi-1976-thoracic-spine/experiment_data"
+PANJABI1976_FILES = [("tension", "tension_panjabi.csv"), ("compression", "compression_panjabi.csv")]
+PANJABI1976_TEST_LOAD_N = 160.0  # the SAFER notebook's test load (catalogue README), see provenance
+PANJABI1976_CITATION = "Panjabi MM, Brand RA, White AA (1976) JBJS 58-A(5):642-652."
+
+
+def _digitising_quantum(values: np.ndarray, max_denominator: int = 1000) -> int | None:
+    """Smallest n <= max_denominator with every value an integer multiple of 1/n (to 1e-9)."""
+    for n in range(1, max_denominator + 1):
+        if np.all(np.abs(values * n - np.round(values * n)) < 1e-9):
+            return n
+    return None
+
+
+def derive_panjabi1976_thoracic_axial(shared: Path, out: Path) -> None:
+    """Panjabi et al. 1976: axial tension / compression flexibility of T1-T2..T11-T12."""
+    d = out / "panjabi1976_thoracic_axial"
+    rows, raw = [], {}
+    for load, fname in PANJABI1976_FILES:
+        a = np.loadtxt(shared / PANJABI1976_DIR / fname, delimiter=",", ndmin=2)
+        if a.shape != (11, 2) or not np.array_equal(a[:, 0], np.arange(1, 12)):
+            raise ValueError(f"{fname}: expected FSU index 1..11 in column 1, got {a[:, 0]}")
+        if not np.all(a[:, 1] > 0):
+            raise ValueError(f"{fname}: non-positive flexibility")
+        raw[load] = a[:, 1]
+        for (idx, flex), level in zip(a, LEVELS_THORACIC):
+            rows.append([level, load, str(int(idx)), fmt(flex, 4),
+                         fmt(flex * PANJABI1976_TEST_LOAD_N / 1000.0, 5)])
+    write_csv(d / "axial_flexibility.csv",
+              ["level", "load", "fsu_index", "flexibility_mm_per_1000N", "displacement_at_160N_mm"],
+              rows)
+    quantum = _digitising_quantum(np.concatenate(list(raw.values())))
+    t_gt_c = [lv for lv, t, c in zip(LEVELS_THORACIC, raw["tension"], raw["compression"]) if t > c]
+    t_le_c = [lv for lv in LEVELS_THORACIC if lv not in t_gt_c]
+    prov = {
+        "dataset": "panjabi1976_thoracic_axial",
+        "description": "Axial flexibility (displacement per axial force) of the thoracic functional "
+                       "spinal units T1-T2..T11-T12 in tension and in compression, and the "
+                       "corresponding displacement at the 160 N test load.",
+        "citation": PANJABI1976_CITATION,
+        "citation_note": SAFER_CITATION_NOTE,
+        "figure_table": "the paper's per-FSU tension / compression flexibility values; the figure or "
+                        "table number is not recorded in the SAFER catalogue README.",
+        "obtained": _safer_obtained("per-FSU flexibility values") + ". All 22 source "
+                    f"values are integer multiples of 1/{quantum} mm per 1000 N (to 1e-9), i.e. "
+                    "quantised by the digitising resolution. Reformatted "
+                    "here (tidy long table, flexibility rounded to 1e-4); displacement_at_160N_mm "
+                    "computed.",
+        "units": {
+            "flexibility_mm_per_1000N": "mm per 1000 N (= mm/kN = 1e-3 mm/N), as in the source "
+                                        "(catalogue README)",
+            "displacement_at_160N_mm": "mm: flexibility x 160 N / 1000 N (the SAFER notebook "
+                                       "multiplies the source values by 0.16 to get the displacement "
+                                       "at the 160 N test load, catalogue README; the 160 N is taken "
+                                       "from there, not checked against the paper), from the "
+                                       "unrounded source value, rounded to 1e-5 mm",
+            "fsu_index": "the source's FSU index, 1 = T1-T2 ... 11 = T11-T12"},
+        "sign_convention": {
+            "source": "magnitudes: the source gives one positive flexibility per FSU and load "
+                      "direction (file tension_panjabi.csv / compression_panjabi.csv).",
+            "kept": "positive magnitudes kept: displacement_at_160N_mm is the elongation under "
+                    "tension and the shortening under compression, both positive.",
+            "project_frame": PROJECT_FRAME + " Tension: F_z = +160 N, upper-vertebra z "
+                             "displacement = +displacement_at_160N_mm. Compression: F_z = -160 N, "
+                             "z displacement = -displacement_at_160N_mm.",
+        },
+        "licence": SAFER_LICENCE.format("Panjabi et al. 1976"),
+        "source_files": [source_entry(shared, f"{PANJABI1976_DIR}/{f}") for _, f in PANJABI1976_FILES]
+                        + [source_entry(shared, SAFER_README)],
+        **derivation("derive_panjabi1976_thoracic_axial"),
+        "files": {
+            "axial_flexibility.csv": "level,load,fsu_index,flexibility_mm_per_1000N,"
+                                     "displacement_at_160N_mm; one row per FSU and load (tension "
+                                     "first, then compression), T1-T2..T11-T12 (22 rows). Source "
+                                     "format: comma-separated, no header, 'index, value'.",
+        },
+        "notes": [
+            "Observation (data): tension flexibility exceeds compression flexibility at "
+            f"{len(t_gt_c)} of 11 levels; not at " + (", ".join(t_le_c) or "none") + ".",
+            "Only axial tension / compression; the paper's other load directions are not in the "
+            "catalogue.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# ---------------------------------------------------------------------------------------------
+# Wilke 2017: thoracic axial rotation Mz - gamma, T1-T2..T11-T12, up to 7.5 Nm
+# ---------------------------------------------------------------------------------------------
+WILKE_DIR = f"{SAFER_DIR}/Wilke-2017-thoracic-spine/experiment_data"
+WILKE_CITATION = ("Wilke H-J, Herkommer A, Werner K, Liebsch C (2017) PLoS ONE 12(5):e0177823.")
+
+
+def _wilke_files(level: str) -> tuple[str, str]:
+    return f"{WILKE_DIR}/M_axial{level}.txt", f"{WILKE_DIR}/gamma_axial{level}.txt"
+
+
+def derive_wilke2017_thoracic_axial_rotation(shared: Path, out: Path) -> None:
+    """Wilke et al. 2017: axial-rotation loading curve (moment Mz vs rotation gamma) per level."""
+    d = out / "wilke2017_thoracic_axial_rotation"
+    curve_rows, summary_rows, sources, differing = [], [], [], []
+    fall_m, fall_g, min_rot_loaded, near_zero = 0.0, {}, math.inf, 0.0
+    for level in LEVELS_THORACIC:
+        fm, fg = _wilke_files(level)
+        sources += [fm, fg]
+        m = np.loadtxt(shared / fm, delimiter=",", ndmin=2)
+        g = np.loadtxt(shared / fg, delimiter=",", ndmin=2)
+        if m.shape[1] != 2 or g.shape[1] != 2 or len(m) != len(g) or len(m) < 50:
+            raise ValueError(f"{level}: moment {m.shape} and rotation {g.shape} do not pair by row")
+        tm, tg = m[:, 0], g[:, 0]
+        if m[-1, 1] != m[:, 1].max() or g[-1, 1] != g[:, 1].max():
+            raise ValueError(f"{level}: the last row is not the peak moment and peak rotation")
+        same = bool(np.array_equal(tm, tg))
+        fall_m = max(fall_m, float((np.maximum.accumulate(m[:, 1]) - m[:, 1]).max()))
+        fall_g[level] = float((np.maximum.accumulate(g[:, 1]) - g[:, 1]).max())
+        loaded = m[:, 1] >= 0.1
+        min_rot_loaded = min(min_rot_loaded, float(g[loaded, 1].min()))
+        near_zero = max(near_zero, float(-min(m[:, 1].min(), g[:, 1].min())))
+        scale = float(tm @ tg / (tm @ tm))
+        resid = float(np.abs(tg - scale * tm).max())
+        if not same:
+            if resid > 0.05:
+                raise ValueError(f"{level}: rotation times are not a stretched copy of the moment "
+                                 f"times (max deviation {resid:.3f} s)")
+            differing.append(f"{level}: {len(m)} rows each, moment times 0..{tm[-1]:g} s, rotation "
+                             f"times 0..{tg[-1]:g} s; rotation time = {scale:.4f} x moment time "
+                             f"(max deviation {resid:.3f} s; median sample spacing "
+                             f"{np.median(np.diff(tm)):.2f} s)")
+        for i in range(len(m)):
+            curve_rows.append([level, str(i + 1), fmt(tm[i], 2), fmt(tg[i], 2), fmt(m[i, 1], 2),
+                               fmt(g[i, 1], 2)])
+        by_time = "" if same else fmt(float(np.interp(tm[-1], tg, g[:, 1])), 2)
+        summary_rows.append([level, str(len(m)), "true" if same else "false", fmt(scale, 4),
+                             fmt(tm[-1], 2), fmt(tg[-1], 2), fmt(m[-1, 1], 2), fmt(g[-1, 1], 2),
+                             fmt(float(m[:, 1].max()), 2), fmt(float(g[:, 1].max()), 2), by_time])
+    write_csv(d / "loading_curves.csv",
+              ["level", "point", "time_moment_s", "time_rotation_s", "moment_Nm", "rotation_deg"],
+              curve_rows)
+    write_csv(d / "summary.csv",
+              ["level", "points", "time_bases_identical", "rotation_time_scale", "end_time_moment_s",
+               "end_time_rotation_s", "moment_end_Nm", "rotation_end_deg", "moment_max_Nm",
+               "rotation_max_deg", "rotation_at_moment_end_if_paired_by_time_deg"],
+              summary_rows)
+    by_time_txt = "; ".join(f"{r[0]}: {r[7]} deg by row, {r[10]} deg by time" for r in summary_rows
+                            if r[2] == "false")
+    prov = {
+        "dataset": "wilke2017_thoracic_axial_rotation",
+        "description": "Axial-rotation loading curves (pure axial moment Mz from 0 to 7.5 Nm vs "
+                       "segmental axial rotation gamma) of the thoracic segments T1-T2..T11-T12; "
+                       "one curve per level (apparently one processed / representative curve, per "
+                       "the catalogue README).",
+        "citation": WILKE_CITATION + " (CC-BY; raw data available from the journal, per the "
+                                     "catalogue README.)",
+        "citation_note": SAFER_CITATION_NOTE,
+        "figure_table": "not recorded; the SAFER notebook reads the supplementary xlsx "
+                        "(pone.0177823.s002.xlsx, not in shared/); the catalogue's text files hold "
+                        "the axial-rotation time series only.",
+        "obtained": _safer_obtained("time series of moment and rotation (text files, 2 decimals)")
+                    + ". How these text files were made (digitised, or exported from the journal's "
+                      "supplementary xlsx) is not recorded; the README calls them 'apparently one "
+                      "processed/representative curve'. Paired here into moment-rotation curves BY ROW, no resampling: see "
+                      "pairing. Values as in the source (2 decimals; '-0.0' written 0.00).",
+        "pairing": {
+            "method": "row i of M_axial<level>.txt is paired with row i of gamma_axial<level>.txt; "
+                      "both time columns are kept (time_moment_s, time_rotation_s).",
+            "why": "the catalogue README says both files of a level share one time base. That holds "
+                   f"for {11 - len(differing)} of the 11 levels (time columns identical row by row), "
+                   f"not for {len(differing)}: " + "; ".join(differing) + ". In all 11 levels the "
+                   "two files have the same number of rows and the last row holds both the peak "
+                   "moment and the peak rotation; in the differing levels the rotation time axis is "
+                   "a uniformly stretched copy of the moment time axis, not an independent "
+                   "sampling. So the rows are taken as the same samples (one of the two time axes "
+                   "mis-scaled). Pairing by time instead (interpolation) would leave the end of the "
+                   "longer series without a partner and gives at the end of loading: "
+                   + by_time_txt + " (summary.csv, rotation_at_moment_end_if_paired_by_time_deg). "
+                   "Which time axis is right cannot be decided from shared/; the moment-rotation "
+                   "curve by row does not depend on it.",
+        },
+        "units": {"time_moment_s, time_rotation_s": "s (from the start of loading)",
+                  "moment_Nm": "Nm (axial moment Mz)", "rotation_deg": "degree (axial rotation gamma)",
+                  "rotation_time_scale": "1 (least-squares factor, rotation time = factor x moment "
+                                         "time)"},
+        "sign_convention": {
+            "source": "Mz and gamma both rise from 0 to positive values (up to 7.5 Nm); the side "
+                      "(left / right axial rotation) is not stated in the catalogue.",
+            "kept": "source signs kept. Moment and rotation share the sign: wherever the moment is "
+                    f"at least 0.1 Nm the rotation is at least {min_rot_loaded:g} deg; negative "
+                    f"values (down to -{near_zero:g}) occur only near zero at the start.",
+            "project_frame": PROJECT_FRAME + " These are axial rotations about z; because the side "
+                             "is not stated, compare magnitudes (if it is left axial rotation, "
+                             "rot_z = +rotation_deg, M_z = +moment_Nm).",
+        },
+        "licence": SAFER_LICENCE.format("Wilke et al. 2017 (PLoS ONE, CC-BY)"),
+        "source_files": [source_entry(shared, p) for p in sources] + [source_entry(shared, SAFER_README)],
+        **derivation("derive_wilke2017_thoracic_axial_rotation"),
+        "files": {
+            "loading_curves.csv": "level,point,time_moment_s,time_rotation_s,moment_Nm,rotation_deg; "
+                                  "one row per source row (point = 1-based row), levels T1-T2..T11-T12, "
+                                  "loading from 0 to about 7.5 Nm only (no unloading). Source format: "
+                                  "comma-separated, no header, 'time, value'. As in the source, the "
+                                  "first two times are both 0 (0.0 and -0.0) in some levels, and the "
+                                  "curves are not strictly monotone: the moment falls below its "
+                                  f"running maximum by at most {fall_m:.2f} Nm, the rotation by at "
+                                  f"most {max(fall_g.values()):.2f} deg (in "
+                                  f"{max(fall_g, key=fall_g.get)}; elsewhere at most "
+                                  f"{sorted(fall_g.values())[-2]:.2f} deg).",
+            "summary.csv": "level,points,time_bases_identical,rotation_time_scale,end_time_moment_s,"
+                           "end_time_rotation_s,moment_end_Nm,rotation_end_deg,moment_max_Nm,"
+                           "rotation_max_deg,rotation_at_moment_end_if_paired_by_time_deg: per level, "
+                           "from the source values; *_end = last row (end of loading); "
+                           "rotation_at_moment_end_if_paired_by_time_deg = the rotation interpolated "
+                           "at the last moment time on the rotation's own time axis (only where the "
+                           "time bases differ; held at the last value beyond its end), for "
+                           "comparison only.",
+        },
+        "notes": [
+            "Only axial rotation is available as text; flexion / extension and lateral bending are "
+            "in the supplementary xlsx, which is not in shared/ (catalogue README).",
+            f"The end moment is {min(float(r[6]) for r in summary_rows):g}-"
+            f"{max(float(r[6]) for r in summary_rows):g} Nm, not exactly 7.5 Nm: compare at the "
+            "curve's own end point or interpolate on the curve.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# ---------------------------------------------------------------------------------------------
+# Yamamoto 1989: lumbar segment moment-rotation, L1-L2..L5-S1, 2.5-10 Nm
+# ---------------------------------------------------------------------------------------------
+YAMAMOTO_DIR = f"{SAFER_DIR}/Yamamoto-1990-lumbar-spine/experiment_data"
+YAMAMOTO_LEVELS = [("L1-L2", "L12.csv"), ("L2-L3", "L23.csv"), ("L3-L4", "L34.csv"),
+                   ("L4-L5", "L45.csv"), ("L5-S1", "L5S1.csv")]
+YAMAMOTO_HEADER = ["Fx", "Fy", "Ex", "Ey", "Lbx", "Lby", "Arx", "Ary"]
+YAMAMOTO_CITATION = "Yamamoto I, Panjabi MM, Crisco T, Oxland T (1989) Spine 14(11):1256-1260."
+# (source column prefix, direction, branch, sign applied to the source moment)
+YAMAMOTO_BRANCHES = [("F", "flexion_extension", "flexion", 1.0),
+                     ("E", "flexion_extension", "extension", -1.0),
+                     ("Lb", "lateral_bending", "side_not_stated", 1.0),
+                     ("Ar", "axial_rotation", "side_not_stated", 1.0)]
+
+
+def derive_yamamoto1989_lumbar_flexibility(shared: Path, out: Path) -> None:
+    """Yamamoto et al. 1989: segmental rotation at 0, 2.5, 5, 7.5, 10 Nm, L1-L2..L5-S1."""
+    d = out / "yamamoto1989_lumbar_flexibility"
+    rows, nonmono = [], []
+    for level, fname in YAMAMOTO_LEVELS:
+        head, data = _read_semicolon_table(shared / YAMAMOTO_DIR / fname)
+        if head != YAMAMOTO_HEADER or len(data) != 5 or any(len(r) != 8 for r in data):
+            raise ValueError(f"{fname}: unexpected layout {head}, {len(data)} rows")
+        for prefix, direction, branch, msign in YAMAMOTO_BRANCHES:
+            jx, jy = head.index(prefix + "x"), head.index(prefix + "y")
+            rot = [float(r[jx]) for r in data]
+            mom = [float(r[jy]) for r in data]
+            if mom != [0.0, 2.5, 5.0, 7.5, 10.0]:
+                raise ValueError(f"{fname} {prefix}: moments {mom} are not 0, 2.5, 5, 7.5, 10 Nm")
+            rsign = -1.0 if branch == "extension" else 1.0
+            if rot[0] != 0.0 or not all(rsign * x > 0 for x in rot[1:]):
+                raise ValueError(f"{fname} {prefix}: rotation signs {rot} (extension expected "
+                                 "negative, the others positive)")
+            for i, (x, y) in enumerate(zip(rot, mom)):
+                rows.append([level, direction, branch, str(i + 1), fmt(msign * y, 2), fmt(x, 2)])
+            label = branch if direction == "flexion_extension" else direction
+            for i in range(1, 4):
+                if abs(rot[i + 1]) < abs(rot[i]):
+                    nonmono.append(f"{level} {label}: {rot[i]:g} deg at {mom[i]:g} Nm, "
+                                   f"{rot[i + 1]:g} deg at {mom[i + 1]:g} Nm (decreases)")
+                elif rot[i + 1] == rot[i]:
+                    nonmono.append(f"{level} {label}: the same {rot[i]:g} deg at {mom[i]:g} and "
+                                   f"{mom[i + 1]:g} Nm")
+    write_csv(d / "flexibility.csv",
+              ["level", "direction", "branch", "point", "moment_Nm", "rotation_deg"], rows)
+    prov = {
+        "dataset": "yamamoto1989_lumbar_flexibility",
+        "description": "Segmental rotation of L1-L2..L5-S1 in whole lumbar spines (10 spines, "
+                       "25-63 y, per the catalogue README) under pure moments 0, 2.5, 5, 7.5 and "
+                       "10 Nm: flexion, extension, lateral bending, axial rotation; one curve per "
+                       "level and direction (how it was averaged over the spines is not stated in "
+                       "the catalogue).",
+        "citation": YAMAMOTO_CITATION,
+        "citation_note": SAFER_CITATION_NOTE + " The catalogue folder is named 'Yamamoto-1990'; "
+                                               "the paper is of 1989.",
+        "figure_table": "the paper's segmental moment-rotation data; the figure or table number is "
+                        "not recorded in the SAFER catalogue README.",
+        "obtained": _safer_obtained("rotation values at the four load steps (two decimals)")
+                    + ". Whether these were digitised from figures or transcribed from a table is "
+                      "not recorded. Reformatted here (tidy long table), values "
+                    "unchanged (2 decimals), extension moments given their sign (see "
+                    "sign_convention).",
+        "units": {"moment_Nm": "Nm (pure moment)",
+                  "rotation_deg": "degree (segmental rotation; the SAFER notebook's axis label "
+                                  "'Displacement [mm]' is wrong, catalogue README)",
+                  "point": "1-based data row of the source file (1 = 0 Nm ... 5 = 10 Nm)"},
+        "sign_convention": {
+            "source": "columns Fx;Fy;Ex;Ey;Lbx;Lby;Arx;Ary = (rotation, moment) pairs for flexion, "
+                      "extension, lateral bending, axial rotation. All moments are written positive "
+                      "(0..10); extension rotations are negative, all others positive.",
+            "kept_and_changed": "flexion_extension: flexion positive as in the source (moment and "
+                                "rotation >= 0); extension rotation kept negative as in the source, "
+                                "extension moment written NEGATIVE (-source value) so that moment "
+                                "and rotation share the sign, as in panjabi2001_cervical_flexibility. "
+                                "lateral_bending, axial_rotation: positive magnitudes as in the "
+                                "source; branch 'side_not_stated' (the catalogue does not say left, "
+                                "right or an average of both).",
+            "project_frame": PROJECT_FRAME + " flexion_extension: rot_y = +rotation_deg, "
+                             "M_y = +moment_Nm. lateral_bending / axial_rotation: side not stated, "
+                             "compare magnitudes (left bending would be rot_x = -rotation_deg, left "
+                             "axial rotation rot_z = +rotation_deg).",
+        },
+        "licence": SAFER_LICENCE.format("Yamamoto et al. 1989"),
+        "source_files": [source_entry(shared, f"{YAMAMOTO_DIR}/{f}") for _, f in YAMAMOTO_LEVELS]
+                        + [source_entry(shared, SAFER_README)],
+        **derivation("derive_yamamoto1989_lumbar_flexibility"),
+        "files": {
+            "flexibility.csv": "level,direction,branch,point,moment_Nm,rotation_deg; per level "
+                               "(L1-L2..L5-S1) and branch (flexion, extension, lateral bending, "
+                               "axial rotation) the 5 source rows 0, 2.5, 5, 7.5, 10 Nm, including "
+                               "the (0, 0) row of each branch (100 rows). Source format: "
+                               "';'-separated, UTF-8 BOM, one header row.",
+        },
+        "notes": [
+            "Not monotone / flat in the source (kept as given): " + "; ".join(nonmono) + ".",
+            "Loading curves only (no unloading, no neutral zone in these files).",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# ---------------------------------------------------------------------------------------------
+# Demetropoulos 1998: whole lumbar spine (T12-L5) force-displacement / moment-rotation per specimen
+# ---------------------------------------------------------------------------------------------
+DEMETROPOULOS_DIR = f"{SAFER_DIR}/Demetropoulus-1988-lumbar-spine/experiment_data"
+DEMETROPOULOS_CITATION = (
+    "Demetropoulos CK, Yang KH, Grimm MJ, Khalil TB, King AI (1998) Mechanical properties of the "
+    "cadaveric and Hybrid III lumbar spines. SAE 983160.")
+# (load case, kind, project component, project sign of the positive source value or None)
+DEMETROPOULOS_CASES = [
+    ("compression", "force", "F_z", -1), ("tension", "force", "F_z", 1),
+    ("anterior_shear", "force", "F_x", 1), ("posterior_shear", "force", "F_x", -1),
+    ("lateral_shear", "force", "F_y", None),
+    ("flexion", "moment", "M_y", 1), ("extension", "moment", "M_y", -1),
+    ("lateral_bending", "moment", "M_x", None),
+]
+DEMETROPOULOS_NEAR_ZERO = 1.0  # mm / deg: negative values only allowed in this start region
+
+
+def derive_demetropoulos1998_lumbar(shared: Path, out: Path) -> None:
+    """Demetropoulos et al. 1998: per-specimen loading curves of whole lumbar spines, 8 load cases."""
+    d = out / "demetropoulos1998_lumbar"
+    fd_rows, mr_rows, case_rows, fmt_notes, shared_pts, neg_notes, back_notes = [], [], [], [], [], [], []
+    peaks: dict[str, list[float]] = {}
+    for case, kind, comp, sign in DEMETROPOULOS_CASES:
+        path = shared / DEMETROPOULOS_DIR / f"{case}.csv"
+        curves, info = _column_pairs(path, "D", "F")
+        notes = []
+        if info["empty_header_pairs"]:
+            notes.append("header pairs without data: " + ", ".join(info["empty_header_pairs"]))
+        if info["trailing_empty_header_cells"]:
+            notes.append(f"{info['trailing_empty_header_cells']} trailing empty header cell "
+                         "(line ends with ';')")
+        if info["cells_in_scientific_notation"]:
+            notes.append(f"{info['cells_in_scientific_notation']} cells in scientific notation with "
+                         "3 significant digits (e.g. 2.44E-02), all in data row(s) "
+                         + ", ".join(map(str, info["scientific_rows"])))
+        fmt_notes.append(f"{case}.csv: {len(curves)} curves" + ("; " + "; ".join(notes) if notes else ""))
+        target = fd_rows if kind == "force" else mr_rows
+        xmax, ymax = [], []
+        for k, pts in curves.items():
+            a = np.array([(x, y) for _, x, y in pts])
+            xmax.append(a[:, 0].max())
+            ymax.append(a[:, 1].max())
+            for i, x, y in pts:
+                target.append([case, str(k), str(i), fmt(x, 4), fmt(y, 3)])
+            unit_x, unit_y = ("mm", "N") if kind == "force" else ("deg", "Nm")
+            neg = [(x, y) for x, y in a if x < 0 or y < 0]
+            if any(x >= DEMETROPOULOS_NEAR_ZERO for x, _ in neg):
+                raise ValueError(f"{case} {k}: negative value beyond the start region: {neg}")
+            if neg:
+                neg_notes.append(f"{case} {k}: " + ", ".join(f"({x:.4g} {unit_x}, {y:.4g} {unit_y})"
+                                                             for x, y in neg))
+            back = -np.diff(a[:, 0])
+            if (back > 0).any():
+                back_notes.append(f"{case} {k}: {int((back > 0).sum())} step(s) back, largest "
+                                  f"{back.max():.4f} {unit_x}")
+        keys = list(curves)
+        for ia in range(len(keys)):
+            for ib in range(ia + 1, len(keys)):
+                sa = {(x, y) for _, x, y in curves[keys[ia]]}
+                sb = {(x, y) for _, x, y in curves[keys[ib]]}
+                n = len(sa & sb)
+                if n >= 3:
+                    shared_pts.append(f"{case} {keys[ia]}/{keys[ib]}: {n} of {len(sa)}/{len(sb)}")
+        peaks[case] = ymax
+        qx, ux, qy, uy = (("displacement", "mm", "force", "N") if kind == "force"
+                          else ("rotation", "deg", "moment", "Nm"))
+        case_rows.append([case, kind, qx, ux, qy, uy, comp, "" if sign is None else str(sign),
+                          str(len(curves)), str(sum(len(p) for p in curves.values())),
+                          fmt(min(xmax), 4), fmt(max(xmax), 4), fmt(min(ymax), 3), fmt(max(ymax), 3)])
+    write_csv(d / "force_displacement.csv",
+              ["load_case", "specimen", "point", "displacement_mm", "force_N"], fd_rows)
+    write_csv(d / "moment_rotation.csv",
+              ["load_case", "specimen", "point", "rotation_deg", "moment_Nm"], mr_rows)
+    write_csv(d / "load_cases.csv",
+              ["load_case", "kind", "x_quantity", "x_unit", "y_quantity", "y_unit", "project_component",
+               "project_sign", "specimens", "points", "curve_max_x_min", "curve_max_x_max",
+               "curve_max_y_min", "curve_max_y_max"], case_rows)
+    cases = {r[0]: r for r in case_rows}
+    prov = {
+        "dataset": "demetropoulos1998_lumbar",
+        "description": "Per-specimen loading curves of cadaveric whole lumbar spines (T12-L5, per "
+                       "the catalogue README) in compression, tension, anterior, posterior and "
+                       "lateral shear (force-displacement) and flexion, extension, lateral bending "
+                       "(moment-rotation).",
+        "citation": DEMETROPOULOS_CITATION,
+        "citation_note": SAFER_CITATION_NOTE + " The catalogue folder is named "
+                                               "'Demetropoulus-1988' (sic); the paper is of 1998.",
+        "figure_table": "the paper's per-specimen load-displacement figures; figure numbers are not "
+                        "recorded in the SAFER catalogue README.",
+        "obtained": _safer_obtained("per-specimen curves") + ". Reformatted here (tidy "
+                    "long tables), no resampling, no sorting; displacement / rotation rounded to "
+                    "1e-4, force / moment to 1e-3 (the source has up to 10 significant digits; a "
+                    "few cells only 3, see source_format).",
+        "units": {"displacement_mm": "mm", "force_N": "N", "rotation_deg": "degree",
+                  "moment_Nm": "Nm (as stated in the catalogue README; see notes on the magnitudes)",
+                  "specimen": "k of the source column pair Dk;Fk",
+                  "point": "1-based data row of the source file",
+                  "load_cases.csv curve_max_x_*, curve_max_y_*": "in x_unit / y_unit of the row: the "
+                                                                 "smallest and largest over the "
+                                                                 "curves of each curve's maximum "
+                                                                 "displacement (rotation) and force "
+                                                                 "(moment)"},
+        "sign_convention": {
+            "source": "magnitudes: in all 8 files displacement / rotation and force / moment are "
+                      "positive in the direction of the load case (negative values occur only below "
+                      f"{DEMETROPOULOS_NEAR_ZERO:g} mm / deg, near the start: negative_values). The catalogue "
+                      "README says the SAFER notebook plots -D, -F for compression and posterior "
+                      "shear: that is a sign change for plotting against the SAFER model's output, "
+                      "not a property of the data, which carry no signs; not applied here.",
+            "kept": "source values kept as positive magnitudes in the loading direction.",
+            "project_frame": PROJECT_FRAME + " load_cases.csv gives, per load case, the project "
+                             "component and project_sign: project value = project_sign x source "
+                             "value for both the load and the displacement / rotation (compression "
+                             "-1 on F_z and z, tension +1, anterior shear +1 on F_x and x, posterior "
+                             "shear -1, flexion +1 on M_y and rot_y, extension -1). Lateral shear "
+                             "and lateral bending: the side is not stated (project_sign empty); "
+                             "compare magnitudes.",
+        },
+        "licence": SAFER_LICENCE.format("Demetropoulos et al. 1998"),
+        "source_files": [source_entry(shared, f"{DEMETROPOULOS_DIR}/{c}.csv")
+                         for c, _, _, _ in DEMETROPOULOS_CASES] + [source_entry(shared, SAFER_README)],
+        **derivation("derive_demetropoulos1998_lumbar"),
+        "files": {
+            "force_displacement.csv": "load_case,specimen,point,displacement_mm,force_N; compression, "
+                                      "tension, anterior_shear, posterior_shear, lateral_shear; one "
+                                      "row per digitised point in source order.",
+            "moment_rotation.csv": "load_case,specimen,point,rotation_deg,moment_Nm; flexion, "
+                                   "extension, lateral_bending; one row per digitised point in "
+                                   "source order.",
+            "load_cases.csv": "load_case,kind,x_quantity,x_unit,y_quantity,y_unit,project_component,"
+                              "project_sign,specimens,points,curve_max_x_min,curve_max_x_max,"
+                              "curve_max_y_min,curve_max_y_max: the sign mapping to the project "
+                              "frame and per-case counts / ranges.",
+        },
+        "source_format": ["';'-separated, UTF-8 BOM, one header row 'D1;F1;...'; columns of "
+                          "different length (blank cells after a curve's end)."] + fmt_notes,
+        "specimens": "k is the column-pair index within one file; whether the same k is the same "
+                     "spine in different load cases is not stated in shared/, nor whether any curve "
+                     "is of the Hybrid III lumbar spine (the paper tested both): the catalogue "
+                     "README calls them 'specimen curves'.",
+        "negative_values": neg_notes,
+        "displacement_steps_back": back_notes or ["none"],
+        "identical_points_between_curves": {
+            "note": "pairs of curves of one load case sharing 3 or more identical (D, F) points "
+                    "(digitised where the curves overlap, or copied); kept as in the source",
+            "pairs": shared_pts},
+        "notes": [
+            "Curves do not all rise monotonically: the force / moment falls back in places "
+            "(digitising noise and drops), kept as given.",
+            "Magnitudes not checked against the paper (not in shared/): per-curve peak moments "
+            + ", ".join(f"{c} {cases[c][12]}-{cases[c][13]} Nm (end rotations {cases[c][10]}-"
+                        f"{cases[c][11]} deg)" for c in ("flexion", "extension", "lateral_bending"))
+            + ": at similar end rotations the median peak moment in extension is "
+            f"{np.median(peaks['extension']) / np.median(peaks['flexion']):.0f} times and in "
+            f"lateral bending {np.median(peaks['lateral_bending']) / np.median(peaks['flexion']):.0f} "
+            "times that in flexion. The unit (Nm) is that of the catalogue README; whether the "
+            "moment axes of the three bending files share one unit cannot be decided from shared/. "
+            "Use with care.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# =============================================================================================
 DATASETS = [
     derive_panjabi2001_cervical_flexibility,
     derive_panjabi2001_abstract,
@@ -1519,6 +2090,10 @@ DATASETS = [
     derive_paper_table1,
     derive_paper_findings,
     derive_nbdl15g_frontal,
+    derive_panjabi1976_thoracic_axial,
+    derive_wilke2017_thoracic_axial_rotation,
+    derive_yamamoto1989_lumbar_flexibility,
+    derive_demetropoulos1998_lumbar,
 ]
 
 

@@ -206,9 +206,17 @@ def vertical_loading(model: ResolvedModel, max_force_N: float, direction: str, l
 
 
 def whiplash_metrics(series: pd.DataFrame) -> pd.DataFrame:
-    """Peak values and their times from a whiplash time series (metric, value, unit)."""
+    """Peak values and their times from a whiplash time series (metric, value, unit).
+
+    Rotations are measured from the posture at t = 0 (the rest posture the run starts from:
+    the reference geometry without muscles, the static equilibrium with them), as the paper's
+    kinematics start from zero; head translations are displacements from t = 0 already.
+    """
     rows = []
     time = series["time_ms"].to_numpy()
+    series = series.copy()
+    for column in [c for c in series.columns if c == "head_rotation_deg" or c.startswith("rotation_")]:
+        series[column] = series[column] - series[column].iloc[0]
 
     def add(metric, value, unit):
         rows.append({"metric": metric, "value": float(value), "unit": unit})

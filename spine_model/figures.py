@@ -366,3 +366,39 @@ def save_figure(fig: Figure, path_without_suffix, formats=("png", "svg")) -> lis
             raise
         written.append(target)
     return written
+
+
+# ---------------------------------------------------------------------------------------------
+# Musculature: kinematics with and without muscles at 8.5 g
+# ---------------------------------------------------------------------------------------------
+MUSCLE_STATE_ORDER = ("none", "passive", "active")
+
+
+def plot_muscle_comparison(series_by_state: Mapping[str, pd.DataFrame], peak_g: float = 8.5) -> Figure:
+    """Head rotation, head x and z translation vs time and the maximum extension per level, for
+    the muscle states run (rotations from the rest posture at t = 0, as in the metrics)."""
+    states = [s for s in MUSCLE_STATE_ORDER if s in series_by_state]
+    fig, axes = _new_figure(figsize=(7.5, 6.0), nrows=2, ncols=2)
+    for index, state in enumerate(states):
+        ts = series_by_state[state]
+        _require_columns(ts, ["time_ms", "head_rotation_deg", "head_x_mm", "head_z_mm"], f"{state} time series")
+        color = STYLE["cycle"][index]
+        axes[0, 0].plot(ts["time_ms"], ts["head_rotation_deg"] - ts["head_rotation_deg"].iloc[0], color=color,
+                        linewidth=STYLE["linewidth"], label=state)
+        axes[0, 1].plot(ts["time_ms"], ts["head_x_mm"], color=color, linewidth=STYLE["linewidth"], label=state)
+        axes[1, 0].plot(ts["time_ms"], ts["head_z_mm"], color=color, linewidth=STYLE["linewidth"], label=state)
+        extension = [-(ts[f"rotation_{lv}_deg"] - ts[f"rotation_{lv}_deg"].iloc[0]).min() for lv in SAGITTAL_LEVELS]
+        width = 0.8 / max(len(states), 1)
+        axes[1, 1].bar(np.arange(len(SAGITTAL_LEVELS)) + (index - (len(states) - 1) / 2) * width,
+                       np.maximum(extension, 0.0), width=width, color=color, label=state)
+    for ax, ylabel in zip([axes[0, 0], axes[0, 1], axes[1, 0]],
+                          ["head rotation [deg] (flexion +)", "head x [mm]", "head z [mm]"]):
+        _zero_line(ax)
+        _style_axes(ax, "time [ms]", ylabel)
+        _legend(ax, loc="best")
+    axes[1, 1].set_xticks(np.arange(len(SAGITTAL_LEVELS)), SAGITTAL_LEVELS, rotation=60)
+    _style_axes(axes[1, 1], "level", "max extension [deg]")
+    _legend(axes[1, 1], loc="upper left")
+    fig.suptitle(f"Musculature at {peak_g:g} g: kinematics relative to T1 (from the rest posture)",
+                 fontsize=STYLE["title_size"])
+    return fig

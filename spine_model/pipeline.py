@@ -18,7 +18,8 @@ from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_later
                                segment_response, vertical_loading)
 from spine_model.config import peak_label
 from spine_model.io import atomic_write_csv, atomic_write_text
-from spine_model.parameters import DATA_DIR, ResolvedModel, resolve_model
+from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
+from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
 from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse
 from spine_model.simulate import SolverSettings
 
@@ -72,15 +73,25 @@ class _CaseDirectory:
 
 def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path | None = None,
                         articulation_nodes: Path | None = None) -> dict:
-    """Run ``whiplash_<pulse>_<muscles>`` and write timeseries, metrics, poses, run info, model."""
-    _, pulse_label, muscles = case.split("_", 2) if case.count("_") >= 2 else (None, None, None)
-    if muscles != "none":
-        raise ValueError(f"case '{case}': only muscles 'none' is implemented")
+    """Run ``whiplash_<pulse>_<muscles>`` and write timeseries, metrics, poses, run info, model.
+
+    Muscle states 'passive' and 'active' start from the static equilibrium with the muscle loads
+    (:func:`spine_model.musculature.equilibrate`); the excitation comes from the config's
+    ``muscles`` section (``latency_ms`` overrides its latency)."""
+    prefix, muscles = case.rsplit("_", 1)
+    pulse_label = prefix.removeprefix("whiplash_")
+    if muscles not in MUSCLE_STATES:
+        raise ValueError(f"case '{case}': muscle state '{muscles}' is not one of {MUSCLE_STATES}")
     model = model_for(config, calibrated, articulation_nodes)
     pulse = pulse_for(config, pulse_label)
     settings = solver_settings(config)
-    series, metrics, info = run_whiplash(model, pulse, settings, gravity=9.81 if config["whiplash"]["gravity"] else 0.0,
-                                         case=case)
+    gravity = G_STANDARD if config["whiplash"]["gravity"] else 0.0
+    if muscles == "none":
+        series, metrics, info = run_whiplash(model, pulse, settings, gravity=gravity, case=case)
+    else:
+        series, metrics, info = run_whiplash_muscles(model, pulse, settings, muscles, excitation_for(config),
+                                                     gravity=gravity, case=case)
+        metrics = pd.concat([metrics, muscle_metrics(series, info)], ignore_index=True)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
@@ -90,6 +101,50 @@ def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path
             "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
         model.write_yaml(tmp / "model.yaml")
     return info
+
+
+def excitation_for(config: dict, latency_ms: float | None = None) -> ExcitationProfile:
+    """The muscle excitation of the config (``muscles`` section; times in ms there)."""
+    muscles = config["muscles"]
+    return ExcitationProfile(baseline=muscles["baseline"], onset_s=0.0,
+                             latency_s=(muscles["latency_ms"] if latency_ms is None else latency_ms) * 1e-3,
+                             rise_time_s=muscles["rise_time_ms"] * 1e-3, level=muscles["level"])
+
+
+def muscle_metrics(series: pd.DataFrame, info: dict) -> pd.DataFrame:
+    """Rest posture with the muscles (the equilibrium the run starts from) and muscle peaks."""
+    forces = series.filter(regex="^muscle_force_.*_N$")
+    activations = series.filter(regex="^muscle_activation_")
+    rows = [
+        {"metric": "rest_head_rotation_deg", "value": float(series["head_rotation_deg"].iloc[0]), "unit": "deg"},
+        {"metric": "rest_total_muscle_force_N", "value": float(forces.iloc[0].sum()), "unit": "N"},
+        {"metric": "max_total_muscle_force_N", "value": float(forces.sum(axis=1).max()), "unit": "N"},
+        {"metric": "max_muscle_force_N", "value": float(forces.to_numpy().max()), "unit": "N"},
+        {"metric": "max_muscle_activation", "value": float(activations.to_numpy().max()), "unit": "-"},
+    ]
+    equilibrium = info.get("equilibrium")
+    if equilibrium is not None:
+        rows.append({"metric": "equilibrium_wall_s", "value": float(equilibrium.wall_seconds), "unit": "s"})
+    return pd.DataFrame(rows)
+
+
+def write_muscle_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
+                             articulation_nodes: Path | None = None) -> pd.DataFrame:
+    """8.5 g with active muscles once per latency of ``muscles.latency_sensitivity_ms``."""
+    model = model_for(config, calibrated, articulation_nodes)
+    pulse = triangular_pulse(8.5, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
+    settings = solver_settings(config)
+    rows = []
+    for latency in config["muscles"]["latency_sensitivity_ms"]:
+        _, metrics, _ = run_whiplash_muscles(model, pulse, settings, "active", excitation_for(config, latency),
+                                             case=f"muscle latency {latency:g} ms")
+        values = dict(zip(metrics["metric"], metrics["value"]))
+        rows.append({"latency_ms": latency, **{m: values[m] for m in SENSITIVITY_METRICS},
+                     **{f"max_disc_{kind}_{level}_N": values[f"max_disc_{kind}_{level}_N"]
+                        for kind in ("tension", "compression") for level in DISC_LEVELS[:-1]}})
+    table = pd.DataFrame(rows)
+    atomic_write_csv(Path(out), table)
+    return table
 
 
 def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path | None = None,

@@ -245,6 +245,22 @@ def static_coordinates(built: BuiltModel) -> np.ndarray:
     return np.array(built.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
 
 
+def static_settings(load_steps: int) -> exu.SimulationSettings:
+    """Static solver settings of every static solve (load ramp over ``load_steps``)."""
+    ss = exu.SimulationSettings()
+    ss.staticSolver.numberOfLoadSteps = load_steps
+    # residuals are forces [N] / moments [Nm]: 1e-8 is far below any load of interest, and above
+    # the round-off floor (~1e-12) that a purely relative goal can fall under after step reduction
+    ss.staticSolver.newton.relativeTolerance = 1e-8
+    ss.staticSolver.newton.absoluteTolerance = 1e-8
+    ss.staticSolver.newton.maxIterations = 50
+    ss.staticSolver.verboseMode = 0
+    ss.solution.file.write = False
+    ss.show.computationTime = False
+    ss.show.statistics = False
+    return ss
+
+
 def run_static(built: BuiltModel, load_steps: int, context: str = "static solve", retries: int = 2) -> dict:
     """Static equilibrium under loads ramped by the load factor (user-function loads see t = factor).
 
@@ -256,17 +272,7 @@ def run_static(built: BuiltModel, load_steps: int, context: str = "static solve"
     built.mbs.Assemble()
     error_text = ""
     for attempt in range(retries + 1):
-        ss = exu.SimulationSettings()
-        ss.staticSolver.numberOfLoadSteps = load_steps * 4 ** attempt
-        # residuals are forces [N] / moments [Nm]: 1e-8 is far below any load of interest, and above
-        # the round-off floor (~1e-12) that a purely relative goal can fall under after step reduction
-        ss.staticSolver.newton.relativeTolerance = 1e-8
-        ss.staticSolver.newton.absoluteTolerance = 1e-8
-        ss.staticSolver.newton.maxIterations = 50
-        ss.staticSolver.verboseMode = 0
-        ss.solution.file.write = False
-        ss.show.computationTime = False
-        ss.show.statistics = False
+        ss = static_settings(load_steps * 4 ** attempt)
         try:
             if built.mbs.SolveStatic(ss) is not False:
                 break

@@ -126,12 +126,18 @@ def pulse_level_findings(metrics_by_peak: dict[float, pd.DataFrame], tolerances:
 
 
 def table1_findings(table1: pd.DataFrame, tolerances: dict, case: str) -> list[dict]:
-    """F12 on our model: maximum disc tension non-increasing from C2-C3 to C6-C7."""
-    ours = table1[(table1["muscles"] == "none") & (table1["quantity"] == "max_tension")].set_index("level")
-    values = [ours.loc[level, "model_N"] for level in TABLE1_LEVELS]
-    fraction = sum(b <= a for a, b in zip(values[:-1], values[1:])) / (len(values) - 1)
-    return [row(case, "fraction of level steps C2-C3..C6-C7 with non-increasing max disc tension", "-",
-                fraction, "1", tolerances["tension_trend_fraction"], "F12")]
+    """F12 on our model: maximum disc tension non-increasing from C2-C3 to C6-C7, per muscle state run."""
+    rows = []
+    for state in [s for s in ("none", "passive", "active") if s in set(table1["muscles"])]:
+        ours = table1[(table1["muscles"] == state) & (table1["quantity"] == "max_tension")].set_index("level")
+        values = [ours.loc[level, "model_N"] for level in TABLE1_LEVELS]
+        if any(math.isnan(v) for v in values):
+            continue  # state not run
+        fraction = sum(b <= a for a, b in zip(values[:-1], values[1:])) / (len(values) - 1)
+        rows.append(row(case if state == "none" else f"whiplash_8.5g_{state}",
+                        "fraction of level steps C2-C3..C6-C7 with non-increasing max disc tension", "-",
+                        fraction, "1", tolerances["tension_trend_fraction"], "F12"))
+    return rows
 
 
 def calibration_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
@@ -211,17 +217,54 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
     return rows
 
 
-def table1(metrics_none: pd.DataFrame, paper: pd.DataFrame) -> pd.DataFrame:
-    """Our maximum disc tension / compression at 8.5 g beside the paper's Table 1 (paper's model)."""
-    metric = dict(zip(metrics_none["metric"], metrics_none["value"]))
+def table1(metrics_by_state: dict[str, pd.DataFrame], paper: pd.DataFrame) -> pd.DataFrame:
+    """Our maximum disc tension / compression at 8.5 g per muscle state beside the paper's Table 1
+    (the paper's model); a state that was not run gives NaN."""
+    values = {state: dict(zip(m["metric"], m["value"])) for state, m in metrics_by_state.items()}
     rows = []
     for _, ref in paper.iterrows():
         level, quantity = ref["level"], ref["quantity"]
         name = "max_disc_tension" if quantity == "max_tension" else "max_disc_compression"
-        model = metric.get(f"{name}_{level}_N", float("nan")) if ref["muscles"] == "none" else float("nan")
+        model = values.get(ref["muscles"], {}).get(f"{name}_{level}_N", float("nan"))
         rows.append({"muscles": ref["muscles"], "quantity": quantity, "level": level,
                      "model_N": model, "paper_N": ref["force_N"]})
     return pd.DataFrame(rows)
+
+
+def muscle_findings(table: pd.DataFrame, metrics_by_state: dict[str, pd.DataFrame], tolerances: dict) -> list[dict]:
+    """The paper's statements about the muscle states at 8.5 g (F13-F18), on our model."""
+    rows = []
+    if not {"none", "passive", "active"} <= set(metrics_by_state):
+        return rows
+    case = "whiplash_8.5g_muscles"
+
+    def forces(state, quantity):
+        part = table[(table["muscles"] == state) & (table["quantity"] == quantity)].set_index("level")
+        return np.array([part.loc[level, "model_N"] for level in TABLE1_LEVELS])
+
+    none_t, passive_t, active_t = (forces(s, "max_tension") for s in ("none", "passive", "active"))
+    none_c, passive_c, active_c = (forces(s, "max_compression") for s in ("none", "passive", "active"))
+    band = tolerances["muscle_trend_fraction"]
+    rows.append(row(case, "fraction of levels C2-C3..C6-C7 where passive muscles raise the max disc tension", "-",
+                    float(np.mean(passive_t >= none_t)), "1", band, "F13"))
+    rows.append(row(case, "fraction of levels where active muscles bring the max tension back toward none "
+                          "(|active - none| < |passive - none|)", "-",
+                    float(np.mean(np.abs(active_t - none_t) < np.abs(passive_t - none_t))), "1", band, "F14"))
+    rows.append(row(case, "fraction of levels where the max disc compression is highest with active muscles", "-",
+                    float(np.mean((active_c >= passive_c) & (active_c >= none_c))), "1", band, "F15"))
+    similar = np.abs(passive_c - none_c) <= tolerances["compression_similar_fraction"]["upper"] * np.maximum(none_c, 1.0)
+    rows.append(row(case, "fraction of levels where the max compression of passive is similar to none", "-",
+                    float(np.mean(similar)), "1", band, "F16",
+                    source=f"{band['source']}; similar = within {tolerances['compression_similar_fraction']['upper']:g} x "
+                           f"the no-muscle value ({tolerances['compression_similar_fraction']['source']})"))
+    head = {s: dict(zip(m["metric"], m["value"]))["peak_head_extension_deg"] for s, m in metrics_by_state.items()}
+    for state in ("passive", "active"):
+        rows.append(row(case, f"change of the peak head extension with {state} muscles vs none (from the rest posture)",
+                        "deg", head[state] - head["none"], "0", tolerances["muscle_head_rotation_change_deg"], "F17"))
+    change = float(np.max(np.abs(np.concatenate([passive_t - none_t, active_t - none_t]))))
+    rows.append(row(case, "largest change of a max disc tension with muscles vs none", "N", change, "> 0",
+                    tolerances["muscle_disc_force_change_N"], "F18"))
+    return rows
 
 
 def findings_not_checked(findings: pd.DataFrame, checked: set[str], reason: str) -> list[dict]:

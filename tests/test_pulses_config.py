@@ -60,14 +60,18 @@ def test_config_defaults_and_cases():
     config = validate_config({})
     assert config["whiplash"]["peaks_g"] == [2.5, 4.5, 6.5, 8.5]
     assert config["whiplash"]["duration_ms"] == 105.0
-    assert whiplash_cases(config) == ["whiplash_2.5g_none", "whiplash_4.5g_none", "whiplash_6.5g_none",
-                                      "whiplash_8.5g_none"]
+    assert whiplash_cases(config) == [f"whiplash_{peak}g_{state}" for peak in ("2.5", "4.5", "6.5", "8.5")
+                                      for state in ("none", "passive", "active")]
+    assert config["muscles"]["latency_ms"] == 70.0 and config["nbdl"]["subjects"][0] == "mean"
 
 
 @pytest.mark.parametrize("config, key", [
     ({"whiplash": {"peaks": [1]}}, "whiplash"),
     ({"whiplash": {"duration_ms": -105}}, "whiplash.duration_ms"),
     ({"whiplash": {"peaks_g": ["high"]}}, "whiplash.peaks_g.0"),
+    ({"whiplash": {"muscles": ["tense"]}}, "whiplash.muscles.0"),
+    ({"muscles": {"level": 1.5}}, "muscles.level"),
+    ({"nbdl": {"subjects": ["PID9999"]}}, "nbdl.subjects.0"),
     ({"solver": {"step_size_ms": "small"}}, "solver.step_size_ms"),
     ({"unknown_section": {}}, "(top level)"),
     ({"whiplash": {"peak_time_ms": 200}}, "whiplash.peak_time_ms"),

@@ -36,6 +36,10 @@ DERIVED_DATASETS = [
     "mattucci2015_ligaments",
     "paper_table1",
     "paper_findings",
+    "panjabi1976_thoracic_axial",
+    "wilke2017_thoracic_axial_rotation",
+    "yamamoto1989_lumbar_flexibility",
+    "demetropoulos1998_lumbar",
 ]
 REQUIRED_KEYS = ["citation", "figure_table", "obtained", "units", "sign_convention", "licence",
                  "source_files", "derivation_script", "derivation_function"]
@@ -714,3 +718,272 @@ def test_nbdl_zero_flags_list_every_exact_zero_run(nbdl):
                 n += len(starts)
                 assert x[-1] != 0
     assert n == len(flags) == _provenance(NBDL)["zero_check"]["rows_in_zero_flags_csv"]
+
+
+
+# =============================================================================================
+# SAFER catalogue: thoracic (Panjabi 1976, Wilke 2017) and lumbar (Yamamoto 1989,
+# Demetropoulos 1998) segment data
+# =============================================================================================
+SAFER = SHARED / "reference_sources" / "saferhbm_validation"
+THORACIC = [f"T{i}-T{i + 1}" for i in range(1, 12)]
+LUMBAR = ["L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1"]
+
+
+def _documented_files_match(name: str) -> None:
+    folder = RD / name
+    assert {p.name for p in folder.glob("*.csv")} == set(_provenance(folder)["files"]), name
+
+
+# ---- Panjabi 1976: thoracic axial flexibility ------------------------------------------------
+@pytest.fixture(scope="module")
+def p76() -> pd.DataFrame:
+    return pd.read_csv(RD / "panjabi1976_thoracic_axial" / "axial_flexibility.csv")
+
+
+def test_panjabi1976_layout(p76):
+    _documented_files_match("panjabi1976_thoracic_axial")
+    assert list(p76.columns) == ["level", "load", "fsu_index", "flexibility_mm_per_1000N",
+                                 "displacement_at_160N_mm"]
+    assert len(p76) == 22 and list(dict.fromkeys(p76.load)) == ["tension", "compression"]
+    for load, g in p76.groupby("load"):
+        assert list(g.level) == THORACIC and list(g.fsu_index) == list(range(1, 12)), load
+
+
+def test_panjabi1976_displacement_at_160N_positive_and_consistent(p76):
+    """Both flexibilities are positive magnitudes; the displacement at the 160 N test load is
+    flexibility [mm per 1000 N] x 0.16 (to the rounding of the two columns) and sub-millimetre."""
+    assert (p76.flexibility_mm_per_1000N > 0).all() and (p76.displacement_at_160N_mm > 0).all()
+    np.testing.assert_allclose(p76.displacement_at_160N_mm, 0.16 * p76.flexibility_mm_per_1000N,
+                               rtol=0, atol=0.16 * 0.5e-4 + 0.5e-5 + 1e-12)
+    assert p76.displacement_at_160N_mm.max() < 0.5
+
+
+def test_panjabi1976_tension_more_flexible_than_compression_except_t5t6(p76):
+    """Data observation recorded in the provenance: tension flexibility exceeds compression
+    flexibility at every level except T5-T6."""
+    t = p76[p76.load == "tension"].set_index("level").flexibility_mm_per_1000N
+    c = p76[p76.load == "compression"].set_index("level").flexibility_mm_per_1000N
+    assert [lv for lv in THORACIC if not t[lv] > c[lv]] == ["T5-T6"]
+
+
+@needs_shared
+def test_panjabi1976_values_are_the_source_rounded(p76):
+    src = SAFER / "Panjabi-1976-thoracic-spine" / "experiment_data"
+    for load in ["tension", "compression"]:
+        a = np.loadtxt(src / f"{load}_panjabi.csv", delimiter=",")
+        g = p76[p76.load == load]
+        np.testing.assert_array_equal(g.fsu_index.to_numpy(), a[:, 0])
+        assert np.abs(g.flexibility_mm_per_1000N.to_numpy() - a[:, 1]).max() <= 0.5e-4 + 1e-12
+
+
+# ---- Wilke 2017: thoracic axial rotation ----------------------------------------------------
+WILKE = RD / "wilke2017_thoracic_axial_rotation"
+
+
+@pytest.fixture(scope="module")
+def wilke() -> pd.DataFrame:
+    return pd.read_csv(WILKE / "loading_curves.csv")
+
+
+@pytest.fixture(scope="module")
+def wilke_summary() -> pd.DataFrame:
+    return pd.read_csv(WILKE / "summary.csv").set_index("level")
+
+
+def test_wilke_layout_and_summary(wilke, wilke_summary):
+    _documented_files_match(WILKE.name)
+    assert list(wilke.columns) == ["level", "point", "time_moment_s", "time_rotation_s", "moment_Nm",
+                                   "rotation_deg"]
+    assert list(dict.fromkeys(wilke.level)) == THORACIC and list(wilke_summary.index) == THORACIC
+    for lv, g in wilke.groupby("level", sort=False):
+        s = wilke_summary.loc[lv]
+        assert list(g.point) == list(range(1, len(g) + 1)) and len(g) == s.points, lv
+        assert (np.diff(g.time_moment_s) >= 0).all() and (np.diff(g.time_rotation_s) >= 0).all(), lv
+        assert s.time_bases_identical == bool((g.time_moment_s == g.time_rotation_s).all()), lv
+        tm, tr = g.time_moment_s.to_numpy(), g.time_rotation_s.to_numpy()
+        assert s.rotation_time_scale == pytest.approx(tm @ tr / (tm @ tm), abs=2e-3), lv
+        assert (s.moment_end_Nm, s.rotation_end_deg) == (g.moment_Nm.iloc[-1], g.rotation_deg.iloc[-1])
+        # the end of loading is the peak moment and the peak rotation
+        assert s.moment_max_Nm == g.moment_Nm.max() == s.moment_end_Nm, lv
+        assert s.rotation_max_deg == g.rotation_deg.max() == s.rotation_end_deg, lv
+    assert (~wilke_summary.time_bases_identical).sum() == 3  # T1-T2, T2-T3, T4-T5 (provenance)
+
+
+def test_wilke_moment_and_rotation_share_sign_and_rise_together(wilke):
+    """Moment and rotation have the same sign wherever the moment is >= 0.1 Nm; both rise over the
+    loading (they fall below their running maximum by at most 0.05 Nm / 0.15 deg, the noise
+    documented in the provenance), and the rotation rises with the moment: at 0.5, 2.5 and 5 Nm and
+    at the end it increases strictly."""
+    for lv, g in wilke.groupby("level", sort=False):
+        m, r = g.moment_Nm.to_numpy(), g.rotation_deg.to_numpy()
+        assert (r[m >= 0.1] > 0).all(), lv
+        assert (np.maximum.accumulate(m) - m).max() <= 0.05, lv
+        assert (np.maximum.accumulate(r) - r).max() <= 0.15, lv
+        first = [r[np.argmax(m >= level)] for level in (0.5, 2.5, 5.0)] + [r[-1]]
+        assert all(a < b for a, b in zip(first, first[1:])), (lv, first)
+
+
+def test_wilke_rotation_at_end_of_loading_plausible(wilke_summary):
+    """End of loading at 7.5 Nm (as digitised 7.35-7.53 Nm) with 2-8 deg of segmental axial
+    rotation (one side): positive and of the size of thoracic axial ROM, not radians or both sides."""
+    assert wilke_summary.moment_end_Nm.between(7.3, 7.6).all()
+    assert wilke_summary.rotation_end_deg.between(2.0, 8.0).all()
+
+
+@needs_shared
+def test_wilke_curves_are_the_source_rows_paired_by_row(wilke):
+    src = SAFER / "Wilke-2017-thoracic-spine" / "experiment_data"
+    for lv, g in wilke.groupby("level", sort=False):
+        m = np.loadtxt(src / f"M_axial{lv}.txt", delimiter=",")
+        r = np.loadtxt(src / f"gamma_axial{lv}.txt", delimiter=",")
+        for col, ref in [("time_moment_s", m[:, 0]), ("moment_Nm", m[:, 1]),
+                         ("time_rotation_s", r[:, 0]), ("rotation_deg", r[:, 1])]:
+            assert np.abs(g[col].to_numpy() - ref).max() <= 1e-9, (lv, col)
+
+
+# ---- Yamamoto 1989: lumbar moment-rotation --------------------------------------------------
+@pytest.fixture(scope="module")
+def yamamoto() -> pd.DataFrame:
+    return pd.read_csv(RD / "yamamoto1989_lumbar_flexibility" / "flexibility.csv")
+
+
+YAMAMOTO_BRANCHES = [("flexion_extension", "flexion", 1), ("flexion_extension", "extension", -1),
+                     ("lateral_bending", "side_not_stated", 1), ("axial_rotation", "side_not_stated", 1)]
+
+
+def test_yamamoto_layout_and_signs(yamamoto):
+    """Each branch: moments 0, 2.5, 5, 7.5, 10 Nm (extension negative), rotation 0 at 0 Nm and of
+    the sign of the moment otherwise."""
+    _documented_files_match("yamamoto1989_lumbar_flexibility")
+    assert list(yamamoto.columns) == ["level", "direction", "branch", "point", "moment_Nm",
+                                      "rotation_deg"]
+    assert len(yamamoto) == 100 and list(dict.fromkeys(yamamoto.level)) == LUMBAR
+    for lv in LUMBAR:
+        for direction, branch, sign in YAMAMOTO_BRANCHES:
+            g = yamamoto[(yamamoto.level == lv) & (yamamoto.direction == direction)
+                         & (yamamoto.branch == branch)]
+            assert list(g.point) == [1, 2, 3, 4, 5], (lv, branch)
+            assert list(g.moment_Nm) == [sign * x for x in (0.0, 2.5, 5.0, 7.5, 10.0)], (lv, branch)
+            assert g.rotation_deg.iloc[0] == 0.0
+            assert (np.sign(g.rotation_deg.iloc[1:]) == sign).all(), (lv, branch)
+
+
+def test_yamamoto_rotation_grows_with_moment_except_documented_l1l2_step(yamamoto):
+    """|rotation| does not decrease with |moment|, except at L1-L2 between 5 and 7.5 Nm in
+    flexion (5.01 -> 4.95 deg) and extension (-3.71 -> -3.61 deg): the source says so (recorded in
+    the provenance notes), so it is pinned here rather than asserted away; the dips are < 0.15 deg."""
+    dips = []
+    for (lv, direction, branch), g in yamamoto.groupby(["level", "direction", "branch"], sort=False):
+        r = g.rotation_deg.abs().to_numpy()
+        for i in np.flatnonzero(np.diff(r) < 0):
+            dips.append((lv, branch, int(g.point.iloc[i]), float(r[i] - r[i + 1])))
+    assert [d[:3] for d in dips] == [("L1-L2", "flexion", 3), ("L1-L2", "extension", 3)]
+    assert all(d[3] < 0.15 for d in dips)
+    notes = " ".join(_provenance(RD / "yamamoto1989_lumbar_flexibility")["notes"])
+    assert "L1-L2 flexion: 5.01 deg at 5 Nm, 4.95 deg at 7.5 Nm" in notes
+
+
+def test_yamamoto_at_10Nm_flexion_exceeds_extension_and_axial_rotation_smallest(yamamoto):
+    """Data property: at 10 Nm, flexion > |extension| at every level, and axial rotation is the
+    smallest of the four rotations (0.5-15 deg: degrees, one segment)."""
+    at10 = yamamoto[yamamoto.point == 5]
+    for lv in LUMBAR:
+        g = at10[at10.level == lv].set_index(["direction", "branch"]).rotation_deg
+        fl, ex = g[("flexion_extension", "flexion")], -g[("flexion_extension", "extension")]
+        lb, ar = g[("lateral_bending", "side_not_stated")], g[("axial_rotation", "side_not_stated")]
+        assert fl > ex, lv
+        assert ar < min(fl, ex, lb), lv
+        assert 0.5 < min(fl, ex, lb, ar) and max(fl, ex, lb, ar) < 15, lv
+
+
+@needs_shared
+def test_yamamoto_values_are_the_source(yamamoto):
+    src = SAFER / "Yamamoto-1990-lumbar-spine" / "experiment_data"
+    cols = {"flexion": "F", "extension": "E", "lateral_bending": "Lb", "axial_rotation": "Ar"}
+    for lv, fname in zip(LUMBAR, ["L12", "L23", "L34", "L45", "L5S1"]):
+        s = pd.read_csv(src / f"{fname}.csv", sep=";", encoding="utf-8-sig")
+        for direction, branch, sign in YAMAMOTO_BRANCHES:
+            g = yamamoto[(yamamoto.level == lv) & (yamamoto.direction == direction)
+                         & (yamamoto.branch == branch)]
+            c = cols[branch if direction == "flexion_extension" else direction]
+            np.testing.assert_allclose(g.rotation_deg.to_numpy(), s[c + "x"].to_numpy(), atol=1e-9)
+            np.testing.assert_allclose(g.moment_Nm.to_numpy(), sign * s[c + "y"].to_numpy(), atol=1e-9)
+
+
+# ---- Demetropoulos 1998: lumbar spine per-specimen curves ------------------------------------
+DEME = RD / "demetropoulos1998_lumbar"
+DEME_FORCE = ["compression", "tension", "anterior_shear", "posterior_shear", "lateral_shear"]
+DEME_MOMENT = ["flexion", "extension", "lateral_bending"]
+
+
+@pytest.fixture(scope="module")
+def deme() -> dict:
+    fd = pd.read_csv(DEME / "force_displacement.csv")
+    mr = pd.read_csv(DEME / "moment_rotation.csv")
+    cases = pd.read_csv(DEME / "load_cases.csv", keep_default_na=False).set_index("load_case")
+    return {"fd": fd, "mr": mr, "cases": cases}
+
+
+def _deme_curves(deme):
+    """(load_case, specimen, x, y) for every curve, x = displacement / rotation, y = force / moment."""
+    for key, xc, yc in [("fd", "displacement_mm", "force_N"), ("mr", "rotation_deg", "moment_Nm")]:
+        for (case, k), g in deme[key].groupby(["load_case", "specimen"], sort=False):
+            yield case, k, g, g[xc].to_numpy(), g[yc].to_numpy()
+
+
+def test_demetropoulos_layout_and_load_cases(deme):
+    _documented_files_match(DEME.name)
+    assert list(deme["fd"].columns) == ["load_case", "specimen", "point", "displacement_mm", "force_N"]
+    assert list(deme["mr"].columns) == ["load_case", "specimen", "point", "rotation_deg", "moment_Nm"]
+    assert list(dict.fromkeys(deme["fd"].load_case)) == DEME_FORCE
+    assert list(dict.fromkeys(deme["mr"].load_case)) == DEME_MOMENT
+    cases = deme["cases"]
+    assert list(cases.index) == DEME_FORCE + DEME_MOMENT
+    signs = {"compression": "-1", "tension": "1", "anterior_shear": "1", "posterior_shear": "-1",
+             "lateral_shear": "", "flexion": "1", "extension": "-1", "lateral_bending": ""}
+    assert {c: str(v) for c, v in cases.project_sign.items()} == signs
+    assert dict(cases.project_component) == {"compression": "F_z", "tension": "F_z",
+                                             "anterior_shear": "F_x", "posterior_shear": "F_x",
+                                             "lateral_shear": "F_y", "flexion": "M_y",
+                                             "extension": "M_y", "lateral_bending": "M_x"}
+    per_case: dict[str, list] = {}
+    for case, k, g, x, y in _deme_curves(deme):
+        assert list(g.point) == list(range(1, len(g) + 1)), (case, k)
+        per_case.setdefault(case, []).append((len(g), x.max(), y.max()))
+    for case, rows in per_case.items():
+        c = cases.loc[case]
+        assert c.specimens == len(rows) and c.points == sum(r[0] for r in rows), case
+        assert c.curve_max_x_min == pytest.approx(min(r[1] for r in rows), abs=1e-9)
+        assert c.curve_max_x_max == pytest.approx(max(r[1] for r in rows), abs=1e-9)
+        assert c.curve_max_y_min == pytest.approx(min(r[2] for r in rows), abs=1e-9)
+        assert c.curve_max_y_max == pytest.approx(max(r[2] for r in rows), abs=1e-9)
+    assert cases.specimens.to_dict() == {"compression": 9, "tension": 9, "anterior_shear": 7,
+                                         "posterior_shear": 9, "lateral_shear": 8, "flexion": 9,
+                                         "extension": 8, "lateral_bending": 9}
+
+
+def test_demetropoulos_load_and_displacement_share_sign_and_rise(deme):
+    """All values are magnitudes in the loading direction: beyond 1 mm / 1 deg the force / moment is
+    positive (negative values only at the start, listed in the provenance); displacement never
+    below -0.03 mm / deg and stepping back by at most 0.005 mm; each curve ends at its largest
+    displacement, its peak load lies in the last 20 % of it, and the second half of the points
+    carries more load on average than the first."""
+    for case, k, g, x, y in _deme_curves(deme):
+        assert (y[x >= 1.0] > 0).all(), (case, k)
+        assert x.min() >= -0.03 and -np.diff(x).max() <= 0.005, (case, k)
+        assert x[-1] == x.max() or x.max() - x[-1] <= 0.005, (case, k)
+        assert x[np.argmax(y)] >= 0.8 * x.max(), (case, k)
+        n = len(y) // 2
+        assert y[n:].mean() > y[:n].mean(), (case, k)
+
+
+@needs_shared
+def test_demetropoulos_values_are_the_source_rounded(deme):
+    src = SAFER / "Demetropoulus-1988-lumbar-spine" / "experiment_data"
+    for case, k, g, x, y in _deme_curves(deme):
+        s = pd.read_csv(src / f"{case}.csv", sep=";", encoding="utf-8-sig")
+        ref = s[[f"D{k}", f"F{k}"]].dropna().to_numpy()
+        assert len(ref) == len(g), (case, k)
+        assert np.abs(x - ref[:, 0]).max() <= 0.5e-4 + 1e-9, (case, k)
+        assert np.abs(y - ref[:, 1]).max() <= 0.5e-3 + 1e-9, (case, k)

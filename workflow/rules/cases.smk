@@ -13,7 +13,7 @@ rule whiplash:
         model="results/cases/whiplash_{pulse}_{muscles}/model.yaml",
     wildcard_constraints:
         pulse="[A-Za-z0-9_.]+?",
-        muscles="none",
+        muscles="none|passive|active",
     log:
         "logs/whiplash_{pulse}_{muscles}.log",
     script:

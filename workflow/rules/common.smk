@@ -12,6 +12,9 @@ CALIBRATED = "results/calibration/calibrated_parameters.csv"
 NODES = "results/calibration/articulation_nodes.csv"
 WHIPLASH_CASES = whiplash_cases(config)
 TRIANGULAR_CASES = [f"whiplash_{peak_label(p)}_none" for p in config["whiplash"]["peaks_g"]]
+MUSCLE_STATES = config["whiplash"]["muscles"]
+TABLE1_CASES = [f"whiplash_8.5g_{state}" for state in MUSCLE_STATES]  # the paper's Table 1: 8.5 g
+MUSCLE_SENSITIVITY = ["results/summary/muscle_latency_sensitivity.csv"] if "active" in MUSCLE_STATES else []
 SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
 SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
 FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
@@ -25,6 +28,8 @@ FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig
            "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",
            "fig16_max_rotation_C4-C5", "fig17_max_rotation_C5-C6", "fig18_max_rotation_C6-C7",
            "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation"]
+if len(MUSCLE_STATES) > 1:
+    FIGURES.append("muscles_kinematics_8.5g")
 VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",
                       f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading"]
 
@@ -48,6 +53,7 @@ def all_targets():
     targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
+    targets += MUSCLE_SENSITIVITY
     targets += [f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES]
     if config["report"]["build"]:
         targets.append("report/_build/html/index.html")

@@ -9,6 +9,7 @@ rule figures:
         timeseries=case_files(TRIANGULAR_CASES, "timeseries.csv"),
         poses="results/cases/whiplash_8.5g_none/poses.csv",
         calibration="results/summary/calibration.csv",
+        muscle_series=case_files(TABLE1_CASES, "timeseries.csv"),
     output:
         [f"results/figures/{name}.png" for name in FIGURES],
     params:

@@ -7,6 +7,7 @@ rule report_inputs:
         calibration="results/summary/calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
         sensitivity="results/summary/sensitivity.csv",
+        muscle_sensitivity=MUSCLE_SENSITIVITY,
         figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES],
     output:
         done="report/_generated/.complete",

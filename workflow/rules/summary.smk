@@ -15,7 +15,7 @@ rule calibration_summary:
 
 rule table1:
     input:
-        metrics="results/cases/whiplash_8.5g_none/metrics.csv",
+        metrics=case_files(TABLE1_CASES, "metrics.csv"),
         paper="reference_data/paper_table1/table1_disc_forces.csv",
     output:
         table="results/tables/table1_disc_forces.csv",
@@ -31,6 +31,7 @@ rule validation:
         timeseries=case_files(TRIANGULAR_CASES, "timeseries.csv"),
         calibration="results/summary/calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
+        muscle_metrics=case_files(TABLE1_CASES, "metrics.csv"),
         findings="reference_data/paper_findings/findings.csv",
         laxity="reference_data/ivancic2008_capsular_laxity/elongation_at_5N.csv",
         peaks="reference_data/yale_benchtop_peaks/peaks.csv",
@@ -60,3 +61,15 @@ rule sensitivity:
         "logs/sensitivity.log",
     script:
         "../scripts/run_sensitivity.py"
+
+
+rule muscle_sensitivity:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+    output:
+        table="results/summary/muscle_latency_sensitivity.csv",
+    log:
+        "logs/muscle_sensitivity.log",
+    script:
+        "../scripts/run_muscle_sensitivity.py"

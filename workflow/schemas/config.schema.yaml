@@ -36,10 +36,12 @@ properties:
         type: boolean
         default: false
       muscles:
-        description: Muscle states to run (only 'none' exists until the musculature issue lands).
+        description: Muscle states to run - none (ligamentous), passive (HYOID muscles, baseline excitation), active (reflex activation after a latency); one case whiplash_<peak>g_<state> per peak and state.
         type: array
-        items: {enum: [none]}
-        default: [none]
+        items: {enum: [none, passive, active]}
+        minItems: 1
+        uniqueItems: true
+        default: [none, passive, active]
   measured_pulses:
     description: Measured T1 pulses from CSV files (header time_ms|time_s and accel_g|accel_m_per_s2); one case whiplash_<name>_none each.
     type: array
@@ -52,6 +54,39 @@ properties:
         name: {description: "Case label (letters, digits, underscore)", type: string, pattern: "^[A-Za-z0-9_]+$"}
         file: {description: "Path of the CSV file (relative to the repository root)", type: string}
         scale: {description: "Factor applied to the acceleration", type: number, default: 1.0}
+  muscles:
+    description: Excitation of the HYOID muscle set (spine_model.musculature.ExcitationProfile); every value is a labelled assumption (no reflex data in the sources).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      baseline:
+        description: Excitation u0 [-] of both states before the reflex (passive - the whole run); 0 = no neural drive, activation at the .osim minimum 0.01.
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.0
+      latency_ms:
+        description: Reflex latency [ms] after pulse onset (t = 0) before the active state's excitation rises.
+        type: number
+        minimum: 0
+        default: 70.0
+      rise_time_ms:
+        description: Linear rise [ms] of the active excitation from the baseline to the level.
+        type: number
+        minimum: 0
+        default: 30.0
+      level:
+        description: Active excitation [-] after the rise, every muscle.
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.2
+      latency_sensitivity_ms:
+        description: Latencies [ms] of the 8.5 g active-muscle sensitivity runs (results/summary/muscle_latency_sensitivity.csv).
+        type: array
+        items: {type: number, minimum: 0}
+        default: [40.0, 70.0, 100.0]
   nbdl:
     description: NBDL 15 g frontal volunteer cases (paper Fig 4) - T1 driven by the measured T1 motion, one case nbdl15g_frontal_<subject> per subject.
     type: object

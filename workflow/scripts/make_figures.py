@@ -36,6 +36,9 @@ with redirect_to_log(snakemake.log[0]):
     by_peak = {peak_of[name]: frame for name, frame in metrics.items()}
     for level, number in MAX_ROTATION_FIGURES.items():
         figures.save_figure(figures.plot_max_rotation_vs_pulse(by_peak, level), out / f"fig{number}_max_rotation_{level}")
+    states = {Path(p).parent.name.rsplit("_", 1)[1]: pd.read_csv(p) for p in snakemake.input.muscle_series}
+    if len(states) > 1:
+        figures.save_figure(figures.plot_muscle_comparison(states), out / "muscles_kinematics_8.5g")
     calibration = pd.read_csv(snakemake.input.calibration)
     for direction in ["flexion_extension", "lateral_bending", "axial_rotation"]:
         figures.save_figure(figures.plot_calibration(calibration, direction), out / f"calibration_{direction}")

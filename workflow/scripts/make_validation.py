@@ -20,6 +20,8 @@ with redirect_to_log(snakemake.log[0]):
         rows += validation.whiplash_findings(series["whiplash_8.5g_none"], metrics["whiplash_8.5g_none"],
                                              tolerances, "whiplash_8.5g_none", config["whiplash"]["duration_ms"])
         rows += validation.table1_findings(pd.read_csv(snakemake.input.table1), tolerances, "whiplash_8.5g_none")
+    muscle_metrics = {Path(p).parent.name.rsplit("_", 1)[1]: pd.read_csv(p) for p in snakemake.input.muscle_metrics}
+    rows += validation.muscle_findings(pd.read_csv(snakemake.input.table1), muscle_metrics, tolerances)
     rows += validation.pulse_level_findings(peaks, tolerances)
     rows += validation.calibration_rows(pd.read_csv(snakemake.input.calibration), tolerances)
     model = resolve_model(config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
@@ -44,7 +46,7 @@ with redirect_to_log(snakemake.log[0]):
     rows += validation.segment_rows(comparison, tolerances)
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
-                                            "needs the muscle states (not implemented yet)")
+                                            "needs the muscle states none, passive and active at 8.5 g (config whiplash.muscles)")
     table = validation.to_frame(rows)
     atomic_write_csv(snakemake.output.validation, table, float_format="%.4g")
     print(table.to_string())

@@ -58,6 +58,7 @@ FIGURES = (
     "calibration_flexion_extension",
     "calibration_lateral_bending",
     "calibration_axial_rotation",
+    "muscles_kinematics_8.5g",
     "fig04_nbdl15g_frontal",
     "fig04_nbdl15g_frontal_subjects",
     "fig05_nbdl7g_lateral",
@@ -69,7 +70,11 @@ CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabul
     "metrics_nbdl.md": "nbdl15g_frontal_*",
     "metrics_lateral.md": "nbdl7g_lateral_*",
     "metrics_vertical.md": "vertical_*",
+    "metrics_muscles.md": "whiplash_8.5g_*",
 }
+MUSCLE_TABLE_COLUMNS = ["name", "group", "side", "max_isometric_force_N", "optimal_fibre_length_m",
+                        "tendon_slack_length_m", "pennation_at_optimal_rad", "normalised_fibre_length_rest",
+                        "passive_force_rest_N", "included", "source"]
 RESOLVED_MODEL = Path("cases") / "whiplash_8.5g_none" / "model.yaml"
 
 
@@ -181,6 +186,18 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
                 tables[case_dir.name] = df
         put(fragment, R.metrics_comparison(tables) if tables
             else R.not_available(f"Metrics of the cases results/cases/{pattern}"), bool(tables))
+
+    # musculature: the muscle set (package data) and the latency sensitivity ------------------
+    from spine_model.parameters import DATA_DIR
+    muscles = read_csv(DATA_DIR / "muscles.csv", MUSCLE_TABLE_COLUMNS)
+    put("muscle_table.md", R.markdown_table(muscles[MUSCLE_TABLE_COLUMNS], float_format="{:.4g}")
+        if muscles is not None else R.not_available("The muscle set (spine_model/data/muscles.csv)"),
+        muscles is not None)
+    lpath = results_dir / "summary" / "muscle_latency_sensitivity.csv"
+    latency = read_csv(lpath, ["latency_ms", "peak_head_extension_deg"])
+    put("muscle_sensitivity.md", R.markdown_table(latency, float_format="{:.1f}") if latency is not None
+        else R.not_available("Latency sensitivity (results/summary/muscle_latency_sensitivity.csv)"),
+        latency is not None)
 
     # calibration --------------------------------------------------------------------------
     epath = results_dir / "summary" / "calibration_errors.csv"

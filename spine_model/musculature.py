@@ -1,0 +1,664 @@
+"""The HYOID 1.2 muscle set as loads of the Exudyn model: muscle states 'passive' and 'active'.
+
+State 'none' is no :class:`Musculature` at all (``BuildOptions(musculature=None)``).
+
+Mechanics
+- Muscles, parameters and paths: ``spine_model/data/muscles.csv`` (rows with ``included`` true) and
+  ``muscle_paths.csv`` (global points at t = 0; see ``muscle_provenance.yaml``). Force law:
+  :func:`spine_model.muscle.muscle_force` (Hill type, rigid tendon), evaluated for all muscles at
+  once; path kinematics and point forces as :mod:`spine_model.muscle_paths` (straight segments,
+  frictionless via points, tension equal along the path; point forces sum to zero).
+- Application: for every free body that carries a path point, one force at the CG and one torque
+  (both global frame) whose user functions return the body's current resultant of its muscle
+  point forces (torque = sum (point - CG) x force). The resultants come from a cache that a
+  pre-step user function (``mbs.SetPreStepUserFunction``) refreshes once per time step from the
+  body states at the start of the step (positions, rotation matrices, velocities, angular
+  velocities), after integrating the activation ODE (:func:`spine_model.muscle.activation_derivative`)
+  by one explicit Euler step.
+- Coupling ``'semi-implicit'`` (default): the muscle force is explicit (lagged by one step) except
+  for its velocity dependence, which is linearised: per step, each muscle's damping coefficient
+  c = dF/d(dL/dt) at the start-of-step state (force-velocity slope) is set on an Exudyn
+  SpringDamper (stiffness 0) along every segment that joins two different bodies, and c times
+  the segment's start-of-step lengthening rate is taken off the explicit tension. The tension
+  over the step is then F(L_n, v_n) + c_n (v_{n+1} - v_n), with the damping integrated
+  implicitly. ``'explicit'``: the whole force lagged by one step. Why: with the explicit
+  force-velocity term, round-off in C1-C2 lateral bending grew by 1e8 within 10 ms once the
+  activation passed about 0.15 (8.5 g, u_max 0.2, h = 0.1 ms; growth rate halved at 0.05 ms, and
+  absent without the velocity term): a numerical instability of the explicit damping on the light
+  upper vertebrae. The semi-implicit form removes it (tests/test_musculature.py).
+- Points on the ground-fixed base body (T1 in the whiplash cases; not in ``body_index``) stay at
+  their global positions; a muscle with all its points there loads nothing. A driven base is a
+  free body and takes its muscle loads like any other body.
+- Per step, the tension [N] and activation [-] of every muscle are recorded;
+  :meth:`Musculature.timeseries_columns` interpolates them to output times.
+
+Excitation (:class:`ExcitationProfile`; all values overridable)
+- 'passive': excitation held at the baseline u0 for the whole run.
+- 'active' ("initially unaware occupant"): u0 until ``onset_s + latency_s``, then a linear ramp to
+  ``level`` over ``rise_time_s``, then held; the same excitation for every muscle (non-selective
+  reflex co-contraction; ASSUMPTION). With u0 = 0 the activation leaves its floor once u exceeds
+  the minimum activation (1.5 ms after the latency with the defaults).
+- Activation time constants, minimum activation, maximum contraction velocity:
+  :class:`spine_model.muscle.MuscleParameters` defaults (0.010 s / 0.040 s / 10 l_opt/s are OpenSim
+  defaults, flagged there as recalled and unverified; minimum activation 0.01 is the .osim's value
+  for all 72 muscles). Activation never drops below the minimum activation, as in OpenSim.
+
+Rest state: the muscles pull at rest (passive fibre force plus the minimum activation), so the
+upright posture is not an equilibrium; :func:`equilibrate` finds the static equilibrium with the
+muscle loads included and returns the coordinates to start :func:`spine_model.simulate.run_dynamic`
+from.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import exudyn as exu
+
+from spine_model.builder import BuildOptions, build
+from spine_model import muscle as muscle_law
+from spine_model.muscle import MuscleParameters, activation_derivative, muscle_force
+from spine_model.muscle_paths import path_length
+from spine_model.parameters import ModelParameterError, ResolvedModel
+from spine_model.simulate import SimulationError, static_coordinates, static_settings
+
+DATA_DIR = Path(__file__).resolve().parent / "data"
+MUSCLE_STATES = ("none", "passive", "active")
+
+
+@dataclass(frozen=True)
+class ExcitationProfile:
+    """Neural excitation u(t) [-] of the muscles. Every value is an ASSUMPTION (no source for
+    neck-muscle reflex timing or level exists in the repository or ../shared; checked
+    ../shared/notes/literature.md, the seed paper, ../shared/reference_sources)."""
+
+    # [-] u0, both states. ASSUMPTION 0.0: the paper's "passive musculature" has passive properties
+    # only (no neural drive); the activation then rests at the .osim's minimum activation 0.01.
+    baseline: float = 0.0
+    # [s] pulse onset; the bench-top triangular pulse starts at t = 0
+    onset_s: float = 0.0
+    # [s] reflex latency after pulse onset. ASSUMPTION: tens of milliseconds, the order of neck
+    # muscle reflex onset times generally reported for rear impacts (not sourced here)
+    latency_s: float = 0.070
+    # [s] linear ramp of the excitation from baseline to level. ASSUMPTION
+    rise_time_s: float = 0.030
+    # [-] excitation after the ramp, every muscle. ASSUMPTION: a moderate co-contraction; at 1.0 the
+    # 72 HYOID muscles (sum of max isometric forces 6233 N) would load the spine with several kN
+    level: float = 0.2
+
+    def __post_init__(self):
+        for name in ("baseline", "level"):
+            value = getattr(self, name)
+            if not 0.0 <= value <= 1.0:
+                raise ValueError(f"excitation {name} must lie in [0, 1], got {value}")
+        if self.latency_s < 0.0 or self.rise_time_s < 0.0:
+            raise ValueError(f"excitation latency_s and rise_time_s must be >= 0, got "
+                             f"{self.latency_s}, {self.rise_time_s}")
+
+    def excitation(self, t: float, state: str) -> float:
+        """u(t) [-] for muscle state 'passive' (baseline always) or 'active' (reflex ramp)."""
+        if state == "passive":
+            return self.baseline
+        start = self.onset_s + self.latency_s
+        if t <= start:
+            return self.baseline
+        if self.rise_time_s == 0.0 or t >= start + self.rise_time_s:
+            return self.level
+        return self.baseline + (self.level - self.baseline) * (t - start) / self.rise_time_s
+
+
+class _ArrayParameters:
+    """Duck-typed :class:`MuscleParameters` with one array entry per muscle, so that
+    :func:`spine_model.muscle.muscle_force` (array-capable) evaluates all muscles in one call."""
+
+    def __init__(self, parameters: list[MuscleParameters]):
+        for name in ("max_isometric_force", "optimal_fibre_length", "tendon_slack_length",
+                     "pennation_at_optimal", "max_contraction_velocity", "fibre_damping"):
+            setattr(self, name, np.array([getattr(p, name) for p in parameters], dtype=float))
+        self.fibre_thickness = self.optimal_fibre_length * np.sin(self.pennation_at_optimal)
+
+
+#: Samples per curve of the tabulated Millard curves (uniform over the Bezier domain). Linear
+#: interpolation error of each curve against the exact evaluation (7x finer check grid) <= 1.3e-7;
+#: the MTU force stays within 1e-6 F_max of muscle.muscle_force (tests/test_musculature.py).
+CURVE_SAMPLES = 20001
+
+
+class _TabulatedCurve:
+    """A :class:`spine_model.muscle.BezierCurve` sampled exactly (``evaluate_curve``) on a uniform
+    grid and linearly interpolated; outside the domain the curve's own linear extrapolation."""
+
+    def __init__(self, curve, samples: int = CURVE_SAMPLES):
+        self.curve = curve
+        self.x = np.linspace(curve.x_min, curve.x_max, samples)
+        self.y = np.asarray(muscle_law.evaluate_curve(curve, self.x), dtype=float)
+        self.dydx = np.gradient(self.y, self.x)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        c = self.curve
+        y = np.interp(x, self.x, self.y)
+        y = np.where(x < c.x_min, c.y_left + c.slope_left * (x - c.x_min), y)
+        return np.where(x > c.x_max, c.y_right + c.slope_right * (x - c.x_max), y)
+
+    def slope(self, x: np.ndarray) -> np.ndarray:
+        c = self.curve
+        s = np.interp(x, self.x, self.dydx)
+        s = np.where(x < c.x_min, c.slope_left, s)
+        return np.where(x > c.x_max, c.slope_right, s)
+
+
+_TABLES: dict = {}
+
+
+def _tables() -> dict:
+    if not _TABLES:
+        _TABLES.update(active=_TabulatedCurve(muscle_law.ACTIVE_FORCE_LENGTH_CURVE),
+                       passive=_TabulatedCurve(muscle_law.FIBRE_FORCE_LENGTH_CURVE),
+                       velocity=_TabulatedCurve(muscle_law.FORCE_VELOCITY_CURVE))
+    return _TABLES
+
+
+def tabulated_muscle_force(mtu_length, mtu_velocity, activation, params: _ArrayParameters,
+                           with_damping: bool = False):
+    """:func:`spine_model.muscle.muscle_force` for arrays of muscles with the three curves
+    tabulated (:data:`CURVE_SAMPLES`); same formula, about 50x faster. [N], never negative.
+    ``with_damping``: also return dF/d(mtu_velocity) [N s/m] at the same state (0 where the force
+    is 0), from the tabulated slope of the force-velocity curve."""
+    tables = _tables()
+    length = np.asarray(mtu_length, dtype=float)
+    along = length - params.tendon_slack_length
+    lm = np.sqrt(along * along + params.fibre_thickness ** 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cos_a = np.where(lm > 0.0, along / np.where(lm > 0.0, lm, 1.0), 0.0)
+    cos_a = np.clip(cos_a, -1.0, 1.0)
+    l_norm = lm / params.optimal_fibre_length
+    v_norm = np.asarray(mtu_velocity, dtype=float) * cos_a / (params.max_contraction_velocity * params.optimal_fibre_length)
+    a = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
+    fibre = a * tables["active"](l_norm) * tables["velocity"](v_norm) + tables["passive"](l_norm) + params.fibre_damping * v_norm
+    force = params.max_isometric_force * fibre * cos_a
+    taut = length > params.tendon_slack_length
+    force_out = np.where(taut, np.maximum(force, 0.0), 0.0)
+    if not with_damping:
+        return force_out
+    dv = cos_a / (params.max_contraction_velocity * params.optimal_fibre_length)  # d v_norm / d v_MTU
+    damping = params.max_isometric_force * cos_a * dv * (a * tables["active"](l_norm) * tables["velocity"].slope(v_norm)
+                                                         + params.fibre_damping)
+    return force_out, np.where(taut & (force > 0.0), np.maximum(damping, 0.0), 0.0)
+
+
+def load_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(muscles, paths): the included muscles of muscles.csv and their points of muscle_paths.csv."""
+    muscles = pd.read_csv(data_dir / "muscles.csv", dtype={"included": str, "note": str}, keep_default_na=False)
+    muscles = muscles[muscles["included"].str.lower() == "true"].reset_index(drop=True)
+    paths = pd.read_csv(data_dir / "muscle_paths.csv")
+    return muscles, paths
+
+
+class Musculature:
+    """Muscle loads for :func:`spine_model.builder.build` (``BuildOptions(musculature=...)``).
+
+    ``state``: 'passive' or 'active' ('none' = no Musculature). ``excitation``: the excitation
+    profile (default :class:`ExcitationProfile`). ``names``: optional subset of muscle names.
+    ``muscles`` / ``paths``: tables as :func:`load_muscle_tables` returns (default: the package
+    data). ``exact_curves``: evaluate the Bezier curves exactly (:func:`spine_model.muscle.muscle_force`,
+    about 50x slower) instead of the tabulated curves (:func:`tabulated_muscle_force`).
+    ``coupling``: 'semi-implicit' (default) or 'explicit' (see the module doc).
+    ``minimum_activation``: activation floor [-] (default the .osim's 0.01; at rest it gives
+    about 58 N of the 86 N total resting tension, the passive fibre force the other 28 N).
+    One instance serves one system at a time: :meth:`attach` resets its state and records.
+    """
+
+    def __init__(self, model: ResolvedModel, state: str, excitation: ExcitationProfile | None = None,
+                 names: list[str] | None = None, muscles: pd.DataFrame | None = None,
+                 paths: pd.DataFrame | None = None, exact_curves: bool = False, coupling: str = "semi-implicit",
+                 minimum_activation: float | None = None):
+        if state not in ("passive", "active"):
+            raise ValueError(f"muscle state must be 'passive' or 'active' ('none' = no Musculature), got {state!r}")
+        self.model = model
+        self.state = state
+        self.exact_curves = exact_curves
+        if coupling not in ("semi-implicit", "explicit"):
+            raise ValueError(f"musculature coupling must be 'semi-implicit' or 'explicit', got {coupling!r}")
+        self.coupling = coupling
+        self.excitation = excitation if excitation is not None else ExcitationProfile()
+        if muscles is None or paths is None:
+            default_muscles, default_paths = load_muscle_tables()
+            muscles = default_muscles if muscles is None else muscles
+            paths = default_paths if paths is None else paths
+        if names is not None:
+            unknown = sorted(set(names) - set(muscles["name"]))
+            if unknown:
+                raise ModelParameterError(f"musculature: unknown muscles {unknown}")
+            muscles = muscles[muscles["name"].isin(names)].reset_index(drop=True)
+        self.names: list[str] = list(muscles["name"])
+        if not self.names:
+            raise ModelParameterError("musculature: no muscle selected")
+        self.parameters = [MuscleParameters(float(r.max_isometric_force_N), float(r.optimal_fibre_length_m),
+                                            float(r.tendon_slack_length_m), float(r.pennation_at_optimal_rad))
+                           for r in muscles.itertuples()]
+        self._array_parameters = _ArrayParameters(self.parameters)
+        first = self.parameters[0]
+        if any((p.activation_time_constant, p.deactivation_time_constant, p.minimum_activation)
+               != (first.activation_time_constant, first.deactivation_time_constant, first.minimum_activation)
+               for p in self.parameters):
+            raise ModelParameterError("musculature: activation constants must be equal for all muscles")
+        self.tau_activation = first.activation_time_constant      # [s]
+        self.tau_deactivation = first.deactivation_time_constant  # [s]
+        # [-] .osim minimum_activation (0.01, all 72 muscles) unless overridden
+        self.minimum_activation = first.minimum_activation if minimum_activation is None else float(minimum_activation)
+        if not 0.0 <= self.minimum_activation < 1.0:
+            raise ValueError(f"minimum_activation must lie in [0, 1), got {self.minimum_activation}")
+
+        point_body, point_global, seg_a, seg_b, seg_muscle = [], [], [], [], []
+        for m, name in enumerate(self.names):
+            rows = paths[paths["muscle"] == name].sort_values("point_index")
+            if len(rows) < 2:
+                raise ModelParameterError(f"muscle_paths.csv: muscle {name} has {len(rows)} points (>= 2 needed)")
+            points = rows[["x_m", "y_m", "z_m"]].to_numpy(float)
+            try:
+                path_length(points)  # rejects degenerate segments
+            except ValueError as error:
+                raise ModelParameterError(f"muscle_paths.csv: muscle {name}: {error}") from None
+            start = len(point_body)
+            point_body.extend(rows["body"].astype(str))
+            point_global.extend(points)
+            for k in range(len(rows) - 1):
+                seg_a.append(start + k)
+                seg_b.append(start + k + 1)
+                seg_muscle.append(m)
+        self.point_body = point_body
+        self.point_global0 = np.array(point_global)
+        self._seg_a, self._seg_b = np.array(seg_a), np.array(seg_b)
+        self._seg_muscle = np.array(seg_muscle)
+        # segment -> point incidence: point forces = D @ (T e) per segment
+        self._incidence = np.zeros((len(point_body), len(seg_a)))
+        self._incidence[self._seg_a, np.arange(len(seg_a))] = 1.0
+        self._incidence[self._seg_b, np.arange(len(seg_a))] = -1.0
+        self.rest_activation = float(np.clip(self.excitation.baseline, self.minimum_activation, 1.0))
+        self._bound = None
+        self._reset()
+
+    # ------------------------------------------------------------------ geometry and forces
+    def bind(self, free_bodies: list[str], cg: dict[str, np.ndarray]) -> None:
+        """Map path points onto the free bodies (local = global - CG) and the ground (others in cg)."""
+        missing = sorted({b for b in self.point_body if b not in cg})
+        if missing:
+            users = sorted({n for n, b in zip(self._point_muscle_names(), self.point_body) if b in missing})
+            raise ModelParameterError(f"musculature: bodies {missing} are not in the model but carry points of "
+                                      f"{users}; select muscles with names=... or build those bodies")
+        slots = {b: i for i, b in enumerate(free_bodies)}
+        ground = len(free_bodies)
+        self._free = list(free_bodies)
+        self._cg = {b: np.asarray(cg[b], dtype=float) for b in cg}
+        self._point_slot = np.array([slots.get(b, ground) for b in self.point_body])
+        on_free = self._point_slot < ground
+        self._point_local = self.point_global0.copy()
+        self._point_local[on_free] -= np.array([self._cg[b] for b, f in zip(self.point_body, on_free) if f]).reshape(-1, 3)
+        self._body_incidence = np.zeros((ground, len(self.point_body)))
+        self._body_incidence[self._point_slot[on_free], np.nonzero(on_free)[0]] = 1.0
+        self.loaded_bodies = [b for i, b in enumerate(free_bodies) if np.any(self._point_slot == i)]
+        # segments joining two different bodies (their length can change)
+        self._seg_cross = (self._point_slot[self._seg_a] != self._point_slot[self._seg_b]).astype(float)
+        self._bound = (tuple(free_bodies), ground)
+
+    def _point_muscle_names(self) -> list[str]:
+        counts = np.bincount(self._seg_muscle, minlength=len(self.names)) + 1
+        return [n for n, c in zip(self.names, counts) for _ in range(c)]
+
+    def _evaluate(self, r, R, v, w, activation, split_damping: bool = False):
+        """Tensions (M,) and per-free-body force (nb, 3) and torque (nb, 3) for body-frame
+        origins r, rotations R, velocities v, angular velocities w (global) per slot (nb + 1 with
+        the ground last: r = 0, R = I, v = w = 0). ``split_damping``: also return the damping
+        coefficients (M,) and apply, per cross-body segment, the tension minus damping x the
+        segment's lengthening rate (the rest is the SpringDamper's, see the module doc)."""
+        slot = self._point_slot
+        arm = np.einsum("pij,pj->pi", R[slot], self._point_local)
+        points = r[slot] + arm
+        velocities = v[slot] + np.cross(w[slot], arm)
+        d = points[self._seg_b] - points[self._seg_a]
+        seg_length = np.linalg.norm(d, axis=1)
+        e = d / seg_length[:, None]
+        n = len(self.names)
+        length = np.bincount(self._seg_muscle, seg_length, minlength=n)
+        seg_rate = np.einsum("si,si->s", e, velocities[self._seg_b] - velocities[self._seg_a])
+        rate = np.bincount(self._seg_muscle, seg_rate, minlength=n)
+        damping = None
+        if split_damping:
+            tension, damping = tabulated_muscle_force(length, rate, activation, self._array_parameters, with_damping=True)
+            if self.exact_curves:
+                tension = np.asarray(muscle_force(length, rate, activation, self._array_parameters), dtype=float)
+            seg_tension = tension[self._seg_muscle] - damping[self._seg_muscle] * seg_rate * self._seg_cross
+        else:
+            if self.exact_curves:
+                tension = np.asarray(muscle_force(length, rate, activation, self._array_parameters), dtype=float)
+            else:
+                tension = tabulated_muscle_force(length, rate, activation, self._array_parameters)
+            seg_tension = tension[self._seg_muscle]
+        point_forces = self._incidence @ (seg_tension[:, None] * e)
+        forces = self._body_incidence @ point_forces
+        torques = self._body_incidence @ np.cross(arm, point_forces)
+        return tension, forces, torques, length, rate, damping
+
+    def _slot_arrays(self, positions, rotations, velocities=None, angular_velocities=None):
+        nb = len(self._free)
+        r, R = np.zeros((nb + 1, 3)), np.tile(np.eye(3), (nb + 1, 1, 1))
+        v, w = np.zeros((nb + 1, 3)), np.zeros((nb + 1, 3))
+        for i, body in enumerate(self._free):
+            r[i] = positions[body]
+            R[i] = rotations[body]
+            if velocities is not None:
+                v[i] = velocities[body]
+            if angular_velocities is not None:
+                w[i] = angular_velocities[body]
+        return r, R, v, w
+
+    def body_loads(self, positions: dict, rotations: dict, velocities: dict | None = None,
+                   angular_velocities: dict | None = None, activation=None) -> dict:
+        """Muscle loads at a pose (after :meth:`bind` / :meth:`attach`): positions [m] of the free
+        bodies' CGs, rotation matrices (body -> global), optional velocities [m/s] and angular
+        velocities [rad/s, global] (default 0), activation [-] (scalar or per muscle; default the
+        rest activation). Returns {'tension' (M,), 'force': {body: (3,)}, 'torque': {body: (3,)},
+        'length', 'rate'}; bodies without muscle points get zeros."""
+        if self._bound is None:
+            raise RuntimeError("Musculature.body_loads: call bind() or attach() first")
+        a = self.rest_activation if activation is None else activation
+        a = np.broadcast_to(np.asarray(a, dtype=float), (len(self.names),))
+        tension, forces, torques, length, rate, _ = self._evaluate(
+            *self._slot_arrays(positions, rotations, velocities, angular_velocities), a)
+        return {"tension": tension, "force": {b: forces[i] for i, b in enumerate(self._free)},
+                "torque": {b: torques[i] for i, b in enumerate(self._free)}, "length": length, "rate": rate}
+
+    # ------------------------------------------------------------------ Exudyn coupling
+    def _reset(self) -> None:
+        self._activation = np.full(len(self.names), self.rest_activation)
+        self._state_time = None  # time of the state the cache was computed from
+        self._records_t: list[float] = []
+        self._records_tension: list[np.ndarray] = []
+        self._records_activation: list[np.ndarray] = []
+        self._forces = None
+        self._torques = None
+        self._mbs = None
+        self._dampers = []
+
+    def attach(self, mbs, body_index: dict[str, int], cg: dict[str, np.ndarray], keep_alive: list) -> None:
+        """Add one force and one torque load (global frame, at the CG) per free body that carries
+        a muscle point, and the pre-step function that refreshes them (called by the builder
+        after all other elements, before ``mbs.Assemble()``). Resets activation and records."""
+        if mbs.GetPreStepUserFunction() not in (None, 0):  # Exudyn returns 0 when unset
+            raise ModelParameterError("musculature: the system already has a pre-step user function")
+        self.bind(list(body_index), cg)
+        self._reset()
+        self._mbs = mbs
+        self._object = [body_index[b] for b in self._free]
+        slots = {b: i for i, b in enumerate(self._free)}
+
+        def ensure(mbs_, t):
+            # the first load evaluation (initial accelerations at t = 0) precedes the first pre-step
+            if self._state_time is None:
+                self._update(mbs_, 0.0)
+
+        for body in self.loaded_bodies:
+            i = slots[body]
+
+            def force(mbs_, t, load_vector, i=i):
+                ensure(mbs_, t)
+                return self._forces[i].tolist()
+
+            def torque(mbs_, t, load_vector, i=i):
+                ensure(mbs_, t)
+                return self._torques[i].tolist()
+
+            keep_alive.extend([force, torque])
+            mbs.CreateForce(name=f"muscles_force_{body}", itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
+                            bodyFixed=False, loadVectorUserFunction=force)
+            mbs.CreateTorque(name=f"muscles_torque_{body}", itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
+                             bodyFixed=False, loadVectorUserFunction=torque)
+
+        self._dampers = []  # (SpringDamper object, muscle index)
+        if self.coupling == "semi-implicit":
+            ground = None
+            for s in np.nonzero(self._seg_cross)[0]:
+                items = []
+                for p in (self._seg_a[s], self._seg_b[s]):
+                    if self._point_slot[p] < len(self._free):
+                        items.append(self._object[self._point_slot[p]])
+                    else:
+                        if ground is None:
+                            ground = mbs.CreateGround(name="muscles_ground", referencePosition=[0.0, 0.0, 0.0])
+                        items.append(ground)
+                length0 = float(np.linalg.norm(self.point_global0[self._seg_b[s]] - self.point_global0[self._seg_a[s]]))
+                damper = mbs.CreateSpringDamper(
+                    name=f"muscle_damping_{self.names[self._seg_muscle[s]]}_{s}", itemNumbers=items,
+                    localPosition0=list(self._point_local[self._seg_a[s]]),
+                    localPosition1=list(self._point_local[self._seg_b[s]]),
+                    referenceLength=length0, stiffness=0.0, damping=0.0, show=False)
+                self._dampers.append((int(damper), int(self._seg_muscle[s])))
+
+        def pre_step(mbs_, t):
+            # called with t = end of the step to come; the state is still the start of the step
+            self._update(mbs_, mbs_.systemData.GetTime(exu.ConfigurationType.StartOfStep))
+            return True
+
+        keep_alive.append(pre_step)
+        mbs.SetPreStepUserFunction(pre_step)
+
+    def _read_states(self, mbs):
+        nb = len(self._free)
+        r, R = np.zeros((nb + 1, 3)), np.tile(np.eye(3), (nb + 1, 1, 1))
+        v, w = np.zeros((nb + 1, 3)), np.zeros((nb + 1, 3))
+        out = exu.OutputVariableType
+        cfg = exu.ConfigurationType.Current
+        for i, obj in enumerate(self._object):
+            r[i] = mbs.GetObjectOutputBody(obj, out.Position, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
+            R[i] = np.reshape(mbs.GetObjectOutputBody(obj, out.RotationMatrix, localPosition=[0.0, 0.0, 0.0],
+                                                      configuration=cfg), (3, 3))
+            v[i] = mbs.GetObjectOutputBody(obj, out.Velocity, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
+            w[i] = mbs.GetObjectOutputBody(obj, out.AngularVelocity, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
+        return r, R, v, w
+
+    def _update(self, mbs, state_time: float) -> None:
+        """Advance the activation to ``state_time`` (explicit Euler from the last update, with the
+        excitation of the last update) and recompute the loads from the current body states."""
+        if self._state_time is not None and state_time > self._state_time:
+            dt = state_time - self._state_time
+            u = self.excitation.excitation(self._state_time, self.state)
+            self._activation = np.clip(self._activation + dt * activation_derivative(
+                self._activation, u, self.tau_activation, self.tau_deactivation, self.minimum_activation),
+                self.minimum_activation, 1.0)
+        elif self._state_time is not None and state_time < self._state_time:
+            raise SimulationError(f"musculature: time went back from {self._state_time} to {state_time} s "
+                                  "(rejected step?); the explicit muscle state cannot be rewound")
+        split = self.coupling == "semi-implicit"
+        tension, forces, torques, _, _, damping = self._evaluate(*self._read_states(mbs), self._activation,
+                                                                 split_damping=split)
+        if not np.all(np.isfinite(tension)):
+            raise SimulationError(f"musculature: non-finite muscle force at t = {state_time} s")
+        self._forces, self._torques = forces, torques
+        if split:
+            for damper, m in self._dampers:
+                mbs.SetObjectParameter(damper, "damping", float(damping[m]))
+        if self._records_t and state_time <= self._records_t[-1]:  # same state again: replace
+            self._records_tension[-1], self._records_activation[-1] = tension, self._activation.copy()
+        else:
+            self._records_t.append(float(state_time))
+            self._records_tension.append(tension)
+            self._records_activation.append(self._activation.copy())
+        self._state_time = float(state_time)
+
+    # ------------------------------------------------------------------ results
+    def records(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(time [s] (n,), tension [N] (n, M), activation [-] (n, M)) at every update (per step).
+        After a run, the final state is added on first call (the last pre-step precedes it)."""
+        if self._mbs is not None and self._state_time is not None:
+            final = self._mbs.systemData.GetTime(exu.ConfigurationType.Current)
+            if final > self._state_time:
+                self._update(self._mbs, final)
+        if not self._records_t:
+            return np.zeros(0), np.zeros((0, len(self.names))), np.zeros((0, len(self.names)))
+        return (np.array(self._records_t), np.array(self._records_tension), np.array(self._records_activation))
+
+    def timeseries_columns(self, time_s) -> pd.DataFrame:
+        """Columns muscle_force_<name>_N and muscle_activation_<name> at ``time_s`` [s] (linear
+        interpolation of the per-step records)."""
+        t, tension, activation = self.records()
+        time_s = np.asarray(time_s, dtype=float)
+        if len(t) == 0:
+            raise RuntimeError("Musculature.timeseries_columns: no records (run the system first)")
+        columns = {}
+        for m, name in enumerate(self.names):
+            columns[f"muscle_force_{name}_N"] = np.interp(time_s, t, tension[:, m])
+        for m, name in enumerate(self.names):
+            columns[f"muscle_activation_{name}"] = np.interp(time_s, t, activation[:, m])
+        return pd.DataFrame(columns)
+
+
+class StaticMuscleLoads:
+    """Pose-dependent muscle loads for a static solve: load factor x the muscle loads of the
+    current configuration (rest activation, zero velocity), evaluated in the load user functions
+    and cached per configuration. :func:`solve_static_with_muscles` registers their dependence on
+    the coordinates so that the static Newton Jacobian contains the muscle stiffness
+    (``staticSolver.computeLoadsJacobian``; numerical differentiation by Exudyn)."""
+
+    def __init__(self, musculature: Musculature):
+        self.musculature = musculature
+        self.load_numbers: list[int] = []
+        self._cache: dict[bytes, tuple] = {}
+
+    def attach(self, mbs, body_index, cg, keep_alive) -> None:
+        m = self.musculature
+        m.bind(list(body_index), cg)
+        self._objects = [body_index[b] for b in m._free]
+        slots = {b: i for i, b in enumerate(m._free)}
+
+        def loads(mbs_):
+            key = np.asarray(mbs_.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current)).tobytes()
+            value = self._cache.get(key)
+            if value is None:
+                nb = len(self._objects)
+                r, R = np.zeros((nb + 1, 3)), np.tile(np.eye(3), (nb + 1, 1, 1))
+                out, cfg = exu.OutputVariableType, exu.ConfigurationType.Current
+                for i, obj in enumerate(self._objects):
+                    r[i] = mbs_.GetObjectOutputBody(obj, out.Position, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
+                    R[i] = np.reshape(mbs_.GetObjectOutputBody(obj, out.RotationMatrix, localPosition=[0.0, 0.0, 0.0],
+                                                               configuration=cfg), (3, 3))
+                zero = np.zeros((nb + 1, 3))
+                _, forces, torques, _, _, _ = m._evaluate(r, R, zero, zero, np.full(len(m.names), m.rest_activation))
+                if len(self._cache) > 500:
+                    self._cache.clear()
+                value = self._cache[key] = (forces, torques)
+            return value
+
+        for body in m.loaded_bodies:
+            i = slots[body]
+
+            def force(mbs_, factor, load_vector, i=i):
+                return (factor * loads(mbs_)[0][i]).tolist()
+
+            def torque(mbs_, factor, load_vector, i=i):
+                return (factor * loads(mbs_)[1][i]).tolist()
+
+            keep_alive.extend([force, torque])
+            self.load_numbers.append(int(mbs.CreateForce(itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
+                                                         bodyFixed=False, loadVectorUserFunction=force)))
+            self.load_numbers.append(int(mbs.CreateTorque(itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
+                                                          bodyFixed=False, loadVectorUserFunction=torque)))
+
+
+def solve_static_with_muscles(built, static_loads: StaticMuscleLoads, load_steps: int = 10,
+                              context: str = "muscle equilibrium", retries: int = 2) -> None:
+    """Static solve of a model built with :class:`StaticMuscleLoads`: the settings of
+    :func:`spine_model.simulate.run_static` (tolerances 1e-8 N / Nm, load ramp, retries with 4x
+    more load steps from the unloaded state) plus the loads' Jacobian with respect to every ODE2
+    coordinate. Leaves the solution in the system's current configuration."""
+    mbs = built.mbs
+    coordinates = list(range(mbs.systemData.ODE2Size()))
+    for load in static_loads.load_numbers:
+        mbs.systemData.AddODE2LoadDependencies(load, coordinates)
+    initial = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+    error_text = ""
+    for attempt in range(retries + 1):
+        ss = static_settings(load_steps * 4 ** attempt)
+        ss.staticSolver.computeLoadsJacobian = 1
+        mbs.systemData.SetODE2Coordinates(initial, configuration=exu.ConfigurationType.Initial)
+        try:
+            if mbs.SolveStatic(ss) is not False:
+                return
+            error_text = "did not converge"
+        except Exception as error:  # Exudyn raises SolverError when Newton fails at the minimum step
+            error_text = str(error)
+    raise SimulationError(f"{context}: the static solver failed with {load_steps}..{ss.staticSolver.numberOfLoadSteps} "
+                          f"load steps: {error_text}")
+
+
+@dataclass
+class MuscleEquilibrium:
+    coordinates: np.ndarray  # ODE2 position coordinates to start run_dynamic from
+    positions: dict          # free-body CG positions [m] at the equilibrium
+    rotations: dict          # rotation matrices (body -> global)
+    loads: dict              # Musculature.body_loads at the equilibrium (rest activation, at rest)
+    wall_seconds: float = np.nan
+
+
+def _free_bodies(options: BuildOptions) -> list[str]:
+    return [b for b in options.bodies if b != options.fixed_body or options.driven_base]
+
+
+def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOptions, load_steps: int = 10,
+                context: str = "muscle equilibrium") -> MuscleEquilibrium:
+    """Static equilibrium at rest with the muscle loads (rest activation, zero velocity) included.
+
+    ``options``: the BuildOptions of the dynamic run (bodies, fixed / driven base, gravity, static
+    body loads as functions of the load factor); its base acceleration, base motion and
+    musculature are ignored. Method: one static solve in which the muscle loads follow the
+    configuration (:class:`StaticMuscleLoads`, their stiffness in the Newton Jacobian), ramped with
+    the load factor. (A fixed-point iteration on frozen loads diverges here: the ligamentous neck
+    is much softer in extension than the muscles' own stiffness: frozen loads at one pose move
+    the head far beyond the next pose's loads.) Residual: the static Newton tolerance, 1e-8 N / Nm.
+    """
+    import time
+
+    start = time.perf_counter()
+    static = StaticMuscleLoads(musculature)
+    built = build(model, dataclasses.replace(options, base_acceleration=None, base_motion=None, musculature=static))
+    solve_static_with_muscles(built, static, load_steps, context=context)
+    coordinates = static_coordinates(built)
+    free = _free_bodies(options)
+    out, cfg = exu.OutputVariableType, exu.ConfigurationType.Current
+    positions = {b: np.asarray(built.mbs.GetObjectOutputBody(built.body_index[b], out.Position, [0.0, 0.0, 0.0], cfg))
+                 for b in free}
+    rotations = {b: np.reshape(built.mbs.GetObjectOutputBody(built.body_index[b], out.RotationMatrix, [0.0, 0.0, 0.0], cfg),
+                               (3, 3)) for b in free}
+    loads = musculature.body_loads(positions, rotations)
+    return MuscleEquilibrium(coordinates, positions, rotations, loads, time.perf_counter() - start)
+
+
+def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, excitation: ExcitationProfile | None = None,
+                         gravity: float = 0.0, case: str = "whiplash", equilibrium: bool = True):
+    """The bench-top whiplash case (T1 translates with ``pulse``) with muscle state 'none',
+    'passive' or 'active', started from the static equilibrium with the muscle loads
+    (:func:`equilibrate`; ``equilibrium=False`` starts from the upright reference pose).
+    Returns (timeseries with the muscle columns, metrics, info) like cases.run_whiplash."""
+    from spine_model.cases import pose_table, whiplash_metrics  # lazy: cases may import this module
+    from spine_model.parameters import BODIES
+    from spine_model.simulate import check_finite_and_bounded, run_dynamic, timeseries
+
+    if state not in MUSCLE_STATES:
+        raise ValueError(f"muscle state must be one of {MUSCLE_STATES}, got {state!r}")
+    musculature = None if state == "none" else Musculature(model, state, excitation)
+    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse, gravity=gravity,
+                           musculature=musculature)
+    rest = None
+    if musculature is not None and equilibrium:
+        rest = equilibrate(model, musculature, options, context=f"{case}: muscle equilibrium")
+    built = build(model, options)
+    run = run_dynamic(built, settings, context=case, initial_coordinates=None if rest is None else rest.coordinates)
+    series = timeseries(built, run, base_acceleration=pulse)
+    check_finite_and_bounded(series, case)
+    if musculature is not None:
+        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
+    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
+            "poses": pose_table(built, run), "equilibrium": rest, "run": run}
+    return series, whiplash_metrics(series), info
