@@ -1062,7 +1062,8 @@ def derive(shared: Path) -> dict:
 def symmetrise(landmarks, body_rows, joints):
     """Make the model exactly symmetric about y = 0 (the meshes mirror within 0.5 mm).
 
-    Left/right landmark pairs get the mean x, z and +/- the mean |y|; mid-sagittal landmarks, CGs
+    Left/right landmark pairs get the mean x, z and +/- the mean |y| (directions, ``*_normal_*``:
+    the normalised mean of one and the mirror image of the other); mid-sagittal landmarks, CGs
     and joint centres get y = 0; the inertia products Ixy, Iyz are set to 0. Without this a purely
     sagittal load would excite sub-millimetre lateral motion from mesh noise alone. Returns the
     largest change made [m] so it is reported in the provenance.
@@ -1075,9 +1076,16 @@ def symmetrise(landmarks, body_rows, joints):
         for side, other in (("_left", "_right"), ("_right", "_left")):
             if name.endswith(side):
                 mirror = by_key[(body, name[: -len(side)] + other)]
-                sign = 1.0 if side == "_left" else -1.0
-                new = np.array([0.5 * (point[0] + mirror[0]), sign * 0.5 * (abs(point[1]) + abs(mirror[1])),
-                                0.5 * (point[2] + mirror[2])])
+                if "_normal_" in name:
+                    # a direction: average with the mirror image of its partner (y reflected), so
+                    # a medially pointing normal stays medial (the point rule below would force
+                    # the left y positive)
+                    new = 0.5 * (point + mirror * np.array([1.0, -1.0, 1.0]))
+                    new /= np.linalg.norm(new)
+                else:
+                    sign = 1.0 if side == "_left" else -1.0
+                    new = np.array([0.5 * (point[0] + mirror[0]), sign * 0.5 * (abs(point[1]) + abs(mirror[1])),
+                                    0.5 * (point[2] + mirror[2])])
                 break
         else:
             new[1] = 0.0

@@ -123,6 +123,12 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  columns=["label", "overrides", "peak_head_extension_deg", "time_peak_head_extension_ms",
                           "min_head_x_mm", "min_head_z_mm", "max_level_extension_deg"]
                  ).to_csv(res / "summary" / "sensitivity.csv", index=False)
+    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression"):
+        (res / "cases" / case).mkdir(parents=True)
+        pd.DataFrame({"metric": ["peak_value"], "value": [1.0], "unit": ["-"]}).to_csv(
+            res / "cases" / case / "metrics.csv", index=False)
+    pd.DataFrame({"latency_ms": [40.0, 100.0], "peak_head_extension_deg": [140.0, 141.0]}).to_csv(
+        res / "summary" / "muscle_latency_sensitivity.csv", index=False)
     segment = res / "cases" / "segment_C3C4_extension"
     segment.mkdir(parents=True)
     pd.DataFrame({"metric": ["translation_x_mm", "rotation_y_deg", "load"], "value": [-0.1, -3.0, -1.8],
@@ -149,7 +155,10 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
         F.save_figure(F.plot_max_rotation_vs_pulse(met, lv), figs / f"fig{num}_max_rotation_{lv}")
     for direction in ("flexion_extension", "lateral_bending", "axial_rotation"):
         F.save_figure(F.plot_calibration(calib, direction), figs / f"calibration_{direction}")
-    for name in ("fig03_model_views", "fig08_posture_8.5g"):  # drawn by the model's own code
+    F.save_figure(F.plot_muscle_comparison({"none": ts[8.5], "passive": ts[6.5]}), figs / "muscles_kinematics_8.5g")
+    # drawn by the model's own code or from the validation cases (tested in their own modules)
+    for name in ("fig03_model_views", "fig08_posture_8.5g", "fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects",
+                 "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws", "vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)

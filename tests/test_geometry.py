@@ -198,7 +198,8 @@ def test_left_right_mirror(landmarks, lm):
     for body, name in lm:
         if name.endswith("_left"):
             left, right = lm[(body, name)], lm[(body, name[:-5] + "_right")]
-            assert left[1] > 0 > right[1], (body, name)
+            if "_normal_" not in name:  # a direction may point medially (T1 superior facets do)
+                assert left[1] > 0 > right[1], (body, name)
             assert np.linalg.norm(left - right * np.array([1, -1, 1])) < 2e-3, (body, name)
 
 

@@ -108,7 +108,7 @@ landmark_methods:
   lordosis: C2-C7 angle between the C2 and C7 inferior end-plate lines (anterior-inferior minus posterior-inferior
     rim, sagittal plane), positive when C2 is extended relative to C7
   symmetry: 'symmetrised (symmetrise): left/right pairs averaged to exact mirror images, mid-sagittal
-    points, CGs and joint centres at y = 0, Ixy = Iyz = 0; largest change 233.99 mm'
+    points, CGs and joint centres at y = 0, Ixy = Iyz = 0; largest change 66.23 mm'
 joints: HYOID CustomJoint child-frame origins (aux1jnt = C0-C1 ... aux7jnt = C6-C7, auxt1jnt = C7-T1)
   in the default pose
 results:
