@@ -44,6 +44,14 @@ lateral:
 vertical:
   max_force_N: 250.0
   load_steps: 25
+whole_spine:
+  rear_impact_peaks_g:
+  - 4.5
+  pulse_duration_ms: 105.0
+  end_time_ms: 300.0
+  consistency_peak_g: 8.5
+  vertical_max_force_N: 200.0
+  vertical_load_steps: 20
 segment:
   level: C3-C4
   moment_Nm: 1.8
@@ -138,6 +146,20 @@ tolerances:
     upper: 1000000.0
     source: 'paper: disc forces ''considerably affected'' by muscle tensioning; at least 20 N change at some level (engineering choice; the paper''s Table
       1 changes reach 128 N in tension, 170 N in compression)'
+  thoracolumbar_rotation_error_deg:
+    lower: -1.5
+    upper: 1.5
+    source: 'engineering choice: the cervical calibration band, model rotation at the largest measured moment within 1.5 deg of the data (Yamamoto 1989,
+      Wilke 2017)'
+  thoracolumbar_axial_error_mm:
+    lower: -0.1
+    upper: 0.1
+    source: 'engineering choice: model displacement at 160 N within 0.1 mm of Panjabi 1976 (the digitised flexibilities step by 1/116 mm per 1000 N)'
+  whole_spine_consistency:
+    lower: 0.0
+    upper: 0.01
+    source: 'consistency: with T1 driven the same way the whole-spine and cervical models must agree; 0.01 deg / 0.01 mm (engineering choice, far below
+      any physical effect)'
   iso18571_overall:
     lower: 0.58
     upper: 1.0

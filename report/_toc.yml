@@ -17,6 +17,9 @@ parts:
       - file: segment
       - file: ligaments
       - file: vertical
+  - caption: Whole spine
+    chapters:
+      - file: whole_spine
   - caption: Appendices
     chapters:
       - file: provenance

@@ -25,6 +25,7 @@ from spine_model.cases import run_lateral, run_nbdl_frontal, run_whiplash, segme
 from spine_model.config import load_config  # noqa: E402
 from spine_model.io import atomic_write_csv  # noqa: E402
 from spine_model.musculature import run_whiplash_muscles  # noqa: E402
+from spine_model.whole_spine import run_rear_impact  # noqa: E402
 from spine_model.pipeline import excitation_for, model_for, solver_settings  # noqa: E402
 from spine_model.pulses import triangular_pulse  # noqa: E402
 
@@ -66,6 +67,13 @@ def bench_cases(config: dict) -> list[dict]:
                              lateral_settings, case="nbdl7g_lateral_left")
     rows.append({"case": "nbdl7g_lateral_left", "simulated_s": lateral_settings.end_time, "steps": info["steps"],
                  "wall_s": round(info["wall_seconds"], 3), "cores": 1, "note": "solver only, one thread"})
+    rear_settings = solver_settings(config)
+    rear_settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
+    _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
+                                 rear_settings, case="rear_impact_whole_spine_4.5g")
+    rows.append({"case": "rear_impact_whole_spine_4.5g", "simulated_s": rear_settings.end_time, "steps": info["steps"],
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                 "note": "whole spine C0-S1 (25 bodies), solver only, one thread"})
     start = time.perf_counter()
     vertical_loading(model, config["vertical"]["max_force_N"], "compression", config["vertical"]["load_steps"])
     rows.append({"case": "vertical_compression", "simulated_s": 0.0, "steps": config["vertical"]["load_steps"],

@@ -13,6 +13,11 @@ Elements
   nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.articulation_moment`);
 - ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
   tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`);
+- thoracolumbar levels T1-T2 ... L5-S1 (whole-spine builds, any contiguous sub-list of
+  WHOLE_SPINE_BODIES): one 6-DOF linear viscoelastic bushing per level at the disc centre of
+  :func:`disc_frame` that stands for the whole segment (disc, ligaments, facets: no facet
+  landmarks exist there), rotational stiffnesses x thoracic.rib_cage_factor at T1-T2 ... T9-T10
+  (the rib cage; :func:`thoracolumbar_disc_stiffness`); no ligament or facet elements;
 - facet joints (left/right) at C2-C3 ... C7-T1: frictionless, compression-only contact normal to
   the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
@@ -34,7 +39,8 @@ import exudyn as exu
 import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
 
 from spine_model import laws
-from spine_model.parameters import BODIES, DISC_LEVELS, ARTICULATION_LEVELS, ResolvedModel, ModelParameterError
+from spine_model.parameters import (BODIES, DISC_LEVELS, ARTICULATION_LEVELS, RIB_CAGE_LEVELS, THORACOLUMBAR_LEVELS,
+                                    WHOLE_SPINE_BODIES, ResolvedModel, ModelParameterError)
 
 # (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
 LIGAMENT_ATTACHMENTS = [
@@ -49,7 +55,11 @@ LIGAMENT_ATTACHMENTS = [
 # facet joints: frictionless contact at the midpoint of the facet centres, normal = the lower
 # vertebra's superior facet normal (landmarks facet_superior_normal_<side>)
 FACET_SIDES = ["left", "right"]
-AXES = ["x", "y", "z"]  # rotation axes: x lateral bending (+ = right), y flexion (+), z axial rotation (+ = left)
+AXES = ["x", "y", "z"]
+# lower end-plate landmark of disc_frame where it is not endplate_superior_centre: the sacrum's
+# coarse-mesh end-plate midpoint lies anterior of L5 (thoracolumbar provenance), so the L5-S1 disc
+# uses the foot of the perpendicular from L5's inferior end-plate centre on the S1 end-plate line
+LOWER_ENDPLATE_LANDMARK = {"S1": "endplate_superior_below_L5"}  # rotation axes: x lateral bending (+ = right), y flexion (+), z axial rotation (+ = left)
 
 Vector3Function = Callable[[float], np.ndarray]
 
@@ -75,6 +85,12 @@ class BuildOptions:
     # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
     # called once after all other elements; bodies missing from body_index are ground-fixed
     musculature: object | None = None
+    # thoracic levels T1-T2 ... T9-T10: rotational stiffnesses x thoracic.rib_cage_factor (the rib
+    # cage, not a body of the model); False for isolated motion segments as tested in vitro
+    rib_cage: bool = True
+    # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
+    # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
+    level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 @dataclass
@@ -118,7 +134,7 @@ def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray
     because the coarse HYOID meshes truncate the posterior-superior corners (geometry provenance).
     """
     top = model.landmark(upper, "endplate_inferior_centre")
-    bottom = model.landmark(lower, "endplate_superior_centre")
+    bottom = model.landmark(lower, LOWER_ENDPLATE_LANDMARK.get(lower, "endplate_superior_centre"))
     plate = model.landmark(upper, "body_anterior_inferior") - model.landmark(upper, "body_posterior_inferior")
     plate[1] = 0.0
     plate /= np.linalg.norm(plate)
@@ -129,6 +145,25 @@ def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray
     axis_y = np.array([0.0, 1.0, 0.0])
     axis_x = np.cross(axis_y, axis_z)
     return top - 0.5 * gap * axis_z, np.column_stack([axis_x, axis_y, axis_z])
+
+
+def thoracolumbar_disc_stiffness(model: ResolvedModel, level: str, rib_cage: bool = True) -> np.ndarray:
+    """6x6 stiffness of a thoracolumbar segment bushing (T1-T2 ... L5-S1) in its disc frame.
+
+    The bushing stands for the whole segment (disc, ligaments, facets; no facet landmarks exist
+    for these levels): per-level rotational and axial stiffnesses from the thoracolumbar
+    calibration (data/thoracolumbar_calibrated_parameters.csv), shear = disc.thoracolumbar.shear_fraction
+    x axial; at RIB_CAGE_LEVELS the rotational stiffnesses are multiplied by thoracic.rib_cage_factor
+    (``rib_cage``; the fitted values are those of isolated segments).
+    """
+    if level not in THORACOLUMBAR_LEVELS:
+        raise ModelParameterError(f"{level} is not a thoracolumbar level")
+    k_axial = model.value(f"disc.{level}.k_axial")
+    k_shear = model.value("disc.thoracolumbar.shear_fraction") * k_axial
+    factor = model.value("thoracic.rib_cage_factor") if (rib_cage and level in RIB_CAGE_LEVELS) else 1.0
+    return laws.disc_stiffness_matrix(
+        k_shear, k_shear, k_axial, factor * model.value(f"disc.{level}.k_lateral_bending"),
+        factor * model.value(f"disc.{level}.k_flexion"), factor * model.value(f"disc.{level}.k_axial_rotation"))
 
 
 def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
@@ -229,14 +264,18 @@ def _articulation_user_function(law: dict):
 def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     """Create and assemble the Exudyn system; returns handles for loads, sensors and outputs."""
     bodies = list(options.bodies)
-    unknown = [b for b in bodies if b not in BODIES]
+    unknown = [b for b in bodies if b not in WHOLE_SPINE_BODIES]
     if unknown or options.fixed_body not in bodies:
         raise ModelParameterError(f"build options: unknown bodies {unknown} or fixed body "
                                   f"'{options.fixed_body}' not among {bodies}")
-    order = [b for b in BODIES if b in bodies]
+    order = [b for b in WHOLE_SPINE_BODIES if b in bodies]
     for upper, lower in zip(order[:-1], order[1:]):
-        if BODIES.index(lower) != BODIES.index(upper) + 1:
+        if WHOLE_SPINE_BODIES.index(lower) != WHOLE_SPINE_BODIES.index(upper) + 1:
             raise ModelParameterError(f"build options: bodies must be contiguous, got {order}")
+
+    wrong = [lv for lv in options.level_rotational_stiffness if lv not in THORACOLUMBAR_LEVELS]
+    if wrong:
+        raise ModelParameterError(f"build options: level_rotational_stiffness for non-thoracolumbar levels {wrong}")
 
     system_container = exu.SystemContainer()
     mbs = system_container.AddSystem()
@@ -330,7 +369,17 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
                 name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
                 localPosition0=local(lower, centre), localPosition1=local(upper, centre),
                 stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
-        else:  # pragma: no cover - LEVELS is the union of both
+        elif level in THORACOLUMBAR_LEVELS:
+            centre, frame = disc_frame(model, upper, lower)
+            stiffness = thoracolumbar_disc_stiffness(model, level, options.rib_cage)
+            if level in options.level_rotational_stiffness:
+                stiffness[3:, 3:] += np.diag(np.asarray(options.level_rotational_stiffness[level], dtype=float))
+            damping = laws.disc_damping_matrix(stiffness, model.value("disc.damping_time"))
+            connectors[level] = mbs.CreateRigidBodySpringDamper(
+                name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
+                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
+                stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
+        else:  # pragma: no cover - WHOLE_SPINE_LEVELS is the union of the three
             raise ModelParameterError(f"no element defined for level {level}")
 
     ligaments = ligament_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []

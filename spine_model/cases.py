@@ -11,7 +11,8 @@ import numpy as np
 import pandas as pd
 
 from spine_model.builder import BuildOptions, build, disc_frame
-from spine_model.parameters import BODIES, DISC_LEVELS, LEVELS, ResolvedModel
+from spine_model.parameters import (BODIES, DISC_LEVELS, LEVELS, THORACOLUMBAR_LEVELS, WHOLE_SPINE_BODIES,
+                                    ResolvedModel)
 from spine_model.pulses import Pulse
 from spine_model import G_STANDARD
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations,
@@ -66,14 +67,21 @@ def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> 
     articulation centre) in the upright posture. With these, the upright posture is (nearly) a
     static equilibrium: only the elements' small axial / shear deflections remain. No parameter is
     added: the moments follow from the masses, CGs and element centres.
+
+    ``base``: the lowest body of the chain C0 ... base (any body of the whole spine, e.g. S1 for
+    the seated whole spine: then every thoracolumbar bushing gets its pair too, the trunk's tonic
+    muscles standing in the same way). The cervical result (base T1) is unchanged.
     """
-    order = [b for b in BODIES if BODIES.index(b) <= BODIES.index(base)]
+    if base not in WHOLE_SPINE_BODIES:
+        raise ValueError(f"postural_torques: unknown base body {base!r}")
+    order = [b for b in WHOLE_SPINE_BODIES if WHOLE_SPINE_BODIES.index(b) <= WHOLE_SPINE_BODIES.index(base)]
     weight = np.array([0.0, 0.0, -gravity])
     torques = {body: np.zeros(3) for body in order}
     for index in range(len(order) - 1):
         upper, lower = order[index], order[index + 1]
         level = f"{upper}-{lower}"
-        centre = disc_frame(model, upper, lower)[0] if level in DISC_LEVELS else model.joint_centre(level)
+        centre = (disc_frame(model, upper, lower)[0] if level in DISC_LEVELS or level in THORACOLUMBAR_LEVELS
+                  else model.joint_centre(level))
         above = order[:index + 1]
         gravity_moment = sum(np.cross(model.body(b)["cg"] - centre, model.body(b)["mass"] * weight) for b in above)
         torques[upper] -= gravity_moment  # the pair cancels the gravity moment the level would carry

@@ -145,3 +145,72 @@ def plot_vertical(curves: Mapping[str, pd.DataFrame]) -> Figure:
     fig.suptitle("Vertical loading of the cervical spine (T1 fixed, head guided vertically)",
                  fontsize=STYLE["title_size"])
     return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Whole spine
+# ---------------------------------------------------------------------------------------------
+def plot_whole_spine_views(model) -> Figure:
+    """Paper Fig 3, all regions: sagittal view of the whole-spine model's own geometry (body outlines
+    from the landmarks, CGs), head to sacrum."""
+    from spine_model.model_views import body_outlines
+    from spine_model.parameters import WHOLE_SPINE_BODIES
+
+    outlines = body_outlines(model, WHOLE_SPINE_BODIES)
+    fig, ax = _new_figure(figsize=(4.8, 8.5))
+    for index, body in enumerate(WHOLE_SPINE_BODIES):
+        color = STYLE["cycle"][index % len(STYLE["cycle"])]
+        for line in outlines[body]:
+            ax.plot(line[:, 0] * 1e3, line[:, 2] * 1e3, color=color, linewidth=1.0)
+        cg = model.body(body)["cg"]
+        ax.plot(cg[0] * 1e3, cg[2] * 1e3, marker="+", color=color, markersize=5)
+        ax.annotate(body, (cg[0] * 1e3, cg[2] * 1e3), xytext=(8, 0), textcoords="offset points",
+                    fontsize=STYLE["font_size"] - 2, va="center")
+    ax.set_aspect("equal", adjustable="datalim")
+    _style_axes(ax, "x (anterior) [mm]", "z (superior) [mm]")
+    ax.set_title("Whole-spine model, sagittal view (+ = body CG)", fontsize=STYLE["title_size"])
+    add_note(ax, "Cervical geometry: HYOID 1.2; T2-S1: MyoTorso vertebra meshes registered onto T1 "
+                 "(spine_model/data/thoracolumbar_provenance.yaml).", loc="lower left", wrap=42)
+    return fig
+
+
+def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
+    """Rear impact of the whole spine: thoracic and lumbar intervertebral rotations vs time (from
+    the seated equilibrium), and T1 / head rotation relative to the sacrum."""
+    fig, axes = _new_figure(figsize=(7.5, 7.0), nrows=3, ncols=1, sharex=True)
+    for case, series in series_by_case.items():
+        time = series["time_ms"]
+        for ax, prefix in ((axes[0], ("rotation_T",)), (axes[1], ("rotation_L", "rotation_T12"))):
+            columns = [c for c in series.columns if c.startswith(prefix)]
+            for index, column in enumerate(columns):
+                ax.plot(time, series[column] - series[column].iloc[0], color=STYLE["cycle"][index % 10],
+                        linewidth=1.0, label=column.removeprefix("rotation_").removesuffix("_deg"))
+        axes[2].plot(time, series["t1_rotation_deg"] - series["t1_rotation_deg"].iloc[0], linewidth=STYLE["linewidth"],
+                     label=f"T1 rel. sacrum ({case})")
+        axes[2].plot(time, series["head_rotation_t1_deg"] - series["head_rotation_t1_deg"].iloc[0],
+                     linewidth=STYLE["linewidth"], linestyle="--", label=f"head rel. T1 ({case})")
+    for ax, label in zip(axes, ["thoracic levels [deg]", "lumbar levels [deg]", "rotation [deg]"]):
+        _zero_line(ax)
+        _style_axes(ax, "time [ms]", label)
+        _legend(ax, loc="lower left", ncols=4, fontsize=STYLE["font_size"] - 3)
+    add_note(axes[2], "No seat back or pelvis contact: the trunk pivots freely about the sacrum (not a "
+                      "seated-occupant response). No public whole-spine rear-impact data: model only.",
+             loc="upper right", wrap=60)
+    fig.suptitle("Whole spine, rear impact (sacrum driven, gravity on, no muscles), flexion +",
+                 fontsize=STYLE["title_size"])
+    return fig
+
+
+def plot_whole_spine_vertical(curves: Mapping[str, pd.DataFrame]) -> Figure:
+    """Axial force vs T1 vertical displacement of the thoracolumbar column (sacrum fixed)."""
+    fig, ax = _new_figure(figsize=(5.5, 3.8))
+    for index, (direction, curve) in enumerate(sorted(curves.items())):
+        _require_columns(curve, ["force_N", "t1_z_mm"], f"whole-spine vertical {direction}")
+        ax.plot(curve["t1_z_mm"], curve["force_N"], marker="o", markersize=3, color=STYLE["cycle"][index],
+                label=direction)
+    _zero_line(ax)
+    _style_axes(ax, "T1 z displacement [mm]", "axial force [N] (tension +)")
+    _legend(ax, loc="lower right")
+    add_note(ax, "T1 guided vertically, sacrum fixed; no public data: model only.", loc="upper left", wrap=34)
+    ax.set_title("Vertical loading of the thoracolumbar column", fontsize=STYLE["title_size"])
+    return fig

@@ -25,10 +25,10 @@ def _points(model: ResolvedModel, body: str, names: list[str]) -> np.ndarray | N
     return rows.loc[names, ["x_m", "y_m", "z_m"]].to_numpy(float)
 
 
-def body_outlines(model: ResolvedModel) -> dict[str, list[np.ndarray]]:
+def body_outlines(model: ResolvedModel, bodies=BODIES) -> dict[str, list[np.ndarray]]:
     """Polylines (global, m) of each body: vertebral body quadrilateral, posterior arch; head points."""
     outlines = {}
-    for body in BODIES:
+    for body in bodies:
         lines = []
         for names, closed in ((OUTLINE, True), (POSTERIOR, False)):
             points = _points(model, body, names)

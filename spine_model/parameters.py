@@ -29,11 +29,25 @@ DATA_DIR = Path(__file__).resolve().parent / "data"
 BODIES = ["C0", "C1", "C2", "C3", "C4", "C5", "C6", "C7", "T1"]
 LEVELS = [f"{u}-{l}" for u, l in zip(BODIES[:-1], BODIES[1:])]  # C0-C1 ... C7-T1
 DISC_LEVELS = LEVELS[2:]  # C2-C3 ... C7-T1: no disc at C0-C1 and C1-C2
+# whole spine: the cervical list plus T2-T12, L1-L5 and the sacrum, named S1 in the model (the
+# thoracolumbar tables call it 'sacrum'; resolve_model renames it so that the level is L5-S1)
+THORACIC_BODIES = [f"T{i}" for i in range(2, 13)]
+LUMBAR_BODIES = [f"L{i}" for i in range(1, 6)]
+WHOLE_SPINE_BODIES = BODIES + THORACIC_BODIES + LUMBAR_BODIES + ["S1"]
+WHOLE_SPINE_LEVELS = [f"{u}-{l}" for u, l in zip(WHOLE_SPINE_BODIES[:-1], WHOLE_SPINE_BODIES[1:])]
+# T1-T2 ... L5-S1: one 6-DOF linear viscoelastic bushing per level that stands for the whole
+# segment (disc, ligaments, facets and, at thoracic levels, the rib cage): no facet landmarks exist
+THORACOLUMBAR_LEVELS = WHOLE_SPINE_LEVELS[len(LEVELS):]
+THORACIC_LEVELS = THORACOLUMBAR_LEVELS[:11]  # T1-T2 ... T11-T12
+# levels whose two vertebrae both carry a rib joined to the sternum (ribs 1-10): the rib-cage factor
+RIB_CAGE_LEVELS = THORACOLUMBAR_LEVELS[:9]  # T1-T2 ... T9-T10
+SACRUM_TABLE_NAME = "sacrum"
 ARTICULATION_LEVELS = LEVELS[:2]
 LIGAMENT_TYPES = ["ALL", "PLL", "LF", "JC", "ISL", "SSL"]
 DIRECTIONS = ["flexion_extension", "lateral_bending", "axial_rotation"]
 
 PARAMETER_COLUMNS = ["name", "value", "unit", "min", "max", "source"]
+THORACOLUMBAR_CALIBRATED = "thoracolumbar_calibrated_parameters.csv"
 
 
 class ModelParameterError(ValueError):
@@ -183,11 +197,14 @@ def load_base_parameters(data_dir: Path = DATA_DIR, calibrated: Path | None = No
     """Base table plus the calibrated table (``calibrated`` path, default the packaged one)."""
     parameters = read_parameter_table(Path(data_dir) / "parameters.csv")
     calibrated_path = Path(calibrated) if calibrated is not None else Path(data_dir) / "calibrated_parameters.csv"
-    if calibrated_path.exists():
-        for name, parameter in read_parameter_table(calibrated_path).items():
-            if name in parameters:
-                raise ModelParameterError(f"{calibrated_path}: '{name}' is also defined in parameters.csv")
-            parameters[name] = parameter
+    # the thoracolumbar fit (spine_model.calibration_thoracolumbar) is its own table: the cervical
+    # calibration step of the pipeline writes the cervical table only
+    for path in (calibrated_path, Path(data_dir) / THORACOLUMBAR_CALIBRATED):
+        if path.exists():
+            for name, parameter in read_parameter_table(path).items():
+                if name in parameters:
+                    raise ModelParameterError(f"{path}: '{name}' is also defined in an earlier parameter table")
+                parameters[name] = parameter
     return parameters
 
 
@@ -213,6 +230,25 @@ def read_articulation_nodes(source: Path | pd.DataFrame) -> pd.DataFrame:
     return nodes
 
 
+def read_geometry_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Bodies and landmarks of the whole spine: the cervical tables (bodies.csv, landmarks.csv)
+    followed by the thoracolumbar ones (T2-T12, L1-L5, sacrum renamed S1), if present."""
+    data_dir = Path(data_dir)
+    bodies = pd.read_csv(data_dir / "bodies.csv")
+    landmarks = pd.read_csv(data_dir / "landmarks.csv")
+    tl_bodies_path = data_dir / "thoracolumbar_bodies.csv"
+    tl_landmarks_path = data_dir / "thoracolumbar_landmarks.csv"
+    if tl_bodies_path.exists() and tl_landmarks_path.exists():
+        tl_bodies = pd.read_csv(tl_bodies_path).replace({"body": {SACRUM_TABLE_NAME: "S1"}})
+        tl_landmarks = pd.read_csv(tl_landmarks_path).replace({"body": {SACRUM_TABLE_NAME: "S1"}})
+        clash = sorted(set(tl_bodies["body"]) & set(bodies["body"]))
+        if clash:
+            raise ModelParameterError(f"{tl_bodies_path}: bodies {clash} are also in bodies.csv")
+        bodies = pd.concat([bodies, tl_bodies[bodies.columns]], ignore_index=True)
+        landmarks = pd.concat([landmarks, tl_landmarks[landmarks.columns]], ignore_index=True)
+    return bodies, landmarks
+
+
 def resolve_model(overrides: Mapping[str, float] | None = None, data_dir: Path = DATA_DIR,
                   calibrated: Path | None = None,
                   articulation_nodes: Path | pd.DataFrame | None = None) -> ResolvedModel:
@@ -231,10 +267,11 @@ def resolve_model(overrides: Mapping[str, float] | None = None, data_dir: Path =
         applied[name] = value
     data_dir = Path(data_dir)
     nodes_source = articulation_nodes if articulation_nodes is not None else data_dir / "articulation_nodes.csv"
+    bodies, landmarks = read_geometry_tables(data_dir)
     model = ResolvedModel(
         parameters=parameters,
-        bodies=pd.read_csv(data_dir / "bodies.csv"),
-        landmarks=pd.read_csv(data_dir / "landmarks.csv"),
+        bodies=bodies,
+        landmarks=landmarks,
         joints=pd.read_csv(data_dir / "joints.csv"),
         articulation_nodes=read_articulation_nodes(nodes_source),
         overrides=applied,

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from spine_model import G_STANDARD, calibration, nbdl
+from spine_model import G_STANDARD, calibration, calibration_thoracolumbar, nbdl, whole_spine
 from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
                                segment_response, vertical_loading)
 from spine_model.config import peak_label
@@ -307,6 +307,85 @@ def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated:
         {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final["head_z_mm"]), "unit": "N/mm"},
         {"metric": "max_abs_level_rotation_deg",
          "value": curve.filter(like="rotation_").abs().to_numpy().max(), "unit": "deg"},
+    ])
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "curve.csv", curve)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        model.write_yaml(tmp / "model.yaml")
+    return metrics
+
+
+# ---------------------------------------------------------------------------------------------
+# Whole spine: thoracolumbar calibration check, rear impact, T1-driven consistency, vertical loading
+# ---------------------------------------------------------------------------------------------
+def _whole_spine_pulse(config: dict, peak_g: float):
+    whole = config["whole_spine"]
+    return triangular_pulse(peak_g, whole["pulse_duration_ms"], None)
+
+
+def _whole_spine_settings(config: dict) -> SolverSettings:
+    settings = solver_settings(config)
+    settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
+    return settings
+
+
+def write_thoracolumbar_errors(config: dict, out: Path) -> pd.DataFrame:
+    """Model vs the thoracic and lumbar segment data, per level and direction
+    (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
+    table = calibration_thoracolumbar.error_table(model_for(config))
+    atomic_write_csv(Path(out), table)
+    return table
+
+
+def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path) -> dict:
+    """``rear_impact_whole_spine_<peak>g``: sacrum driven by a triangular pulse (the bench-top shape),
+    gravity on, from the static seated equilibrium (:func:`spine_model.whole_spine.run_rear_impact`)."""
+    model = model_for(config)
+    peak = float(pulse_label.removesuffix("g"))
+    pulse = _whole_spine_pulse(config, peak)
+    settings = _whole_spine_settings(config)
+    series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name)
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "timeseries.csv", series)
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        atomic_write_csv(tmp / "poses.csv", info["poses"])
+        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
+            "case": out_dir.name, "pulse": pulse.label, "simulated_s": info["simulated_seconds"],
+            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
+        model.write_yaml(tmp / "model.yaml")
+    return info
+
+
+def write_consistency_case(config: dict, out_dir: Path) -> dict:
+    """The whiplash pulse at T1 of the whole-spine model vs the T1-driven cervical model."""
+    model = model_for(config)
+    whole = config["whole_spine"]
+    pulse = triangular_pulse(whole["consistency_peak_g"], config["whiplash"]["duration_ms"],
+                             config["whiplash"]["peak_time_ms"])
+    difference, series, _ = whole_spine.run_whole_spine_whiplash_consistency(model, pulse, solver_settings(config),
+                                                                             drive="motion", case=out_dir.name)
+    metrics = pd.DataFrame([{"metric": name, "value": value, "unit": "s" if "wall" in name else
+                             ("deg" if name.endswith("deg") else "mm")} for name, value in difference.items()])
+    with _CaseDirectory(out_dir) as tmp:
+        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
+        atomic_write_csv(tmp / "timeseries.csv", series)
+        model.write_yaml(tmp / "model.yaml")
+    return difference
+
+
+def write_whole_spine_vertical_case(config: dict, direction: str, out_dir: Path) -> pd.DataFrame:
+    """Axial load at T1 of the thoracolumbar column, sacrum fixed."""
+    whole = config["whole_spine"]
+    model = model_for(config)
+    curve = whole_spine.whole_spine_vertical_loading(model, whole["vertical_max_force_N"], direction,
+                                                     whole["vertical_load_steps"])
+    final = curve.iloc[-1]
+    metrics = pd.DataFrame([
+        {"metric": "max_force_N", "value": abs(final["force_N"]), "unit": "N"},
+        {"metric": "t1_z_at_max_force_mm", "value": final["t1_z_mm"], "unit": "mm"},
+        {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final["t1_z_mm"]), "unit": "N/mm"},
+        {"metric": "max_abs_level_rotation_deg", "value": curve.filter(like="rotation_").abs().to_numpy().max(),
+         "unit": "deg"},
     ])
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curve)

@@ -213,6 +213,7 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
     - ``nbdl``: an NBDL 15 g frontal case (``nbdl15g...``);
     - ``lateral``: a lateral impact case (case mentions ``lateral``);
     - ``vertical``: a vertical loading case (``vertical...``);
+    - ``whole_spine``: the whole-spine cases and the thoracolumbar segment checks;
     - ``findings``: the source cites the paper (``paper``, ``finding``, ``stated``), i.e. the
       paper's stated findings and its own model values;
     - ``other``: none of the above;
@@ -226,7 +227,8 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
     masks = {
         "whiplash": case.str.startswith("whiplash"),
         "calibration": case.str.contains(r"calib|flexib|segment", regex=True),
-        "segment": case.str.startswith("segment") & ~case.str.contains("flexib", regex=False),
+        "segment": case.str.startswith("segment") & ~case.str.contains("flexib|thoracolumbar", regex=True),
+        "whole_spine": case.str.contains("whole_spine|thoracolumbar", regex=True),
         "nbdl": case.str.startswith("nbdl15g"),
         "lateral": case.str.contains("lateral", regex=False),
         "vertical": case.str.startswith("vertical"),

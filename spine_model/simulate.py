@@ -15,7 +15,7 @@ from exudyn.itemInterface import SensorBody, SensorObject
 
 from spine_model import G_STANDARD, laws
 from spine_model.builder import BuiltModel
-from spine_model.parameters import DISC_LEVELS
+from spine_model.parameters import DISC_LEVELS, THORACOLUMBAR_LEVELS
 
 
 class SimulationError(RuntimeError):
@@ -226,7 +226,7 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
         columns[f"lateral_bending_{level}_deg"] = np.degrees(relative[:, 0])
         columns[f"axial_rotation_{level}_deg"] = np.degrees(relative[:, 2])
     for level, force in run["connector_forces"].items():
-        if level in DISC_LEVELS:
+        if level in DISC_LEVELS or level in THORACOLUMBAR_LEVELS:
             columns[f"disc_axial_{level}_N"] = force[:, 2]
             columns[f"disc_shear_x_{level}_N"] = force[:, 0]
         else:  # articulations: joint frame = global axes at t = 0

@@ -418,3 +418,47 @@ def with_errors(table: pd.DataFrame) -> pd.DataFrame:
         if reference != 0.0 and math.isfinite(reference):
             table.at[index, "relative_error"] = (float(item["model"]) - reference) / reference
     return table
+
+
+# ---------------------------------------------------------------------------------------------
+# Whole spine
+# ---------------------------------------------------------------------------------------------
+def thoracolumbar_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
+    """Thoracic / lumbar segment model vs data at the largest measured load, per level and direction
+    (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
+    rows = []
+    for _, item in errors.iterrows():
+        band = tolerances["thoracolumbar_rotation_error_deg" if item["unit"] == "deg" else "thoracolumbar_axial_error_mm"]
+        reference = float(item["reference_at_max_load"])
+        quantity = ("rotation" if item["unit"] == "deg" else "displacement") + \
+            f" at {item['max_load']:+g} {item['load_unit']}, {item['direction']}"
+        entry = row(f"segment_{item['level'].replace('-', '')}_thoracolumbar", quantity, item["unit"],
+                    item["model_at_max_load"], round(reference, 4),
+                    {"lower": reference + band["lower"], "upper": reference + band["upper"], "source": band["source"]},
+                    source=f"{item['source']}; RMS over {int(item['n_points'])} points {item['rms_error']:.3g} "
+                           f"{item['unit']}; band: {band['source']}")
+        rows.append(entry)
+    return rows
+
+
+def whole_spine_rows(metrics_by_case: dict[str, pd.DataFrame], tolerances: dict) -> list[dict]:
+    """Consistency of the whole-spine and cervical models, and the model-only whole-spine cases."""
+    rows = []
+    no_data = "no public whole-spine rear-impact / axial data in ../shared: model only"
+    for case, metrics in metrics_by_case.items():
+        values = dict(zip(metrics["metric"], metrics["value"]))
+        if case == "whole_spine_whiplash_consistency":
+            band = tolerances["whole_spine_consistency"]
+            for name, unit in (("head_rotation_deg", "deg"), ("head_x_mm", "mm"), ("head_z_mm", "mm"),
+                               ("level_rotation_deg", "deg")):
+                rows.append(row(case, f"max |whole spine - cervical model| of {name.removesuffix('_deg').removesuffix('_mm')}",
+                                unit, values[f"max_abs_diff_{name}"], 0.0, band))
+        elif case.startswith("rear_impact"):
+            for metric, unit in (("min_t1_rotation_deg", "deg"), ("min_head_rotation_t1_deg", "deg"),
+                                 ("min_head_x_mm", "mm")):
+                rows.append(row(case, metric, unit, values[metric], "no data", None,
+                                source=f"{no_data}; without a seat back the trunk pivots freely about the sacrum"))
+        elif case.startswith("whole_spine_vertical"):
+            rows.append(row(case, f"secant axial stiffness at {values['max_force_N']:g} N", "N/mm",
+                            values["secant_stiffness_N_per_mm"], "no data", None, source=no_data))
+    return rows

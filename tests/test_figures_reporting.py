@@ -123,7 +123,11 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  columns=["label", "overrides", "peak_head_extension_deg", "time_peak_head_extension_ms",
                           "min_head_x_mm", "min_head_z_mm", "max_level_extension_deg"]
                  ).to_csv(res / "summary" / "sensitivity.csv", index=False)
-    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression"):
+    pd.DataFrame([("L1-L2", "axial_rotation", "deg", 5, 0.5, 10.0, "Nm", 3.0, 2.5, 0.5)],
+                 columns=["level", "direction", "unit", "n_points", "rms_error", "max_load", "load_unit",
+                          "model_at_max_load", "reference_at_max_load", "error_at_max_load"]
+                 ).to_csv(res / "summary" / "thoracolumbar_calibration_errors.csv", index=False)
+    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression", "whole_spine_whiplash_consistency"):
         (res / "cases" / case).mkdir(parents=True)
         pd.DataFrame({"metric": ["peak_value"], "value": [1.0], "unit": ["-"]}).to_csv(
             res / "cases" / case / "metrics.csv", index=False)
@@ -158,7 +162,8 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
     F.save_figure(F.plot_muscle_comparison({"none": ts[8.5], "passive": ts[6.5]}), figs / "muscles_kinematics_8.5g")
     # drawn by the model's own code or from the validation cases (tested in their own modules)
     for name in ("fig03_model_views", "fig08_posture_8.5g", "fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects",
-                 "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws", "vertical_loading"):
+                 "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws", "vertical_loading",
+                 "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)

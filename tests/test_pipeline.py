@@ -48,11 +48,12 @@ def test_pipeline_end_to_end(tmp_path):
     assert len(merged) >= 0.9 * len(validation), "most rows of the test run must have a stored status"
     changed = merged[merged["status"] != merged["status_stored"]]
     assert changed.empty, changed[["case", "quantity", "model", "lower", "upper", "status", "status_stored"]].to_string()
-    assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4"} <= set(validation["case"])
+    assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4",
+            "whole_spine_whiplash_consistency", "rear_impact_whole_spine_4.5g", "whiplash_8.5g_muscles"} <= set(validation["case"])
     assert validation["score"].notna().sum() >= 2 * 6 * 5  # ISO components of both NBDL cases
     for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7",
                    "fig04_nbdl15g_frontal", "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws",
-                   "vertical_loading"]:
+                   "vertical_loading", "muscles_kinematics_8.5g", "fig03_whole_spine_views", "whole_spine_rear_impact"]:
         assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
         assert (copy / f"results/figures/{figure}.svg").is_file()
 

@@ -22,6 +22,9 @@ FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level i
 NBDL_CASES = [f"nbdl15g_frontal_{subject}" for subject in config["nbdl"]["subjects"]]
 LATERAL_CASES = [f"nbdl7g_lateral_{side}" for side in config["lateral"]["sides"]]
 VERTICAL_CASES = ["vertical_compression", "vertical_tension"]
+REAR_IMPACT_CASES = [f"rear_impact_whole_spine_{peak_label(p)}" for p in config["whole_spine"]["rear_impact_peaks_g"]]
+WHOLE_SPINE_CASES = REAR_IMPACT_CASES + ["whole_spine_whiplash_consistency", "whole_spine_vertical_compression",
+                                         "whole_spine_vertical_tension"]
 REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"] + sorted(str(p) for p in Path("report").glob("*.md"))
 FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g",
            "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
@@ -31,7 +34,8 @@ FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig
 if len(MUSCLE_STATES) > 1:
     FIGURES.append("muscles_kinematics_8.5g")
 VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",
-                      f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading"]
+                      f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading",
+                      "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_vertical_loading"]
 
 
 def case_files(cases, name):
@@ -50,7 +54,7 @@ def measured_pulse_inputs(wildcards):
 def all_targets():
     targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
-    targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES, "metrics.csv")
+    targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES + WHOLE_SPINE_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
     targets += MUSCLE_SENSITIVITY

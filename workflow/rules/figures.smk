@@ -32,6 +32,8 @@ rule validation_figures:
         panjabi="reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv",
         mattucci="reference_data/mattucci2015_ligaments/provenance.yaml",
         validation="results/summary/validation.csv",
+        rear_impact=case_files(REAR_IMPACT_CASES, "timeseries.csv"),
+        whole_vertical=case_files(["whole_spine_vertical_compression", "whole_spine_vertical_tension"], "curve.csv"),
     output:
         [f"results/figures/{name}.png" for name in VALIDATION_FIGURES],
     log:

@@ -43,6 +43,8 @@ rule validation:
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "metrics.csv"),
         segment_curve=f"results/cases/segment_{SEGMENT_LEVEL_TAG}_flexibility/curve.csv",
+        thoracolumbar="results/summary/thoracolumbar_calibration_errors.csv",
+        whole_spine=case_files(WHOLE_SPINE_CASES, "metrics.csv"),
     output:
         validation="results/summary/validation.csv",
     log:

@@ -165,6 +165,43 @@ properties:
         type: integer
         minimum: 2
         default: 25
+  whole_spine:
+    description: Whole-spine cases (C0 ... sacrum) - rear impact of the seated spine, the T1-driven consistency check, vertical loading of the thoracolumbar column.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      rear_impact_peaks_g:
+        description: Peaks [g] of the triangular sacrum pulses (the bench-top shape); one case rear_impact_whole_spine_<peak>g each.
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 50}
+        default: [4.5]
+      pulse_duration_ms:
+        description: Duration [ms] of the triangular sacrum pulse.
+        type: number
+        exclusiveMinimum: 0
+        default: 105.0
+      end_time_ms:
+        description: Simulated time [ms] of the rear impact.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2000
+        default: 300.0
+      consistency_peak_g:
+        description: Peak [g] of the whiplash pulse applied at T1 of the whole-spine model and of the cervical model.
+        type: number
+        exclusiveMinimum: 0
+        default: 8.5
+      vertical_max_force_N:
+        description: Largest axial force [N] at T1 (sacrum fixed).
+        type: number
+        exclusiveMinimum: 0
+        default: 200.0
+      vertical_load_steps:
+        description: Static load steps of the vertical loading.
+        type: integer
+        minimum: 2
+        default: 20
   segment:
     description: Motion-segment load cases (paper Fig 6) - lower vertebra fixed, static.
     type: object

@@ -44,6 +44,9 @@ with redirect_to_log(snakemake.log[0]):
     segment_level = config["segment"]["level"]
     comparison = segment_comparison_rows(curve=pd.read_csv(snakemake.input.segment_curve), level=segment_level)
     rows += validation.segment_rows(comparison, tolerances)
+    rows += validation.thoracolumbar_rows(pd.read_csv(snakemake.input.thoracolumbar), tolerances)
+    rows += validation.whole_spine_rows({Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.whole_spine},
+                                        tolerances)
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
                                             "needs the muscle states none, passive and active at 8.5 g (config whiplash.muscles)")

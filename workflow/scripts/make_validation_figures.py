@@ -32,4 +32,11 @@ with redirect_to_log(snakemake.log[0]):
     model = resolve_model(snakemake.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
                           articulation_nodes=Path(snakemake.input.nodes))
     validation_figures.ligament_law_figure(model, Path(snakemake.input.mattucci).parent, out / "ligament_laws")
+    save_figure(experiment_figures.plot_whole_spine_views(model), out / "fig03_whole_spine_views")
+    rear = {Path(p).parent.name.removeprefix("rear_impact_whole_spine_"): pd.read_csv(p)
+            for p in snakemake.input.rear_impact}
+    save_figure(experiment_figures.plot_rear_impact(rear), out / "whole_spine_rear_impact")
+    whole_vertical = {Path(p).parent.name.removeprefix("whole_spine_vertical_"): pd.read_csv(p)
+                      for p in snakemake.input.whole_vertical}
+    save_figure(experiment_figures.plot_whole_spine_vertical(whole_vertical), out / "whole_spine_vertical_loading")
     print("validation figures written to", out)

@@ -40,7 +40,8 @@ import yaml  # noqa: E402
 from spine_model import reporting as R  # noqa: E402
 
 WHIPLASH_PEAKS = ("2.5", "4.5", "6.5", "8.5")
-VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "findings", "other")
+VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "whole_spine", "findings",
+                     "other")
 FIGURES = (
     "fig03_model_views",
     "fig07_input_pulses",
@@ -65,12 +66,16 @@ FIGURES = (
     "fig06_segment_C3C4",
     "ligament_laws",
     "vertical_loading",
+    "fig03_whole_spine_views",
+    "whole_spine_rear_impact",
+    "whole_spine_vertical_loading",
 )
 CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabulates
     "metrics_nbdl.md": "nbdl15g_frontal_*",
     "metrics_lateral.md": "nbdl7g_lateral_*",
     "metrics_vertical.md": "vertical_*",
     "metrics_muscles.md": "whiplash_8.5g_*",
+    "metrics_whole_spine.md": "*whole_spine*",
 }
 MUSCLE_TABLE_COLUMNS = ["name", "group", "side", "max_isometric_force_N", "optimal_fibre_length_m",
                         "tendon_slack_length_m", "pennation_at_optimal_rad", "normalised_fibre_length_rest",
@@ -198,6 +203,16 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     put("muscle_sensitivity.md", R.markdown_table(latency, float_format="{:.1f}") if latency is not None
         else R.not_available("Latency sensitivity (results/summary/muscle_latency_sensitivity.csv)"),
         latency is not None)
+
+    # thoracolumbar segments against their data ------------------------------------------------
+    tpath_tl = results_dir / "summary" / "thoracolumbar_calibration_errors.csv"
+    tl_errors = read_csv(tpath_tl, ["level", "direction", "unit", "rms_error", "error_at_max_load"])
+    put("thoracolumbar_errors.md",
+        R.markdown_table(tl_errors[["level", "direction", "unit", "n_points", "rms_error", "max_load", "load_unit",
+                                    "model_at_max_load", "reference_at_max_load", "error_at_max_load"]],
+                         float_format="{:.3g}") if tl_errors is not None
+        else R.not_available("Thoracolumbar errors (results/summary/thoracolumbar_calibration_errors.csv)"),
+        tl_errors is not None)
 
     # calibration --------------------------------------------------------------------------
     epath = results_dir / "summary" / "calibration_errors.csv"

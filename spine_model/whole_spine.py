@@ -1,0 +1,249 @@
+"""Whole-spine cases (C0 ... T1, T2-T12, L1-L5, S1): seated rear impact, the T1-driven whiplash
+consistency check against the cervical model, and vertical loading of the thoracolumbar column.
+
+Thoracolumbar levels are one linear bushing each (see :mod:`spine_model.calibration_thoracolumbar`);
+the cervical spine is the unchanged cervical model (discs, articulations, ligaments, facets).
+No muscles; the tonic posture is held by the postural moment pairs of
+:func:`spine_model.cases.postural_torques` about the sacrum chain. No seat back, no belt, no
+pelvis / thigh contact: the sacrum is the only body that is driven.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from spine_model import G_STANDARD
+from spine_model.builder import BuildOptions, build
+from spine_model.cases import pose_table, postural_torques, run_whiplash
+from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
+from spine_model.pulses import Pulse
+from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations, run_dynamic,
+                                  run_static, static_coordinates, timeseries)
+
+BASE = "S1"
+MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM = 1700.0  # about twice the head CG height above the sacrum
+THORACOLUMBAR_COLUMN = WHOLE_SPINE_BODIES[WHOLE_SPINE_BODIES.index("T1"):]  # T1 ... S1
+
+
+def _constant(torques: dict) -> dict:
+    return {b: (lambda t, v=v: v) for b, v in torques.items()}
+
+
+def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -> dict[str, np.ndarray]:
+    """Rotational stiffness [Nm/rad] about the disc-frame x, y, z axes per thoracolumbar level that
+    stands for the tonic trunk muscles' stiffness (with the postural moments of
+    :func:`spine_model.cases.postural_torques`, which only balance the upright posture).
+
+    The passive thoracolumbar column cannot carry the trunk: the gravitational (negative) stiffness
+    of everything above a level against a rigid tilt about it, W_above x (z_CG,above - z_centre), exceeds
+    the fitted segment stiffness at the lower levels, so the upright equilibrium is unstable and the
+    static solve collapses. Each level gets trunk.postural_stiffness_factor x that value in flexion /
+    extension and lateral bending (none in axial rotation, on which gravity has no such effect).
+    ASSUMPTION (no trunk-muscle stiffness data in shared/)."""
+    from spine_model.builder import disc_frame
+    from spine_model.parameters import THORACOLUMBAR_LEVELS
+    factor = model.value("trunk.postural_stiffness_factor")
+    order = [b for b in WHOLE_SPINE_BODIES if WHOLE_SPINE_BODIES.index(b) <= WHOLE_SPINE_BODIES.index(base)]
+    stiffness = {}
+    for index in range(len(order) - 1):
+        level = f"{order[index]}-{order[index + 1]}"
+        if level not in THORACOLUMBAR_LEVELS:
+            continue
+        centre = disc_frame(model, order[index], order[index + 1])[0]
+        above = order[:index + 1]
+        mass = sum(model.body(b)["mass"] for b in above)
+        height = sum(model.body(b)["mass"] * model.body(b)["cg"][2] for b in above) / mass - centre[2]
+        k = factor * mass * gravity * max(height, 0.0)
+        stiffness[level] = np.array([k, k, 0.0])
+    return stiffness
+
+
+def whole_spine_equilibrium(model: ResolvedModel, gravity: float = G_STANDARD, load_steps: int = 1,
+                            context: str = "whole spine"):
+    """Static equilibrium of the whole spine, sacrum held by the driven-base joint at its initial
+    pose, under gravity and the postural moments about the sacrum chain. Returns (position
+    coordinates, static result, built model): the rest state a dynamic run starts from.
+
+    One load step (Newton from the reference posture at full load) by default: the upright
+    posture is within about 0.5 deg of the reference, while a load ramp fails near load factor
+    0.33 and its retries (run_static: 4x more steps) can land on a collapsed, flexed branch of the
+    head-neck; :func:`upright_deviation_deg` checks the result."""
+    torques = postural_torques(model, gravity, base=BASE)
+    built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
+                                      gravity=gravity, level_rotational_stiffness=postural_stiffness(model, gravity),
+                                      body_torques={b: (lambda f, v=v: f * v) for b, v in torques.items()}))
+    result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
+    return static_coordinates(built), result, built
+
+
+def upright_deviation_deg(built, result) -> float:
+    """Largest |intervertebral rotation| [deg] (any axis) of a static result, relative to the reference."""
+    order = list(built.cg)
+    rotations = result["rotations"]
+    return float(max(np.abs(np.degrees(relative_rotations(rotations, u, l)[-1])).max()
+                     for u, l in zip(order[:-1], order[1:])))
+
+
+def _sagittal_angle(rotations: dict, upper: str, lower: str) -> np.ndarray:
+    """Sagittal angle [deg] of ``upper`` relative to ``lower`` (flexion +), unwrapped."""
+    matrices = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])
+    return np.degrees(np.unwrap(np.arctan2(matrices[:, 0, 2], matrices[:, 0, 0])))
+
+
+def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
+                    case: str = "whole_spine_rear_impact") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Seated whole spine, sacrum driven horizontally by ``pulse`` (d'Alembert base acceleration on a
+    translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
+    with the postural moments, starting at rest from the static equilibrium.
+
+    Time series: the results contract of :func:`spine_model.simulate.timeseries` relative to the
+    sacrum (rotation_<upper>-<lower>_deg for every level C0-C1 ... L5-S1, head_* of C0 relative to
+    S1; the base acceleration column is renamed sacrum_accel_g), plus T1 relative to the sacrum
+    (t1_x_mm, t1_z_mm displacement of its CG, t1_rotation_deg sagittal angle, flexion +), the head
+    relative to T1 (head_rotation_t1_deg, head_x_t1_mm, head_z_t1_mm, as in the cervical case) and
+    the head CG absolute acceleration (head_accel_x_g, head_accel_z_g)."""
+    coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case)
+    torques = postural_torques(model, gravity, base=BASE)
+    built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
+                                      base_acceleration=pulse, gravity=gravity, body_torques=_constant(torques),
+                                      level_rotational_stiffness=postural_stiffness(model, gravity)))
+    run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
+    series = timeseries(built, run, base_acceleration=pulse).rename(columns={"t1_accel_g": "sacrum_accel_g"})
+    positions, rotations = run["positions"], run["rotations"]
+    t1 = (positions["T1"] - positions[BASE]) * 1e3
+    head_t1 = (positions["C0"] - positions["T1"]) * 1e3
+    linear, _ = run["accelerations"]["C0"]
+    base = np.array([pulse(t) for t in run["time_s"]])
+    absolute = (linear + base) / G_STANDARD  # the model frame moves with the sacrum
+    extra = pd.DataFrame({
+        "t1_x_mm": t1[:, 0] - t1[0, 0], "t1_z_mm": t1[:, 2] - t1[0, 2],
+        "t1_rotation_deg": _sagittal_angle(rotations, "T1", BASE),
+        "head_rotation_t1_deg": _sagittal_angle(rotations, "C0", "T1"),
+        "head_x_t1_mm": head_t1[:, 0] - head_t1[0, 0], "head_z_t1_mm": head_t1[:, 2] - head_t1[0, 2],
+        "head_accel_x_g": absolute[:, 0], "head_accel_z_g": absolute[:, 2]})
+    series = pd.concat([series, extra], axis=1)
+    # the cervical head-displacement guard (500 mm relative to T1) does not fit a head measured from
+    # the sacrum, 0.85 m below it: the level rotation guard applies, and a head displacement guard of
+    # twice that length (beyond it the chain would have to stretch)
+    check_finite_and_bounded(series.drop(columns=["head_x_mm", "head_y_mm", "head_z_mm"]), case)
+    reach = float(np.abs(series[["head_x_mm", "head_y_mm", "head_z_mm"]].to_numpy()).max())
+    if reach > MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM:
+        raise SimulationError(f"{case}: head displacement from the sacrum reached {reach:.0f} mm "
+                              f"(> {MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM} mm): the simulation diverged")
+    metrics = rear_impact_metrics(series)
+    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
+            "poses": pose_table(built, run), "equilibrium": equilibrium}
+    return series, metrics, info
+
+
+def rear_impact_metrics(series: pd.DataFrame) -> pd.DataFrame:
+    """Peaks from t = 0 (the equilibrium posture): head and T1 rotations / displacements and the
+    largest extension / flexion per level."""
+    rows = []
+    time = series["time_ms"].to_numpy()
+
+    def add(metric, values, unit, kind):
+        values = np.asarray(values) - np.asarray(values)[0]
+        index = int(np.argmin(values)) if kind == "min" else int(np.argmax(values))
+        rows.append({"metric": metric, "value": float(values[index]), "unit": unit})
+        rows.append({"metric": f"time_{metric}_ms", "value": float(time[index]), "unit": "ms"})
+
+    add("min_head_rotation_deg", series["head_rotation_deg"], "deg", "min")
+    add("min_head_rotation_t1_deg", series["head_rotation_t1_deg"], "deg", "min")
+    add("min_t1_rotation_deg", series["t1_rotation_deg"], "deg", "min")
+    add("min_t1_x_mm", series["t1_x_mm"], "mm", "min")
+    add("min_head_x_mm", series["head_x_mm"], "mm", "min")
+    for column in [c for c in series.columns if c.startswith("rotation_")]:
+        level = column[len("rotation_"):-len("_deg")]
+        values = series[column].to_numpy() - series[column].iloc[0]
+        rows.append({"metric": f"max_extension_{level}_deg", "value": float(max(0.0, -values.min())), "unit": "deg"})
+        rows.append({"metric": f"max_flexion_{level}_deg", "value": float(max(0.0, values.max())), "unit": "deg"})
+    return pd.DataFrame(rows)
+
+
+def pulse_displacement(pulse: Pulse):
+    """Exact double integral of a (piecewise-linear) pulse from rest: t [s] -> [x, y, z, 0, 0, 0]
+    (the base_motion of a driven base that translates with the pulse)."""
+    times = np.asarray(pulse.time_s, float)
+    accel = np.asarray(pulse.acceleration, float)
+    velocity = np.zeros(len(times))
+    position = np.zeros(len(times))
+    for i in range(len(times) - 1):
+        tau = times[i + 1] - times[i]
+        slope = (accel[i + 1] - accel[i]) / tau
+        velocity[i + 1] = velocity[i] + accel[i] * tau + slope * tau ** 2 / 2
+        position[i + 1] = position[i] + velocity[i] * tau + accel[i] * tau ** 2 / 2 + slope * tau ** 3 / 6
+    end_velocity = velocity[-1]  # the pulse is zero after its last sample
+
+    def motion(t: float) -> np.ndarray:
+        out = np.zeros(6)
+        if t <= times[0]:
+            value = 0.0
+        elif t >= times[-1]:
+            value = position[-1] + end_velocity * (t - times[-1])
+        else:
+            i = int(np.searchsorted(times, t, side="right") - 1)
+            tau = t - times[i]
+            slope = (accel[i + 1] - accel[i]) / (times[i + 1] - times[i])
+            value = position[i] + velocity[i] * tau + accel[i] * tau ** 2 / 2 + slope * tau ** 3 / 6
+        out[pulse.axis] = value
+        return out
+
+    return motion
+
+
+def run_whole_spine_whiplash_consistency(model: ResolvedModel, pulse: Pulse, settings: SolverSettings,
+                                         drive: str = "dalembert",
+                                         case: str = "whole_spine_whiplash") -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    """The whole-spine model with T1 driven as in :func:`spine_model.cases.run_whiplash` against the
+    cervical model (no gravity; the bodies below T1 hang from it).
+
+    ``drive``: 'dalembert' = exactly the cervical case (T1 the ground-fixed base, d'Alembert load
+    -m a(t) on every free body); 'motion' = T1 a free body prescribed by the driven-base joint to
+    the pulse's exact displacement (:func:`pulse_displacement`), outputs relative to T1.
+    Returns (max |difference| of head_rotation_deg [deg], head_x_mm, head_z_mm [mm] and of every
+    cervical level rotation [deg]; whole-spine series; cervical series)."""
+    if drive not in ("dalembert", "motion"):
+        raise ValueError(f"drive must be 'dalembert' or 'motion', got {drive!r}")
+    cervical, _, _ = run_whiplash(model, pulse, settings, case=f"{case}: cervical")
+    if drive == "dalembert":
+        options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body="T1", base_acceleration=pulse)
+    else:
+        options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body="T1", driven_base=True,
+                               base_motion=pulse_displacement(pulse))
+    built = build(model, options)
+    run = run_dynamic(built, settings, context=case)
+    whole = timeseries(built, run, base_acceleration=pulse)
+    check_finite_and_bounded(whole, case)
+    difference = {f"max_abs_diff_{c}": float(np.abs(whole[c] - cervical[c]).max())
+                  for c in ("head_rotation_deg", "head_x_mm", "head_z_mm")}
+    levels = [f"rotation_{u}-{l}_deg" for u, l in zip(BODIES[:-1], BODIES[1:])]
+    difference["max_abs_diff_level_rotation_deg"] = float(max(np.abs(whole[c] - cervical[c]).max() for c in levels))
+    difference["wall_seconds_whole"] = run["wall_seconds"]
+    return difference, whole, cervical
+
+
+def whole_spine_vertical_loading(model: ResolvedModel, force_N: float, direction: str,
+                                 load_steps: int = 20) -> pd.DataFrame:
+    """Axial force at the T1 CG of the thoracolumbar column T1 ... S1, sacrum fixed (ground), T1
+    guided so that it only translates vertically (as cases.vertical_loading guides the head). The
+    cervical spine carries no load in this set-up (the load is applied at T1) and is left out.
+    ``direction`` 'compression' (force down) or 'tension'. Returns per load step force_N
+    (tension +), t1_z_mm (up +) and rotation_<upper>-<lower>_deg of every level T1-T2 ... L5-S1."""
+    if direction not in ("compression", "tension"):
+        raise ValueError(f"vertical loading direction must be 'compression' or 'tension', got {direction!r}")
+    if not force_N > 0:
+        raise ValueError(f"vertical loading force must be > 0 N, got {force_N}")
+    sign = -1.0 if direction == "compression" else 1.0
+    force = np.array([0.0, 0.0, sign * force_N])
+    built = build(model, BuildOptions(bodies=list(THORACOLUMBAR_COLUMN), fixed_body=BASE,
+                                      body_forces={"T1": lambda factor: factor * force}, vertical_guide="T1"))
+    result = run_static(built, load_steps, context=f"whole-spine vertical loading {direction}")
+    t1 = result["positions"]["T1"]
+    frame = {"force_N": result["load_factor"] * sign * force_N, "t1_z_mm": (t1[:, 2] - t1[0, 2]) * 1e3}
+    order = list(THORACOLUMBAR_COLUMN)
+    for upper, lower in zip(order[:-1], order[1:]):
+        frame[f"rotation_{upper}-{lower}_deg"] = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, 1])
+    frame = pd.DataFrame(frame)
+    check_finite_and_bounded(frame, f"whole-spine vertical loading {direction}")
+    return frame

@@ -1,0 +1,202 @@
+"""Whole spine (C0 ... T1, T2-T12, L1-L5, S1): tables, builder, thoracolumbar calibration, cases."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from spine_model.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
+from spine_model.calibration_thoracolumbar import (error_table, fit_thoracolumbar, segment_rotations)
+from spine_model.cases import postural_torques
+from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
+                                    WHOLE_SPINE_BODIES, WHOLE_SPINE_LEVELS, ModelParameterError,
+                                    read_parameter_table)
+from spine_model.pulses import Pulse, triangular_pulse
+from spine_model.simulate import SolverSettings
+from spine_model import whole_spine
+
+SHORT = SolverSettings(end_time=0.06, step_size=1e-4, output_period=1e-3)
+
+
+# --- stage 1: tables and builder ------------------------------------------------------------------
+def test_whole_body_list_and_levels():
+    assert WHOLE_SPINE_BODIES[:9] == BODIES  # the cervical list is unchanged and comes first
+    assert WHOLE_SPINE_BODIES[-1] == "S1" and len(WHOLE_SPINE_BODIES) == 26
+    assert THORACOLUMBAR_LEVELS[0] == "T1-T2" and THORACOLUMBAR_LEVELS[-1] == "L5-S1"
+    assert len(THORACOLUMBAR_LEVELS) == 17 and len(WHOLE_SPINE_LEVELS) == 25
+
+
+def test_resolved_model_has_thoracolumbar_bodies_and_landmarks(model):
+    for body in WHOLE_SPINE_BODIES:
+        data = model.body(body)
+        assert data["mass"] > 0 and np.all(np.linalg.eigvalsh(data["inertia"]) > 0)
+    assert model.body("S1")["mass"] == pytest.approx(7.486)  # MyoTorso sacrum (renamed S1)
+    assert model.landmark("L3", "endplate_superior_centre").shape == (3,)
+    # cervical rows unchanged by the concatenation
+    assert model.body("C0")["mass"] == pytest.approx(4.3)
+
+
+def test_thoracolumbar_disc_frames_between_end_plates(model):
+    for level in THORACOLUMBAR_LEVELS:
+        upper, lower = level.split("-")
+        centre, frame = disc_frame(model, upper, lower)
+        assert np.allclose(frame.T @ frame, np.eye(3), atol=1e-12)
+        assert frame[2, 2] > 0.7  # disc axis roughly superior
+        top = model.landmark(upper, "endplate_inferior_centre")
+        assert 0.0 < (top - centre) @ frame[:, 2] < 0.015  # half the gap below the upper end plate
+
+
+def test_whole_spine_builds_and_assembles(model):
+    built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body="S1"))
+    assert set(built.connectors) == set(WHOLE_SPINE_LEVELS)
+    assert len(built.body_index) == len(WHOLE_SPINE_BODIES) - 1
+    # ligaments / facets only at the cervical disc levels (no thoracolumbar facet landmarks)
+    assert {lig.level for lig in built.ligaments} == {f"C{i}-C{i + 1}" for i in range(2, 7)} | {"C7-T1"}
+
+
+def test_any_contiguous_sub_list_builds(model):
+    build(model, BuildOptions(bodies=["T11", "T12", "L1", "L2"], fixed_body="L2"))
+    with pytest.raises(ModelParameterError, match="contiguous"):
+        build(model, BuildOptions(bodies=["T11", "L1"], fixed_body="L1"))
+    with pytest.raises(ModelParameterError, match="non-thoracolumbar"):
+        build(model, BuildOptions(bodies=["C3", "C4"], fixed_body="C4",
+                                  level_rotational_stiffness={"C3-C4": np.ones(3)}))
+
+
+def test_rib_cage_factor_scales_the_thoracic_rotational_stiffness(model):
+    factor = model.value("thoracic.rib_cage_factor")
+    with_ribs = thoracolumbar_disc_stiffness(model, "T5-T6", rib_cage=True)
+    without = thoracolumbar_disc_stiffness(model, "T5-T6", rib_cage=False)
+    assert np.allclose(np.diag(with_ribs)[3:], factor * np.diag(without)[3:])
+    assert np.allclose(np.diag(with_ribs)[:3], np.diag(without)[:3])
+    assert np.allclose(thoracolumbar_disc_stiffness(model, "T11-T12", True),
+                       thoracolumbar_disc_stiffness(model, "T11-T12", False))  # floating ribs: no factor
+
+
+def test_postural_torques_cervical_unchanged_and_sacrum_base(model):
+    cervical = postural_torques(model, 9.81)
+    assert list(cervical) == BODIES
+    whole = postural_torques(model, 9.81, base="S1")
+    assert list(whole) == WHOLE_SPINE_BODIES
+    for body in BODIES[:-1]:  # every body above T1 gets the same pair sum
+        assert np.allclose(whole[body], cervical[body], atol=1e-12)
+    # the pairs cancel: no net external moment is added
+    assert np.allclose(sum(whole.values()), 0.0, atol=1e-9)
+
+
+def test_whole_spine_gravity_equilibrium_stays_upright(model):
+    _, result, built = whole_spine.whole_spine_equilibrium(model, 9.81)
+    assert whole_spine.upright_deviation_deg(built, result) < 1.0
+    head = (result["positions"]["C0"][-1] - model.body("C0")["cg"]) * 1e3
+    # mm: axial / shear deflections of 24 levels only (about 0.2 mm per loaded lumbar level)
+    assert abs(head[0]) < 2.0 and -10.0 < head[2] < 0.0
+    assert result["load_factor"][-1] == pytest.approx(1.0)
+
+
+# --- stage 2: calibration ---------------------------------------------------------------------------
+def test_calibrated_table_is_the_fit_and_loaded(model):
+    committed = read_parameter_table(DATA_DIR / THORACOLUMBAR_CALIBRATED)
+    fitted = fit_thoracolumbar()
+    assert set(fitted["name"]) == set(committed)
+    for row in fitted.itertuples():
+        assert committed[row.name].value == pytest.approx(row.value, rel=1e-9)
+        assert model.value(row.name) == committed[row.name].value
+    for level in THORACOLUMBAR_LEVELS:
+        for name in ("k_flexion", "k_lateral_bending", "k_axial_rotation", "k_axial"):
+            assert f"disc.{level}.{name}" in committed
+    # directions without data are labelled
+    assert committed["disc.T5-T6.k_flexion"].source.startswith("ASSUMPTION")
+    assert committed["disc.T12-L1.k_axial_rotation"].source.startswith("ASSUMPTION")
+    assert committed["disc.L3-L4.k_axial"].source.startswith("ASSUMPTION")
+    assert committed["disc.L3-L4.k_flexion"].source.startswith("calibrated")
+
+
+def test_linear_bushing_rotates_by_moment_over_stiffness(model):
+    moments, rotations = segment_rotations(model, "L4-L5", "lateral_bending", 10.0, load_steps=2)
+    k = model.value("disc.L4-L5.k_lateral_bending")
+    assert rotations[-1] == pytest.approx(np.degrees(10.0 / k), rel=1e-6)
+
+
+@pytest.fixture(scope="module")
+def errors(model):
+    return error_table(model)
+
+
+def test_error_table_covers_every_data_set(errors):
+    lumbar = errors[errors["level"].isin(["L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1"])]
+    assert len(lumbar) == 15 and set(lumbar["direction"]) == {"flexion_extension", "lateral_bending", "axial_rotation"}
+    thoracic = errors[errors["level"].str.startswith("T")]
+    assert set(thoracic["direction"]) == {"axial_rotation", "axial_tension", "axial_compression"}
+    assert len(thoracic) == 33
+    assert np.all(np.isfinite(errors["rms_error"]))
+
+
+def test_calibration_errors_within_what_a_linear_bushing_allows(errors):
+    rotation = errors[errors["unit"] == "deg"]
+    assert rotation[rotation["level"].str.startswith("T")]["rms_error_deg"].max() < 0.6  # Wilke 2017
+    assert rotation[rotation["level"].str.startswith("L")]["rms_error_deg"].max() < 3.0  # Yamamoto 1989
+    axial = errors[errors["unit"] == "mm"]
+    assert axial["rms_error"].max() < 0.1  # Panjabi 1976, mm at 160 N
+    # a linear least-squares fit errs on both sides of the data, not all on one
+    lumbar_fe = rotation[(rotation["direction"] == "flexion_extension")]
+    assert (lumbar_fe["error_at_max_load"].abs() < 4.0).all()
+
+
+# --- stage 3: cases ---------------------------------------------------------------------------------
+def test_rear_impact_does_not_move_before_the_pulse(model):
+    delayed = Pulse(np.array([0.03, 0.08, 0.13]), np.array([0.0, 2.5 * 9.81, 0.0]), "delayed")
+    series, metrics, info = whole_spine.run_rear_impact(model, delayed, SHORT)
+    for upper, lower in zip(WHOLE_SPINE_BODIES[:-1], WHOLE_SPINE_BODIES[1:]):
+        assert f"rotation_{upper}-{lower}_deg" in series
+    for column in ("t1_x_mm", "t1_z_mm", "t1_rotation_deg", "head_rotation_deg", "head_x_mm", "head_z_mm",
+                   "head_rotation_t1_deg", "sacrum_accel_g", "head_accel_x_g"):
+        assert column in series
+    motion = series.filter(regex="^rotation_|^head_rotation|^head_[xz]_mm|^t1_")
+    change = (motion - motion.iloc[0]).abs()
+    before = series["time_ms"] <= 30.0
+    assert change[before].to_numpy().max() < 1e-6
+    assert change[~before].to_numpy().max() > 1e-3  # ... and does move once the pulse acts
+    # rear impact: the sacrum is pushed forward, the trunk lags behind (T1 moves rearward)
+    assert series["t1_x_mm"].iloc[-1] < 0
+
+
+def test_whiplash_at_t1_of_the_whole_spine_equals_the_cervical_case(model):
+    pulse = triangular_pulse(8.5, 105.0)
+    settings = SolverSettings(end_time=0.1, step_size=1e-4, output_period=1e-3)
+    for drive, tolerance in (("dalembert", 1e-5), ("motion", 1e-2)):
+        difference, whole, cervical = whole_spine.run_whole_spine_whiplash_consistency(model, pulse, settings,
+                                                                                       drive=drive)
+        assert cervical["head_x_mm"].abs().max() > 10  # there is motion to compare
+        assert difference["max_abs_diff_head_rotation_deg"] < tolerance  # deg
+        assert difference["max_abs_diff_head_x_mm"] < tolerance  # mm
+        assert difference["max_abs_diff_head_z_mm"] < tolerance
+        assert difference["max_abs_diff_level_rotation_deg"] < tolerance
+
+
+def test_pulse_displacement_is_the_double_integral():
+    pulse = triangular_pulse(8.5, 105.0)
+    motion = whole_spine.pulse_displacement(pulse)
+    delta_v = 0.5 * pulse.acceleration.max() * 0.105
+    assert motion(0.105)[0] == pytest.approx(delta_v * 0.105 / 2, rel=1e-9)  # symmetric triangle
+    assert motion(0.2)[0] - motion(0.15)[0] == pytest.approx(delta_v * 0.05, rel=1e-9)
+
+
+def test_whole_spine_vertical_loading(model):
+    compression = whole_spine.whole_spine_vertical_loading(model, 100.0, "compression", load_steps=5)
+    tension = whole_spine.whole_spine_vertical_loading(model, 100.0, "tension", load_steps=5)
+    assert compression["force_N"].iloc[-1] == pytest.approx(-100.0)
+    assert compression["t1_z_mm"].iloc[-1] < 0 < tension["t1_z_mm"].iloc[-1]
+    assert np.all(np.diff(compression["t1_z_mm"]) < 0)
+    levels = [c for c in compression if c.startswith("rotation_")]
+    assert len(levels) == 17 and levels[-1] == "rotation_L5-S1_deg"
+    with pytest.raises(ValueError):
+        whole_spine.whole_spine_vertical_loading(model, 100.0, "shear")
+
+
+@pytest.mark.slow
+def test_rear_impact_300ms_wall_time(model):
+    """Performance target: a 300 ms whole-spine rear impact at h = 0.1 ms in under 15 s (one core)."""
+    series, metrics, info = whole_spine.run_rear_impact(model, triangular_pulse(8.5, 105.0),
+                                                        SolverSettings(end_time=0.3, step_size=1e-4,
+                                                                       output_period=5e-4))
+    print(f"rear impact 300 ms: {info['wall_seconds']:.2f} s solver wall time")
+    assert info["wall_seconds"] < 15.0
+    assert np.isfinite(series.to_numpy(dtype=float)).all()
