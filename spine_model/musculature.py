@@ -80,8 +80,9 @@ class ExcitationProfile:
     baseline: float = 0.0
     # [s] pulse onset; the bench-top triangular pulse starts at t = 0
     onset_s: float = 0.0
-    # [s] reflex latency after pulse onset. ASSUMPTION: tens of milliseconds, the order of neck
-    # muscle reflex onset times generally reported for rear impacts (not sourced here)
+    # [s] reflex latency after pulse onset. ASSUMPTION without a source in this project (no reflex
+    # timing data in the repository or ../shared); its effect is shown by the latency sensitivity
+    # runs (config muscles.latency_sensitivity_ms)
     latency_s: float = 0.070
     # [s] linear ramp of the excitation from baseline to level. ASSUMPTION
     rise_time_s: float = 0.030
