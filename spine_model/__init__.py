@@ -1,4 +1,4 @@
-"""spine_model: an open multibody model of the human cervical spine for whiplash studies.
+"""spine_model: an open multibody model of the human spine for whiplash studies.
 
 The package is importable without Snakemake. Submodules:
 
@@ -6,7 +6,14 @@ The package is importable without Snakemake. Submodules:
 - ``parameters``: model tables (data with units and sources), overrides, validation.
 - ``builder``: builds the Exudyn multibody system from a resolved model.
 - ``pulses``: T1 acceleration pulses (triangular, CSV).
-- ``cases``: case definitions and runners producing the results contract.
+- ``cases``: case definitions and runners producing the results contract (whiplash, segment,
+  flexibility, NBDL frontal, lateral, vertical loading).
+- ``muscle``, ``muscle_paths``, ``musculature``: the Hill-type muscle law and the HYOID muscle set
+  as model loads (states passive / active).
+- ``nbdl``, ``signals``, ``rating``: NBDL inputs and comparisons, SAE J211 filtering, ISO 18571.
+- ``whole_spine``, ``calibration_thoracolumbar``: the whole-spine cases and segment calibration.
+- ``pipeline``, ``validation``, ``figures``, ``reporting``: case writers, validation rows, figures and
+  report fragments used by the Snakemake workflow.
 """
 
 __version__ = "0.1.0"
