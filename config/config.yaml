@@ -29,10 +29,11 @@ lateral:                          # paper Fig 5; no public data: pulse shape = N
 vertical:                         # axial loading head-T1; no public cervical data here (model only)
   max_force_N: 250.0              # covers the 223 N compression peak of the Yale bench-top tests (Ivancic 2006)
   load_steps: 25
-whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); no seat back / pelvis contact
+whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); no pelvis-seat contact, no head restraint
   rear_impact_peaks_g: [4.5]      # triangular sacrum pulse, the bench-top shape (a stated choice)
   pulse_duration_ms: 105.0
   end_time_ms: 300.0
+  seat_back: true                 # rigid vertical seat back at the T2-L5 spinous tips (seat.* parameters: assumptions)
   consistency_peak_g: 8.5         # whiplash pulse at T1: whole spine vs cervical model
   vertical_max_force_N: 200.0     # the passive column collapses between 200 and 400 N
   vertical_load_steps: 20

@@ -85,6 +85,9 @@ class BuildOptions:
     # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
     # called once after all other elements; bodies missing from body_index are ground-fixed
     musculature: object | None = None
+    # further elements with the same attach(mbs, body_index, cg, keep_alive) (e.g. the seat back
+    # of spine_model.whole_spine), attached after the musculature
+    attachments: tuple = ()
     # thoracic levels T1-T2 ... T9-T10: rotational stiffnesses x thoracic.rib_cage_factor (the rib
     # cage, not a body of the model); False for isolated motion segments as tested in vitro
     rib_cage: bool = True
@@ -413,6 +416,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
 
     if options.musculature is not None:
         options.musculature.attach(mbs, body_index, cg, keep_alive)
+    for attachment in options.attachments:
+        attachment.attach(mbs, body_index, cg, keep_alive)
 
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,

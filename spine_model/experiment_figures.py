@@ -193,8 +193,8 @@ def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
         _zero_line(ax)
         _style_axes(ax, "time [ms]", label)
         _legend(ax, loc="lower left", ncols=4, fontsize=STYLE["font_size"] - 3)
-    add_note(axes[2], "No seat back or pelvis contact: the trunk pivots freely about the sacrum (not a "
-                      "seated-occupant response). No public whole-spine rear-impact data: model only.",
+    add_note(axes[2], "Rigid vertical seat back at the T2-L5 spinous tips (an assumed contact law), no pelvis-"
+                      "seat contact, no head restraint, no muscles. No public whole-spine rear-impact data: model only.",
              loc="upper right", wrap=60)
     fig.suptitle("Whole spine, rear impact (sacrum driven, gravity on, no muscles), flexion +",
                  fontsize=STYLE["title_size"])

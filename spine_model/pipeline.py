@@ -344,7 +344,8 @@ def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path) -> dic
     peak = float(pulse_label.removesuffix("g"))
     pulse = _whole_spine_pulse(config, peak)
     settings = _whole_spine_settings(config)
-    series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name)
+    series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
+                                                        seat_back=config["whole_spine"]["seat_back"])
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")

@@ -59,7 +59,7 @@ def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -
 
 
 def whole_spine_equilibrium(model: ResolvedModel, gravity: float = G_STANDARD, load_steps: int = 1,
-                            context: str = "whole spine"):
+                            context: str = "whole spine", attachments: tuple = ()):
     """Static equilibrium of the whole spine, sacrum held by the driven-base joint at its initial
     pose, under gravity and the postural moments about the sacrum chain. Returns (position
     coordinates, static result, built model): the rest state a dynamic run starts from.
@@ -67,11 +67,13 @@ def whole_spine_equilibrium(model: ResolvedModel, gravity: float = G_STANDARD, l
     One load step (Newton from the reference posture at full load) by default: the upright
     posture is within about 0.5 deg of the reference, while a load ramp fails near load factor
     0.33 and its retries (run_static: 4x more steps) can land on a collapsed, flexed branch of the
-    head-neck; :func:`upright_deviation_deg` checks the result."""
+    head-neck; :func:`upright_deviation_deg` checks the result. ``attachments`` (e.g. the
+    :class:`SeatBack`) take part in the equilibrium as in the dynamic run."""
     torques = postural_torques(model, gravity, base=BASE)
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
                                       gravity=gravity, level_rotational_stiffness=postural_stiffness(model, gravity),
-                                      body_torques={b: (lambda f, v=v: f * v) for b, v in torques.items()}))
+                                      body_torques={b: (lambda f, v=v: f * v) for b, v in torques.items()},
+                                      attachments=attachments))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
     return static_coordinates(built), result, built
 
@@ -91,10 +93,11 @@ def _sagittal_angle(rotations: dict, upper: str, lower: str) -> np.ndarray:
 
 
 def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                    case: str = "whole_spine_rear_impact") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                    case: str = "whole_spine_rear_impact", seat_back: bool = True) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """Seated whole spine, sacrum driven horizontally by ``pulse`` (d'Alembert base acceleration on a
     translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
-    with the postural moments, starting at rest from the static equilibrium.
+    with the postural moments, starting at rest from the static equilibrium; with ``seat_back``
+    (default) the trunk is supported by :class:`SeatBack`, which takes part in the equilibrium.
 
     Time series: the results contract of :func:`spine_model.simulate.timeseries` relative to the
     sacrum (rotation_<upper>-<lower>_deg for every level C0-C1 ... L5-S1, head_* of C0 relative to
@@ -102,11 +105,13 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     (t1_x_mm, t1_z_mm displacement of its CG, t1_rotation_deg sagittal angle, flexion +), the head
     relative to T1 (head_rotation_t1_deg, head_x_t1_mm, head_z_t1_mm, as in the cervical case) and
     the head CG absolute acceleration (head_accel_x_g, head_accel_z_g)."""
-    coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case)
+    attachments = (SeatBack(model),) if seat_back else ()
+    coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     torques = postural_torques(model, gravity, base=BASE)
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
                                       base_acceleration=pulse, gravity=gravity, body_torques=_constant(torques),
-                                      level_rotational_stiffness=postural_stiffness(model, gravity)))
+                                      level_rotational_stiffness=postural_stiffness(model, gravity),
+                                      attachments=attachments))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run, base_acceleration=pulse).rename(columns={"t1_accel_g": "sacrum_accel_g"})
     positions, rotations = run["positions"], run["rotations"]
@@ -247,3 +252,56 @@ def whole_spine_vertical_loading(model: ResolvedModel, force_N: float, direction
     frame = pd.DataFrame(frame)
     check_finite_and_bounded(frame, f"whole-spine vertical loading {direction}")
     return frame
+
+
+# ---------------------------------------------------------------------------------------------
+# Seat back (rear impact)
+# ---------------------------------------------------------------------------------------------
+SEAT_BACK_BODIES = ("T2", "T3", "T4", "T5", "T6", "T7", "T8", "T9", "T10", "T11", "T12", "L1", "L2", "L3", "L4", "L5")
+
+
+class SeatBack:
+    """A rigid, vertical seat back fixed to the sled (the sacrum's frame), touching the back.
+
+    Each thoracic and lumbar vertebra pushes on it at its spinous-process tip through a frictionless,
+    compression-only contact (:func:`spine_model.laws.facet_contact_force`: quadratic toe, then
+    linear, with Kelvin-Voigt damping) that stands for the back's soft tissue and the seat
+    padding. The plane is the vertical x = min(spinous-tip x) at t = 0 (it touches the most
+    posterior tip; the others start at their distance from it). Parameters ``seat.*`` in
+    parameters.csv: every value an ASSUMPTION (no seat or back-tissue data in ../shared).
+    Used through ``BuildOptions.musculature``-style attachment (``attach``).
+    """
+
+    def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES):
+        self.points = {body: model.landmark(body, "spinous_tip") for body in bodies}
+        self.plane_x = min(point[0] for point in self.points.values())
+        self.stiffness = model.value("seat.back_stiffness")
+        self.toe_closure = model.value("seat.back_toe_closure")
+        self.damping_time = model.value("seat.back_damping_time")
+        # contact frame: z = +x global (the seat's normal, pointing anterior toward the back)
+        self.frame = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+
+    def gap(self, body: str) -> float:
+        return float(self.points[body][0] - self.plane_x)
+
+    def attach(self, mbs, body_index: dict, cg: dict, keep_alive: list) -> None:
+        from spine_model import laws  # the builder's laws, imported here to keep this module light
+
+        seat = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
+        for body, point in self.points.items():
+            if body not in body_index:
+                continue
+            gap, stiffness, toe, tau = self.gap(body), self.stiffness, self.toe_closure, self.damping_time
+
+            def force_torque(mbs_, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                             stiffness_, damping, rotJ0, rotJ1, offset, gap=gap):
+                # displacement[2]: the point's motion along +x (anterior) relative to the seat
+                return [0.0, 0.0, laws.facet_contact_force(displacement[2], velocity[2], gap, stiffness, toe, tau),
+                        0.0, 0.0, 0.0]
+
+            keep_alive.append(force_torque)
+            mbs.CreateRigidBodySpringDamper(
+                name=f"seat_back_{body}", itemNumbers=[seat, body_index[body]], localPosition0=list(point),
+                localPosition1=list(point - cg[body]), stiffness=np.diag([0, 0, stiffness, 0, 0, 0]),
+                damping=np.zeros((6, 6)), rotationMatrixJoint=self.frame, useGlobalFrame=False,
+                springForceTorqueUserFunction=force_torque)

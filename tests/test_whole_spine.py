@@ -192,11 +192,29 @@ def test_whole_spine_vertical_loading(model):
 
 
 @pytest.mark.slow
-def test_rear_impact_300ms_wall_time(model):
-    """Performance target: a 300 ms whole-spine rear impact at h = 0.1 ms in under 15 s (one core)."""
+def test_rear_impact_at_8g5_runs_to_300ms_and_stays_bounded(model):
+    """The strongest bench-top pulse on the whole spine at the production step: completes, finite,
+    and the trunk is driven rearward relative to the sacrum. (Speed is measured by
+    scripts/benchmark.py, not here.)"""
     series, metrics, info = whole_spine.run_rear_impact(model, triangular_pulse(8.5, 105.0),
                                                         SolverSettings(end_time=0.3, step_size=1e-4,
                                                                        output_period=5e-4))
-    print(f"rear impact 300 ms: {info['wall_seconds']:.2f} s solver wall time")
-    assert info["wall_seconds"] < 15.0
+    assert series["time_ms"].iloc[-1] == pytest.approx(300.0)
     assert np.isfinite(series.to_numpy(dtype=float)).all()
+    assert series["t1_x_mm"].min() < -10.0
+
+
+def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
+    """The seat back touches the most posterior spinous tip at t = 0 (gaps >= 0) and takes part in
+    the rest equilibrium (no motion at t = 0); in a rear impact it keeps T1 far closer to the
+    sacrum than a free trunk does."""
+    from spine_model.whole_spine import SeatBack, run_rear_impact
+
+    seat = SeatBack(model)
+    gaps = [seat.gap(body) for body in seat.points]
+    assert min(gaps) == pytest.approx(0.0, abs=1e-12) and all(g >= 0.0 for g in gaps)
+    settings = SolverSettings(end_time=0.12, step_size=1e-4, output_period=1e-3)
+    supported, _, _ = run_rear_impact(model, triangular_pulse(4.5, 105.0), settings, seat_back=True)
+    free, _, _ = run_rear_impact(model, triangular_pulse(4.5, 105.0), settings, seat_back=False)
+    assert abs(supported["t1_x_mm"].iloc[0]) < 1e-6  # at rest at t = 0
+    assert supported["t1_x_mm"].min() > 0.5 * free["t1_x_mm"].min()  # less than half the free excursion

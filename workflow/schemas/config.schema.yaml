@@ -187,6 +187,10 @@ properties:
         exclusiveMinimum: 0
         maximum: 2000
         default: 300.0
+      seat_back:
+        description: Support the back by a rigid vertical seat back at the thoracic and lumbar spinous processes (spine_model.whole_spine.SeatBack; parameters seat.*, all assumptions); false lets the trunk pivot freely about the sacrum.
+        type: boolean
+        default: true
       consistency_peak_g:
         description: Peak [g] of the whiplash pulse applied at T1 of the whole-spine model and of the cervical model.
         type: number
