@@ -1031,10 +1031,11 @@ def sha1_file(path: Path) -> str:
 
 
 def source_commit(readme: Path) -> str:
-    """Commit of the upstream repository as recorded in the reference folder's README."""
+    """Commit of the upstream repository as recorded in the reference folder's README ("commit
+    `<sha>`", a line break allowed after "commit")."""
     import re
 
-    m = re.search(r"commit `([0-9a-f]{40})`", readme.read_text(encoding="utf-8"))
+    m = re.search(r"commit\s+`([0-9a-f]{40})`", readme.read_text(encoding="utf-8"))
     if not m:
         raise ValueError(f"no commit hash in {readme}")
     return m.group(1)

@@ -614,14 +614,6 @@ def write_outputs(res: dict, shared: Path, out: Path) -> None:
     (out / "thoracolumbar_provenance.yaml").write_text(text, encoding="utf-8")
 
 
-def source_commit(readme: Path) -> str:
-    """Upstream commit recorded in a reference folder's README ("commit `<sha>`", line breaks allowed)."""
-    m = re.search(r"commit\s+`([0-9a-f]{40})`", readme.read_text(encoding="utf-8"))
-    if not m:
-        raise ValueError(f"no commit hash in {readme}")
-    return m.group(1)
-
-
 def _r(v, nd=4):
     return dg._r(v, nd)
 
@@ -651,7 +643,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "myotorso": {
                 "citation": "Walia R et al. (2025) MyoBack, bioRxiv doi:10.1101/2025.03.13.643057; converted from "
                             "Christophy et al. 2012 (Lumbar_C_210)",
-                "commit": source_commit(mdir / "README.md"), "licence": "Apache-2.0",
+                "commit": dg.source_commit(mdir / "README.md"), "licence": "Apache-2.0",
                 "contains": "MJCF tree sacrum (7.486 kg) -> lumbar5..lumbar1 (1.824/1.799/1.670/1.689/1.677 kg) -> "
                             "torso (18.619 kg, ONE RIGID BODY: T1-T12 thoracic1_s..thoracic12_s.stl and the rib cage "
                             "thorax.stl are visual geoms only, no thoracic joints; torso is rigidly attached to "
@@ -663,7 +655,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "christophy_osim": {
                 "citation": "Christophy M, Faruk Senan NA, Lotz JC, O'Reilly OM (2012) Biomech Model Mechanobiol "
                             "11:19-34",
-                "commit": source_commit(cdir / "README.md"),
+                "commit": dg.source_commit(cdir / "README.md"),
                 "contains": "OpenSim 2.x skeleton (no muscles): ground, pelvis (0 kg), sacrum, lumbar5..lumbar1, torso "
                             "with the same masses, mass centres and inertias as MyoTorso (checked below); display "
                             "scale_factors 0.87 on the lumbar and torso VisibleObjects; joint frames differ from "

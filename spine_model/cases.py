@@ -56,6 +56,25 @@ def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, g
     return series, whiplash_metrics(series), info
 
 
+def constant_loads(vectors: dict[str, np.ndarray]) -> dict:
+    """Body load functions returning a constant vector (dynamic runs)."""
+    return {body: (lambda t, v=v: v) for body, v in vectors.items()}
+
+
+def ramped_loads(vectors: dict[str, np.ndarray]) -> dict:
+    """Body load functions ramped with the static load factor (static solves see t = load factor)."""
+    return {body: (lambda factor, v=v: factor * v) for body, v in vectors.items()}
+
+
+def axial_load(force_N: float, direction: str, what: str = "vertical loading") -> np.ndarray:
+    """The vertical force vector [N] of an axial loading case: 'compression' (down) or 'tension'."""
+    if direction not in ("compression", "tension"):
+        raise ValueError(f"{what} direction must be 'compression' or 'tension', got {direction!r}")
+    if not force_N > 0:
+        raise ValueError(f"{what} force must be > 0 N, got {force_N}")
+    return np.array([0.0, 0.0, (-1.0 if direction == "compression" else 1.0) * force_N])
+
+
 def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> dict[str, np.ndarray]:
     """Constant torques [Nm, global] per body that hold the upright posture against gravity.
 
@@ -98,7 +117,7 @@ def gravity_equilibrium(model: ResolvedModel, gravity: float, load_steps: int = 
     torques = postural_torques(model, gravity) if postural_hold else {}
     # static solve: user-function loads see t = load factor and ramp with gravity
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity,
-                                      body_torques={b: (lambda factor, v=v: factor * v) for b, v in torques.items()}))
+                                      body_torques=ramped_loads(torques)))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
     return static_coordinates(built), result, built
 
@@ -116,7 +135,7 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
     coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
     torques = postural_torques(model, gravity) if postural_hold else {}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, base_motion=motion,
-                                      gravity=gravity, body_torques={b: (lambda t, v=v: v) for b, v in torques.items()}))
+                                      gravity=gravity, body_torques=constant_loads(torques)))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run)
     time_s, positions, rotations = run["time_s"], run["positions"], run["rotations"]
@@ -163,7 +182,7 @@ def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gr
     torques = postural_torques(model, gravity)
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True,
                                       base_acceleration=pulse, gravity=gravity,
-                                      body_torques={b: (lambda t, v=v: v) for b, v in torques.items()}))
+                                      body_torques=constant_loads(torques)))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run, base_acceleration=pulse)
     linear, _ = run["accelerations"]["C0"]
@@ -192,18 +211,13 @@ def vertical_loading(model: ResolvedModel, max_force_N: float, direction: str, l
     end condition of axial column tests with a constrained head). ``direction`` 'compression'
     (force down) or 'tension'. Returns load steps: force [N] (tension +), head z displacement [mm]
     (up +), and per level the sagittal rotation [deg] (the curvature change)."""
-    if direction not in ("compression", "tension"):
-        raise ValueError(f"vertical loading direction must be 'compression' or 'tension', got {direction!r}")
-    if not max_force_N > 0:
-        raise ValueError(f"vertical loading force must be > 0 N, got {max_force_N}")
-    sign = -1.0 if direction == "compression" else 1.0
-    force = np.array([0.0, 0.0, sign * max_force_N])
+    force = axial_load(max_force_N, direction)
     options = BuildOptions(bodies=list(BODIES), fixed_body="T1", body_forces={"C0": lambda factor: factor * force},
                            vertical_guide="C0")
     built = build(model, options)
     result = run_static(built, load_steps, context=f"vertical loading {direction}")
     head = result["positions"]["C0"]
-    frame = {"force_N": result["load_factor"] * sign * max_force_N,
+    frame = {"force_N": result["load_factor"] * force[2],
              "head_z_mm": (head[:, 2] - head[0, 2]) * 1e3}
     order = list(BODIES)
     for upper, lower in zip(order[:-1], order[1:]):

@@ -293,6 +293,20 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
     return info
 
 
+def vertical_metrics(curve: pd.DataFrame, displacement_column: str, displacement_metric: str) -> pd.DataFrame:
+    """Metrics of an axial loading curve: the largest force, the displacement there, the secant
+    stiffness and the largest level rotation."""
+    final = curve.iloc[-1]
+    return pd.DataFrame([
+        {"metric": "max_force_N", "value": abs(final["force_N"]), "unit": "N"},
+        {"metric": displacement_metric, "value": final[displacement_column], "unit": "mm"},
+        {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final[displacement_column]),
+         "unit": "N/mm"},
+        {"metric": "max_abs_level_rotation_deg", "value": curve.filter(like="rotation_").abs().to_numpy().max(),
+         "unit": "deg"},
+    ])
+
+
 def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated: Path | None = None,
                         articulation_nodes: Path | None = None) -> pd.DataFrame:
     """Axial compression or tension of head-T1 (T1 fixed, head guided vertically): the
@@ -300,14 +314,7 @@ def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated:
     vertical = config["vertical"]
     model = model_for(config, calibrated, articulation_nodes)
     curve = vertical_loading(model, vertical["max_force_N"], direction, vertical["load_steps"])
-    final = curve.iloc[-1]
-    metrics = pd.DataFrame([
-        {"metric": "max_force_N", "value": abs(final["force_N"]), "unit": "N"},
-        {"metric": "head_z_at_max_force_mm", "value": final["head_z_mm"], "unit": "mm"},
-        {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final["head_z_mm"]), "unit": "N/mm"},
-        {"metric": "max_abs_level_rotation_deg",
-         "value": curve.filter(like="rotation_").abs().to_numpy().max(), "unit": "deg"},
-    ])
+    metrics = vertical_metrics(curve, "head_z_mm", "head_z_at_max_force_mm")
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curve)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
@@ -380,14 +387,7 @@ def write_whole_spine_vertical_case(config: dict, direction: str, out_dir: Path)
     model = model_for(config)
     curve = whole_spine.whole_spine_vertical_loading(model, whole["vertical_max_force_N"], direction,
                                                      whole["vertical_load_steps"])
-    final = curve.iloc[-1]
-    metrics = pd.DataFrame([
-        {"metric": "max_force_N", "value": abs(final["force_N"]), "unit": "N"},
-        {"metric": "t1_z_at_max_force_mm", "value": final["t1_z_mm"], "unit": "mm"},
-        {"metric": "secant_stiffness_N_per_mm", "value": abs(final["force_N"] / final["t1_z_mm"]), "unit": "N/mm"},
-        {"metric": "max_abs_level_rotation_deg", "value": curve.filter(like="rotation_").abs().to_numpy().max(),
-         "unit": "deg"},
-    ])
+    metrics = vertical_metrics(curve, "t1_z_mm", "t1_z_at_max_force_mm")
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curve)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")

@@ -14,7 +14,7 @@ import pandas as pd
 
 from spine_model import G_STANDARD
 from spine_model.builder import BuildOptions, build
-from spine_model.cases import pose_table, postural_torques, run_whiplash
+from spine_model.cases import axial_load, constant_loads, pose_table, postural_torques, ramped_loads, run_whiplash
 from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
 from spine_model.pulses import Pulse
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations, run_dynamic,
@@ -23,10 +23,6 @@ from spine_model.simulate import (SimulationError, SolverSettings, check_finite_
 BASE = "S1"
 MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM = 1700.0  # about twice the head CG height above the sacrum
 THORACOLUMBAR_COLUMN = WHOLE_SPINE_BODIES[WHOLE_SPINE_BODIES.index("T1"):]  # T1 ... S1
-
-
-def _constant(torques: dict) -> dict:
-    return {b: (lambda t, v=v: v) for b, v in torques.items()}
 
 
 def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -> dict[str, np.ndarray]:
@@ -72,7 +68,7 @@ def whole_spine_equilibrium(model: ResolvedModel, gravity: float = G_STANDARD, l
     torques = postural_torques(model, gravity, base=BASE)
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
                                       gravity=gravity, level_rotational_stiffness=postural_stiffness(model, gravity),
-                                      body_torques={b: (lambda f, v=v: f * v) for b, v in torques.items()},
+                                      body_torques=ramped_loads(torques),
                                       attachments=attachments))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
     return static_coordinates(built), result, built
@@ -109,7 +105,7 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     torques = postural_torques(model, gravity, base=BASE)
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
-                                      base_acceleration=pulse, gravity=gravity, body_torques=_constant(torques),
+                                      base_acceleration=pulse, gravity=gravity, body_torques=constant_loads(torques),
                                       level_rotational_stiffness=postural_stiffness(model, gravity),
                                       attachments=attachments))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
@@ -235,17 +231,12 @@ def whole_spine_vertical_loading(model: ResolvedModel, force_N: float, direction
     cervical spine carries no load in this set-up (the load is applied at T1) and is left out.
     ``direction`` 'compression' (force down) or 'tension'. Returns per load step force_N
     (tension +), t1_z_mm (up +) and rotation_<upper>-<lower>_deg of every level T1-T2 ... L5-S1."""
-    if direction not in ("compression", "tension"):
-        raise ValueError(f"vertical loading direction must be 'compression' or 'tension', got {direction!r}")
-    if not force_N > 0:
-        raise ValueError(f"vertical loading force must be > 0 N, got {force_N}")
-    sign = -1.0 if direction == "compression" else 1.0
-    force = np.array([0.0, 0.0, sign * force_N])
+    force = axial_load(force_N, direction, "whole-spine vertical loading")
     built = build(model, BuildOptions(bodies=list(THORACOLUMBAR_COLUMN), fixed_body=BASE,
                                       body_forces={"T1": lambda factor: factor * force}, vertical_guide="T1"))
     result = run_static(built, load_steps, context=f"whole-spine vertical loading {direction}")
     t1 = result["positions"]["T1"]
-    frame = {"force_N": result["load_factor"] * sign * force_N, "t1_z_mm": (t1[:, 2] - t1[0, 2]) * 1e3}
+    frame = {"force_N": result["load_factor"] * force[2], "t1_z_mm": (t1[:, 2] - t1[0, 2]) * 1e3}
     order = list(THORACOLUMBAR_COLUMN)
     for upper, lower in zip(order[:-1], order[1:]):
         frame[f"rotation_{upper}-{lower}_deg"] = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, 1])
