@@ -14,10 +14,11 @@ Elements
 - ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
   tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`);
 - thoracolumbar levels T1-T2 ... L5-S1 (whole-spine builds, any contiguous sub-list of
-  WHOLE_SPINE_BODIES): one 6-DOF linear viscoelastic bushing per level at the disc centre of
-  :func:`disc_frame` that stands for the whole segment (disc, ligaments, facets: no facet
-  landmarks exist there), rotational stiffnesses x thoracic.rib_cage_factor at T1-T2 ... T9-T10
-  (the rib cage; :func:`thoracolumbar_disc_stiffness`); no ligament or facet elements;
+  WHOLE_SPINE_BODIES): one 6-DOF linear viscoelastic disc bushing per level at the disc centre of
+  :func:`disc_frame`, plus at T1-T2 ... L4-L5 the ligaments ALL, PLL, LF, ISL, SSL with the cervical
+  laws (and the JC where facet landmarks exist); the disc stiffnesses are fitted with the ligaments
+  in place (spine_model.calibration_thoracolumbar). The rib cage adds (thoracic.rib_cage_factor - 1)
+  x the fitted linear segment stiffness at T1-T2 ... T9-T10 (:func:`thoracolumbar_disc_stiffness`);
 - facet joints (left/right) at C2-C3 ... C7-T1: frictionless, compression-only contact normal to
   the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
@@ -40,7 +41,8 @@ import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
 
 from spine_model import laws
 from spine_model.parameters import (BODIES, DISC_LEVELS, ARTICULATION_LEVELS, RIB_CAGE_LEVELS, THORACOLUMBAR_LEVELS,
-                                    WHOLE_SPINE_BODIES, ResolvedModel, ModelParameterError)
+                                    THORACOLUMBAR_LIGAMENT_LEVELS, WHOLE_SPINE_BODIES, ResolvedModel,
+                                    ModelParameterError)
 
 # (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
 LIGAMENT_ATTACHMENTS = [
@@ -151,22 +153,39 @@ def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray
 
 
 def thoracolumbar_disc_stiffness(model: ResolvedModel, level: str, rib_cage: bool = True) -> np.ndarray:
-    """6x6 stiffness of a thoracolumbar segment bushing (T1-T2 ... L5-S1) in its disc frame.
+    """6x6 stiffness of a thoracolumbar disc bushing (T1-T2 ... L5-S1) in its disc frame.
 
-    The bushing stands for the whole segment (disc, ligaments, facets; no facet landmarks exist
-    for these levels): per-level rotational and axial stiffnesses from the thoracolumbar
-    calibration (data/thoracolumbar_calibrated_parameters.csv), shear = disc.thoracolumbar.shear_fraction
-    x axial; at RIB_CAGE_LEVELS the rotational stiffnesses are multiplied by thoracic.rib_cage_factor
-    (``rib_cage``; the fitted values are those of isolated segments).
+    Per-level rotational and axial disc stiffnesses from the thoracolumbar calibration
+    (data/thoracolumbar_calibrated_parameters.csv: fitted so that disc + ligaments reproduce the
+    segment data), shear = disc.thoracolumbar.shear_fraction x axial. At RIB_CAGE_LEVELS the rib
+    cage (``rib_cage``; the fitted values are those of isolated segments) adds
+    (thoracic.rib_cage_factor - 1) x the level's linear whole-segment stiffness segment.<level>.k_*
+    to the rotational stiffnesses, i.e. the whole segment becomes about factor x stiffer.
     """
     if level not in THORACOLUMBAR_LEVELS:
         raise ModelParameterError(f"{level} is not a thoracolumbar level")
     k_axial = model.value(f"disc.{level}.k_axial")
     k_shear = model.value("disc.thoracolumbar.shear_fraction") * k_axial
-    factor = model.value("thoracic.rib_cage_factor") if (rib_cage and level in RIB_CAGE_LEVELS) else 1.0
-    return laws.disc_stiffness_matrix(
-        k_shear, k_shear, k_axial, factor * model.value(f"disc.{level}.k_lateral_bending"),
-        factor * model.value(f"disc.{level}.k_flexion"), factor * model.value(f"disc.{level}.k_axial_rotation"))
+    rib_share = model.value("thoracic.rib_cage_factor") - 1.0 if (rib_cage and level in RIB_CAGE_LEVELS) else 0.0
+    rotational = [model.value(f"disc.{level}.{name}") + rib_share * model.value(f"segment.{level}.{name}")
+                  if rib_share else model.value(f"disc.{level}.{name}")
+                  for name in ("k_lateral_bending", "k_flexion", "k_axial_rotation")]
+    return laws.disc_stiffness_matrix(k_shear, k_shear, k_axial, *rotational)
+
+
+def ligament_kinds(model: ResolvedModel, level: str) -> list[tuple[str, str, str]]:
+    """The (kind, upper landmark, lower landmark) ligaments of a level: all of LIGAMENT_ATTACHMENTS at
+    the cervical disc levels; at T1-T2 ... L4-L5 the five midline ligaments plus the JC where both
+    facet landmarks exist (the thoracolumbar landmark table may not have them); none elsewhere."""
+    if level in DISC_LEVELS:
+        return list(LIGAMENT_ATTACHMENTS)
+    if level not in THORACOLUMBAR_LIGAMENT_LEVELS:
+        return []
+    upper, lower = level.split("-")
+    known = model.landmarks.set_index(["body", "landmark"]).index
+    return [attachment for attachment in LIGAMENT_ATTACHMENTS
+            if not attachment[0].startswith("JC") or
+            ((upper, attachment[1]) in known and (lower, attachment[2]) in known)]
 
 
 def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
@@ -174,10 +193,14 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
     ligaments = []
     for level in levels:
         upper, lower = level.split("-")
-        scale = model.value(f"ligament.{level}.stiffness_scale")
-        slack = model.value(f"ligament.{level}.slack")
-        anterior_slack = model.value(f"ligament.{level}.all_slack")
-        for kind, upper_landmark, lower_landmark in LIGAMENT_ATTACHMENTS:
+        # thoracolumbar levels: one assumed stiffness scale (parameters.csv ligament.thoracolumbar.*);
+        # the slacks are calibrated where the data identify them (lumbar flexion/extension), else assumed
+        key = level if level in DISC_LEVELS else "thoracolumbar"
+        scale = model.value(f"ligament.{key}.stiffness_scale")
+        calibrated = f"ligament.{level}.slack" in model.parameters
+        slack = model.value(f"ligament.{level}.slack" if calibrated else "ligament.thoracolumbar.slack")
+        anterior_slack = model.value(f"ligament.{level}.all_slack") if calibrated else slack
+        for kind, upper_landmark, lower_landmark in ligament_kinds(model, level):
             law_type = kind.split("_")[0]
             p_upper = model.landmark(upper, upper_landmark)
             p_lower = model.landmark(lower, lower_landmark)
@@ -211,10 +234,25 @@ class FacetContact:
     object_index: int = -1
 
 
+def has_facets(model: ResolvedModel, level: str) -> bool:
+    """Facet contacts exist at the cervical disc levels and at the thoracolumbar levels whose
+    landmark table has both facet centres and the lower facet normal on each side."""
+    if level in DISC_LEVELS:
+        return True
+    if level not in THORACOLUMBAR_LEVELS:
+        return False
+    upper, lower = level.split("-")
+    known = model.landmarks.set_index(["body", "landmark"]).index
+    return all((upper, f"facet_inferior_{side}") in known and (lower, f"facet_superior_{side}") in known
+               and (lower, f"facet_superior_normal_{side}") in known for side in FACET_SIDES)
+
+
 def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
     contacts = []
     for level in levels:
         upper, lower = level.split("-")
+        # thoracolumbar levels: one assumed gap (parameters.csv facet.thoracolumbar.gap)
+        gap_name = f"facet.{level}.gap" if level in DISC_LEVELS else "facet.thoracolumbar.gap"
         for side in FACET_SIDES:
             point = 0.5 * (model.landmark(upper, f"facet_inferior_{side}") + model.landmark(lower, f"facet_superior_{side}"))
             normal = model.landmark(lower, f"facet_superior_normal_{side}")
@@ -224,7 +262,7 @@ def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetCont
             frame = np.column_stack([axis_x, np.cross(normal, axis_x), normal])
             contacts.append(FacetContact(
                 level=level, side=side, upper=upper, lower=lower, point=point, frame=frame,
-                gap=model.value(f"facet.{level}.gap"), stiffness=model.value("facet.stiffness"),
+                gap=model.value(gap_name), stiffness=model.value("facet.stiffness"),
                 toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
     return contacts
 
@@ -385,7 +423,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         else:  # pragma: no cover - WHOLE_SPINE_LEVELS is the union of the three
             raise ModelParameterError(f"no element defined for level {level}")
 
-    ligaments = ligament_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []
+    ligament_levels = [lv for lv in levels if lv in DISC_LEVELS or lv in THORACOLUMBAR_LIGAMENT_LEVELS]
+    ligaments = ligament_definitions(model, ligament_levels) if options.ligaments else []
     ligament_parameters: dict[int, list] = {}
 
     def ligament_user_function(mbs_, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
@@ -404,7 +443,7 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         ligament.object_index = int(index)
         ligament_parameters[int(index)] = [ligament.stiffness, ligament.toe_elongation, ligament.damping_time]
 
-    facets = facet_definitions(model, [lv for lv in levels if lv in DISC_LEVELS]) if options.ligaments else []
+    facets = facet_definitions(model, [lv for lv in levels if has_facets(model, lv)]) if options.ligaments else []
     for facet in facets:
         user_function = _facet_user_function(facet)
         keep_alive.append(user_function)

@@ -1,31 +1,41 @@
-"""Calibration of the thoracolumbar segment bushings (T1-T2 ... L5-S1) to the segment data in shared/.
+"""Calibration of the thoracolumbar discs (T1-T2 ... L5-S1) to the segment data in shared/.
 
-Every thoracolumbar level is one 6-DOF linear viscoelastic bushing that stands for the whole
-segment (disc, ligaments, facets; no facet landmarks exist for these levels). A linear rotational
-spring under a pure moment M rotates by M / k (exactly, for rotation about one bushing axis), so
-the least-squares fit of one stiffness to the points (M_i, theta_i) is closed form:
-compliance c = sum(M_i theta_i) / sum(M_i^2), k = 1 / c. :func:`error_table` then checks the
-*model* (2-body static solves with the builder, rib cage off, moments about the disc-frame axes)
-against every data point.
+Every thoracolumbar level is a 6-DOF linear viscoelastic disc bushing plus, at T1-T2 ... L4-L5, the
+ligaments ALL, PLL, LF, ISL, SSL with the cervical laws (builder.ligament_kinds; ASSUMPTION
+ligament.thoracolumbar.* in parameters.csv). The fit has two stages:
+
+1. the *segment* law: one linear stiffness per level and direction, least squares through the
+   origin (closed form: compliance c = sum(M_i theta_i) / sum(M_i^2), k = 1 / c), written as
+   ``segment.<level>.k_*``. It is the target where a direction has no data (below) and the base of
+   the rib-cage stiffness (builder.thoracolumbar_disc_stiffness);
+2. the *disc* stiffness ``disc.<level>.k_*`` with the ligaments in place: a bounded 1-D least-squares
+   fit (scipy minimize_scalar on log k) of the RMS rotation error of the 2-body static model (lower
+   vertebra fixed, rib cage off, pure moment about the disc-frame axis; :func:`segment_rotations`)
+   against the data points, i.e. against exactly what :func:`error_table` reports. Where the
+   ligaments alone are already stiffer than the data the disc ends at its lower bound (said in the
+   row's source).
 
 Data per level and direction (reference_data/, see each provenance.yaml):
 - L1-L2 ... L5-S1 flexion/extension (one k for both branches), lateral bending, axial rotation:
-  Yamamoto 1989, pure moments 2.5 ... 10 Nm (the curves stiffen: a linear bushing cannot follow
-  them; the error at the largest moment is reported);
+  Yamamoto 1989, pure moments 2.5 ... 10 Nm (the curves stiffen);
 - T1-T2 ... T11-T12 axial rotation: Wilke 2017 loading curves to about 7.5 Nm (points with
   M >= 0.05 Nm; the neutral zone near 0 Nm excluded as in the cervical calibration);
 - T1-T2 ... T11-T12 axial stiffness: Panjabi 1976 displacement at 160 N in tension and in
-  compression; one linear k for both: compliance = mean of the two flexibilities.
-ASSUMPTIONS (no data): thoracic flexion/extension and lateral bending stiffness = the level's
-axial-rotation fit; T12-L1 (in no data set) = geometric mean of T11-T12 and L1-L2; lumbar axial
-stiffness (T12-L1 ... L5-S1) = 5 x the median secant compression stiffness of the Demetropoulos 1998
-whole lumbar spines T12-L5 (5 equal levels in series; L5-S1 not in the specimens, same value).
+  compression; the disc k_axial minimises the squared errors of both (the ligaments act in tension).
+ASSUMPTIONS (no data): thoracic flexion/extension and lateral bending *segment* stiffness = the
+level's axial-rotation segment fit, and the disc is fitted so that disc + ligaments follow that
+linear law at the moments of the level's axial-rotation data (both signs in flexion/extension);
+T12-L1 (in no data set): segment = geometric mean of T11-T12 and L1-L2, disc fitted to it as above;
+lumbar axial stiffness (T12-L1 ... L5-S1) = 5 x the median secant compression stiffness of the
+Demetropoulos 1998 whole lumbar spines T12-L5 (5 equal levels in series; L5-S1 not in the
+specimens, same value), taken as the disc's (the ligaments are slack in compression).
 Lumbar / thoracic shear: parameter disc.thoracolumbar.shear_fraction (parameters.csv).
 The fitted thoracic stiffnesses are those of isolated segments; the rib cage is added in the
 whole-spine model by thoracic.rib_cage_factor (builder, RIB_CAGE_LEVELS).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -33,8 +43,9 @@ import numpy as np
 import pandas as pd
 
 from spine_model.builder import BuildOptions, build, disc_frame
+from spine_model.calibration import SLACK_STARTS
 from spine_model.parameters import (DATA_DIR, THORACIC_LEVELS, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
-                                    ResolvedModel)
+                                    Parameter, ResolvedModel)
 from spine_model.simulate import SimulationError, relative_rotations, run_static
 
 REPO = Path(__file__).resolve().parent.parent
@@ -51,6 +62,9 @@ ROTATION_PARAMETER = {"flexion_extension": "k_flexion", "lateral_bending": "k_la
 DIRECTION_AXIS = {"lateral_bending": 0, "flexion_extension": 1, "axial_rotation": 2}  # disc-frame axes
 K_ROTATION_RANGE = (0.5, 1.0e5)  # [Nm/rad]
 K_AXIAL_RANGE = (1.0e4, 1.0e9)  # [N/m]
+SLACK_RANGE = (1.0e-5, 6.0e-3)  # [m] as the cervical ligament slacks
+# lumbar levels with ligaments and flexion/extension data: slacks fitted (others: ligament.thoracolumbar.slack)
+SLACK_FIT_LEVELS = ["L1-L2", "L2-L3", "L3-L4", "L4-L5"]
 
 
 def rotation_data(repo: Path = REPO) -> pd.DataFrame:
@@ -84,8 +98,8 @@ def lumbar_axial_stiffness(repo: Path = REPO) -> float:
     return DEMETROPOULOS_LEVELS * float(np.median(secants))
 
 
-def fit_thoracolumbar(repo: Path = REPO) -> pd.DataFrame:
-    """The calibrated parameter rows (name, value, unit, min, max, source) of every thoracolumbar level."""
+def segment_fit(repo: Path = REPO) -> tuple[dict[tuple[str, str], float], dict[tuple[str, str], str]]:
+    """Linear whole-segment rotational stiffness [Nm/rad] and its source per (level, direction)."""
     data = rotation_data(repo)
     fitted: dict[tuple[str, str], float] = {}
     sources: dict[tuple[str, str], str] = {}
@@ -95,42 +109,183 @@ def fit_thoracolumbar(repo: Path = REPO) -> pd.DataFrame:
         residual = np.degrees(group["moment_Nm"].to_numpy() * compliance) - group["rotation_deg"].to_numpy()
         largest = np.argmax(np.abs(group["moment_Nm"].to_numpy()))
         sources[(level, direction)] = (
-            f"calibrated: least-squares linear fit to {group['source'].iloc[0]} {level} {direction} "
+            f"calibrated: least-squares linear segment fit to {group['source'].iloc[0]} {level} {direction} "
             f"({len(group)} points, |M| {np.abs(group['moment_Nm']).min():.2f}-{np.abs(group['moment_Nm']).max():.2f} Nm); "
-            f"RMS error {np.sqrt(np.mean(residual ** 2)):.2f} deg, error at the largest moment "
-            f"{residual[largest]:+.2f} deg (see calibration_thoracolumbar.error_table)")
+            f"RMS error of this linear law {np.sqrt(np.mean(residual ** 2)):.2f} deg, at the largest moment "
+            f"{residual[largest]:+.2f} deg")
     for level in THORACIC_LEVELS:
         for direction in ("flexion_extension", "lateral_bending"):
             fitted[(level, direction)] = fitted[(level, "axial_rotation")]
             sources[(level, direction)] = (
                 f"ASSUMPTION: no {direction} data for {level} in shared/ (Wilke 2017 text files hold axial "
-                f"rotation only): equal to the {level} axial-rotation fit to {WILKE}")
+                f"rotation only): equal to the {level} axial-rotation segment fit to {WILKE}")
     for direction in ROTATION_PARAMETER:
         fitted[("T12-L1", direction)] = math.sqrt(fitted[("T11-T12", direction)] * fitted[("L1-L2", direction)])
         sources[("T12-L1", direction)] = ("ASSUMPTION: T12-L1 is in no data set in shared/: geometric mean of the "
-                                          f"T11-T12 and L1-L2 {direction} values")
+                                          f"T11-T12 and L1-L2 {direction} segment values")
+    return fitted, sources
+
+
+def _model_with(model: ResolvedModel, values: dict[str, tuple[float, str, tuple[float, float]]]) -> ResolvedModel:
+    """A copy of ``model`` whose parameters ``name: (value, unit, (min, max))`` are set (added if new)."""
+    parameters = dict(model.parameters)
+    for name, (value, unit, (low, high)) in values.items():
+        parameters[name] = Parameter(name, float(value), unit, low, high, "thoracolumbar calibration (in progress)")
+    return dataclasses.replace(model, parameters=parameters)
+
+
+def fit_targets(level: str, direction: str, data: pd.DataFrame,
+                segment: dict[tuple[str, str], float]) -> tuple[np.ndarray, np.ndarray, str]:
+    """(moments [Nm], rotations [deg], kind) the disc fit must reproduce: the data points, or, for a
+    direction without data, the assumed linear segment law at the moments of the level's
+    axial-rotation data (thoracic; both signs for flexion/extension) or of L1-L2 (T12-L1)."""
+    rows = data[(data["level"] == level) & (data["direction"] == direction)]
+    if len(rows):
+        return rows["moment_Nm"].to_numpy(float), rows["rotation_deg"].to_numpy(float), "data"
+    template = data[(data["level"] == level) & (data["direction"] == "axial_rotation")]
+    if not len(template):
+        template = data[(data["level"] == "L1-L2") & (data["direction"] == direction)]
+    moments = np.abs(template["moment_Nm"].to_numpy(float))
+    if direction == "flexion_extension":
+        moments = np.concatenate([moments, -moments])
+    return moments, np.degrees(moments / segment[(level, direction)]), "assumed"
+
+
+def rotation_errors(model: ResolvedModel, level: str, direction: str, moments: np.ndarray,
+                    measured_deg: np.ndarray) -> np.ndarray:
+    """Model minus measured rotation [deg] at each moment (static solves to the largest moment of
+    each sign, interpolated along the load steps)."""
+    model_values = np.zeros_like(measured_deg)
+    for sign in (+1.0, -1.0):
+        mask = np.sign(moments) == sign
+        if not mask.any():
+            continue
+        steps_m, steps_r = segment_rotations(model, level, direction, sign * np.abs(moments[mask]).max())
+        order = np.argsort(steps_m)
+        model_values[mask] = np.interp(moments[mask], steps_m[order], steps_r[order])
+    return model_values - measured_deg
+
+
+def _fit_log_stiffness(objective, bounds: tuple[float, float]) -> float:
+    from scipy.optimize import minimize_scalar
+    result = minimize_scalar(objective, bounds=(math.log(bounds[0]), math.log(bounds[1])), method="bounded",
+                             options={"xatol": 1e-5})
+    return float(math.exp(result.x))
+
+
+def _fit_flexion_with_slack(base: ResolvedModel, current: dict, level: str, data: pd.DataFrame) -> list[dict]:
+    """Lumbar flexion/extension: disc k_flexion, the posterior-ligament slack and the ALL slack of the
+    level fitted together (bounded least squares, several slack starts; the cervical method of
+    spine_model.calibration) to the Yamamoto 1989 points of both branches. The data have a wide
+    neutral zone (about 5-7 deg at 2.5 Nm, then stiffening), which a linear disc with ligaments that
+    engage after a slack follows; flexion and extension are resisted by different ligaments, so the
+    two slacks are identifiable from the two branches. ``current`` is updated in place."""
+    from scipy.optimize import least_squares
+    rows_data = data[(data["level"] == level) & (data["direction"] == "flexion_extension")]
+    moments, measured = rows_data["moment_Nm"].to_numpy(float), rows_data["rotation_deg"].to_numpy(float)
+    names = [f"disc.{level}.k_flexion", f"ligament.{level}.slack", f"ligament.{level}.all_slack"]
+    units = ["Nm/rad", "m", "m"]
+    ranges = [K_ROTATION_RANGE, SLACK_RANGE, SLACK_RANGE]
+    lower, upper = np.log([r[0] for r in ranges]), np.log([r[1] for r in ranges])
+
+    def trial_model(log_values):
+        return _model_with(base, {**current, **{n: (math.exp(v), u, r)
+                                                for n, v, u, r in zip(names, log_values, units, ranges)}})
+
+    def residual(log_values):
+        try:
+            return rotation_errors(trial_model(log_values), level, "flexion_extension", moments, measured)
+        except SimulationError:  # an unsolvable trial is steered away from (the result is re-checked)
+            return np.full(len(measured), 1e3)
+
+    solution = None
+    for slack in SLACK_STARTS:
+        start = np.clip(np.log([current[names[0]][0], slack, slack]), lower + 1e-6, upper - 1e-6)
+        trial = least_squares(residual, start, bounds=(lower, upper), diff_step=1e-3, xtol=1e-6, ftol=1e-8,
+                              max_nfev=60)
+        if solution is None or trial.cost < solution.cost:
+            solution = trial
+    values = [float(f"{math.exp(v):.6g}") for v in solution.x]
+    rms = float(np.sqrt(np.mean(residual(np.log(values)) ** 2)))
+    rows = []
+    for name, value, unit, (low, high) in zip(names, values, units, ranges):
+        current[name] = (value, unit, (low, high))
+        rows.append({"name": name, "value": value, "unit": unit, "min": low, "max": high,
+                     "source": (f"calibrated: {name.split('.')[-1]} fitted together with "
+                                f"{', '.join(n.split('.')[-1] for n in names if n != name)} (bounded least squares on "
+                                f"the 2-body static model with the ligaments, lower fixed, starts {SLACK_STARTS} m) to "
+                                f"{YAMAMOTO} {level} flexion_extension ({len(moments)} points); RMS error {rms:.2f} deg")})
+    return rows
+
+
+def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> pd.DataFrame:
+    """The calibrated parameter rows (name, value, unit, min, max, source) of every thoracolumbar level:
+    segment.<level>.k_* (linear segment laws) and disc.<level>.k_* (fitted with the ligaments)."""
+    from spine_model.parameters import resolve_model
+    data = rotation_data(repo)
+    segment, segment_sources = segment_fit(repo)
+    base = model if model is not None else resolve_model()
     panjabi = pd.read_csv(repo / PANJABI)
     lumbar_k = lumbar_axial_stiffness(repo)
     rows = []
     for level in THORACOLUMBAR_LEVELS:
+        # start from the segment values: the disc fits of one direction barely see the others
+        current = {f"disc.{level}.{p}": (segment[(level, d)], "Nm/rad", K_ROTATION_RANGE)
+                   for d, p in ROTATION_PARAMETER.items()}
+        current[f"disc.{level}.k_axial"] = (lumbar_k, "N/m", K_AXIAL_RANGE)
         for direction, parameter in ROTATION_PARAMETER.items():
-            rows.append({"name": f"disc.{level}.{parameter}", "value": float(f"{fitted[(level, direction)]:.6g}"),
+            rows.append({"name": f"segment.{level}.{parameter}", "value": float(f"{segment[(level, direction)]:.6g}"),
                          "unit": "Nm/rad", "min": K_ROTATION_RANGE[0], "max": K_ROTATION_RANGE[1],
-                         "source": sources[(level, direction)]})
+                         "source": segment_sources[(level, direction)]})
         if level in THORACIC_LEVELS:
             values = panjabi[panjabi["level"] == level].set_index("load")["displacement_at_160N_mm"]
-            k_axial = PANJABI_FORCE / (1e-3 * float(values.mean()))
-            source = (f"calibrated: {PANJABI} {level}: 160 N / mean of the tension ({values['tension']:.4f} mm) and "
-                      f"compression ({values['compression']:.4f} mm) displacements (least squares of one linear "
-                      f"compliance); error {values['compression'] - values['tension']:+.4f} mm / "
-                      f"{values['tension'] - values['compression']:+.4f} mm in tension / compression x 1/2")
+
+            def axial_objective(log_k, values=values):
+                trial = _model_with(base, {**current, f"disc.{level}.k_axial": (math.exp(log_k), "N/m", K_AXIAL_RANGE)})
+                tension = segment_axial_displacement(trial, level, PANJABI_FORCE) - values["tension"]
+                compression = -segment_axial_displacement(trial, level, -PANJABI_FORCE) - values["compression"]
+                return tension ** 2 + compression ** 2
+
+            k_axial = float(f"{_fit_log_stiffness(axial_objective, K_AXIAL_RANGE):.6g}")
+            error = math.sqrt(axial_objective(math.log(k_axial)) / 2)
+            axial_source = (f"calibrated: {PANJABI} {level}: disc stiffness minimising the squared errors of the model "
+                            f"(disc + ligaments, 2-body static) displacement at 160 N in tension ({values['tension']:.4f} mm) "
+                            f"and compression ({values['compression']:.4f} mm); RMS error {error:.4f} mm "
+                            "(see calibration_thoracolumbar.error_table)")
         else:
-            k_axial = lumbar_k
-            source = (f"ASSUMPTION from data: {DEMETROPOULOS}: {DEMETROPOULOS_LEVELS} x the median secant compression "
-                      "stiffness (force / displacement at peak force) of the 9 whole lumbar spines T12-L5, i.e. "
-                      "equal levels in series (L5-S1 not in the specimens: same value); tension is about 5x softer")
-        rows.append({"name": f"disc.{level}.k_axial", "value": float(f"{k_axial:.6g}"), "unit": "N/m",
-                     "min": K_AXIAL_RANGE[0], "max": K_AXIAL_RANGE[1], "source": source})
+            k_axial = float(f"{lumbar_k:.6g}")
+            axial_source = (f"ASSUMPTION from data: {DEMETROPOULOS}: {DEMETROPOULOS_LEVELS} x the median secant compression "
+                            "stiffness (force / displacement at peak force) of the 9 whole lumbar spines T12-L5, i.e. "
+                            "equal levels in series (L5-S1 not in the specimens: same value), taken as the disc's (the "
+                            "ligaments are slack in compression); tension is about 5x softer")
+        current[f"disc.{level}.k_axial"] = (k_axial, "N/m", K_AXIAL_RANGE)
+        if level in SLACK_FIT_LEVELS:
+            rows.extend(_fit_flexion_with_slack(base, current, level, data))
+        for direction, parameter in ROTATION_PARAMETER.items():
+            name = f"disc.{level}.{parameter}"
+            if name in {row["name"] for row in rows}:
+                continue
+            moments, rotations, kind = fit_targets(level, direction, data, segment)
+
+            def objective(log_k, name=name, direction=direction, moments=moments, rotations=rotations):
+                trial = _model_with(base, {**current, name: (math.exp(log_k), "Nm/rad", K_ROTATION_RANGE)})
+                return float(np.mean(rotation_errors(trial, level, direction, moments, rotations) ** 2))
+
+            k = float(f"{_fit_log_stiffness(objective, K_ROTATION_RANGE):.6g}")
+            current[name] = (k, "Nm/rad", K_ROTATION_RANGE)
+            rms = math.sqrt(objective(math.log(k)))
+            bound = (" The disc is at its lower bound: the ligaments alone are stiffer than the target."
+                     if k <= 1.001 * K_ROTATION_RANGE[0] else "")
+            what = (f"the data points of segment.{level}.{parameter} (see its source)" if kind == "data" else
+                    f"the assumed linear segment law segment.{level}.{parameter} at {len(moments)} moments "
+                    f"up to {np.abs(moments).max():.2f} Nm")
+            prefix = "calibrated" if kind == "data" else "ASSUMPTION (target law): fitted"
+            source = (f"{prefix}: disc stiffness with the ligaments in place (bounded 1-D least squares on the "
+                      f"2-body static model, lower fixed, rib cage off) to {what}; RMS error {rms:.2f} deg.{bound}")
+            rows.append({"name": name, "value": k, "unit": "Nm/rad", "min": K_ROTATION_RANGE[0],
+                         "max": K_ROTATION_RANGE[1], "source": source})
+        rows.append({"name": f"disc.{level}.k_axial", "value": k_axial, "unit": "N/m",
+                     "min": K_AXIAL_RANGE[0], "max": K_AXIAL_RANGE[1], "source": axial_source})
     return pd.DataFrame(rows)
 
 
@@ -138,8 +293,9 @@ def write_calibrated_table(path: Path = DATA_DIR / THORACOLUMBAR_CALIBRATED, rep
     """Fit and write the thoracolumbar calibrated table (loaded by resolve_model)."""
     from spine_model.io import atomic_write_text
     table = fit_thoracolumbar(repo)
-    header = ("# Thoracolumbar segment bushings, written by spine_model.calibration_thoracolumbar."
-              "write_calibrated_table (closed-form least squares; deterministic).\n")
+    header = ("# Thoracolumbar segment laws and disc bushings, written by spine_model.calibration_thoracolumbar."
+              "write_calibrated_table (linear least squares, then bounded 1-D fits of the disc with the "
+              "ligaments on the static model; deterministic).\n")
     atomic_write_text(Path(path), header + table.to_csv(index=False))
     return table
 

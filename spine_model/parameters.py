@@ -35,9 +35,12 @@ THORACIC_BODIES = [f"T{i}" for i in range(2, 13)]
 LUMBAR_BODIES = [f"L{i}" for i in range(1, 6)]
 WHOLE_SPINE_BODIES = BODIES + THORACIC_BODIES + LUMBAR_BODIES + ["S1"]
 WHOLE_SPINE_LEVELS = [f"{u}-{l}" for u, l in zip(WHOLE_SPINE_BODIES[:-1], WHOLE_SPINE_BODIES[1:])]
-# T1-T2 ... L5-S1: one 6-DOF linear viscoelastic bushing per level that stands for the whole
-# segment (disc, ligaments, facets and, at thoracic levels, the rib cage): no facet landmarks exist
+# T1-T2 ... L5-S1: one 6-DOF linear viscoelastic disc bushing per level plus the ligaments where
+# their landmarks exist (THORACOLUMBAR_LIGAMENT_LEVELS) and, at thoracic levels, the rib cage
 THORACOLUMBAR_LEVELS = WHOLE_SPINE_LEVELS[len(LEVELS):]
+# T1-T2 ... L4-L5: ALL, PLL, LF, ISL, SSL (and JC where facet landmarks exist); not L5-S1, whose
+# sacrum landmarks are the S1 end plate only (coarse mesh, see thoracolumbar_provenance.yaml)
+THORACOLUMBAR_LIGAMENT_LEVELS = THORACOLUMBAR_LEVELS[:-1]
 THORACIC_LEVELS = THORACOLUMBAR_LEVELS[:11]  # T1-T2 ... T11-T12
 # levels whose two vertebrae both carry a rib joined to the sternum (ribs 1-10): the rib-cage factor
 RIB_CAGE_LEVELS = THORACOLUMBAR_LEVELS[:9]  # T1-T2 ... T9-T10

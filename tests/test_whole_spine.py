@@ -48,8 +48,12 @@ def test_whole_spine_builds_and_assembles(model):
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body="S1"))
     assert set(built.connectors) == set(WHOLE_SPINE_LEVELS)
     assert len(built.body_index) == len(WHOLE_SPINE_BODIES) - 1
-    # ligaments / facets only at the cervical disc levels (no thoracolumbar facet landmarks)
-    assert {lig.level for lig in built.ligaments} == {f"C{i}-C{i + 1}" for i in range(2, 7)} | {"C7-T1"}
+    # ligaments at the cervical disc levels and T1-T2 ... L4-L5 (L5-S1: no sacrum posterior landmarks)
+    cervical = {f"C{i}-C{i + 1}" for i in range(2, 7)} | {"C7-T1"}
+    assert {lig.level for lig in built.ligaments} == cervical | set(THORACOLUMBAR_LEVELS[:-1])
+    for level in THORACOLUMBAR_LEVELS[:-1]:
+        kinds = {lig.kind for lig in built.ligaments if lig.level == level}
+        assert {"ALL", "PLL", "LF", "ISL", "SSL"} <= kinds
 
 
 def test_any_contiguous_sub_list_builds(model):
@@ -62,10 +66,12 @@ def test_any_contiguous_sub_list_builds(model):
 
 
 def test_rib_cage_factor_scales_the_thoracic_rotational_stiffness(model):
+    """The rib cage adds (factor - 1) x the linear segment stiffness to the disc bushing."""
     factor = model.value("thoracic.rib_cage_factor")
     with_ribs = thoracolumbar_disc_stiffness(model, "T5-T6", rib_cage=True)
     without = thoracolumbar_disc_stiffness(model, "T5-T6", rib_cage=False)
-    assert np.allclose(np.diag(with_ribs)[3:], factor * np.diag(without)[3:])
+    segment = [model.value(f"segment.T5-T6.{k}") for k in ("k_lateral_bending", "k_flexion", "k_axial_rotation")]
+    assert np.allclose(np.diag(with_ribs)[3:], np.diag(without)[3:] + (factor - 1.0) * np.array(segment))
     assert np.allclose(np.diag(with_ribs)[:3], np.diag(without)[:3])
     assert np.allclose(thoracolumbar_disc_stiffness(model, "T11-T12", True),
                        thoracolumbar_disc_stiffness(model, "T11-T12", False))  # floating ribs: no factor
@@ -102,6 +108,11 @@ def test_calibrated_table_is_the_fit_and_loaded(model):
     for level in THORACOLUMBAR_LEVELS:
         for name in ("k_flexion", "k_lateral_bending", "k_axial_rotation", "k_axial"):
             assert f"disc.{level}.{name}" in committed
+        for name in ("k_flexion", "k_lateral_bending", "k_axial_rotation"):
+            assert f"segment.{level}.{name}" in committed
+    # the lumbar slacks are calibrated, the thoracic ones assumed
+    assert committed["ligament.L3-L4.slack"].source.startswith("calibrated")
+    assert "ligament.T5-T6.slack" not in committed
     # directions without data are labelled
     assert committed["disc.T5-T6.k_flexion"].source.startswith("ASSUMPTION")
     assert committed["disc.T12-L1.k_axial_rotation"].source.startswith("ASSUMPTION")
@@ -110,9 +121,24 @@ def test_calibrated_table_is_the_fit_and_loaded(model):
 
 
 def test_linear_bushing_rotates_by_moment_over_stiffness(model):
-    moments, rotations = segment_rotations(model, "L4-L5", "lateral_bending", 10.0, load_steps=2)
-    k = model.value("disc.L4-L5.k_lateral_bending")
+    # L5-S1 has no ligaments: the disc alone, exactly linear
+    moments, rotations = segment_rotations(model, "L5-S1", "lateral_bending", 10.0, load_steps=2)
+    k = model.value("disc.L5-S1.k_lateral_bending")
     assert rotations[-1] == pytest.approx(np.degrees(10.0 / k), rel=1e-6)
+
+
+def test_thoracolumbar_ligaments_stiffen_flexion_beyond_their_slack(model):
+    """L4-L5: the posterior ligaments engage after the calibrated slack, so the flexion curve stiffens
+    (secant stiffness grows with the moment) and flexion is stiffer than the disc alone; without
+    ligaments the response is the linear disc."""
+    moments, rotations = segment_rotations(model, "L4-L5", "flexion_extension", 10.0, load_steps=10)
+    secant = moments[1:] / np.radians(rotations[1:])
+    assert secant[-1] > 1.2 * secant[0]
+    k_disc = model.value("disc.L4-L5.k_flexion")
+    assert secant[0] == pytest.approx(k_disc, rel=0.05)  # within the slack: the disc only
+    assert np.radians(rotations[-1]) < 10.0 / k_disc
+    # thoracic ligaments (no slack) take part from the start: the disc is softer than the segment law
+    assert model.value("disc.T5-T6.k_flexion") < model.value("segment.T5-T6.k_flexion")
 
 
 @pytest.fixture(scope="module")
@@ -133,8 +159,13 @@ def test_calibration_errors_within_what_a_linear_bushing_allows(errors):
     rotation = errors[errors["unit"] == "deg"]
     assert rotation[rotation["level"].str.startswith("T")]["rms_error_deg"].max() < 0.6  # Wilke 2017
     assert rotation[rotation["level"].str.startswith("L")]["rms_error_deg"].max() < 3.0  # Yamamoto 1989
+    # Panjabi 1976, mm at 160 N: one linear disc cannot err by less than half the measured tension /
+    # compression difference (up to 0.094 mm, T1-T2), and the ligaments stiffen tension only; the
+    # least-squares fit balances the two errors (opposite signs), and both stay below 0.12 mm
     axial = errors[errors["unit"] == "mm"]
-    assert axial["rms_error"].max() < 0.1  # Panjabi 1976, mm at 160 N
+    for level, pair in axial.groupby("level"):
+        assert pair["error_at_max_load"].prod() < 0, level
+        assert pair["rms_error"].max() < 0.12, level
     # a linear least-squares fit errs on both sides of the data, not all on one
     lumbar_fe = rotation[(rotation["direction"] == "flexion_extension")]
     assert (lumbar_fe["error_at_max_load"].abs() < 4.0).all()
@@ -218,3 +249,22 @@ def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
     free, _, _ = run_rear_impact(model, triangular_pulse(4.5, 105.0), settings, seat_back=False)
     assert abs(supported["t1_x_mm"].iloc[0]) < 1e-6  # at rest at t = 0
     assert supported["t1_x_mm"].min() > 0.5 * free["t1_x_mm"].min()  # less than half the free excursion
+
+
+def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(model):
+    """'passive': the 126 thoracolumbar muscles (MyoTorso erector spinae and multifidus) take part in
+    the rest equilibrium (no motion before the pulse), pull at rest (every muscle tension > 0, at the
+    minimum activation) and extend the trunk against the muscle-free rest posture."""
+    delayed = Pulse(np.array([0.03, 0.08, 0.13]), np.array([0.0, 2.5 * 9.81, 0.0]), "delayed")
+    series, _, info = whole_spine.run_rear_impact(model, delayed, SHORT, muscles="passive")
+    motion = series.filter(regex="^rotation_|^head_rotation|^head_[xz]_mm|^t1_")
+    change = (motion - motion.iloc[0]).abs()
+    assert change[series["time_ms"] <= 30.0].to_numpy().max() < 1e-6
+    assert change[series["time_ms"] > 30.0].to_numpy().max() > 1e-3
+    tensions = series.filter(regex="^muscle_force_")
+    assert tensions.shape[1] == 126 and (tensions.iloc[0] > 0).all()
+    # the extensors pull the thoracic spine back at rest: T1 lies behind its muscle-free rest position
+    rest = info["equilibrium"]
+    assert rest.positions["T1"][0] < model.body("T1")["cg"][0] - 1e-3
+    with pytest.raises(ValueError, match="muscles"):
+        whole_spine.run_rear_impact(model, delayed, SHORT, muscles="active")
