@@ -31,6 +31,7 @@ vertical:                         # axial loading head-T1; no public cervical da
   load_steps: 25
 whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); no pelvis-seat contact, no head restraint
   rear_impact_peaks_g: [4.5]      # triangular sacrum pulse, the bench-top shape (a stated choice)
+  rear_impact_muscles: [none, passive]  # passive: thoracolumbar erector spinae + multifidus (MyoTorso)
   pulse_duration_ms: 105.0
   end_time_ms: 300.0
   seat_back: true                 # rigid vertical seat back at the T2-L5 spinous tips (seat.* parameters: assumptions)

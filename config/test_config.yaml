@@ -47,6 +47,9 @@ vertical:
 whole_spine:
   rear_impact_peaks_g:
   - 4.5
+  rear_impact_muscles:
+  - none
+  - passive
   pulse_duration_ms: 105.0
   end_time_ms: 300.0
   consistency_peak_g: 8.5

@@ -178,13 +178,16 @@ def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
     """Rear impact of the whole spine: thoracic and lumbar intervertebral rotations vs time (from
     the seated equilibrium), and T1 / head rotation relative to the sacrum."""
     fig, axes = _new_figure(figsize=(7.5, 7.0), nrows=3, ncols=1, sharex=True)
-    for case, series in series_by_case.items():
+    styles = ["-", "--", ":", "-."]
+    for number, (case, series) in enumerate(series_by_case.items()):
         time = series["time_ms"]
         for ax, prefix in ((axes[0], ("rotation_T",)), (axes[1], ("rotation_L", "rotation_T12"))):
             columns = [c for c in series.columns if c.startswith(prefix)]
             for index, column in enumerate(columns):
+                # one colour per level, one line style per case; levels labelled once
+                label = column.removeprefix("rotation_").removesuffix("_deg") if number == 0 else None
                 ax.plot(time, series[column] - series[column].iloc[0], color=STYLE["cycle"][index % 10],
-                        linewidth=1.0, label=column.removeprefix("rotation_").removesuffix("_deg"))
+                        linewidth=1.0, linestyle=styles[number % len(styles)], label=label)
         axes[2].plot(time, series["t1_rotation_deg"] - series["t1_rotation_deg"].iloc[0], linewidth=STYLE["linewidth"],
                      label=f"T1 rel. sacrum ({case})")
         axes[2].plot(time, series["head_rotation_t1_deg"] - series["head_rotation_t1_deg"].iloc[0],
@@ -193,10 +196,12 @@ def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
         _zero_line(ax)
         _style_axes(ax, "time [ms]", label)
         _legend(ax, loc="lower left", ncols=4, fontsize=STYLE["font_size"] - 3)
+    cases = ", ".join(f"{case} {styles[n % len(styles)]}" for n, case in enumerate(series_by_case))
     add_note(axes[2], "Rigid vertical seat back at the T2-L5 spinous tips (an assumed contact law), no pelvis-"
-                      "seat contact, no head restraint, no muscles. No public whole-spine rear-impact data: model only.",
+                      "seat contact, no head restraint; '_passive': thoracolumbar muscles passive, none at the neck. "
+                      f"Line styles: {cases}. No public whole-spine rear-impact data: model only.",
              loc="upper right", wrap=60)
-    fig.suptitle("Whole spine, rear impact (sacrum driven, gravity on, no muscles), flexion +",
+    fig.suptitle("Whole spine, rear impact (sacrum driven, gravity on), flexion +",
                  fontsize=STYLE["title_size"])
     return fig
 

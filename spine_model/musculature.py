@@ -62,7 +62,7 @@ from spine_model.builder import BuildOptions, build
 from spine_model import muscle as muscle_law
 from spine_model.muscle import MuscleParameters, activation_derivative, muscle_force
 from spine_model.muscle_paths import path_length
-from spine_model.parameters import ModelParameterError, ResolvedModel
+from spine_model.parameters import SACRUM_TABLE_NAME, ModelParameterError, ResolvedModel
 from spine_model.simulate import SimulationError, static_coordinates, static_settings
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -195,6 +195,18 @@ def load_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.Data
     muscles = pd.read_csv(data_dir / "muscles.csv", dtype={"included": str, "note": str}, keep_default_na=False)
     muscles = muscles[muscles["included"].str.lower() == "true"].reset_index(drop=True)
     paths = pd.read_csv(data_dir / "muscle_paths.csv")
+    return muscles, paths
+
+
+def load_thoracolumbar_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(muscles, paths) of the thoracolumbar erector spinae (iliocostalis, longissimus) and multifidus
+    derived from MyoTorso by scripts/derive_thoracolumbar_muscles.py (thoracolumbar_muscles.csv,
+    thoracolumbar_muscle_paths.csv; see thoracolumbar_muscle_provenance.yaml), same layout as
+    :func:`load_muscle_tables`; the tables' body 'sacrum' is the model's S1."""
+    muscles = pd.read_csv(data_dir / "thoracolumbar_muscles.csv", dtype={"included": str, "note": str},
+                          keep_default_na=False)
+    muscles = muscles[muscles["included"].str.lower() == "true"].reset_index(drop=True)
+    paths = pd.read_csv(data_dir / "thoracolumbar_muscle_paths.csv").replace({"body": {SACRUM_TABLE_NAME: "S1"}})
     return muscles, paths
 
 

@@ -344,15 +344,17 @@ def write_thoracolumbar_errors(config: dict, out: Path) -> pd.DataFrame:
     return table
 
 
-def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path) -> dict:
-    """``rear_impact_whole_spine_<peak>g``: sacrum driven by a triangular pulse (the bench-top shape),
-    gravity on, from the static seated equilibrium (:func:`spine_model.whole_spine.run_rear_impact`)."""
+def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path, muscles: str = "none") -> dict:
+    """``rear_impact_whole_spine_<peak>g`` (no muscles) and ``..._passive`` (the thoracolumbar
+    muscles): sacrum driven by a triangular pulse (the bench-top shape), gravity on, from the static
+    seated equilibrium (:func:`spine_model.whole_spine.run_rear_impact`)."""
     model = model_for(config)
     peak = float(pulse_label.removesuffix("g"))
     pulse = _whole_spine_pulse(config, peak)
     settings = _whole_spine_settings(config)
     series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
-                                                        seat_back=config["whole_spine"]["seat_back"])
+                                                        seat_back=config["whole_spine"]["seat_back"],
+                                                        muscles=muscles)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")

@@ -88,12 +88,29 @@ def _sagittal_angle(rotations: dict, upper: str, lower: str) -> np.ndarray:
     return np.degrees(np.unwrap(np.arctan2(matrices[:, 0, 2], matrices[:, 0, 0])))
 
 
+REAR_IMPACT_MUSCLE_STATES = ("none", "passive")
+
+
+def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive"):
+    """The thoracolumbar erector spinae and multifidus (126 muscles, MyoTorso) as a
+    :class:`spine_model.musculature.Musculature` in ``state`` (baseline excitation, the cervical
+    muscle element and activation constants)."""
+    from spine_model.musculature import Musculature, load_thoracolumbar_muscle_tables
+    muscles, paths = load_thoracolumbar_muscle_tables()
+    return Musculature(model, state, muscles=muscles, paths=paths)
+
+
 def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                    case: str = "whole_spine_rear_impact", seat_back: bool = True) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                    case: str = "whole_spine_rear_impact", seat_back: bool = True,
+                    muscles: str = "none") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """Seated whole spine, sacrum driven horizontally by ``pulse`` (d'Alembert base acceleration on a
     translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
     with the postural moments, starting at rest from the static equilibrium; with ``seat_back``
     (default) the trunk is supported by :class:`SeatBack`, which takes part in the equilibrium.
+    ``muscles`` 'passive': the thoracolumbar muscles (:func:`thoracolumbar_musculature`) act too,
+    and the rest state is the static equilibrium with their resting tension included
+    (:func:`spine_model.musculature.equilibrate`; the trunk settles slightly extended). The
+    cervical muscles are not part of this case.
 
     Time series: the results contract of :func:`spine_model.simulate.timeseries` relative to the
     sacrum (rotation_<upper>-<lower>_deg for every level C0-C1 ... L5-S1, head_* of C0 relative to
@@ -101,13 +118,26 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     (t1_x_mm, t1_z_mm displacement of its CG, t1_rotation_deg sagittal angle, flexion +), the head
     relative to T1 (head_rotation_t1_deg, head_x_t1_mm, head_z_t1_mm, as in the cervical case) and
     the head CG absolute acceleration (head_accel_x_g, head_accel_z_g)."""
+    if muscles not in REAR_IMPACT_MUSCLE_STATES:
+        raise ValueError(f"rear impact muscles must be one of {REAR_IMPACT_MUSCLE_STATES}, got {muscles!r}")
     attachments = (SeatBack(model),) if seat_back else ()
-    coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     torques = postural_torques(model, gravity, base=BASE)
+    musculature = thoracolumbar_musculature(model) if muscles == "passive" else None
+    if musculature is None:
+        coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
+    else:
+        from spine_model.musculature import equilibrate
+        rest_options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
+                                    gravity=gravity, body_torques=ramped_loads(torques),
+                                    level_rotational_stiffness=postural_stiffness(model, gravity),
+                                    attachments=attachments)
+        # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck)
+        equilibrium = equilibrate(model, musculature, rest_options, load_steps=1, context=f"{case}: muscle equilibrium")
+        coordinates = equilibrium.coordinates
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
                                       base_acceleration=pulse, gravity=gravity, body_torques=constant_loads(torques),
                                       level_rotational_stiffness=postural_stiffness(model, gravity),
-                                      attachments=attachments))
+                                      attachments=attachments, musculature=musculature))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run, base_acceleration=pulse).rename(columns={"t1_accel_g": "sacrum_accel_g"})
     positions, rotations = run["positions"], run["rotations"]
@@ -123,6 +153,8 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
         "head_x_t1_mm": head_t1[:, 0] - head_t1[0, 0], "head_z_t1_mm": head_t1[:, 2] - head_t1[0, 2],
         "head_accel_x_g": absolute[:, 0], "head_accel_z_g": absolute[:, 2]})
     series = pd.concat([series, extra], axis=1)
+    if musculature is not None:
+        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
     # the cervical head-displacement guard (500 mm relative to T1) does not fit a head measured from
     # the sacrum, 0.85 m below it: the level rotation guard applies, and a head displacement guard of
     # twice that length (beyond it the chain would have to stretch)

@@ -22,7 +22,9 @@ FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level i
 NBDL_CASES = [f"nbdl15g_frontal_{subject}" for subject in config["nbdl"]["subjects"]]
 LATERAL_CASES = [f"nbdl7g_lateral_{side}" for side in config["lateral"]["sides"]]
 VERTICAL_CASES = ["vertical_compression", "vertical_tension"]
-REAR_IMPACT_CASES = [f"rear_impact_whole_spine_{peak_label(p)}" for p in config["whole_spine"]["rear_impact_peaks_g"]]
+REAR_IMPACT_CASES = [f"rear_impact_whole_spine_{peak_label(p)}" + ("" if state == "none" else f"_{state}")
+                     for p in config["whole_spine"]["rear_impact_peaks_g"]
+                     for state in config["whole_spine"]["rear_impact_muscles"]]
 WHOLE_SPINE_CASES = REAR_IMPACT_CASES + ["whole_spine_whiplash_consistency", "whole_spine_vertical_compression",
                                          "whole_spine_vertical_tension"]
 REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"] + sorted(str(p) for p in Path("report").glob("*.md"))

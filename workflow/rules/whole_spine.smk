@@ -27,6 +27,19 @@ rule rear_impact:
         "../scripts/run_rear_impact.py"
 
 
+rule rear_impact_muscles:
+    output:
+        metrics="results/cases/rear_impact_whole_spine_{pulse}_{state}/metrics.csv",
+        timeseries="results/cases/rear_impact_whole_spine_{pulse}_{state}/timeseries.csv",
+    wildcard_constraints:
+        pulse="[0-9.]+g",
+        state="passive",
+    log:
+        "logs/rear_impact_whole_spine_{pulse}_{state}.log",
+    script:
+        "../scripts/run_rear_impact.py"
+
+
 rule whole_spine_consistency:
     output:
         metrics="results/cases/whole_spine_whiplash_consistency/metrics.csv",

@@ -176,6 +176,13 @@ properties:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 50}
         default: [4.5]
+      rear_impact_muscles:
+        description: Muscle states of the rear impact; 'none' = case rear_impact_whole_spine_<peak>g, 'passive' = rear_impact_whole_spine_<peak>g_passive with the thoracolumbar erector spinae and multifidus (spine_model.whole_spine.thoracolumbar_musculature).
+        type: array
+        items: {type: string, enum: [none, passive]}
+        minItems: 1
+        uniqueItems: true
+        default: [none, passive]
       pulse_duration_ms:
         description: Duration [ms] of the triangular sacrum pulse.
         type: number
