@@ -57,8 +57,28 @@ rims (diagonal extremes), end-plate centres (rim midpoints), posterior_wall_supe
 spinous points. Sacrum: S1 superior end plate from the largest section loop (anterior-superior max(x+z),
 posterior-superior max(z-x), centre = midpoint) and ``endplate_superior_below_L5`` (foot of the
 perpendicular from L5's inferior end-plate centre on that line; the coarse sacrum mesh reaches 2-3 cm
-in front of L5). Facets are not derived (see provenance). Everything is then symmetrised about y = 0
-(derive_geometry.symmetrise).
+in front of L5). Everything is then symmetrised about y = 0 (derive_geometry.symmetrise; facet normals
+are mirrored as directions).
+
+Facets (zygapophyseal joints T1-T2 ... L4-L5; function facet_contact_patches)
+---------------------------------------------------------------------------
+The cervical rule of derive_geometry.py (exposed surface with |n_z| >= 0.5) does not fit the steep
+thoracic and lumbar facets. In the registered MyoTorso pose the neighbouring meshes are in their
+anatomical relation, and their articular processes meet (they interpenetrate by up to 4.1 mm at most
+levels; T3-T4 right, T4-T5 left, T7-T8 and T11-T12 have gaps of 0.25-2.5 mm). Both meshes are sampled (1 mm) in the
+region x < x_limit, |y| >= 3 mm, with x_limit = the more posterior of the two end-plate posterior rims
+(y = 0) minus 3 mm (keeps the disc-side end-plate contacts out: they reach 1.1 mm behind the rim, the
+facet patches start >= 6 mm behind it). Per side, a mesh's contact patch = its samples whose exact
+signed distance to the other mesh (negative inside) is <= max(0, d_min) + 1.5 mm (d_min = the side's
+smallest; 1.5 mm = derive_geometry.CONTACT_BAND, the C1-C2 band). Upper patch centroid (area-weighted)
+= ``facet_inferior_<side>``, lower patch centroid = ``facet_superior_<side>``, and
+``facet_superior_normal_<side>`` = normal of the lower patch's area-weighted least-squares plane,
+signed as the lower mesh's mean outward normal there: it points out of the lower vertebra's superior
+articular surface towards the upper vertebra (the cervical sign convention; builder.facet_definitions
+uses it as the contact axis). Thresholds, per-joint gaps, sample counts, angles, band sensitivity and
+orientation checks: provenance ``facets``. T1's inferior facets stay those of landmarks.csv (not
+rewritten; about 14 mm from T2's contact patch). L5-S1 gets none: sacrum.stl has no superior articular
+processes (its top is one transverse ridge, >= 5.4 mm below L5's inferior processes).
 """
 from __future__ import annotations
 
@@ -340,6 +360,381 @@ def section_overlaps(meshes: dict, chain: list) -> dict:
     return out
 
 
+# ----------------------------------------------------------------------------------------------
+# Facets (zygapophyseal joints): contact patches of neighbouring registered meshes
+# ----------------------------------------------------------------------------------------------
+FACET_BAND = 1.5e-3
+"""m: a surface sample belongs to the contact patch if its signed distance to the other vertebra's mesh is at
+most max(0, smallest signed distance on that side) + FACET_BAND (same band as derive_geometry.CONTACT_BAND)."""
+FACET_MIN_ABS_Y = 3e-3
+"""m: patch samples need |y| >= this (splits left / right; keeps the mid-line out). No patch sample lies at
+|y| < 5.9 mm at any level (provenance facets.threshold_choice), so the value is not critical."""
+FACET_POSTERIOR_MARGIN = 3e-3
+"""m: patch samples need x < (more posterior of the two end-plate posterior rims at y = 0) - this margin. The
+disc-side end-plate contacts reach at most 1.1 mm behind that rim, the facet patches start >= 6.2 mm behind it."""
+FACET_BAND_SENSITIVITY = (1.0e-3, 2.0e-3)
+"""m: bands for the sensitivity diagnostic only (provenance facets.per_joint.<joint>.band_sensitivity)."""
+FACET_PROBE = 2e-3
+"""m: step along +-n for the orientation diagnostic (derivative of the upper mesh's signed distance)."""
+FACET_SEARCH_RADIUS = 8e-3
+"""m: only region samples within this distance of the other mesh's surface (vertices and 1 mm samples) are
+evaluated; farther ones are taken as outside it. The patch rule raises if an evaluated sample lies more than
+this - 2 mm inside the other mesh (deepest found: 4.1 mm), since a deeper overlap would show evaluated samples
+near that depth (1 mm sampling). L5 to the sacrum, the largest smallest gap, is 5.4 mm."""
+FACET_SIDES = (("left", 1.0), ("right", -1.0))
+
+
+def closest_point_distance(p: np.ndarray, points: np.ndarray, tris: np.ndarray) -> np.ndarray:
+    """Exact Euclidean distance of each point p (N, 3) to a triangle mesh (see closest_points)."""
+    return closest_points(p, points, tris)[0]
+
+
+def closest_points(p: np.ndarray, points: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Exact closest points of p (N, 3) on a triangle mesh (closest point on a triangle, Ericson 2005,
+    Real-Time Collision Detection 5.1.5): (distance (N,), closest point (N, 3), feature (N, 2) = (triangle,
+    region) with region 0 face, 1 edge ab, 2 edge ac, 3 edge bc, 4 vertex a, 5 vertex b, 6 vertex c).
+
+    The points are processed in spatially sorted chunks; a chunk only tests the triangles whose bounding box
+    lies within the chunk's upper bound (largest distance of a chunk point to its nearest mesh vertex) of the
+    chunk's bounding box, which cannot drop the closest triangle."""
+    from scipy.spatial import cKDTree
+
+    p = np.asarray(p, dtype=float)
+    A, B, C = points[tris[:, 0]], points[tris[:, 1]], points[tris[:, 2]]
+    tlo, thi = np.minimum(np.minimum(A, B), C), np.maximum(np.maximum(A, B), C)
+    vdist, _ = cKDTree(points).query(p)
+    cell = np.floor(p / 4e-3).astype(np.int64)
+    order = np.lexsort((cell[:, 2], cell[:, 1], cell[:, 0]))
+    dist, closest, feature = np.empty(len(p)), np.empty((len(p), 3)), np.empty((len(p), 2), dtype=int)
+    for s in range(0, len(p), 256):
+        idx = order[s: s + 256]
+        q = p[idx]
+        gap = np.maximum(0.0, np.maximum(tlo - q.max(axis=0), q.min(axis=0) - thi))
+        k = np.where(np.linalg.norm(gap, axis=1) <= vdist[idx].max() + 1e-12)[0]
+        a, ab, ac, bc = A[k], B[k] - A[k], C[k] - A[k], C[k] - B[k]
+        q = q[:, None, :]
+        ap, bp, cp = q - a, q - B[k], q - C[k]
+        d1, d2 = (ab * ap).sum(-1), (ac * ap).sum(-1)
+        d3, d4 = (ab * bp).sum(-1), (ac * bp).sum(-1)
+        d5, d6 = (ab * cp).sum(-1), (ac * cp).sum(-1)
+        va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            den = va + vb + vc
+            cpt = a + (vb / den)[..., None] * ab + (vc / den)[..., None] * ac  # face region (barycentric)
+            t_bc = np.nan_to_num((d4 - d3) / ((d4 - d3) + (d5 - d6)))
+            t_ac = np.nan_to_num(d2 / (d2 - d6))
+            t_ab = np.nan_to_num(d1 / (d1 - d3))
+        region = np.zeros(va.shape, dtype=int)
+        # regions, later assignments take precedence: edges, then vertices
+        for code, mask, value in (
+                (3, (va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0), B[k] + t_bc[..., None] * bc),
+                (2, (vb <= 0) & (d2 >= 0) & (d6 <= 0), a + t_ac[..., None] * ac),
+                (1, (vc <= 0) & (d1 >= 0) & (d3 <= 0), a + t_ab[..., None] * ab),
+                (6, (d6 >= 0) & (d5 <= d6), np.broadcast_to(C[k], cpt.shape)),
+                (5, (d3 >= 0) & (d4 <= d3), np.broadcast_to(B[k], cpt.shape)),
+                (4, (d1 <= 0) & (d2 <= 0), np.broadcast_to(a, cpt.shape))):
+            cpt = np.where(mask[..., None], value, cpt)
+            region = np.where(mask, code, region)
+        dd = np.linalg.norm(cpt - q, axis=-1)
+        j = dd.argmin(axis=1)
+        r = np.arange(len(idx))
+        dist[idx], closest[idx] = dd[r, j], cpt[r, j]
+        feature[idx, 0], feature[idx, 1] = k[j], region[r, j]
+    return dist, closest, feature
+
+
+def winding_number(p: np.ndarray, points: np.ndarray, tris: np.ndarray) -> np.ndarray:
+    """Generalised winding number of a closed, consistently outward-oriented triangle mesh at points p
+    (Jacobson et al. 2013: sum of signed solid angles / 4 pi); 1 inside, 0 outside (2 where the mesh overlaps
+    itself). The independent check of inside_by_rays (tests); too slow for the derivation itself."""
+    A, B, C = points[tris[:, 0]], points[tris[:, 1]], points[tris[:, 2]]
+    out = np.empty(len(p))
+    for s in range(0, len(p), 400):
+        a, b, c = A - p[s: s + 400, None], B - p[s: s + 400, None], C - p[s: s + 400, None]
+        la, lb, lc = (np.linalg.norm(x, axis=-1) for x in (a, b, c))
+        num = (a * np.cross(b, c)).sum(-1)
+        den = la * lb * lc + (a * b).sum(-1) * lc + (b * c).sum(-1) * la + (c * a).sum(-1) * lb
+        out[s: s + 400] = 2 * np.arctan2(num, den).sum(axis=1) / (4 * np.pi)
+    return out
+
+
+RAY_DIRECTIONS = np.array([[1.0, 0.31, 0.97], [-0.43, 1.0, 0.21], [0.17, -0.57, -1.0]])
+"""Three fixed, generic (not axis- or mesh-aligned) ray directions for inside_by_rays (normalised there)."""
+
+
+def inside_by_rays(p: np.ndarray, points: np.ndarray, tris: np.ndarray) -> np.ndarray:
+    """Inside test of points p against a closed triangle mesh: a point is inside when the ray from it crosses
+    the surface an odd number of times for at least two of the three RAY_DIRECTIONS (majority vote against a
+    ray grazing an edge). Each ray is tested (Moeller-Trumbore) only against the triangles whose bounding box
+    across the ray contains the point. Agrees with the winding number (tests) except where a mesh overlaps
+    itself (winding number 2: parity 'outside')."""
+    p = np.atleast_2d(np.asarray(p, dtype=float))
+    odd = np.zeros(len(p), dtype=int)
+    for d in RAY_DIRECTIONS / np.linalg.norm(RAY_DIRECTIONS, axis=1)[:, None]:
+        u = np.cross(d, [1.0, 0.0, 0.0] if abs(d[0]) < 0.9 else [0.0, 1.0, 0.0])
+        u /= np.linalg.norm(u)
+        v = np.cross(d, u)
+        UV = points @ np.column_stack([u, v])
+        lo, hi = UV[tris].min(axis=1), UV[tris].max(axis=1)
+        puv = p @ np.column_stack([u, v])
+        cell = np.floor(puv / 2e-3).astype(np.int64)
+        order = np.lexsort((cell[:, 1], cell[:, 0]))
+        hits = np.zeros(len(p), dtype=int)
+        for s in range(0, len(p), 256):
+            idx = order[s: s + 256]
+            q = puv[idx]
+            kk = np.where(np.all((lo <= q.max(axis=0)) & (hi >= q.min(axis=0)), axis=1))[0]
+            i, k = np.nonzero(np.all((q[:, None, :] >= lo[None, kk]) & (q[:, None, :] <= hi[None, kk]), axis=2))
+            i, k = idx[i], kk[k]
+            A, B, C = points[tris[k, 0]], points[tris[k, 1]], points[tris[k, 2]]
+            e1, e2 = B - A, C - A
+            h = np.cross(d, e2)
+            det = (e1 * h).sum(1)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                f = 1.0 / det
+                w = p[i] - A
+                bu = f * (w * h).sum(1)
+                qv = np.cross(w, e1)
+                bv = f * (qv @ d)
+                t = f * (e2 * qv).sum(1)
+            hit = (np.abs(det) > 1e-18) & (bu >= 0) & (bv >= 0) & (bu + bv <= 1) & (t > 0)
+            hits += np.bincount(i[hit], minlength=len(p))
+        odd += hits % 2
+    return odd >= 2
+
+
+def signed_distance(p: np.ndarray, points: np.ndarray, tris: np.ndarray) -> np.ndarray:
+    """Signed distance of points p to a closed mesh: exact distance (closest_points), negative inside
+    (inside_by_rays)."""
+    p = np.atleast_2d(np.asarray(p, dtype=float))
+    d = closest_point_distance(p, points, tris)
+    return np.where(inside_by_rays(p, points, tris), -d, d)
+
+
+def plane_fit(p: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Area-weighted least-squares plane of points p (N, 3): (centroid, unit normal = eigenvector of the
+    smallest eigenvalue of the weighted covariance, eigenvalues ascending). The normal's sign is arbitrary."""
+    c = (w[:, None] * p).sum(axis=0) / w.sum()
+    X = p - c
+    cov = (w[:, None, None] * X[:, :, None] * X[:, None, :]).sum(axis=0) / w.sum()
+    ev, vec = np.linalg.eigh(cov)
+    return c, vec[:, 0], ev
+
+
+def facet_angles_deg(n, sign: float) -> dict:
+    """Orientation of a facet plane with unit normal n on the side ``sign`` (+1 left, -1 right), after the
+    two rotations of White & Panjabi: ``inclination_from_transverse`` = angle of the plane to the transverse
+    (horizontal) plane = arccos|n_z| (first rotation, about the mediolateral axis, seen in the sagittal
+    plane); ``transverse_from_coronal`` = angle of the plane's horizontal trace to the coronal plane =
+    atan(|n_y| / |n_x|) (second rotation, about the vertical axis), signed + when the facet faces laterally
+    and - when it faces medially; ``sagittal_trace_from_horizontal`` = atan(|n_x| / |n_z|), the angle of the
+    plane's trace in the sagittal plane (equal to the first for a coronal facet)."""
+    n = np.asarray(n, dtype=float)
+    facing = "lateral" if sign * n[1] > 0 else "medial"
+    return {"inclination_from_transverse_deg": float(np.degrees(np.arccos(min(1.0, abs(n[2]))))),
+            "transverse_from_coronal_deg": float(np.degrees(np.arctan2(abs(n[1]), abs(n[0])))) *
+            (1.0 if facing == "lateral" else -1.0),
+            "sagittal_trace_from_horizontal_deg": float(np.degrees(np.arctan2(abs(n[0]), abs(n[2])))),
+            "faces": ("posterior" if n[0] < 0 else "anterior") + "-" + facing + "-" +
+                     ("superior" if n[2] > 0 else "inferior")}
+
+
+def facet_contact_patches(upper: tuple, lower: tuple, x_limit: float, band: float = FACET_BAND,
+                          min_abs_y: float = FACET_MIN_ABS_Y) -> dict:
+    """Facet centres and the lower facet normal of one joint from the contact patches of two meshes.
+
+    ``upper`` / ``lower`` are (points, tris) of the registered neighbour vertebrae (closed, outward oriented).
+    Both surfaces are sampled (derive_geometry.sample_surface, 1 mm); a sample of one mesh belongs to its
+    patch on a side if x < x_limit, sign * y >= min_abs_y and its signed distance to the OTHER mesh
+    (negative inside: the coarse meshes interpenetrate at most levels) is <= max(0, d_min) + band, d_min =
+    smallest signed distance of that mesh's samples in the region on that side. Facet centre = area-weighted
+    patch centroid (upper: facet_inferior, lower: facet_superior). Normal = least-squares plane normal of the
+    lower patch (area-weighted), signed to agree with the lower mesh's mean outward normal over the patch,
+    i.e. pointing out of the lower vertebra's superior articular surface towards the upper vertebra.
+    Returns per side the centres, the normal and diagnostics (counts, areas, d_min, plane fit, threshold
+    slack, the patch samples)."""
+    return facet_patches_from_samples(facet_region_samples(upper, lower, x_limit, min_abs_y), band)
+
+
+def facet_region_samples(upper: tuple, lower: tuple, x_limit: float, min_abs_y: float = FACET_MIN_ABS_Y) -> dict:
+    """Surface samples (1 mm) of both meshes in the facet region (x < x_limit, |y| >= min_abs_y, within 10 mm
+    of the other mesh's bounding box) with area weights, outward normals and signed distance to the other
+    mesh (see facet_contact_patches)."""
+    from scipy.spatial import cKDTree
+
+    surf = {"x_limit": x_limit}
+    for who, (P, T), (Po, To) in (("upper", upper, lower), ("lower", lower, upper)):
+        p, w, ti = dg.sample_surface(P, T, dg.SAMPLE_SPACING)
+        keep = (p[:, 0] < x_limit) & (np.abs(p[:, 1]) >= min_abs_y)
+        ref = np.vstack([Po, dg.sample_surface(Po, To, dg.SAMPLE_SPACING)[0]])
+        keep[keep] = cKDTree(ref).query(p[keep], distance_upper_bound=FACET_SEARCH_RADIUS)[0] < FACET_SEARCH_RADIUS
+        p, w, ti = p[keep], w[keep], ti[keep]
+        _, tn, _ = dg.triangle_geometry(P, T)
+        surf[who] = {"p": p, "w": w, "n": tn[ti], "sd": signed_distance(p, Po, To)}
+    return surf
+
+
+def facet_patches_from_samples(surf: dict, band: float = FACET_BAND) -> dict:
+    """Contact patches, centres and lower normal per side from facet_region_samples (see facet_contact_patches)."""
+    out = {}
+    for side, sign in FACET_SIDES:
+        rec = {}
+        for who in ("upper", "lower"):
+            s = surf[who]
+            m = sign * s["p"][:, 1] > 0
+            if not m.any():
+                raise ValueError(f"no {who} surface samples on the {side} side in the facet region")
+            dmin = float(s["sd"][m].min())
+            if dmin < -(FACET_SEARCH_RADIUS - 2e-3):
+                raise ValueError(f"{who} mesh {-dmin * 1e3:.1f} mm inside its neighbour on the {side} side: deeper "
+                                 "overlaps could be missed (FACET_SEARCH_RADIUS)")
+            m &= s["sd"] <= max(dmin, 0.0) + band
+            c, n, ev = plane_fit(s["p"][m], s["w"][m])
+            mean_n = (s["w"][m, None] * s["n"][m]).sum(axis=0)
+            mean_n /= np.linalg.norm(mean_n)
+            if n @ mean_n < 0:
+                n = -n
+            rec[who] = {"centre": c, "plane_normal": n, "mean_outward_normal": mean_n, "eigenvalues": ev,
+                        "samples": s["p"][m], "weights": s["w"][m], "n_samples": int(m.sum()),
+                        "area_m2": float(s["w"][m].sum()), "min_signed_distance_m": dmin,
+                        "min_abs_y_m": float(np.abs(s["p"][m, 1]).min()),
+                        "max_x_minus_limit_m": float(s["p"][m, 0].max() - surf["x_limit"])}
+        out[side] = {"inferior": rec["upper"]["centre"], "superior": rec["lower"]["centre"],
+                     "normal": rec["lower"]["plane_normal"], "upper": rec["upper"], "lower": rec["lower"]}
+    return out
+
+
+def facet_orientation_probe(normal, lower_samples: np.ndarray, upper_mesh: tuple, step: float = FACET_PROBE) -> float:
+    """Mean over the lower patch samples of [sd_u(s - step n) - sd_u(s + step n)] / (2 step), sd_u = signed
+    distance to the upper mesh: the rate at which the upper vertebra is approached along +n (+1: the upper
+    mesh lies straight along +n, -1: straight along -n). At most ~300 of the samples are used."""
+    n = np.asarray(normal, dtype=float)
+    q = lower_samples[:: max(1, len(lower_samples) // 300)]  # at most ~300 samples (deterministic stride)
+    sd = signed_distance(np.vstack([q - step * n, q + step * n]), *upper_mesh)
+    return float(np.mean((sd[: len(q)] - sd[len(q):]) / (2 * step)))
+
+
+FACET_JOINTS = list(zip(["T1"] + THORACIC + LUMBAR[:-1], THORACIC + LUMBAR))
+"""Joints with facet landmarks: T1-T2 ... L4-L5 (L5-S1: the sacrum mesh has no articular processes)."""
+FACET_NAMES = ["facet_superior_left", "facet_superior_right", "facet_superior_normal_left",
+               "facet_superior_normal_right", "facet_inferior_left", "facet_inferior_right"]
+"""Row order of the facet landmarks within a level (that of landmarks.csv)."""
+
+
+def facet_x_limit(pos: dict, upper: str, lower: str) -> float:
+    """x bound of the facet region of a joint: the more posterior of the upper's posterior-inferior and the
+    lower's posterior-superior end-plate rim (y = 0) minus FACET_POSTERIOR_MARGIN."""
+    return min(pos[(upper, "body_posterior_inferior")][0], pos[(lower, "body_posterior_superior")][0]) - \
+        FACET_POSTERIOR_MARGIN
+
+
+def derive_facets(meshes: dict, pos: dict) -> tuple[list, dict]:
+    """Facet rows (unsymmetrised) of T2 ... L5 from the contact patches of the joints T1-T2 ... L4-L5 and the
+    raw per-joint results {joint: {"patches": ..., "sensitivity": {band: ...}, "x_limit": ...}}. T1's
+    inferior facets are not written (landmarks.csv has them, from derive_geometry.py)."""
+    rows, raw = [], {}
+    txt = ("{mesh}: contact patch with {other} (registered meshes): area-weighted centroid of the surface samples "
+           "(1 mm) with x < (more posterior end-plate rim at y = 0) - 3 mm, |y| >= 3 mm and signed distance to "
+           "the {olev} mesh <= max(0, smallest on that side) + 1.5 mm")
+    for up, lo in FACET_JOINTS:
+        x_limit = facet_x_limit(pos, up, lo)
+        surf = facet_region_samples(meshes[up], meshes[lo], x_limit)
+        f = facet_patches_from_samples(surf)
+        raw[f"{up}-{lo}"] = {"patches": f, "x_limit": x_limit,
+                             "sensitivity": {b: facet_patches_from_samples(surf, b) for b in FACET_BAND_SENSITIVITY}}
+        for side, _ in FACET_SIDES:
+            rows.append((lo, f"facet_superior_{side}", f[side]["superior"],
+                         txt.format(mesh=MESH_OF[lo], other=MESH_OF[up], olev=up)))
+            rows.append((lo, f"facet_superior_normal_{side}", f[side]["normal"],
+                         f"DIRECTION (unit vector, not a point): least-squares plane normal of the facet_superior "
+                         f"patch samples, signed as the {MESH_OF[lo]} outward normal there (towards {up})"))
+            if up != "T1":
+                rows.append((up, f"facet_inferior_{side}", f[side]["inferior"],
+                             txt.format(mesh=MESH_OF[up], other=MESH_OF[lo], olev=lo)))
+    return rows, raw
+
+
+def _angle_deg(a, b) -> float:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.degrees(np.arccos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1.0, 1.0))))
+
+
+def facet_diagnostics(raw: dict, pos: dict, cerv: dict, meshes: dict) -> dict:
+    """Per joint, after symmetrisation (``pos``: symmetrised thoracolumbar + cervical landmarks): paired centre
+    distance, normal angles, orientation probe, sample counts and patch areas per side (before symmetrisation),
+    plane-fit quality, band sensitivity; T1-T2 with landmarks.csv's T1 facet_inferior (``cerv``) and the
+    contact-patch alternative."""
+    out = {}
+    for joint, r in raw.items():
+        up, lo = joint.split("-")
+        n = pos[(lo, "facet_superior_normal_left")]
+        cl = pos[(lo, "facet_superior_left")]
+        cu = cerv[(up, "facet_inferior_left")] if up == "T1" else pos[(up, "facet_inferior_left")]
+        rec = {"gap_m": float(np.linalg.norm(cu - cl)), "normal_dot_gap_m": float(n @ (cu - cl)),
+               "angles_left": facet_angles_deg(n, 1.0), "x_limit_m": r["x_limit"], "sides": {}}
+        for side, sign in FACET_SIDES:
+            f = r["patches"][side]
+            ns = pos[(lo, f"facet_superior_normal_{side}")]
+            low, upp = f["lower"], f["upper"]
+            rec["sides"][side] = {
+                "n_samples_upper": upp["n_samples"], "n_samples_lower": low["n_samples"],
+                "area_upper_m2": upp["area_m2"], "area_lower_m2": low["area_m2"],
+                "min_signed_distance_upper_to_lower_m": upp["min_signed_distance_m"],
+                "min_signed_distance_lower_to_upper_m": low["min_signed_distance_m"],
+                "raw_gap_m": float(np.linalg.norm(f["inferior"] - f["superior"])),
+                "plane_flatness_lower": float(low["eigenvalues"][0] / low["eigenvalues"][1]),
+                "lsq_vs_mean_outward_normal_deg": _angle_deg(low["plane_normal"], low["mean_outward_normal"]),
+                "lower_vs_upper_plane_deg": _angle_deg(low["plane_normal"], -upp["plane_normal"]),
+                "symmetrised_vs_raw_normal_deg": _angle_deg(ns, f["normal"]),
+                "upper_approach_rate_along_normal": facet_orientation_probe(ns, low["samples"], meshes[up]),
+                "lower_departure_rate_along_normal": -facet_orientation_probe(ns, low["samples"], meshes[lo]),
+                "min_abs_y_m": min(low["min_abs_y_m"], upp["min_abs_y_m"]),
+                "max_x_minus_limit_m": max(low["max_x_minus_limit_m"], upp["max_x_minus_limit_m"]),
+            }
+        sens = {}
+        for band, g in r["sensitivity"].items():
+            sens[f"band_{band * 1e3:g}mm"] = {
+                "normal_change_deg": max(_angle_deg(g[s]["normal"], r["patches"][s]["normal"]) for s, _ in FACET_SIDES),
+                "centre_shift_m": max(float(np.linalg.norm(g[s][k] - r["patches"][s][k]))
+                                      for s, _ in FACET_SIDES for k in ("inferior", "superior"))}
+        rec["band_sensitivity"] = sens
+        if up == "T1":
+            f = r["patches"]
+            alt = np.array([0.5 * (f["left"]["inferior"][0] + f["right"]["inferior"][0]),
+                            0.5 * (abs(f["left"]["inferior"][1]) + abs(f["right"]["inferior"][1])),
+                            0.5 * (f["left"]["inferior"][2] + f["right"]["inferior"][2])])
+            rec["t1_facet_inferior"] = {
+                "used": "landmarks.csv T1 facet_inferior_left/right (derive_geometry.py, exposed down-facing "
+                        "surface |n_z| >= 0.5 in the articular-pillar box)",
+                "landmarks_csv_left_m": cerv[("T1", "facet_inferior_left")].tolist(),
+                "contact_patch_left_m": alt.tolist(),
+                "contact_patch_minus_landmarks_csv_m": float(np.linalg.norm(alt - cerv[("T1", "facet_inferior_left")])),
+                "gap_with_contact_patch_m": float(np.linalg.norm(alt - cl)),
+            }
+        out[joint] = rec
+    return out
+
+
+def sacrum_facet_check(meshes: dict, pos: dict) -> dict:
+    """Why L5-S1 has no facets: the contact-patch rule applied to L5 / sacrum.stl and the shape of the
+    sacrum's top (see provenance facets.L5-S1)."""
+    P, _ = meshes["sacrum"]
+    x_limit = facet_x_limit(pos, "L5", "sacrum")
+    f = facet_contact_patches(meshes["L5"], meshes["sacrum"], x_limit)
+    ztop = P[:, 2].max()
+    top = P[P[:, 2] >= ztop - 5e-4]
+    return {
+        "min_signed_distance_L5_to_sacrum_m": {s: f[s]["upper"]["min_signed_distance_m"] for s, _ in FACET_SIDES},
+        "sacrum_top_z_m": float(ztop), "L5_lowest_z_m": float(meshes["L5"][0][:, 2].min()),
+        "sacrum_top_vertices": {"count": int(len(top)), "x_range_m": [float(top[:, 0].min()), float(top[:, 0].max())],
+                                "y_range_m": [float(top[:, 1].min()), float(top[:, 1].max())]},
+        "rejected_patch_left": {"superior_m": f["left"]["superior"].tolist(),
+                                "inferior_m": f["left"]["inferior"].tolist(),
+                                "normal": f["left"]["normal"].tolist(),
+                                "angles": facet_angles_deg(f["left"]["normal"], 1.0)},
+    }
+
+
 def inclination_deg(pos: dict, level: str, end: str) -> float:
     """Sagittal inclination of an end-plate line (anterior minus posterior rim), deg from the +x axis,
     positive when the anterior rim is higher."""
@@ -475,6 +870,9 @@ def derive(shared: Path) -> dict:
         if b == "T1" and (b, n) in committed:
             t1_check[n] = float(np.linalg.norm(p - committed[(b, n)]))
     rows_out = [r for r in rows if r[0] != "T1"]
+    for lev in ["T1"] + LEVELS:
+        dg.mesh_inertia(*meshes[lev])  # raises unless outward oriented (the facet signed distances rely on it)
+    facet_rows, facet_raw = derive_facets(meshes, {(b, n): p for b, n, p, _ in rows})
 
     # --- bodies: lumbar and sacrum from MyoTorso ---------------------------------------------------
     chris = christophy_inertials(shared)
@@ -560,6 +958,15 @@ def derive(shared: Path) -> dict:
     order = {lev: i for i, lev in enumerate(LEVELS)}
     body_rows.sort(key=lambda r: order[r["body"]])
     rows_out, body_rows, _, asym = dg.symmetrise(rows_out, body_rows, [])
+    facet_sym, _, _, _ = dg.symmetrise(facet_rows, [], [])
+    facet_change = {"points_m": 0.0, "normals_deg": 0.0}
+    for (b, n, p0, _), (_, _, p1, _) in zip(facet_rows, facet_sym):
+        if "_normal_" in n:
+            facet_change["normals_deg"] = max(facet_change["normals_deg"], _angle_deg(p0, p1))
+        else:
+            facet_change["points_m"] = max(facet_change["points_m"], float(np.linalg.norm(p1 - p0)))
+    rows_out = [r for lev in LEVELS for r in [q for q in rows_out if q[0] == lev] +
+                sorted([q for q in facet_sym if q[0] == lev], key=lambda q: FACET_NAMES.index(q[1]))]
     pos = {(b, n): p for b, n, p, _ in rows_out}
     cerv = {(b, n): p for b, n, p, _ in hyoid["landmarks"]}
     allpos = {**cerv, **pos}
@@ -590,6 +997,9 @@ def derive(shared: Path) -> dict:
             "segments": segmental_angles(allpos, chain),
             "section_overlaps": section_overlaps(meshes, chain),
             "segments_hyoid_tlspine_pose": segmental_angles(tl_pos, chain),
+            "facets": facet_diagnostics(facet_raw, allpos, cerv, meshes),
+            "facet_symmetrisation_change": facet_change,
+            "sacrum_facets": sacrum_facet_check(meshes, allpos),
         },
     }
 
@@ -632,6 +1042,7 @@ def provenance(res: dict, shared: Path) -> dict:
                     if "Pearsall" in line)
     masses = {r["body"]: r["mass"] for r in res["bodies"]}
     rem = diag["torso_inertia_remainder"]
+    gaps = [r["gap_m"] for j, r in diag["facets"].items() if j != "T1-T2"]
     return {
         "description": "Thoracolumbar bodies (T2-T12, L1-L5, sacrum) and vertebral landmarks of spine_model in the "
                        "model frame of spine_model/data/landmarks.csv, registered onto its T1.",
@@ -765,9 +1176,12 @@ def provenance(res: dict, shared: Path) -> dict:
                       "surface (no sacral canal at y = 0) to an anterior tip 2-3 cm in front of L5, so the midpoint "
                       "lies anterior of L5; endplate_superior_below_L5 = foot of the perpendicular from L5's "
                       "endplate_inferior_centre on that line (for an L5-S1 disc)",
-            "not_derived": "facets (the cervical criterion |n_z| >= 0.5 does not fit the near-vertical thoracic "
-                           "(coronal) and lumbar (sagittal) facets), sacrum inferior / posterior landmarks",
+            "facets": "contact patches of neighbouring registered meshes, T1-T2 ... L4-L5 (see facets below)",
+            "not_derived": "L5 facet_inferior_* and sacrum facet_superior_* (L5-S1: sacrum.stl has no superior "
+                           "articular processes, see facets.L5-S1); T1 facet_inferior_* are landmarks.csv's "
+                           "(derive_geometry.py); sacrum inferior / posterior landmarks",
         },
+        "facets": facet_provenance(diag),
         "curve": {
             "definitions": "inclination of an end plate = atan2(dz, dx) of (anterior rim - posterior rim) in the "
                            "sagittal plane; lordosis = inclination(upper) - inclination(lower) (positive when the "
@@ -797,9 +1211,135 @@ def provenance(res: dict, shared: Path) -> dict:
             "Scale: the source masses and inertias belong to the 0.87-scaled skeleton and are not rescaled with it "
             f"(a geometrically similar rescaling would be mass x {reg['scale'] ** 3:.3f}, inertia x "
             f"{reg['scale'] ** 5:.3f}; not applied, no data).",
-            "Facet landmarks are not derived; no joints.csv rows (lumbar source joint centres are listed under "
-            "lumbar_results, thoracic levels have none in the source).",
+            "L5-S1 facets: the coarse sacrum mesh has no superior articular processes (facets.L5-S1).",
+            "Facet orientation: the 212-vertex meshes give thoracic superior facets facing posterior-medially, not "
+            "the textbook posterolateral ~20 deg to the coronal plane (facets.textbook_comparison); the paired facet "
+            f"centres T2-T3 ... L4-L5 are {min(gaps) * 1e3:.1f}-{max(gaps) * 1e3:.1f} mm apart (the meshes "
+            "interpenetrate at most levels); T1-T2 pairs landmarks.csv's T1 rows, "
+            f"{diag['facets']['T1-T2']['gap_m'] * 1e3:.1f} mm away.",
+            "No joints.csv rows (lumbar source joint centres are listed under lumbar_results, thoracic levels have "
+            "none in the source).",
         ],
+    }
+
+
+def facet_provenance(diag: dict) -> dict:
+    """The facets section of the provenance: method, thresholds and why, angle definitions, per-joint results,
+    the T1 and L5-S1 special cases."""
+    fd = diag["facets"]
+    slack_y = min(min(r["sides"][s]["min_abs_y_m"] for s, _ in FACET_SIDES) for r in fd.values())
+    slack_x = max(max(r["sides"][s]["max_x_minus_limit_m"] for s, _ in FACET_SIDES) for r in fd.values())
+    keys = ("min_signed_distance_upper_to_lower_m", "min_signed_distance_lower_to_upper_m")
+    deepest = min(min(r["sides"][s][k] for s, _ in FACET_SIDES for k in keys) for r in fd.values())
+    per = {}
+    for joint, r in fd.items():
+        a = r["angles_left"]
+        rec = {"gap_m": _r(r["gap_m"], 4), "normal_dot_gap_m": _r(r["normal_dot_gap_m"], 4),
+               "inclination_from_transverse_deg": _r(a["inclination_from_transverse_deg"], 4),
+               "transverse_from_coronal_deg": _r(a["transverse_from_coronal_deg"], 4),
+               "sagittal_trace_from_horizontal_deg": _r(a["sagittal_trace_from_horizontal_deg"], 4),
+               "faces": a["faces"],
+               "sides": {side: _r({k: v for k, v in r["sides"][side].items()
+                                   if k not in ("min_abs_y_m", "max_x_minus_limit_m")}, 4) for side, _ in FACET_SIDES},
+               "band_sensitivity": _r(r["band_sensitivity"], 3)}
+        if "t1_facet_inferior" in r:
+            rec["t1_facet_inferior"] = _r(r["t1_facet_inferior"], 5)
+        per[joint] = rec
+    sac = diag["sacrum_facets"]
+    joints = list(fd)
+    groups = {}
+    for name, sel in (("T1-T2 ... T8-T9", joints[0:8]), ("T9-T10 ... T11-T12", joints[8:11]),
+                      ("T12-L1 ... L4-L5", joints[11:])):
+        inc = [fd[j]["angles_left"]["inclination_from_transverse_deg"] for j in sel]
+        tra = [fd[j]["angles_left"]["transverse_from_coronal_deg"] for j in sel]
+        groups[name] = {"inclination_from_transverse_deg": [_r(min(inc), 3), _r(max(inc), 3)],
+                        "transverse_from_coronal_deg": [_r(min(tra), 3), _r(max(tra), 3)],
+                        "faces": sorted({fd[j]["angles_left"]["faces"] for j in sel})}
+    t45 = {s: fd["T4-T5"]["sides"][s]["min_signed_distance_upper_to_lower_m"] for s, _ in FACET_SIDES}
+    t1r = fd["T1-T2"]["t1_facet_inferior"]
+    t1 = {"gap": fd["T1-T2"]["gap_m"], "alt_shift": t1r["contact_patch_minus_landmarks_csv_m"],
+          "alt_gap": t1r["gap_with_contact_patch_m"]}
+    return {
+        "method": "for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derive_geometry.sample_surface, "
+                  "1 mm) in the region x < x_limit, |y| >= 3 mm (x_limit = the more posterior of the upper's "
+                  "body_posterior_inferior and the lower's body_posterior_superior x minus 3 mm); the signed distance "
+                  "of each sample to the OTHER mesh is computed exactly (closest point on the triangles; negative "
+                  "inside, ray-parity majority of three directions). Per side (sign of y) a mesh's contact patch = "
+                  "its samples with signed distance <= max(0, d_min) + 1.5 mm, d_min = the side's smallest signed "
+                  "distance (the meshes interpenetrate at most levels, d_min < 0; where they do not, the band starts "
+                  "at the closest approach). facet_inferior_<side> (upper) and facet_superior_<side> (lower) = "
+                  "area-weighted patch centroids; facet_superior_normal_<side> = normal of the area-weighted "
+                  "least-squares plane of the lower patch, signed as the lower mesh's mean outward normal over the "
+                  "patch (out of the lower's superior articular surface, towards the upper vertebra: the cervical "
+                  "convention of landmarks.csv and builder.facet_definitions, whose contact axis z is this normal). "
+                  "Then symmetrised (derive_geometry.symmetrise: points mirrored, normals mirrored as directions)",
+        "thresholds": {"band_m": FACET_BAND, "min_abs_y_m": FACET_MIN_ABS_Y,
+                       "posterior_margin_m": FACET_POSTERIOR_MARGIN,
+                       "search_radius_m": FACET_SEARCH_RADIUS, "sampling_m": dg.SAMPLE_SPACING,
+                       "orientation_probe_step_m": FACET_PROBE},
+        "threshold_choice": {
+            "band": "1.5 mm, the band of derive_geometry.facets_by_contact (C1-C2). The data offer no natural value: "
+                    "the patch area grows about linearly with the band from 0.5 to 4 mm at every level (the coarse "
+                    "meshes meet at shallow angles; found in a sweep, not recomputed here); band_sensitivity gives "
+                    "the change of normals and centres for 1.0 and 2.0 mm",
+            "min_abs_y": "3 mm only splits left / right: the smallest |y| of any patch sample is "
+                         f"{slack_y * 1e3:.1f} mm "
+                         "(no mid-line contact of laminae or spinous processes within the band)",
+            "posterior_margin": "3 mm: without it the end-plate (disc) contacts of T1-T2, T6-T7, T9-T10, T10-T11 "
+                                "enter the band, reaching at most 1.1 mm behind the rim (T7 at T6-T7; found with "
+                                "the x bound removed, not recomputed here); the facet "
+                                f"patches end at least {-slack_x * 1e3:.1f} mm behind x_limit, i.e. "
+                                f"{-slack_x * 1e3 + FACET_POSTERIOR_MARGIN * 1e3:.1f} mm behind the rim",
+            "search_radius": "8 mm: samples farther from the other mesh are not evaluated (taken as outside; the "
+                             "derivation raises if an evaluated sample is more than 6 mm inside; deepest "
+                             f"{-deepest * 1e3:.1f} mm)",
+        },
+        "angle_definitions": "from the left normal n (right = mirror image): inclination_from_transverse = "
+                             "arccos|n_z| (angle of the facet plane to the transverse plane; White & Panjabi's first "
+                             "rotation, about the mediolateral axis); transverse_from_coronal = atan(|n_y| / |n_x|) "
+                             "(angle of the plane's horizontal trace to the coronal plane, White & Panjabi's second "
+                             "rotation), + when the superior facet faces laterally, - medially; "
+                             "sagittal_trace_from_horizontal = atan(|n_x| / |n_z|) (trace in the sagittal plane); "
+                             "faces = signs of n_x, n_y (lateral / medial), n_z",
+        "textbook_comparison": {
+            "textbook": "commonly cited values (White & Panjabi, Clinical Biomechanics of the Spine; given in the "
+                        "task, no source in shared/): thoracic about 60 deg to the transverse and 20 deg to the "
+                        "coronal plane, superior facets facing posteriorly, slightly superiorly and laterally; lumbar "
+                        "about 90 deg to the transverse and 45 deg to the coronal plane, superior facets facing "
+                        "medially and posteriorly",
+            "this_model": groups,
+            "reading": "every superior facet here faces posteriorly, MEDIALLY and superiorly. T1-T2 ... T8-T9: less "
+                       "steep than 60 deg and turned "
+                       f"{-groups['T1-T2 ... T8-T9']['transverse_from_coronal_deg'][1]:.0f}-"
+                       f"{-groups['T1-T2 ... T8-T9']['transverse_from_coronal_deg'][0]:.0f} deg from the coronal "
+                       "plane with the opposite (medial) sense (in the 212-vertex meshes the upper's inferior "
+                       "processes sit posteromedial of the lower's superior ones, not behind them); T9-T10 ... "
+                       "T11-T12 are already lumbar-like (an early thoracolumbar transition). T12-L1 ... L4-L5: "
+                       "medial-facing as in anatomy, less steep than vertical and more sagittal than 45 deg",
+        },
+        "T1-T2": "T1's facet_inferior_* are landmarks.csv's (derive_geometry.py: exposed down-facing surface in the "
+                 f"articular-pillar box) and are not rewritten here; they lie {t1['gap'] * 1e3:.1f} mm from T2's "
+                 "superior facets (the cervical C2-C3 ... C7-T1 pairs of geometry_provenance.yaml are 8-13 mm "
+                 f"apart). T1's contact patch with T2 (per_joint.T1-T2.t1_facet_inferior) lies "
+                 f"{t1['alt_shift'] * 1e3:.1f} mm from landmarks.csv's T1 facet_inferior_left and "
+                 f"{t1['alt_gap'] * 1e3:.1f} mm from T2's facet_superior_left",
+        "L5-S1": {"result": "not derived: sacrum.stl (192 vertices) has no superior articular processes; its top is "
+                            "one transverse ridge and L5's inferior articular processes do not come within "
+                            f"{min(sac['min_signed_distance_L5_to_sacrum_m'].values()) * 1e3:.1f} mm of it; the "
+                            "contact-patch rule would put the 'facet' on the block's top (rejected_patch_left)",
+                  **_r(sac, 5)},
+        "symmetrisation_change": {"points_m": _r(diag["facet_symmetrisation_change"]["points_m"], 4),
+                                  "normals_deg": _r(diag["facet_symmetrisation_change"]["normals_deg"], 4),
+                                  "note": "the T1-T5 meshes are not mirror images (e.g. T4-T5 d_min left / right "
+                                          f"{t45['left'] * 1e3:.2f} / {t45['right'] * 1e3:.2f} mm); from T5-T6 down "
+                                          "both sides agree"},
+        "orientation_checks": "sides.<side>.lower_departure_rate_along_normal and upper_approach_rate_along_normal: "
+                              "mean over the lower patch samples of the change of the signed distance to the lower "
+                              "(resp. minus that to the upper) mesh per unit step along the symmetrised normal "
+                              "(+-2 mm); both > 0: n leaves the lower vertebra and approaches the upper one. "
+                              "normal_dot_gap_m = n . (upper facet centre - lower facet centre), slightly negative "
+                              "where the meshes interpenetrate deeply (the upper patch then lies inside the lower)",
+        "per_joint": per,
     }
 
 
@@ -888,6 +1428,15 @@ def print_summary(res: dict) -> None:
         print(f"{k}: {v:.1f} (HYOID tlspine pose {res['diag']['curve_hyoid_tlspine_pose'][k]:.1f})")
     for lev, d in res["diag"]["segments"].items():
         print(f"  {lev}: wedge {d['wedge_deg']:6.1f} deg, end-plate centre distance {d['centre_distance_m'] * 1e3:5.1f} mm")
+    print("facets (left; angles of the lower superior facet): gap [mm], n.gap [mm], inclination from transverse, "
+          "from coronal (- medial) [deg], samples upper/lower, d_min [mm]")
+    for joint, r in res["diag"]["facets"].items():
+        a, s = r["angles_left"], r["sides"]["left"]
+        print(f"  {joint:8s} {r['gap_m'] * 1e3:5.2f} {r['normal_dot_gap_m'] * 1e3:6.2f} "
+              f"{a['inclination_from_transverse_deg']:6.1f} {a['transverse_from_coronal_deg']:6.1f}  "
+              f"{s['n_samples_upper']:4d}/{s['n_samples_lower']:4d} "
+              f"{s['min_signed_distance_upper_to_lower_m'] * 1e3:6.2f}")
+    print("  L5-S1: none (sacrum.stl has no superior articular processes)")
 
 
 def main(argv=None) -> int:

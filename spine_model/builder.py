@@ -16,10 +16,10 @@ Elements
 - thoracolumbar levels T1-T2 ... L5-S1 (whole-spine builds, any contiguous sub-list of
   WHOLE_SPINE_BODIES): one 6-DOF linear viscoelastic disc bushing per level at the disc centre of
   :func:`disc_frame`, plus at T1-T2 ... L4-L5 the ligaments ALL, PLL, LF, ISL, SSL with the cervical
-  laws (and the JC where facet landmarks exist); the disc stiffnesses are fitted with the ligaments
-  in place (spine_model.calibration_thoracolumbar). The rib cage adds (thoracic.rib_cage_factor - 1)
+  laws (no JC: :func:`ligament_kinds`) and at T2-T3 ... L4-L5 the facet contacts (:func:`has_facets`);
+  the disc stiffnesses are fitted with these in place (spine_model.calibration_thoracolumbar). The rib cage adds (thoracic.rib_cage_factor - 1)
   x the fitted linear segment stiffness at T1-T2 ... T9-T10 (:func:`thoracolumbar_disc_stiffness`);
-- facet joints (left/right) at C2-C3 ... C7-T1: frictionless, compression-only contact normal to
+- facet joints (left/right) at C2-C3 ... C7-T1 and T2-T3 ... L4-L5: frictionless, compression-only contact normal to
   the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
 
@@ -173,19 +173,17 @@ def thoracolumbar_disc_stiffness(model: ResolvedModel, level: str, rib_cage: boo
     return laws.disc_stiffness_matrix(k_shear, k_shear, k_axial, *rotational)
 
 
-def ligament_kinds(model: ResolvedModel, level: str) -> list[tuple[str, str, str]]:
+def ligament_kinds(level: str) -> list[tuple[str, str, str]]:
     """The (kind, upper landmark, lower landmark) ligaments of a level: all of LIGAMENT_ATTACHMENTS at
-    the cervical disc levels; at T1-T2 ... L4-L5 the five midline ligaments plus the JC where both
-    facet landmarks exist (the thoracolumbar landmark table may not have them); none elsewhere."""
+    the cervical disc levels; at T1-T2 ... L4-L5 the five midline ligaments ALL, PLL, LF, ISL, SSL;
+    none elsewhere. No thoracolumbar JC: in the registered MyoTorso meshes the paired facet centres
+    lie 0.2-3.7 mm apart (the articular processes overlap by up to 4 mm), too close to give capsule
+    fibres a length (thoracolumbar_provenance.yaml, facets)."""
     if level in DISC_LEVELS:
         return list(LIGAMENT_ATTACHMENTS)
     if level not in THORACOLUMBAR_LIGAMENT_LEVELS:
         return []
-    upper, lower = level.split("-")
-    known = model.landmarks.set_index(["body", "landmark"]).index
-    return [attachment for attachment in LIGAMENT_ATTACHMENTS
-            if not attachment[0].startswith("JC") or
-            ((upper, attachment[1]) in known and (lower, attachment[2]) in known)]
+    return [attachment for attachment in LIGAMENT_ATTACHMENTS if not attachment[0].startswith("JC")]
 
 
 def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
@@ -200,7 +198,7 @@ def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligame
         calibrated = f"ligament.{level}.slack" in model.parameters
         slack = model.value(f"ligament.{level}.slack" if calibrated else "ligament.thoracolumbar.slack")
         anterior_slack = model.value(f"ligament.{level}.all_slack") if calibrated else slack
-        for kind, upper_landmark, lower_landmark in ligament_kinds(model, level):
+        for kind, upper_landmark, lower_landmark in ligament_kinds(level):
             law_type = kind.split("_")[0]
             p_upper = model.landmark(upper, upper_landmark)
             p_lower = model.landmark(lower, lower_landmark)
@@ -234,17 +232,30 @@ class FacetContact:
     object_index: int = -1
 
 
+# [m] paired facet centres farther apart than this are not one joint in the geometry tables: T1's
+# inferior facets (cervical method, landmarks.csv) lie 14 mm from T2's superior ones (contact method)
+FACET_PAIR_MAX_DISTANCE = 0.005
+
+
 def has_facets(model: ResolvedModel, level: str) -> bool:
     """Facet contacts exist at the cervical disc levels and at the thoracolumbar levels whose
-    landmark table has both facet centres and the lower facet normal on each side."""
+    landmark table has both facet centres and the lower facet normal on each side, with the paired
+    centres within FACET_PAIR_MAX_DISTANCE (T2-T3 ... L4-L5; not T1-T2, not L5-S1)."""
     if level in DISC_LEVELS:
         return True
     if level not in THORACOLUMBAR_LEVELS:
         return False
     upper, lower = level.split("-")
     known = model.landmarks.set_index(["body", "landmark"]).index
-    return all((upper, f"facet_inferior_{side}") in known and (lower, f"facet_superior_{side}") in known
-               and (lower, f"facet_superior_normal_{side}") in known for side in FACET_SIDES)
+    for side in FACET_SIDES:
+        names = [(upper, f"facet_inferior_{side}"), (lower, f"facet_superior_{side}"),
+                 (lower, f"facet_superior_normal_{side}")]
+        if not all(name in known for name in names):
+            return False
+        distance = np.linalg.norm(model.landmark(*names[0]) - model.landmark(*names[1]))
+        if distance > FACET_PAIR_MAX_DISTANCE:
+            return False
+    return True
 
 
 def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:

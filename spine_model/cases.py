@@ -75,7 +75,8 @@ def axial_load(force_N: float, direction: str, what: str = "vertical loading") -
     return np.array([0.0, 0.0, (-1.0 if direction == "compression" else 1.0) * force_N])
 
 
-def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> dict[str, np.ndarray]:
+def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1",
+                     extra_loads: dict[str, tuple[np.ndarray, np.ndarray]] | None = None) -> dict[str, np.ndarray]:
     """Constant torques [Nm, global] per body that hold the upright posture against gravity.
 
     A ligamentous neck cannot carry the head: under gravity alone the model's static equilibrium
@@ -90,6 +91,10 @@ def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> 
     ``base``: the lowest body of the chain C0 ... base (any body of the whole spine, e.g. S1 for
     the seated whole spine: then every thoracolumbar bushing gets its pair too, the trunk's tonic
     muscles standing in the same way). The cervical result (base T1) is unchanged.
+
+    ``extra_loads``: {body: (force [N], torque [Nm])} at the CG, global, in the upright posture (e.g.
+    the resting muscle loads): their moment about each level centre is balanced by the same pairs.
+    Internal load systems (muscles) only leave a moment at the levels they cross.
     """
     if base not in WHOLE_SPINE_BODIES:
         raise ValueError(f"postural_torques: unknown base body {base!r}")
@@ -103,6 +108,9 @@ def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1") -> 
                   else model.joint_centre(level))
         above = order[:index + 1]
         gravity_moment = sum(np.cross(model.body(b)["cg"] - centre, model.body(b)["mass"] * weight) for b in above)
+        for body, (force, torque) in (extra_loads or {}).items():
+            if body in above:
+                gravity_moment = gravity_moment + np.cross(model.body(body)["cg"] - centre, force) + torque
         torques[upper] -= gravity_moment  # the pair cancels the gravity moment the level would carry
         torques[lower] += gravity_moment
     return torques

@@ -100,6 +100,15 @@ def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive"):
     return Musculature(model, state, muscles=muscles, paths=paths)
 
 
+def rest_muscle_loads(model: ResolvedModel, musculature) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """{body: (force, torque)} [N, Nm, global, at the CG] of ``musculature`` at rest activation in the
+    reference posture (every whole-spine body at its table CG, unrotated)."""
+    cg = {b: model.body(b)["cg"] for b in WHOLE_SPINE_BODIES}
+    musculature.bind(list(WHOLE_SPINE_BODIES), cg)
+    loads = musculature.body_loads(cg, {b: np.eye(3) for b in WHOLE_SPINE_BODIES})
+    return {b: (loads["force"][b], loads["torque"][b]) for b in loads["force"]}
+
+
 def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
                     case: str = "whole_spine_rear_impact", seat_back: bool = True,
                     muscles: str = "none") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
@@ -107,10 +116,11 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
     with the postural moments, starting at rest from the static equilibrium; with ``seat_back``
     (default) the trunk is supported by :class:`SeatBack`, which takes part in the equilibrium.
-    ``muscles`` 'passive': the thoracolumbar muscles (:func:`thoracolumbar_musculature`) act too,
-    and the rest state is the static equilibrium with their resting tension included
-    (:func:`spine_model.musculature.equilibrate`; the trunk settles slightly extended). The
-    cervical muscles are not part of this case.
+    ``muscles`` 'passive': the thoracolumbar muscles (:func:`thoracolumbar_musculature`) act too;
+    the postural moments also balance their resting moments in the reference posture
+    (:func:`rest_muscle_loads`), and the rest state is the static equilibrium with the muscle loads
+    following the pose (:func:`spine_model.musculature.equilibrate`). The cervical muscles are not
+    part of this case.
 
     Time series: the results contract of :func:`spine_model.simulate.timeseries` relative to the
     sacrum (rotation_<upper>-<lower>_deg for every level C0-C1 ... L5-S1, head_* of C0 relative to
@@ -121,8 +131,12 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     if muscles not in REAR_IMPACT_MUSCLE_STATES:
         raise ValueError(f"rear impact muscles must be one of {REAR_IMPACT_MUSCLE_STATES}, got {muscles!r}")
     attachments = (SeatBack(model),) if seat_back else ()
-    torques = postural_torques(model, gravity, base=BASE)
     musculature = thoracolumbar_musculature(model) if muscles == "passive" else None
+    # with muscles the postural moments also balance their resting moment across each level in the
+    # reference posture (the tonic hold stands for whatever keeps the seated posture; without it the
+    # extensors' resting tension bends the trunk back and the neck flexes by about 30 deg)
+    torques = postural_torques(model, gravity, base=BASE,
+                               extra_loads=None if musculature is None else rest_muscle_loads(model, musculature))
     if musculature is None:
         coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     else:

@@ -33,6 +33,19 @@ LEVELS = THORACIC + LUMBAR + ["sacrum"]
 VERTEBRAE = THORACIC + LUMBAR
 CHAIN = ["T1"] + LEVELS  # T1 from the cervical landmarks.csv
 
+FACET_JOINTS = [f"{u}-{l}" for u, l in zip(["T1"] + THORACIC + LUMBAR[:-1], THORACIC + LUMBAR)]
+"""T1-T2 ... L4-L5: the joints with facet landmarks (L5-S1 has none: the sacrum mesh has no articular processes)."""
+FACET_NAMES = ["facet_superior_left", "facet_superior_right", "facet_superior_normal_left",
+               "facet_superior_normal_right", "facet_inferior_left", "facet_inferior_right"]
+FACET_GAP_MAX = 4e-3
+"""m: largest accepted distance between paired facet centres of the contact-patch joints T2-T3 ... L4-L5 (found
+0.2-3.7 mm; the meshes interpenetrate at most levels). T1-T2 pairs landmarks.csv's T1 rows (cervical method)."""
+T1_T2_GAP_MAX = 1.6e-2
+"""m: T1-T2 bound: landmarks.csv's T1 facet_inferior are not contact-patch centres (14 mm from T2's, like the
+cervical pairs C2-C3 ... C7-T1 at 8-13 mm); see provenance facets.T1-T2."""
+FACET_BAND = 1.5e-3
+"""m: the contact band of the derivation; the upper facet centre may lie at most this far on the -n side of the
+lower one (the upper patch lies inside the lower mesh where they interpenetrate)."""
 T1_TOLERANCE = 1e-5
 """m: largest accepted mismatch at T1 (registration residual, recomputed T1 landmarks vs landmarks.csv)."""
 DISC_MIN, DISC_MAX = 1e-3, 1.5e-2
@@ -212,11 +225,18 @@ def test_radii_of_gyration(bodies):
         assert np.all((rg >= limits[0]) & (rg <= limits[1])), (level, rg)
 
 
-def test_left_right_symmetry(bodies, landmarks):
+def test_left_right_symmetry(bodies, landmarks, lm):
     assert np.all(bodies.cg_y_m == 0.0)
     assert np.all(bodies.Ixy_kgm2 == 0.0) and np.all(bodies.Iyz_kgm2 == 0.0)
-    assert not any(n.endswith(("_left", "_right")) for n in landmarks.landmark)  # all mid-sagittal
-    assert np.all(landmarks.y_m == 0.0)
+    sided = landmarks.landmark.str.endswith(("_left", "_right"))
+    assert set(landmarks.landmark[sided]) == set(FACET_NAMES)  # only the facets are paired
+    assert np.all(landmarks.y_m[~sided] == 0.0)  # everything else is mid-sagittal
+    mirror = np.array([1.0, -1.0, 1.0])
+    for body, name in [(b, n) for b, n in zip(landmarks.body, landmarks.landmark) if n.endswith("_left")]:
+        left, right = lm[(body, name)], lm[(body, name[:-5] + "_right")]
+        assert np.allclose(left, right * mirror, atol=2e-7), (body, name)  # exact mirror images (7 decimals)
+        if "_normal_" not in name:  # points: left at y > 0; normals are directions and may point medially
+            assert left[1] > 0 > right[1], (body, name)
 
 
 # --------------------------------------------------------------------------------------------
@@ -285,3 +305,152 @@ def test_posterior_elements(lm):
         for end in ("superior", "inferior"):
             depth = np.linalg.norm(lm[(level, f"body_anterior_{end}")] - lm[(level, f"body_posterior_{end}")])
             assert 0.015 <= depth <= 0.06, (level, end, depth)
+
+
+# --------------------------------------------------------------------------------------------
+# facets (zygapophyseal joints)
+# --------------------------------------------------------------------------------------------
+def _facet_pair(lm, joint, side):
+    upper, lower = joint.split("-")
+    return (lm[(upper, f"facet_inferior_{side}")], lm[(lower, f"facet_superior_{side}")],
+            lm[(lower, f"facet_superior_normal_{side}")])
+
+
+def _angles(n) -> tuple[float, float]:
+    """(inclination of the facet plane to the transverse plane, angle of its horizontal trace to the coronal
+    plane, - when the left superior facet faces medially) [deg], as in the provenance."""
+    incl = np.degrees(np.arccos(abs(n[2])))
+    trans = np.degrees(np.arctan2(abs(n[1]), abs(n[0])))
+    return float(incl), float(trans if n[1] > 0 else -trans)
+
+
+def test_every_facet_level_has_the_six_rows(lm):
+    """T2 ... L4 carry all six facet rows (T1's are in landmarks.csv), L5 only the superior ones (L5-S1 has no
+    facets); every joint T1-T2 ... L4-L5 therefore has both centres and the lower normal on both sides."""
+    for level in ["T1"] + THORACIC + LUMBAR[:-1]:
+        for name in FACET_NAMES:
+            assert (level, name) in lm, (level, name)
+    for name in FACET_NAMES[:4]:
+        assert ("L5", name) in lm
+    for joint in FACET_JOINTS:
+        for side in ("left", "right"):
+            assert all(np.all(np.isfinite(v)) for v in _facet_pair(lm, joint, side)), joint
+
+
+def test_no_l5_s1_facets(lm, prov):
+    assert ("L5", "facet_inferior_left") not in lm and ("sacrum", "facet_superior_left") not in lm
+    assert prov["facets"]["L5-S1"]["result"].startswith("not derived")
+    # the coarse sacrum mesh stays >= 5 mm below L5's inferior processes: no contact patch
+    assert min(prov["facets"]["L5-S1"]["min_signed_distance_L5_to_sacrum_m"].values()) > 5e-3
+
+
+def test_paired_facet_centres_within_gap_band(lm, prov):
+    rec = prov["facets"]["per_joint"]
+    for joint in FACET_JOINTS:
+        upper_centre, lower_centre, _ = _facet_pair(lm, joint, "left")
+        gap = float(np.linalg.norm(upper_centre - lower_centre))
+        print(f"{joint}: paired facet centres {gap * 1e3:.2f} mm apart")
+        assert gap == pytest.approx(rec[joint]["gap_m"], rel=1e-3), joint  # provenance: 4 significant digits
+        assert gap < (T1_T2_GAP_MAX if joint == "T1-T2" else FACET_GAP_MAX), joint
+
+
+def test_facet_normals_unit_mirrored_and_towards_the_upper_facet(lm, prov):
+    rec = prov["facets"]["per_joint"]
+    for joint in FACET_JOINTS:
+        upper_centre, lower_centre, n = _facet_pair(lm, joint, "left")
+        _, _, n_right = _facet_pair(lm, joint, "right")
+        assert np.linalg.norm(n) == pytest.approx(1.0, abs=1e-6), joint
+        assert np.allclose(n_right, n * np.array([1.0, -1.0, 1.0]), atol=2e-7), joint
+        # the superior articular surfaces face posteriorly and upwards at every level
+        assert n[0] < 0 and n[2] > 0, joint
+        # towards the upper facet: its centre is not behind the lower's surface by more than the contact band
+        # (it is slightly behind where the meshes interpenetrate deeply: L3-L4, L4-L5)
+        if joint != "T1-T2":
+            assert n @ (upper_centre - lower_centre) > -FACET_BAND, joint
+        # along +n the signed distance to the lower mesh grows and that to the upper mesh falls (derivation)
+        for side in ("left", "right"):
+            s = rec[joint]["sides"][side]
+            assert s["lower_departure_rate_along_normal"] > 0.3, (joint, side)
+            assert s["upper_approach_rate_along_normal"] > 0.3, (joint, side)
+
+
+def test_facets_posterior_of_the_body_and_lateral(lm):
+    for level in ["T1"] + THORACIC + LUMBAR:
+        rims = min(lm[(level, "body_posterior_superior")][0], lm[(level, "body_posterior_inferior")][0])
+        for name in ("facet_superior", "facet_inferior"):
+            if (level, f"{name}_left") not in lm:
+                continue
+            c = lm[(level, f"{name}_left")]
+            assert c[0] < rims - 3e-3, (level, name)  # behind the vertebral body
+            assert c[0] > lm[(level, "spinous_tip")][0], (level, name)  # in front of the spinous tip
+            assert 5e-3 < c[1] < 3e-2, (level, name)  # lateral of the mid-plane
+
+
+def test_facet_angles_match_provenance_and_trend(lm, prov):
+    """Angles of the lower superior facets (reported, see provenance facets.textbook_comparison). The meshes do
+    not give the textbook thoracic orientation (about 60 deg to the transverse plane, 20 deg to the coronal,
+    facing posterolaterally): here the thoracic superior facets face posteromedially. Asserted is only the
+    anatomical trend: the lumbar facets are steeper and closer to the sagittal plane than the upper thoracic
+    ones, and they face medially."""
+    rec = prov["facets"]["per_joint"]
+    angles = {}
+    for joint in FACET_JOINTS:
+        _, _, n = _facet_pair(lm, joint, "left")
+        angles[joint] = _angles(n)
+        print(f"{joint}: {angles[joint][0]:5.1f} deg to the transverse plane, {angles[joint][1]:6.1f} deg to the "
+              f"coronal plane ({rec[joint]['faces']})")
+        assert angles[joint][0] == pytest.approx(rec[joint]["inclination_from_transverse_deg"], abs=1e-2)
+        assert angles[joint][1] == pytest.approx(rec[joint]["transverse_from_coronal_deg"], abs=1e-2)
+    thoracic = [angles[j] for j in FACET_JOINTS[:8]]  # T1-T2 ... T8-T9
+    lumbar = [angles[j] for j in FACET_JOINTS[11:]]  # T12-L1 ... L4-L5
+    assert np.mean([a[0] for a in lumbar]) > np.mean([a[0] for a in thoracic]) + 10
+    assert np.mean([abs(a[1]) for a in lumbar]) > np.mean([abs(a[1]) for a in thoracic]) + 5
+    assert all(a[1] < -45 for a in lumbar)  # medial-facing, nearer sagittal than coronal
+
+
+def test_contact_patch_on_two_boxes():
+    """facet_contact_patches on a known geometry: two boxes per side, 1 mm apart (lower top face z = 0, upper
+    bottom face z = 1 mm): the lower normal is +z, the centres sit over the face centres, the gap is 1 mm +
+    the band's side strips."""
+    mod = _load_script()
+
+    def box(lo, hi):
+        x = np.array([[lo[0], lo[1], lo[2]], [hi[0], lo[1], lo[2]], [hi[0], hi[1], lo[2]], [lo[0], hi[1], lo[2]],
+                      [lo[0], lo[1], hi[2]], [hi[0], lo[1], hi[2]], [hi[0], hi[1], hi[2]], [lo[0], hi[1], hi[2]]])
+        t = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
+                      [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
+        return x, t
+
+    def pair(z0, z1):
+        (a, ta), (b, tb) = box([-0.05, 0.005, z0], [-0.03, 0.025, z1]), box([-0.05, -0.025, z0], [-0.03, -0.005, z1])
+        return np.vstack([a, b]), np.vstack([ta, tb + len(a)])
+
+    lower, upper = pair(-0.02, 0.0), pair(0.001, 0.02)
+    assert mod.dg.mesh_inertia(*lower)[0] > 0 and mod.dg.mesh_inertia(*upper)[0] > 0  # outward oriented
+    f = mod.facet_contact_patches(upper, lower, x_limit=0.0)
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        r = f[side]
+        assert np.allclose(r["normal"], [0.0, 0.0, 1.0], atol=1e-9), side
+        assert r["lower"]["min_signed_distance_m"] == pytest.approx(1e-3, abs=1e-9)
+        for centre in (r["superior"], r["inferior"]):
+            assert np.allclose(centre[:2], [-0.04, sign * 0.015], atol=5e-4), side
+        assert 1e-3 < r["inferior"][2] - r["superior"][2] < 1e-3 + 2 * mod.FACET_BAND
+
+
+@pytest.mark.skipif(not HAVE_SOURCES, reason=SKIP_REASON)
+def test_signed_distance_against_winding_number_and_dense_samples():
+    """The derivation's exact distance and ray-parity inside test against independent references on two
+    interpenetrating MyoTorso meshes (L3 samples vs the L4 mesh)."""
+    from scipy.spatial import cKDTree
+
+    mod = _load_script()
+    geoms = mod.load_myotorso(SHARED)["geoms"]
+    upper, lower = geoms[mod.MESH_OF["L3"]], geoms[mod.MESH_OF["L4"]]
+    p = mod.dg.sample_surface(upper["points"], upper["tris"], 1e-3)[0][::7]
+    sd = mod.signed_distance(p, lower["points"], lower["tris"])
+    inside = mod.winding_number(p, lower["points"], lower["tris"]) > 0.5
+    assert inside.sum() > 50 and np.array_equal(sd < 0, inside)
+    dense = mod.dg.sample_surface(lower["points"], lower["tris"], 1e-4)[0]
+    approx, _ = cKDTree(dense).query(p)
+    assert np.all(np.abs(sd) <= approx + 1e-12) and np.all(approx - np.abs(sd) < 1e-4)
+

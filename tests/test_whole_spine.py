@@ -10,7 +10,7 @@ from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, 
                                     WHOLE_SPINE_BODIES, WHOLE_SPINE_LEVELS, ModelParameterError,
                                     read_parameter_table)
 from spine_model.pulses import Pulse, triangular_pulse
-from spine_model.simulate import SolverSettings
+from spine_model.simulate import SolverSettings, relative_rotations
 from spine_model import whole_spine
 
 SHORT = SolverSettings(end_time=0.06, step_size=1e-4, output_period=1e-3)
@@ -48,9 +48,11 @@ def test_whole_spine_builds_and_assembles(model):
     built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body="S1"))
     assert set(built.connectors) == set(WHOLE_SPINE_LEVELS)
     assert len(built.body_index) == len(WHOLE_SPINE_BODIES) - 1
-    # ligaments at the cervical disc levels and T1-T2 ... L4-L5 (L5-S1: no sacrum posterior landmarks)
+    # ligaments at the cervical disc levels and T1-T2 ... L4-L5 (L5-S1: no sacrum posterior landmarks);
+    # facets also at T2-T3 ... L4-L5 (T1's inferior facets are 14 mm from T2's: no joint; no sacrum facets)
     cervical = {f"C{i}-C{i + 1}" for i in range(2, 7)} | {"C7-T1"}
     assert {lig.level for lig in built.ligaments} == cervical | set(THORACOLUMBAR_LEVELS[:-1])
+    assert {f.level for f in built.facets} == cervical | set(THORACOLUMBAR_LEVELS[1:-1])
     for level in THORACOLUMBAR_LEVELS[:-1]:
         kinds = {lig.kind for lig in built.ligaments if lig.level == level}
         assert {"ALL", "PLL", "LF", "ISL", "SSL"} <= kinds
@@ -89,8 +91,16 @@ def test_postural_torques_cervical_unchanged_and_sacrum_base(model):
 
 
 def test_whole_spine_gravity_equilibrium_stays_upright(model):
+    """The postural moments balance gravity in the reference posture; what remains are the axial /
+    shear deflections of the column and the small T1 tilt they cause, which the head-neck (balanced
+    by moments fixed at the reference) follows: within 1.5 deg per cervical level (C0-C1 about
+    1.2 deg since the thoracolumbar discs are fitted with facets and ligaments), 0.5 deg below T1."""
     _, result, built = whole_spine.whole_spine_equilibrium(model, 9.81)
-    assert whole_spine.upright_deviation_deg(built, result) < 1.0
+    assert whole_spine.upright_deviation_deg(built, result) < 1.5
+    lower_part = [b for b in built.cg if b not in BODIES[:-1]]  # T1 ... S1
+    rotations = {b: result["rotations"][b] for b in lower_part}
+    assert max(np.abs(np.degrees(relative_rotations(rotations, u, l)[-1])).max()
+               for u, l in zip(lower_part[:-1], lower_part[1:])) < 0.5
     head = (result["positions"]["C0"][-1] - model.body("C0")["cg"]) * 1e3
     # mm: axial / shear deflections of 24 levels only (about 0.2 mm per loaded lumbar level)
     assert abs(head[0]) < 2.0 and -10.0 < head[2] < 0.0
@@ -127,16 +137,19 @@ def test_linear_bushing_rotates_by_moment_over_stiffness(model):
     assert rotations[-1] == pytest.approx(np.degrees(10.0 / k), rel=1e-6)
 
 
-def test_thoracolumbar_ligaments_stiffen_flexion_beyond_their_slack(model):
+def test_thoracolumbar_ligaments_and_facets_stiffen_the_segment(model):
     """L4-L5: the posterior ligaments engage after the calibrated slack, so the flexion curve stiffens
-    (secant stiffness grows with the moment) and flexion is stiffer than the disc alone; without
-    ligaments the response is the linear disc."""
+    (secant stiffness grows with the moment) and the segment is far stiffer than its disc alone; the
+    facets close in extension (compression-only contact); without ligaments and facets
+    (BuildOptions.ligaments False) the response is the linear disc."""
     moments, rotations = segment_rotations(model, "L4-L5", "flexion_extension", 10.0, load_steps=10)
     secant = moments[1:] / np.radians(rotations[1:])
     assert secant[-1] > 1.2 * secant[0]
     k_disc = model.value("disc.L4-L5.k_flexion")
-    assert secant[0] == pytest.approx(k_disc, rel=0.05)  # within the slack: the disc only
-    assert np.radians(rotations[-1]) < 10.0 / k_disc
+    assert np.radians(rotations[-1]) < 0.5 * 10.0 / k_disc
+    built = build(model, BuildOptions(bodies=["L4", "L5"], fixed_body="L5", rib_cage=False))
+    assert {f.level for f in built.facets} == {"L4-L5"} and {f.side for f in built.facets} == {"left", "right"}
+    assert not any(lig.kind.startswith("JC") for lig in built.ligaments)  # no thoracolumbar capsules
     # thoracic ligaments (no slack) take part from the start: the disc is softer than the segment law
     assert model.value("disc.T5-T6.k_flexion") < model.value("segment.T5-T6.k_flexion")
 
@@ -253,8 +266,10 @@ def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
 
 def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(model):
     """'passive': the 126 thoracolumbar muscles (MyoTorso erector spinae and multifidus) take part in
-    the rest equilibrium (no motion before the pulse), pull at rest (every muscle tension > 0, at the
-    minimum activation) and extend the trunk against the muscle-free rest posture."""
+    the rest equilibrium (no motion before the pulse) and pull at rest (every muscle tension > 0, at
+    the minimum activation); with their resting moments balanced by the postural moments the seated
+    posture stays within 1 deg per thoracolumbar level and 6 deg per cervical level of the reference
+    (what remains: the muscles' compression of the column, which the moment pairs do not cancel)."""
     delayed = Pulse(np.array([0.03, 0.08, 0.13]), np.array([0.0, 2.5 * 9.81, 0.0]), "delayed")
     series, _, info = whole_spine.run_rear_impact(model, delayed, SHORT, muscles="passive")
     motion = series.filter(regex="^rotation_|^head_rotation|^head_[xz]_mm|^t1_")
@@ -263,8 +278,14 @@ def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(
     assert change[series["time_ms"] > 30.0].to_numpy().max() > 1e-3
     tensions = series.filter(regex="^muscle_force_")
     assert tensions.shape[1] == 126 and (tensions.iloc[0] > 0).all()
-    # the extensors pull the thoracic spine back at rest: T1 lies behind its muscle-free rest position
     rest = info["equilibrium"]
-    assert rest.positions["T1"][0] < model.body("T1")["cg"][0] - 1e-3
+    rotations = dict(rest.rotations)
+    rotations = {b: rotations[b][None] for b in WHOLE_SPINE_BODIES}
+    deviation = {f"{u}-{l}": np.degrees(np.abs(relative_rotations(rotations, u, l)[-1])).max()
+                 for u, l in zip(WHOLE_SPINE_BODIES[:-1], WHOLE_SPINE_BODIES[1:])}
+    assert max(v for k, v in deviation.items() if k in THORACOLUMBAR_LEVELS) < 1.0
+    assert max(deviation.values()) < 6.0
+    # the run starts from that equilibrium (sagittal: the flexion angle is the largest component)
+    assert abs(series["rotation_T5-T6_deg"].iloc[0]) == pytest.approx(deviation["T5-T6"], abs=1e-6)
     with pytest.raises(ValueError, match="muscles"):
         whole_spine.run_rear_impact(model, delayed, SHORT, muscles="active")

@@ -391,8 +391,841 @@ landmark_methods:
     (no sacral canal at y = 0) to an anterior tip 2-3 cm in front of L5, so the midpoint lies anterior
     of L5; endplate_superior_below_L5 = foot of the perpendicular from L5''s endplate_inferior_centre
     on that line (for an L5-S1 disc)'
-  not_derived: facets (the cervical criterion |n_z| >= 0.5 does not fit the near-vertical thoracic (coronal)
-    and lumbar (sagittal) facets), sacrum inferior / posterior landmarks
+  facets: contact patches of neighbouring registered meshes, T1-T2 ... L4-L5 (see facets below)
+  not_derived: 'L5 facet_inferior_* and sacrum facet_superior_* (L5-S1: sacrum.stl has no superior articular
+    processes, see facets.L5-S1); T1 facet_inferior_* are landmarks.csv''s (derive_geometry.py); sacrum
+    inferior / posterior landmarks'
+facets:
+  method: 'for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derive_geometry.sample_surface,
+    1 mm) in the region x < x_limit, |y| >= 3 mm (x_limit = the more posterior of the upper''s body_posterior_inferior
+    and the lower''s body_posterior_superior x minus 3 mm); the signed distance of each sample to the
+    OTHER mesh is computed exactly (closest point on the triangles; negative inside, ray-parity majority
+    of three directions). Per side (sign of y) a mesh''s contact patch = its samples with signed distance
+    <= max(0, d_min) + 1.5 mm, d_min = the side''s smallest signed distance (the meshes interpenetrate
+    at most levels, d_min < 0; where they do not, the band starts at the closest approach). facet_inferior_<side>
+    (upper) and facet_superior_<side> (lower) = area-weighted patch centroids; facet_superior_normal_<side>
+    = normal of the area-weighted least-squares plane of the lower patch, signed as the lower mesh''s
+    mean outward normal over the patch (out of the lower''s superior articular surface, towards the upper
+    vertebra: the cervical convention of landmarks.csv and builder.facet_definitions, whose contact axis
+    z is this normal). Then symmetrised (derive_geometry.symmetrise: points mirrored, normals mirrored
+    as directions)'
+  thresholds:
+    band_m: 0.0015
+    min_abs_y_m: 0.003
+    posterior_margin_m: 0.003
+    search_radius_m: 0.008
+    sampling_m: 0.001
+    orientation_probe_step_m: 0.002
+  threshold_choice:
+    band: '1.5 mm, the band of derive_geometry.facets_by_contact (C1-C2). The data offer no natural value:
+      the patch area grows about linearly with the band from 0.5 to 4 mm at every level (the coarse meshes
+      meet at shallow angles; found in a sweep, not recomputed here); band_sensitivity gives the change
+      of normals and centres for 1.0 and 2.0 mm'
+    min_abs_y: '3 mm only splits left / right: the smallest |y| of any patch sample is 5.9 mm (no mid-line
+      contact of laminae or spinous processes within the band)'
+    posterior_margin: '3 mm: without it the end-plate (disc) contacts of T1-T2, T6-T7, T9-T10, T10-T11
+      enter the band, reaching at most 1.1 mm behind the rim (T7 at T6-T7; found with the x bound removed,
+      not recomputed here); the facet patches end at least 3.2 mm behind x_limit, i.e. 6.2 mm behind the
+      rim'
+    search_radius: '8 mm: samples farther from the other mesh are not evaluated (taken as outside; the
+      derivation raises if an evaluated sample is more than 6 mm inside; deepest 4.1 mm)'
+  angle_definitions: 'from the left normal n (right = mirror image): inclination_from_transverse = arccos|n_z|
+    (angle of the facet plane to the transverse plane; White & Panjabi''s first rotation, about the mediolateral
+    axis); transverse_from_coronal = atan(|n_y| / |n_x|) (angle of the plane''s horizontal trace to the
+    coronal plane, White & Panjabi''s second rotation), + when the superior facet faces laterally, - medially;
+    sagittal_trace_from_horizontal = atan(|n_x| / |n_z|) (trace in the sagittal plane); faces = signs
+    of n_x, n_y (lateral / medial), n_z'
+  textbook_comparison:
+    textbook: 'commonly cited values (White & Panjabi, Clinical Biomechanics of the Spine; given in the
+      task, no source in shared/): thoracic about 60 deg to the transverse and 20 deg to the coronal plane,
+      superior facets facing posteriorly, slightly superiorly and laterally; lumbar about 90 deg to the
+      transverse and 45 deg to the coronal plane, superior facets facing medially and posteriorly'
+    this_model:
+      T1-T2 ... T8-T9:
+        inclination_from_transverse_deg:
+        - 37.2
+        - 58.5
+        transverse_from_coronal_deg:
+        - -54.5
+        - -42.1
+        faces:
+        - posterior-medial-superior
+      T9-T10 ... T11-T12:
+        inclination_from_transverse_deg:
+        - 68.4
+        - 82.9
+        transverse_from_coronal_deg:
+        - -67.7
+        - -65.4
+        faces:
+        - posterior-medial-superior
+      T12-L1 ... L4-L5:
+        inclination_from_transverse_deg:
+        - 62.6
+        - 75.8
+        transverse_from_coronal_deg:
+        - -69.5
+        - -57.8
+        faces:
+        - posterior-medial-superior
+    reading: 'every superior facet here faces posteriorly, MEDIALLY and superiorly. T1-T2 ... T8-T9: less
+      steep than 60 deg and turned 42-54 deg from the coronal plane with the opposite (medial) sense (in
+      the 212-vertex meshes the upper''s inferior processes sit posteromedial of the lower''s superior
+      ones, not behind them); T9-T10 ... T11-T12 are already lumbar-like (an early thoracolumbar transition).
+      T12-L1 ... L4-L5: medial-facing as in anatomy, less steep than vertical and more sagittal than 45
+      deg'
+  T1-T2: 'T1''s facet_inferior_* are landmarks.csv''s (derive_geometry.py: exposed down-facing surface
+    in the articular-pillar box) and are not rewritten here; they lie 14.0 mm from T2''s superior facets
+    (the cervical C2-C3 ... C7-T1 pairs of geometry_provenance.yaml are 8-13 mm apart). T1''s contact
+    patch with T2 (per_joint.T1-T2.t1_facet_inferior) lies 14.0 mm from landmarks.csv''s T1 facet_inferior_left
+    and 0.4 mm from T2''s facet_superior_left'
+  L5-S1:
+    result: 'not derived: sacrum.stl (192 vertices) has no superior articular processes; its top is one
+      transverse ridge and L5''s inferior articular processes do not come within 5.4 mm of it; the contact-patch
+      rule would put the ''facet'' on the block''s top (rejected_patch_left)'
+    min_signed_distance_L5_to_sacrum_m:
+      left: 0.0053564
+      right: 0.0056443
+    sacrum_top_z_m: -0.48849
+    L5_lowest_z_m: -0.48795
+    sacrum_top_vertices:
+      count: 4
+      x_range_m:
+      - -0.021152
+      - -0.0129
+      y_range_m:
+      - -0.048098
+      - 0.047851
+    rejected_patch_left:
+      superior_m:
+      - -0.020032
+      - 0.01612
+      - -0.48911
+      inferior_m:
+      - -0.022764
+      - 0.013869
+      - -0.48332
+      normal:
+      - -0.47198
+      - -0.37289
+      - 0.79887
+      angles:
+        inclination_from_transverse_deg: 36.978
+        transverse_from_coronal_deg: -38.311
+        sagittal_trace_from_horizontal_deg: 30.575
+        faces: posterior-medial-superior
+  symmetrisation_change:
+    points_m: 0.001865
+    normals_deg: 4.2
+    note: the T1-T5 meshes are not mirror images (e.g. T4-T5 d_min left / right 1.95 / -0.07 mm); from
+      T5-T6 down both sides agree
+  orientation_checks: 'sides.<side>.lower_departure_rate_along_normal and upper_approach_rate_along_normal:
+    mean over the lower patch samples of the change of the signed distance to the lower (resp. minus that
+    to the upper) mesh per unit step along the symmetrised normal (+-2 mm); both > 0: n leaves the lower
+    vertebra and approaches the upper one. normal_dot_gap_m = n . (upper facet centre - lower facet centre),
+    slightly negative where the meshes interpenetrate deeply (the upper patch then lies inside the lower)'
+  per_joint:
+    T1-T2:
+      gap_m: 0.01403
+      normal_dot_gap_m: 0.0002533
+      inclination_from_transverse_deg: 44.18
+      transverse_from_coronal_deg: -54.46
+      sagittal_trace_from_horizontal_deg: 29.46
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 606
+          n_samples_lower: 835
+          area_upper_m2: 0.0001208
+          area_lower_m2: 0.0001151
+          min_signed_distance_upper_to_lower_m: -0.001703
+          min_signed_distance_lower_to_upper_m: -0.001333
+          raw_gap_m: 0.0002717
+          plane_flatness_lower: 0.08059
+          lsq_vs_mean_outward_normal_deg: 2.141
+          lower_vs_upper_plane_deg: 1.523
+          symmetrised_vs_raw_normal_deg: 1.018
+          upper_approach_rate_along_normal: 0.5833
+          lower_departure_rate_along_normal: 0.7395
+        right:
+          n_samples_upper: 442
+          n_samples_lower: 672
+          area_upper_m2: 9.638e-05
+          area_lower_m2: 9.423e-05
+          min_signed_distance_upper_to_lower_m: -0.001029
+          min_signed_distance_lower_to_upper_m: -0.001048
+          raw_gap_m: 0.0004875
+          plane_flatness_lower: 0.08563
+          lsq_vs_mean_outward_normal_deg: 3.816
+          lower_vs_upper_plane_deg: 2.308
+          symmetrised_vs_raw_normal_deg: 1.018
+          upper_approach_rate_along_normal: 0.6594
+          lower_departure_rate_along_normal: 0.7647
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 0.811
+          centre_shift_m: 0.000291
+        band_2mm:
+          normal_change_deg: 0.607
+          centre_shift_m: 0.00028
+      t1_facet_inferior:
+        used: landmarks.csv T1 facet_inferior_left/right (derive_geometry.py, exposed down-facing surface
+          |n_z| >= 0.5 in the articular-pillar box)
+        landmarks_csv_left_m:
+        - -0.021165
+        - 0.017041
+        - -0.0037244
+        contact_patch_left_m:
+        - -0.030298
+        - 0.01177
+        - -0.012941
+        contact_patch_minus_landmarks_csv_m: 0.014006
+        gap_with_contact_patch_m: 0.0003708
+    T2-T3:
+      gap_m: 0.0008476
+      normal_dot_gap_m: 0.0007
+      inclination_from_transverse_deg: 37.18
+      transverse_from_coronal_deg: -50.76
+      sagittal_trace_from_horizontal_deg: 25.63
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 250
+          n_samples_lower: 335
+          area_upper_m2: 5.573e-05
+          area_lower_m2: 5.83e-05
+          min_signed_distance_upper_to_lower_m: -0.001038
+          min_signed_distance_lower_to_upper_m: -0.0009876
+          raw_gap_m: 0.0008256
+          plane_flatness_lower: 0.08732
+          lsq_vs_mean_outward_normal_deg: 4.719
+          lower_vs_upper_plane_deg: 2.035
+          symmetrised_vs_raw_normal_deg: 0.2389
+          upper_approach_rate_along_normal: 0.693
+          lower_departure_rate_along_normal: 0.8729
+        right:
+          n_samples_upper: 248
+          n_samples_lower: 328
+          area_upper_m2: 5.54e-05
+          area_lower_m2: 5.719e-05
+          min_signed_distance_upper_to_lower_m: -0.001012
+          min_signed_distance_lower_to_upper_m: -0.0009802
+          raw_gap_m: 0.0008697
+          plane_flatness_lower: 0.09008
+          lsq_vs_mean_outward_normal_deg: 4.463
+          lower_vs_upper_plane_deg: 1.523
+          symmetrised_vs_raw_normal_deg: 0.2389
+          upper_approach_rate_along_normal: 0.6951
+          lower_departure_rate_along_normal: 0.875
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 2.78
+          centre_shift_m: 0.000352
+        band_2mm:
+          normal_change_deg: 1.77
+          centre_shift_m: 0.000268
+    T3-T4:
+      gap_m: 0.001282
+      normal_dot_gap_m: 0.001159
+      inclination_from_transverse_deg: 38.0
+      transverse_from_coronal_deg: -42.13
+      sagittal_trace_from_horizontal_deg: 30.09
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 159
+          n_samples_lower: 218
+          area_upper_m2: 3.532e-05
+          area_lower_m2: 4.04e-05
+          min_signed_distance_upper_to_lower_m: -0.0001381
+          min_signed_distance_lower_to_upper_m: -9.822e-05
+          raw_gap_m: 0.001113
+          plane_flatness_lower: 0.09533
+          lsq_vs_mean_outward_normal_deg: 5.016
+          lower_vs_upper_plane_deg: 6.79
+          symmetrised_vs_raw_normal_deg: 3.927
+          upper_approach_rate_along_normal: 0.7472
+          lower_departure_rate_along_normal: 0.899
+        right:
+          n_samples_upper: 79
+          n_samples_lower: 108
+          area_upper_m2: 1.727e-05
+          area_lower_m2: 2.103e-05
+          min_signed_distance_upper_to_lower_m: 0.0002466
+          min_signed_distance_lower_to_upper_m: 0.000259
+          raw_gap_m: 0.001462
+          plane_flatness_lower: 0.1015
+          lsq_vs_mean_outward_normal_deg: 1.899
+          lower_vs_upper_plane_deg: 5.742
+          symmetrised_vs_raw_normal_deg: 3.927
+          upper_approach_rate_along_normal: 0.7938
+          lower_departure_rate_along_normal: 0.8665
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 12.6
+          centre_shift_m: 0.00066
+        band_2mm:
+          normal_change_deg: 5.28
+          centre_shift_m: 0.00111
+    T4-T5:
+      gap_m: 0.002061
+      normal_dot_gap_m: 0.002057
+      inclination_from_transverse_deg: 49.13
+      transverse_from_coronal_deg: -51.67
+      sagittal_trace_from_horizontal_deg: 35.63
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 241
+          n_samples_lower: 392
+          area_upper_m2: 5.524e-05
+          area_lower_m2: 6.544e-05
+          min_signed_distance_upper_to_lower_m: 0.001946
+          min_signed_distance_lower_to_upper_m: 0.001914
+          raw_gap_m: 0.003119
+          plane_flatness_lower: 0.09358
+          lsq_vs_mean_outward_normal_deg: 3.13
+          lower_vs_upper_plane_deg: 2.579
+          symmetrised_vs_raw_normal_deg: 4.2
+          upper_approach_rate_along_normal: 0.8675
+          lower_departure_rate_along_normal: 0.8095
+        right:
+          n_samples_upper: 142
+          n_samples_lower: 220
+          area_upper_m2: 3.367e-05
+          area_lower_m2: 3.77e-05
+          min_signed_distance_upper_to_lower_m: -6.679e-05
+          min_signed_distance_lower_to_upper_m: -0.0001122
+          raw_gap_m: 0.001005
+          plane_flatness_lower: 0.01414
+          lsq_vs_mean_outward_normal_deg: 2.558
+          lower_vs_upper_plane_deg: 11.6
+          symmetrised_vs_raw_normal_deg: 4.2
+          upper_approach_rate_along_normal: 0.776
+          lower_departure_rate_along_normal: 0.9083
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 2.57
+          centre_shift_m: 0.000553
+        band_2mm:
+          normal_change_deg: 1.48
+          centre_shift_m: 0.000445
+    T5-T6:
+      gap_m: 0.0001866
+      normal_dot_gap_m: -1.069e-05
+      inclination_from_transverse_deg: 41.96
+      transverse_from_coronal_deg: -52.81
+      sagittal_trace_from_horizontal_deg: 28.52
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 533
+          n_samples_lower: 627
+          area_upper_m2: 0.0001194
+          area_lower_m2: 0.0001081
+          min_signed_distance_upper_to_lower_m: -0.002408
+          min_signed_distance_lower_to_upper_m: -0.002024
+          raw_gap_m: 0.0001866
+          plane_flatness_lower: 0.06247
+          lsq_vs_mean_outward_normal_deg: 3.108
+          lower_vs_upper_plane_deg: 2.886
+          symmetrised_vs_raw_normal_deg: 3.699e-05
+          upper_approach_rate_along_normal: 0.5908
+          lower_departure_rate_along_normal: 0.8268
+        right:
+          n_samples_upper: 533
+          n_samples_lower: 627
+          area_upper_m2: 0.0001194
+          area_lower_m2: 0.0001081
+          min_signed_distance_upper_to_lower_m: -0.002408
+          min_signed_distance_lower_to_upper_m: -0.002024
+          raw_gap_m: 0.0001866
+          plane_flatness_lower: 0.06247
+          lsq_vs_mean_outward_normal_deg: 3.108
+          lower_vs_upper_plane_deg: 2.886
+          symmetrised_vs_raw_normal_deg: 3.7e-05
+          upper_approach_rate_along_normal: 0.5923
+          lower_departure_rate_along_normal: 0.8256
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 1.26
+          centre_shift_m: 0.000237
+        band_2mm:
+          normal_change_deg: 0.91
+          centre_shift_m: 0.000286
+    T6-T7:
+      gap_m: 0.0007345
+      normal_dot_gap_m: 0.0007297
+      inclination_from_transverse_deg: 58.49
+      transverse_from_coronal_deg: -49.38
+      sagittal_trace_from_horizontal_deg: 46.72
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 406
+          n_samples_lower: 607
+          area_upper_m2: 8.828e-05
+          area_lower_m2: 8.97e-05
+          min_signed_distance_upper_to_lower_m: -0.0006595
+          min_signed_distance_lower_to_upper_m: -0.0006864
+          raw_gap_m: 0.0007345
+          plane_flatness_lower: 0.1127
+          lsq_vs_mean_outward_normal_deg: 4.12
+          lower_vs_upper_plane_deg: 1.764
+          symmetrised_vs_raw_normal_deg: 4.003e-05
+          upper_approach_rate_along_normal: 0.7755
+          lower_departure_rate_along_normal: 0.8034
+        right:
+          n_samples_upper: 406
+          n_samples_lower: 607
+          area_upper_m2: 8.827e-05
+          area_lower_m2: 8.97e-05
+          min_signed_distance_upper_to_lower_m: -0.0006595
+          min_signed_distance_lower_to_upper_m: -0.0006864
+          raw_gap_m: 0.0007345
+          plane_flatness_lower: 0.1127
+          lsq_vs_mean_outward_normal_deg: 4.12
+          lower_vs_upper_plane_deg: 1.763
+          symmetrised_vs_raw_normal_deg: 4.004e-05
+          upper_approach_rate_along_normal: 0.7742
+          lower_departure_rate_along_normal: 0.8037
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 3.19
+          centre_shift_m: 0.000278
+        band_2mm:
+          normal_change_deg: 1.59
+          centre_shift_m: 0.00032
+    T7-T8:
+      gap_m: 0.00371
+      normal_dot_gap_m: 0.003618
+      inclination_from_transverse_deg: 42.66
+      transverse_from_coronal_deg: -43.34
+      sagittal_trace_from_horizontal_deg: 33.83
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 140
+          n_samples_lower: 312
+          area_upper_m2: 3.17e-05
+          area_lower_m2: 5.554e-05
+          min_signed_distance_upper_to_lower_m: 0.002498
+          min_signed_distance_lower_to_upper_m: 0.002491
+          raw_gap_m: 0.00371
+          plane_flatness_lower: 0.0577
+          lsq_vs_mean_outward_normal_deg: 1.95
+          lower_vs_upper_plane_deg: 8.045
+          symmetrised_vs_raw_normal_deg: 3.788e-05
+          upper_approach_rate_along_normal: 0.8787
+          lower_departure_rate_along_normal: 0.8944
+        right:
+          n_samples_upper: 140
+          n_samples_lower: 312
+          area_upper_m2: 3.17e-05
+          area_lower_m2: 5.554e-05
+          min_signed_distance_upper_to_lower_m: 0.002498
+          min_signed_distance_lower_to_upper_m: 0.002491
+          raw_gap_m: 0.00371
+          plane_flatness_lower: 0.0577
+          lsq_vs_mean_outward_normal_deg: 1.95
+          lower_vs_upper_plane_deg: 8.045
+          symmetrised_vs_raw_normal_deg: 3.789e-05
+          upper_approach_rate_along_normal: 0.8787
+          lower_departure_rate_along_normal: 0.8944
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 2.72
+          centre_shift_m: 0.000581
+        band_2mm:
+          normal_change_deg: 1.67
+          centre_shift_m: 0.000554
+    T8-T9:
+      gap_m: 0.0003411
+      normal_dot_gap_m: 0.0002768
+      inclination_from_transverse_deg: 47.71
+      transverse_from_coronal_deg: -52.74
+      sagittal_trace_from_horizontal_deg: 33.64
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 424
+          n_samples_lower: 542
+          area_upper_m2: 0.0001039
+          area_lower_m2: 9.325e-05
+          min_signed_distance_upper_to_lower_m: -0.001549
+          min_signed_distance_lower_to_upper_m: -0.001409
+          raw_gap_m: 0.0003411
+          plane_flatness_lower: 0.09539
+          lsq_vs_mean_outward_normal_deg: 3.164
+          lower_vs_upper_plane_deg: 1.678
+          symmetrised_vs_raw_normal_deg: 3.829e-05
+          upper_approach_rate_along_normal: 0.5709
+          lower_departure_rate_along_normal: 0.8089
+        right:
+          n_samples_upper: 424
+          n_samples_lower: 542
+          area_upper_m2: 0.0001039
+          area_lower_m2: 9.325e-05
+          min_signed_distance_upper_to_lower_m: -0.001549
+          min_signed_distance_lower_to_upper_m: -0.001409
+          raw_gap_m: 0.0003411
+          plane_flatness_lower: 0.09539
+          lsq_vs_mean_outward_normal_deg: 3.164
+          lower_vs_upper_plane_deg: 1.678
+          symmetrised_vs_raw_normal_deg: 3.83e-05
+          upper_approach_rate_along_normal: 0.5709
+          lower_departure_rate_along_normal: 0.8089
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 0.807
+          centre_shift_m: 0.000272
+        band_2mm:
+          normal_change_deg: 0.596
+          centre_shift_m: 0.00024
+    T9-T10:
+      gap_m: 0.0007249
+      normal_dot_gap_m: 0.0006652
+      inclination_from_transverse_deg: 68.39
+      transverse_from_coronal_deg: -65.38
+      sagittal_trace_from_horizontal_deg: 46.44
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 434
+          n_samples_lower: 496
+          area_upper_m2: 9.288e-05
+          area_lower_m2: 9.313e-05
+          min_signed_distance_upper_to_lower_m: -0.0008127
+          min_signed_distance_lower_to_upper_m: -0.0005047
+          raw_gap_m: 0.0007249
+          plane_flatness_lower: 0.1234
+          lsq_vs_mean_outward_normal_deg: 12.29
+          lower_vs_upper_plane_deg: 13.67
+          symmetrised_vs_raw_normal_deg: 0.0003285
+          upper_approach_rate_along_normal: 0.594
+          lower_departure_rate_along_normal: 0.7554
+        right:
+          n_samples_upper: 434
+          n_samples_lower: 496
+          area_upper_m2: 9.288e-05
+          area_lower_m2: 9.313e-05
+          min_signed_distance_upper_to_lower_m: -0.0008127
+          min_signed_distance_lower_to_upper_m: -0.0005047
+          raw_gap_m: 0.0007249
+          plane_flatness_lower: 0.1234
+          lsq_vs_mean_outward_normal_deg: 12.29
+          lower_vs_upper_plane_deg: 13.67
+          symmetrised_vs_raw_normal_deg: 0.0003285
+          upper_approach_rate_along_normal: 0.594
+          lower_departure_rate_along_normal: 0.7554
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 12.1
+          centre_shift_m: 0.00148
+        band_2mm:
+          normal_change_deg: 3.57
+          centre_shift_m: 0.00046
+    T10-T11:
+      gap_m: 0.00111
+      normal_dot_gap_m: 0.0007269
+      inclination_from_transverse_deg: 82.94
+      transverse_from_coronal_deg: -66.47
+      sagittal_trace_from_horizontal_deg: 72.76
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 438
+          n_samples_lower: 602
+          area_upper_m2: 8.43e-05
+          area_lower_m2: 9.873e-05
+          min_signed_distance_upper_to_lower_m: -0.0001745
+          min_signed_distance_lower_to_upper_m: -0.0001966
+          raw_gap_m: 0.00111
+          plane_flatness_lower: 0.04335
+          lsq_vs_mean_outward_normal_deg: 7.812
+          lower_vs_upper_plane_deg: 0.3089
+          symmetrised_vs_raw_normal_deg: 0.0001643
+          upper_approach_rate_along_normal: 0.6409
+          lower_departure_rate_along_normal: 0.5514
+        right:
+          n_samples_upper: 438
+          n_samples_lower: 602
+          area_upper_m2: 8.43e-05
+          area_lower_m2: 9.873e-05
+          min_signed_distance_upper_to_lower_m: -0.0001745
+          min_signed_distance_lower_to_upper_m: -0.0001966
+          raw_gap_m: 0.00111
+          plane_flatness_lower: 0.04336
+          lsq_vs_mean_outward_normal_deg: 7.812
+          lower_vs_upper_plane_deg: 0.309
+          symmetrised_vs_raw_normal_deg: 0.0001643
+          upper_approach_rate_along_normal: 0.6354
+          lower_departure_rate_along_normal: 0.5481
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 1.35
+          centre_shift_m: 0.00036
+        band_2mm:
+          normal_change_deg: 1.28
+          centre_shift_m: 0.000322
+    T11-T12:
+      gap_m: 0.002342
+      normal_dot_gap_m: 0.002022
+      inclination_from_transverse_deg: 82.49
+      transverse_from_coronal_deg: -67.73
+      sagittal_trace_from_horizontal_deg: 70.82
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 192
+          n_samples_lower: 259
+          area_upper_m2: 3.856e-05
+          area_lower_m2: 4.5e-05
+          min_signed_distance_upper_to_lower_m: 0.001073
+          min_signed_distance_lower_to_upper_m: 0.001109
+          raw_gap_m: 0.002342
+          plane_flatness_lower: 0.03073
+          lsq_vs_mean_outward_normal_deg: 6.726
+          lower_vs_upper_plane_deg: 1.155
+          symmetrised_vs_raw_normal_deg: 0.0003184
+          upper_approach_rate_along_normal: 0.8168
+          lower_departure_rate_along_normal: 0.5758
+        right:
+          n_samples_upper: 192
+          n_samples_lower: 259
+          area_upper_m2: 3.856e-05
+          area_lower_m2: 4.5e-05
+          min_signed_distance_upper_to_lower_m: 0.001073
+          min_signed_distance_lower_to_upper_m: 0.001109
+          raw_gap_m: 0.002342
+          plane_flatness_lower: 0.03073
+          lsq_vs_mean_outward_normal_deg: 6.726
+          lower_vs_upper_plane_deg: 1.155
+          symmetrised_vs_raw_normal_deg: 0.0003184
+          upper_approach_rate_along_normal: 0.8168
+          lower_departure_rate_along_normal: 0.5758
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 2.76
+          centre_shift_m: 0.000394
+        band_2mm:
+          normal_change_deg: 1.25
+          centre_shift_m: 0.000529
+    T12-L1:
+      gap_m: 0.0006552
+      normal_dot_gap_m: 0.0005502
+      inclination_from_transverse_deg: 69.25
+      transverse_from_coronal_deg: -58.09
+      sagittal_trace_from_horizontal_deg: 54.36
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 454
+          n_samples_lower: 480
+          area_upper_m2: 8.464e-05
+          area_lower_m2: 8.501e-05
+          min_signed_distance_upper_to_lower_m: -0.001038
+          min_signed_distance_lower_to_upper_m: -0.0005187
+          raw_gap_m: 0.0006552
+          plane_flatness_lower: 0.1456
+          lsq_vs_mean_outward_normal_deg: 9.686
+          lower_vs_upper_plane_deg: 24.07
+          symmetrised_vs_raw_normal_deg: 4.039e-05
+          upper_approach_rate_along_normal: 0.5752
+          lower_departure_rate_along_normal: 0.867
+        right:
+          n_samples_upper: 454
+          n_samples_lower: 480
+          area_upper_m2: 8.464e-05
+          area_lower_m2: 8.501e-05
+          min_signed_distance_upper_to_lower_m: -0.001038
+          min_signed_distance_lower_to_upper_m: -0.0005187
+          raw_gap_m: 0.0006552
+          plane_flatness_lower: 0.1456
+          lsq_vs_mean_outward_normal_deg: 9.686
+          lower_vs_upper_plane_deg: 24.07
+          symmetrised_vs_raw_normal_deg: 4.039e-05
+          upper_approach_rate_along_normal: 0.5752
+          lower_departure_rate_along_normal: 0.867
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 6.69
+          centre_shift_m: 0.000798
+        band_2mm:
+          normal_change_deg: 2.23
+          centre_shift_m: 0.000677
+    L1-L2:
+      gap_m: 0.0004874
+      normal_dot_gap_m: 0.0004702
+      inclination_from_transverse_deg: 70.9
+      transverse_from_coronal_deg: -69.49
+      sagittal_trace_from_horizontal_deg: 45.34
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 389
+          n_samples_lower: 442
+          area_upper_m2: 8.64e-05
+          area_lower_m2: 8.227e-05
+          min_signed_distance_upper_to_lower_m: -0.0008705
+          min_signed_distance_lower_to_upper_m: -0.0007219
+          raw_gap_m: 0.0004874
+          plane_flatness_lower: 0.02611
+          lsq_vs_mean_outward_normal_deg: 5.654
+          lower_vs_upper_plane_deg: 10.34
+          symmetrised_vs_raw_normal_deg: 4.022e-05
+          upper_approach_rate_along_normal: 0.6133
+          lower_departure_rate_along_normal: 0.8916
+        right:
+          n_samples_upper: 389
+          n_samples_lower: 442
+          area_upper_m2: 8.64e-05
+          area_lower_m2: 8.227e-05
+          min_signed_distance_upper_to_lower_m: -0.0008705
+          min_signed_distance_lower_to_upper_m: -0.0007219
+          raw_gap_m: 0.0004874
+          plane_flatness_lower: 0.02611
+          lsq_vs_mean_outward_normal_deg: 5.654
+          lower_vs_upper_plane_deg: 10.34
+          symmetrised_vs_raw_normal_deg: 4.022e-05
+          upper_approach_rate_along_normal: 0.6133
+          lower_departure_rate_along_normal: 0.8916
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 0.867
+          centre_shift_m: 0.000358
+        band_2mm:
+          normal_change_deg: 2.99
+          centre_shift_m: 0.000727
+    L2-L3:
+      gap_m: 0.0006331
+      normal_dot_gap_m: 0.0004753
+      inclination_from_transverse_deg: 75.78
+      transverse_from_coronal_deg: -67.66
+      sagittal_trace_from_horizontal_deg: 56.31
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 431
+          n_samples_lower: 527
+          area_upper_m2: 9.37e-05
+          area_lower_m2: 9.64e-05
+          min_signed_distance_upper_to_lower_m: -0.0007402
+          min_signed_distance_lower_to_upper_m: -0.000624
+          raw_gap_m: 0.0006331
+          plane_flatness_lower: 0.0275
+          lsq_vs_mean_outward_normal_deg: 8.54
+          lower_vs_upper_plane_deg: 8.252
+          symmetrised_vs_raw_normal_deg: 4.04e-05
+          upper_approach_rate_along_normal: 0.6081
+          lower_departure_rate_along_normal: 0.8758
+        right:
+          n_samples_upper: 431
+          n_samples_lower: 527
+          area_upper_m2: 9.37e-05
+          area_lower_m2: 9.64e-05
+          min_signed_distance_upper_to_lower_m: -0.0007402
+          min_signed_distance_lower_to_upper_m: -0.000624
+          raw_gap_m: 0.0006331
+          plane_flatness_lower: 0.0275
+          lsq_vs_mean_outward_normal_deg: 8.54
+          lower_vs_upper_plane_deg: 8.252
+          symmetrised_vs_raw_normal_deg: 4.041e-05
+          upper_approach_rate_along_normal: 0.6081
+          lower_departure_rate_along_normal: 0.8758
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 3.79
+          centre_shift_m: 0.000822
+        band_2mm:
+          normal_change_deg: 2.45
+          centre_shift_m: 0.000853
+    L3-L4:
+      gap_m: 0.0008981
+      normal_dot_gap_m: -0.0007032
+      inclination_from_transverse_deg: 66.97
+      transverse_from_coronal_deg: -57.83
+      sagittal_trace_from_horizontal_deg: 51.4
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 1251
+          n_samples_lower: 1091
+          area_upper_m2: 0.0002646
+          area_lower_m2: 0.0002052
+          min_signed_distance_upper_to_lower_m: -0.004103
+          min_signed_distance_lower_to_upper_m: -0.002449
+          raw_gap_m: 0.0008981
+          plane_flatness_lower: 0.07698
+          lsq_vs_mean_outward_normal_deg: 3.992
+          lower_vs_upper_plane_deg: 15.33
+          symmetrised_vs_raw_normal_deg: 4.033e-05
+          upper_approach_rate_along_normal: 0.4371
+          lower_departure_rate_along_normal: 0.8202
+        right:
+          n_samples_upper: 1251
+          n_samples_lower: 1091
+          area_upper_m2: 0.0002646
+          area_lower_m2: 0.0002052
+          min_signed_distance_upper_to_lower_m: -0.004103
+          min_signed_distance_lower_to_upper_m: -0.002449
+          raw_gap_m: 0.0008981
+          plane_flatness_lower: 0.07698
+          lsq_vs_mean_outward_normal_deg: 3.992
+          lower_vs_upper_plane_deg: 15.33
+          symmetrised_vs_raw_normal_deg: 4.033e-05
+          upper_approach_rate_along_normal: 0.4505
+          lower_departure_rate_along_normal: 0.8232
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 1.95
+          centre_shift_m: 0.000362
+        band_2mm:
+          normal_change_deg: 1.19
+          centre_shift_m: 0.000305
+    L4-L5:
+      gap_m: 0.0005282
+      normal_dot_gap_m: -0.0003325
+      inclination_from_transverse_deg: 62.63
+      transverse_from_coronal_deg: -64.98
+      sagittal_trace_from_horizontal_deg: 39.24
+      faces: posterior-medial-superior
+      sides:
+        left:
+          n_samples_upper: 949
+          n_samples_lower: 910
+          area_upper_m2: 0.0002073
+          area_lower_m2: 0.0001636
+          min_signed_distance_upper_to_lower_m: -0.002666
+          min_signed_distance_lower_to_upper_m: -0.001883
+          raw_gap_m: 0.0005282
+          plane_flatness_lower: 0.07363
+          lsq_vs_mean_outward_normal_deg: 6.21
+          lower_vs_upper_plane_deg: 15.22
+          symmetrised_vs_raw_normal_deg: 3.973e-05
+          upper_approach_rate_along_normal: 0.4947
+          lower_departure_rate_along_normal: 0.8509
+        right:
+          n_samples_upper: 949
+          n_samples_lower: 910
+          area_upper_m2: 0.0002073
+          area_lower_m2: 0.0001636
+          min_signed_distance_upper_to_lower_m: -0.002666
+          min_signed_distance_lower_to_upper_m: -0.001883
+          raw_gap_m: 0.0005282
+          plane_flatness_lower: 0.07363
+          lsq_vs_mean_outward_normal_deg: 6.21
+          lower_vs_upper_plane_deg: 15.22
+          symmetrised_vs_raw_normal_deg: 3.974e-05
+          upper_approach_rate_along_normal: 0.5078
+          lower_departure_rate_along_normal: 0.8507
+      band_sensitivity:
+        band_1mm:
+          normal_change_deg: 2.4
+          centre_shift_m: 0.000365
+        band_2mm:
+          normal_change_deg: 1.86
+          centre_shift_m: 0.000329
 curve:
   definitions: 'inclination of an end plate = atan2(dz, dx) of (anterior rim - posterior rim) in the sagittal
     plane; lordosis = inclination(upper) - inclination(lower) (positive when the upper end plate is extended
@@ -669,5 +1502,10 @@ missing:
   curve is its fixed visual placement of the vertebra meshes.'
 - 'Scale: the source masses and inertias belong to the 0.87-scaled skeleton and are not rescaled with
   it (a geometrically similar rescaling would be mass x 1.519, inertia x 2.006; not applied, no data).'
-- Facet landmarks are not derived; no joints.csv rows (lumbar source joint centres are listed under lumbar_results,
-  thoracic levels have none in the source).
+- 'L5-S1 facets: the coarse sacrum mesh has no superior articular processes (facets.L5-S1).'
+- 'Facet orientation: the 212-vertex meshes give thoracic superior facets facing posterior-medially, not
+  the textbook posterolateral ~20 deg to the coronal plane (facets.textbook_comparison); the paired facet
+  centres T2-T3 ... L4-L5 are 0.2-3.7 mm apart (the meshes interpenetrate at most levels); T1-T2 pairs
+  landmarks.csv''s T1 rows, 14.0 mm away.'
+- No joints.csv rows (lumbar source joint centres are listed under lumbar_results, thoracic levels have
+  none in the source).
