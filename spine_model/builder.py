@@ -96,6 +96,9 @@ class BuildOptions:
     # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
     # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
     level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
+    # ligament and facet laws as Exudyn symbolic user functions (evaluated in C++; the same
+    # expressions as spine_model.laws); False: Python user functions calling spine_model.laws
+    symbolic_user_functions: bool = True
 
 
 @dataclass
@@ -278,6 +281,61 @@ def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetCont
     return contacts
 
 
+def _python_ligament_function(ligament: Ligament):
+    def force(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
+        return laws.ligament_force(deltaL, deltaL_t, ligament.stiffness, ligament.toe_elongation, ligament.damping_time)
+
+    return force
+
+
+def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, damping_time: float):
+    """:func:`spine_model.laws.ligament_force` with these constants as an Exudyn *symbolic*
+    springForceUserFunction: recorded once from the same expressions (exudyn.symbolic IfThenElse
+    for every branch, as a plain Python ``if`` would be recorded as one branch) and evaluated in
+    C++, which removes the Python call per ligament and evaluation (the whole spine has 110
+    ligaments). tests/test_model.py checks it equals the Python law."""
+    esym = exu.symbolic
+    k, d_toe, tau = float(stiffness), float(toe_elongation), float(damping_time)
+
+    def force(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
+        zero = esym.Real(0.0)
+        elastic = esym.IfThenElse(deltaL <= 0.0, zero, esym.IfThenElse(
+            deltaL < d_toe, k * deltaL * deltaL / (2.0 * d_toe), k * (deltaL - 0.5 * d_toe)))
+        tangent = esym.IfThenElse(deltaL <= 0.0, zero, esym.IfThenElse(deltaL < d_toe, k * deltaL / d_toe,
+                                                                       esym.Real(k)))
+        total = elastic + tau * tangent * deltaL_t
+        return esym.IfThenElse(elastic <= 0.0, zero, esym.IfThenElse(total > 0.0, total, zero))
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, force, "springForceUserFunction",
+                                      itemTypeName="ObjectConnectorSpringDamper")
+
+
+def symbolic_facet_function(mbs, contact: FacetContact):
+    """:func:`spine_model.laws.facet_contact_force` of ``contact`` as an Exudyn symbolic
+    springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
+    same expressions as the Python law (tests/test_model.py checks they agree)."""
+    esym = exu.symbolic
+    gap, k, toe, tau = float(contact.gap), float(contact.stiffness), float(contact.toe_closure), float(contact.damping_time)
+
+    def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     stiffness, damping, rotJ0, rotJ1, offset):
+        zero = esym.Real(0.0)
+        closure = -displacement[2] - gap  # facet_contact_force: ligament law of the closure beyond the gap
+        rate = -velocity[2]
+        elastic = esym.IfThenElse(closure <= 0.0, zero, esym.IfThenElse(
+            closure < toe, k * closure * closure / (2.0 * toe), k * (closure - 0.5 * toe)))
+        tangent = esym.IfThenElse(closure <= 0.0, zero, esym.IfThenElse(closure < toe, k * closure / toe,
+                                                                        esym.Real(k)))
+        total = elastic + tau * tangent * rate
+        normal = -esym.IfThenElse(elastic <= 0.0, zero, esym.IfThenElse(total > 0.0, total, zero))
+        return [0.0, 0.0, normal, 0.0, 0.0, 0.0]
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, force_torque, "springForceTorqueUserFunction",
+                                      itemTypeName="ObjectConnectorRigidBodySpringDamper")
+
+
 def _facet_user_function(contact: FacetContact):
     def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                      stiffness, damping, rotJ0, rotJ1, offset):
@@ -336,6 +394,16 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     cg: dict[str, np.ndarray] = {}
     keep_alive: list = []
     base_acceleration = options.base_acceleration
+    # the base acceleration at the time of the last call: every body's d'Alembert load asks for
+    # the same a(t), and a pulse lookup per body and evaluation was a large share of a case's time
+    last_acceleration = {"t": None, "value": np.zeros(3)}
+
+    def acceleration_at(t: float) -> np.ndarray:
+        if last_acceleration["t"] != t:
+            last_acceleration["value"] = np.asarray(base_acceleration(t), dtype=float)
+            last_acceleration["t"] = t
+        return last_acceleration["value"]
+
     for name in order:
         data = model.body(name)
         cg[name] = data["cg"]
@@ -349,11 +417,12 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mass = data["mass"]
 
             def body_load(mbs_, t, load_vector, mass=mass, force=force):
-                total = np.zeros(3)
+                if force is None:  # d'Alembert load only (the whiplash and rear-impact cases)
+                    a = acceleration_at(t)
+                    return [-mass * a[0], -mass * a[1], -mass * a[2]]
+                total = np.asarray(force(t), dtype=float).copy()
                 if base_acceleration is not None:
-                    total -= mass * np.asarray(base_acceleration(t), dtype=float)  # d'Alembert load
-                if force is not None:
-                    total += np.asarray(force(t), dtype=float)
+                    total -= mass * acceleration_at(t)  # d'Alembert load
                 return list(total)
 
             keep_alive.append(body_load)
@@ -436,27 +505,24 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
 
     ligament_levels = [lv for lv in levels if lv in DISC_LEVELS or lv in THORACOLUMBAR_LIGAMENT_LEVELS]
     ligaments = ligament_definitions(model, ligament_levels) if options.ligaments else []
-    ligament_parameters: dict[int, list] = {}
-
-    def ligament_user_function(mbs_, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
-        k, d_toe, tau = ligament_parameters[itemNumber]
-        return laws.ligament_force(deltaL, deltaL_t, k, d_toe, tau)
-
-    keep_alive.append(ligament_user_function)
     for ligament in ligaments:
+        user_function = (symbolic_ligament_function(mbs, ligament.stiffness, ligament.toe_elongation,
+                                                    ligament.damping_time)
+                         if options.symbolic_user_functions else _python_ligament_function(ligament))
+        keep_alive.append(user_function)  # the expression tree must outlive the system
         index = mbs.CreateSpringDamper(
             name=f"ligament_{ligament.kind}_{ligament.level}",
             itemNumbers=[item(ligament.lower), item(ligament.upper)],
             localPosition0=local(ligament.lower, ligament.lower_point),
             localPosition1=local(ligament.upper, ligament.upper_point),
             referenceLength=ligament.reference_length, stiffness=ligament.stiffness, damping=0.0,
-            springForceUserFunction=ligament_user_function)
+            springForceUserFunction=user_function)
         ligament.object_index = int(index)
-        ligament_parameters[int(index)] = [ligament.stiffness, ligament.toe_elongation, ligament.damping_time]
 
     facets = facet_definitions(model, [lv for lv in levels if has_facets(model, lv)]) if options.ligaments else []
     for facet in facets:
-        user_function = _facet_user_function(facet)
+        user_function = (symbolic_facet_function(mbs, facet) if options.symbolic_user_functions
+                         else _facet_user_function(facet))
         keep_alive.append(user_function)
         facet.object_index = int(mbs.CreateRigidBodySpringDamper(
             name=f"facet_{facet.side}_{facet.level}", itemNumbers=[item(facet.lower), item(facet.upper)],

@@ -91,3 +91,26 @@ def test_measured_pulse_case_runs_from_csv(tmp_path):
     series = pd.read_csv(out / "timeseries.csv")
     assert np.interp(20.0, series["time_ms"], series["t1_accel_g"]) == pytest.approx(2.0, rel=1e-6)
     assert series["head_x_mm"].min() < -1.0  # the head lags behind T1
+
+
+def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
+    """The builder records the ligament and facet laws as Exudyn symbolic user functions (C++); the
+    same run with Python user functions calling spine_model.laws must give the same motion. Case:
+    the L3-L5 segment pair (ligaments with slack, facets that close) and C4-C6 under a rising
+    extension-then-flexion moment with the base fixed, fast enough for the rate terms to act."""
+    from spine_model.simulate import relative_rotations
+
+    def moment(t):
+        return np.array([0.0, 15.0 * np.sin(2 * np.pi * 10.0 * t), 0.0])
+
+    settings = SolverSettings(end_time=0.1, step_size=1e-4, output_period=1e-3)
+    for bodies in (["L3", "L4", "L5"], ["C4", "C5", "C6"]):
+        results = []
+        for symbolic in (True, False):
+            built = build(model, BuildOptions(bodies=bodies, fixed_body=bodies[-1], rib_cage=False,
+                                              body_torques={bodies[0]: moment}, symbolic_user_functions=symbolic))
+            assert built.ligaments and built.facets
+            run = run_dynamic(built, settings, context="symbolic check")
+            results.append(np.degrees(relative_rotations(run["rotations"], bodies[0], bodies[-1])[:, 1]))
+        assert np.abs(results[0]).max() > 2.0  # the segment moves into the ligament / facet range
+        assert np.allclose(results[0], results[1], rtol=0.0, atol=1e-9)
