@@ -107,10 +107,12 @@ def plot_model_views(model: ResolvedModel):
     return figure
 
 
-def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0, 120.0), title: str = ""):
-    """Fig 08: sagittal posture at the given times from the simulated body poses."""
-    outlines = body_outlines(model)
-    figure, axes = plt.subplots(1, len(times_ms), figsize=(4 * len(times_ms), 5), sharey=True)
+def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0, 120.0), title: str = "",
+                  bodies=None, height: float = 5.0):
+    """Fig 08: sagittal posture at the given times from the simulated body poses (``bodies``:
+    default the cervical BODIES; the whole-spine rear impact passes WHOLE_SPINE_BODIES)."""
+    outlines = body_outlines(model, BODIES if bodies is None else bodies)
+    figure, axes = plt.subplots(1, len(times_ms), figsize=(4 * len(times_ms), height), sharey=True)
     available = np.unique(poses["time_ms"])
     for axis, wanted in zip(np.atleast_1d(axes), times_ms):
         time = available[np.argmin(np.abs(available - wanted))]

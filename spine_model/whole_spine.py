@@ -91,13 +91,18 @@ def _sagittal_angle(rotations: dict, upper: str, lower: str) -> np.ndarray:
 REAR_IMPACT_MUSCLE_STATES = ("none", "passive")
 
 
-def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive"):
+def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive", coupling: str = "explicit"):
     """The thoracolumbar erector spinae and multifidus (126 muscles, MyoTorso) as a
     :class:`spine_model.musculature.Musculature` in ``state`` (baseline excitation, the cervical
-    muscle element and activation constants)."""
+    muscle element and activation constants).
+
+    ``coupling`` 'explicit' by default: the semi-implicit damping of the cervical muscles cures an
+    instability on the light C1 (0.4 kg), which carries no thoracolumbar muscle; on the trunk bodies
+    the explicit force is stable, 1.5x faster (no damper per muscle segment) and gives the same 4.5 g
+    rear impact to within 0.001 deg (tests/test_whole_spine.py compares the two)."""
     from spine_model.musculature import Musculature, load_thoracolumbar_muscle_tables
     muscles, paths = load_thoracolumbar_muscle_tables()
-    return Musculature(model, state, muscles=muscles, paths=paths)
+    return Musculature(model, state, muscles=muscles, paths=paths, coupling=coupling)
 
 
 def rest_muscle_loads(model: ResolvedModel, musculature) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -111,7 +116,7 @@ def rest_muscle_loads(model: ResolvedModel, musculature) -> dict[str, tuple[np.n
 
 def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
                     case: str = "whole_spine_rear_impact", seat_back: bool = True,
-                    muscles: str = "none") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                    muscles: str = "none", muscle_coupling: str = "explicit") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """Seated whole spine, sacrum driven horizontally by ``pulse`` (d'Alembert base acceleration on a
     translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
     with the postural moments, starting at rest from the static equilibrium; with ``seat_back``
@@ -131,7 +136,7 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     if muscles not in REAR_IMPACT_MUSCLE_STATES:
         raise ValueError(f"rear impact muscles must be one of {REAR_IMPACT_MUSCLE_STATES}, got {muscles!r}")
     attachments = (SeatBack(model),) if seat_back else ()
-    musculature = thoracolumbar_musculature(model) if muscles == "passive" else None
+    musculature = thoracolumbar_musculature(model, coupling=muscle_coupling) if muscles == "passive" else None
     # with muscles the postural moments also balance their resting moment across each level in the
     # reference posture (the tonic hold stands for whatever keeps the seated posture; without it the
     # extensors' resting tension bends the trunk back and the neck flexes by about 30 deg)

@@ -163,7 +163,8 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
     # drawn by the model's own code or from the validation cases (tested in their own modules)
     for name in ("fig03_model_views", "fig08_posture_8.5g", "fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects",
                  "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws", "vertical_loading",
-                 "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_vertical_loading"):
+                 "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_rear_impact_postures",
+                 "whole_spine_vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)

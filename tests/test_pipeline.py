@@ -53,7 +53,8 @@ def test_pipeline_end_to_end(tmp_path):
     assert validation["score"].notna().sum() >= 2 * 6 * 5  # ISO components of both NBDL cases
     for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7",
                    "fig04_nbdl15g_frontal", "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws",
-                   "vertical_loading", "muscles_kinematics_8.5g", "fig03_whole_spine_views", "whole_spine_rear_impact"]:
+                   "vertical_loading", "muscles_kinematics_8.5g", "fig03_whole_spine_views", "whole_spine_rear_impact",
+                   "whole_spine_rear_impact_postures"]:
         assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
         assert (copy / f"results/figures/{figure}.svg").is_file()
 

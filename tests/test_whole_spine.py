@@ -289,3 +289,14 @@ def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(
     assert abs(series["rotation_T5-T6_deg"].iloc[0]) == pytest.approx(deviation["T5-T6"], abs=1e-6)
     with pytest.raises(ValueError, match="muscles"):
         whole_spine.run_rear_impact(model, delayed, SHORT, muscles="active")
+
+
+def test_thoracolumbar_muscle_coupling_explicit_equals_semi_implicit(model):
+    """The thoracolumbar muscles use the explicit coupling (faster); on the heavy trunk bodies it
+    must give the semi-implicit result (the cervical default) to within 1e-3 deg."""
+    pulse = Pulse(np.array([0.0, 0.03, 0.06]), np.array([0.0, 4.5 * 9.81, 0.0]), "short")
+    runs = [whole_spine.run_rear_impact(model, pulse, SHORT, muscles="passive", muscle_coupling=coupling)[0]
+            for coupling in ("explicit", "semi-implicit")]
+    columns = [c for c in runs[0] if c.startswith("rotation_")]
+    assert runs[0][columns].abs().to_numpy().max() > 0.5  # the pulse moves the spine
+    assert np.abs(runs[0][columns].to_numpy() - runs[1][columns].to_numpy()).max() < 1e-3

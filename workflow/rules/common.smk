@@ -37,7 +37,8 @@ if len(MUSCLE_STATES) > 1:
     FIGURES.append("muscles_kinematics_8.5g")
 VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",
                       f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading",
-                      "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_vertical_loading"]
+                      "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_rear_impact_postures",
+                      "whole_spine_vertical_loading"]
 
 
 def case_files(cases, name):

@@ -33,6 +33,7 @@ rule validation_figures:
         mattucci="reference_data/mattucci2015_ligaments/provenance.yaml",
         validation="results/summary/validation.csv",
         rear_impact=case_files(REAR_IMPACT_CASES, "timeseries.csv"),
+        rear_impact_poses=case_files(REAR_IMPACT_CASES[:1], "poses.csv"),
         whole_vertical=case_files(["whole_spine_vertical_compression", "whole_spine_vertical_tension"], "curve.csv"),
     output:
         [f"results/figures/{name}.png" for name in VALIDATION_FIGURES],

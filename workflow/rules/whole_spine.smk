@@ -19,6 +19,7 @@ rule rear_impact:
     output:
         metrics="results/cases/rear_impact_whole_spine_{pulse}/metrics.csv",
         timeseries="results/cases/rear_impact_whole_spine_{pulse}/timeseries.csv",
+        poses="results/cases/rear_impact_whole_spine_{pulse}/poses.csv",
     wildcard_constraints:
         pulse="[0-9.]+g",
     log:
@@ -31,6 +32,7 @@ rule rear_impact_muscles:
     output:
         metrics="results/cases/rear_impact_whole_spine_{pulse}_{state}/metrics.csv",
         timeseries="results/cases/rear_impact_whole_spine_{pulse}_{state}/timeseries.csv",
+        poses="results/cases/rear_impact_whole_spine_{pulse}_{state}/poses.csv",
     wildcard_constraints:
         pulse="[0-9.]+g",
         state="passive",

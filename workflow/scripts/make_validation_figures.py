@@ -3,10 +3,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from spine_model import experiment_figures, validation_figures
+from spine_model import experiment_figures, model_views, validation_figures
 from spine_model.figures import save_figure
 from spine_model.logs import redirect_to_log
-from spine_model.parameters import resolve_model
+from spine_model.parameters import WHOLE_SPINE_BODIES, resolve_model
 
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
@@ -36,6 +36,12 @@ with redirect_to_log(snakemake.log[0]):
     rear = {Path(p).parent.name.removeprefix("rear_impact_whole_spine_"): pd.read_csv(p)
             for p in snakemake.input.rear_impact}
     save_figure(experiment_figures.plot_rear_impact(rear), out / "whole_spine_rear_impact")
+    # posture snapshots of the first rear-impact case (no muscles), in the sled (sacrum) frame
+    poses_path = Path(snakemake.input.rear_impact_poses[0])
+    save_figure(model_views.plot_postures(
+        model, pd.read_csv(poses_path), times_ms=(0.0, 100.0, 200.0, 300.0), bodies=WHOLE_SPINE_BODIES, height=7.0,
+        title=f"{poses_path.parent.name}: posture in the sled frame (sacrum held; seat back not drawn)"),
+        out / "whole_spine_rear_impact_postures")
     whole_vertical = {Path(p).parent.name.removeprefix("whole_spine_vertical_"): pd.read_csv(p)
                       for p in snakemake.input.whole_vertical}
     save_figure(experiment_figures.plot_whole_spine_vertical(whole_vertical), out / "whole_spine_vertical_loading")

@@ -68,6 +68,7 @@ FIGURES = (
     "vertical_loading",
     "fig03_whole_spine_views",
     "whole_spine_rear_impact",
+    "whole_spine_rear_impact_postures",
     "whole_spine_vertical_loading",
 )
 CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabulates
