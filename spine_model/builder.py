@@ -288,23 +288,29 @@ def _python_ligament_function(ligament: Ligament):
     return force
 
 
+def _symbolic_ligament_force(elongation, elongation_rate, k: float, d_toe: float, tau: float):
+    """:func:`spine_model.laws.ligament_force` written with exudyn.symbolic expressions (every branch
+    an IfThenElse: a plain Python ``if`` would be recorded as one branch)."""
+    esym = exu.symbolic
+    zero = esym.Real(0.0)
+    elastic = esym.IfThenElse(elongation <= 0.0, zero, esym.IfThenElse(
+        elongation < d_toe, k * elongation * elongation / (2.0 * d_toe), k * (elongation - 0.5 * d_toe)))
+    tangent = esym.IfThenElse(elongation <= 0.0, zero, esym.IfThenElse(elongation < d_toe, k * elongation / d_toe,
+                                                                       esym.Real(k)))
+    total = elastic + tau * tangent * elongation_rate
+    return esym.IfThenElse(elastic <= 0.0, zero, esym.IfThenElse(total > 0.0, total, zero))
+
+
 def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, damping_time: float):
     """:func:`spine_model.laws.ligament_force` with these constants as an Exudyn *symbolic*
     springForceUserFunction: recorded once from the same expressions (exudyn.symbolic IfThenElse
     for every branch, as a plain Python ``if`` would be recorded as one branch) and evaluated in
     C++, which removes the Python call per ligament and evaluation (the whole spine has 110
     ligaments). tests/test_model.py checks it equals the Python law."""
-    esym = exu.symbolic
     k, d_toe, tau = float(stiffness), float(toe_elongation), float(damping_time)
 
     def force(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
-        zero = esym.Real(0.0)
-        elastic = esym.IfThenElse(deltaL <= 0.0, zero, esym.IfThenElse(
-            deltaL < d_toe, k * deltaL * deltaL / (2.0 * d_toe), k * (deltaL - 0.5 * d_toe)))
-        tangent = esym.IfThenElse(deltaL <= 0.0, zero, esym.IfThenElse(deltaL < d_toe, k * deltaL / d_toe,
-                                                                       esym.Real(k)))
-        total = elastic + tau * tangent * deltaL_t
-        return esym.IfThenElse(elastic <= 0.0, zero, esym.IfThenElse(total > 0.0, total, zero))
+        return _symbolic_ligament_force(deltaL, deltaL_t, k, d_toe, tau)
 
     from exudyn.advancedUtilities import CreateSymbolicUserFunction
     return CreateSymbolicUserFunction(mbs, force, "springForceUserFunction",
@@ -315,20 +321,12 @@ def symbolic_facet_function(mbs, contact: FacetContact):
     """:func:`spine_model.laws.facet_contact_force` of ``contact`` as an Exudyn symbolic
     springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
     same expressions as the Python law (tests/test_model.py checks they agree)."""
-    esym = exu.symbolic
     gap, k, toe, tau = float(contact.gap), float(contact.stiffness), float(contact.toe_closure), float(contact.damping_time)
 
     def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                      stiffness, damping, rotJ0, rotJ1, offset):
-        zero = esym.Real(0.0)
-        closure = -displacement[2] - gap  # facet_contact_force: ligament law of the closure beyond the gap
-        rate = -velocity[2]
-        elastic = esym.IfThenElse(closure <= 0.0, zero, esym.IfThenElse(
-            closure < toe, k * closure * closure / (2.0 * toe), k * (closure - 0.5 * toe)))
-        tangent = esym.IfThenElse(closure <= 0.0, zero, esym.IfThenElse(closure < toe, k * closure / toe,
-                                                                        esym.Real(k)))
-        total = elastic + tau * tangent * rate
-        normal = -esym.IfThenElse(elastic <= 0.0, zero, esym.IfThenElse(total > 0.0, total, zero))
+        # laws.facet_contact_force: minus the ligament law of the closure beyond the gap
+        normal = -_symbolic_ligament_force(-displacement[2] - gap, -velocity[2], k, toe, tau)
         return [0.0, 0.0, normal, 0.0, 0.0, 0.0]
 
     from exudyn.advancedUtilities import CreateSymbolicUserFunction
