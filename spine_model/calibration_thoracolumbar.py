@@ -2,18 +2,19 @@
 
 Every thoracolumbar level is a 6-DOF linear viscoelastic disc bushing plus, at T1-T2 ... L4-L5, the
 ligaments ALL, PLL, LF, ISL, SSL with the cervical laws (builder.ligament_kinds; ASSUMPTION
-ligament.thoracolumbar.* in parameters.csv). The fit has two stages:
+ligament.thoracolumbar.* in parameters.csv) and, at T2-T3 ... L4-L5, the facet contacts
+(builder.has_facets; gap facet.thoracolumbar.gap). The fit has two stages:
 
 1. the *segment* law: one linear stiffness per level and direction, least squares through the
    origin (closed form: compliance c = sum(M_i theta_i) / sum(M_i^2), k = 1 / c), written as
    ``segment.<level>.k_*``. It is the target where a direction has no data (below) and the base of
    the rib-cage stiffness (builder.thoracolumbar_disc_stiffness);
-2. the *disc* stiffness ``disc.<level>.k_*`` with the ligaments in place: a bounded 1-D least-squares
-   fit (scipy minimize_scalar on log k) of the RMS rotation error of the 2-body static model (lower
+2. the *disc* stiffness ``disc.<level>.k_*`` with the ligaments and facets in place: a bounded 1-D
+   least-squares fit (scipy minimize_scalar on log k) of the RMS rotation error of the 2-body static model (lower
    vertebra fixed, rib cage off, pure moment about the disc-frame axis; :func:`segment_rotations`)
    against the data points, i.e. against exactly what :func:`error_table` reports. Where the
-   ligaments alone are already stiffer than the data the disc ends at its lower bound (said in the
-   row's source).
+   ligaments and facets alone are already stiffer than the data the disc ends at its lower bound
+   (said in the row's source).
 
 Data per level and direction (reference_data/, see each provenance.yaml):
 - L1-L2 ... L5-S1 flexion/extension (one k for both branches), lateral bending, axial rotation:
@@ -213,14 +214,14 @@ def _fit_flexion_with_slack(base: ResolvedModel, current: dict, level: str, data
         rows.append({"name": name, "value": value, "unit": unit, "min": low, "max": high,
                      "source": (f"calibrated: {name.split('.')[-1]} fitted together with "
                                 f"{', '.join(n.split('.')[-1] for n in names if n != name)} (bounded least squares on "
-                                f"the 2-body static model with the ligaments, lower fixed, starts {SLACK_STARTS} m) to "
+                                f"the 2-body static model with the ligaments and facets, lower fixed, starts {SLACK_STARTS} m) to "
                                 f"{YAMAMOTO} {level} flexion_extension ({len(moments)} points); RMS error {rms:.2f} deg")})
     return rows
 
 
 def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> pd.DataFrame:
     """The calibrated parameter rows (name, value, unit, min, max, source) of every thoracolumbar level:
-    segment.<level>.k_* (linear segment laws) and disc.<level>.k_* (fitted with the ligaments)."""
+    segment.<level>.k_* (linear segment laws) and disc.<level>.k_* (fitted with the ligaments and facets)."""
     from spine_model.parameters import resolve_model
     data = rotation_data(repo)
     segment, segment_sources = segment_fit(repo)
@@ -274,13 +275,13 @@ def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> 
             k = float(f"{_fit_log_stiffness(objective, K_ROTATION_RANGE):.6g}")
             current[name] = (k, "Nm/rad", K_ROTATION_RANGE)
             rms = math.sqrt(objective(math.log(k)))
-            bound = (" The disc is at its lower bound: the ligaments alone are stiffer than the target."
+            bound = (" The disc is at its lower bound: the ligaments and facets alone are stiffer than the target."
                      if k <= 1.001 * K_ROTATION_RANGE[0] else "")
             what = (f"the data points of segment.{level}.{parameter} (see its source)" if kind == "data" else
                     f"the assumed linear segment law segment.{level}.{parameter} at {len(moments)} moments "
                     f"up to {np.abs(moments).max():.2f} Nm")
             prefix = "calibrated" if kind == "data" else "ASSUMPTION (target law): fitted"
-            source = (f"{prefix}: disc stiffness with the ligaments in place (bounded 1-D least squares on the "
+            source = (f"{prefix}: disc stiffness with the level's ligaments and facets (if any) in place (bounded 1-D least squares on the "
                       f"2-body static model, lower fixed, rib cage off) to {what}; RMS error {rms:.2f} deg.{bound}")
             rows.append({"name": name, "value": k, "unit": "Nm/rad", "min": K_ROTATION_RANGE[0],
                          "max": K_ROTATION_RANGE[1], "source": source})
