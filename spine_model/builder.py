@@ -249,11 +249,10 @@ def has_facets(model: ResolvedModel, level: str) -> bool:
     if level not in THORACOLUMBAR_LEVELS:
         return False
     upper, lower = level.split("-")
-    known = model.landmarks.set_index(["body", "landmark"]).index
     for side in FACET_SIDES:
         names = [(upper, f"facet_inferior_{side}"), (lower, f"facet_superior_{side}"),
                  (lower, f"facet_superior_normal_{side}")]
-        if not all(name in known for name in names):
+        if not all(model.has_landmark(*name) for name in names):
             return False
         distance = np.linalg.norm(model.landmark(*names[0]) - model.landmark(*names[1]))
         if distance > FACET_PAIR_MAX_DISTANCE:

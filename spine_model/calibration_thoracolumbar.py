@@ -36,7 +36,7 @@ whole-spine model by thoracic.rib_cage_factor (builder, RIB_CAGE_LEVELS).
 """
 from __future__ import annotations
 
-import dataclasses
+import copy
 import math
 from pathlib import Path
 
@@ -129,10 +129,11 @@ def segment_fit(repo: Path = REPO) -> tuple[dict[tuple[str, str], float], dict[t
 
 def _model_with(model: ResolvedModel, values: dict[str, tuple[float, str, tuple[float, float]]]) -> ResolvedModel:
     """A copy of ``model`` whose parameters ``name: (value, unit, (min, max))`` are set (added if new)."""
-    parameters = dict(model.parameters)
+    updated = copy.copy(model)  # shares the geometry tables and lookups (as calibration._with_values)
+    updated.parameters = dict(model.parameters)
     for name, (value, unit, (low, high)) in values.items():
-        parameters[name] = Parameter(name, float(value), unit, low, high, "thoracolumbar calibration (in progress)")
-    return dataclasses.replace(model, parameters=parameters)
+        updated.parameters[name] = Parameter(name, float(value), unit, low, high, "thoracolumbar calibration (in progress)")
+    return updated
 
 
 def fit_targets(level: str, direction: str, data: pd.DataFrame,

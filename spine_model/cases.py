@@ -220,18 +220,25 @@ def vertical_loading(model: ResolvedModel, max_force_N: float, direction: str, l
     (force down) or 'tension'. Returns load steps: force [N] (tension +), head z displacement [mm]
     (up +), and per level the sagittal rotation [deg] (the curvature change)."""
     force = axial_load(max_force_N, direction)
-    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", body_forces={"C0": lambda factor: factor * force},
-                           vertical_guide="C0")
-    built = build(model, options)
-    result = run_static(built, load_steps, context=f"vertical loading {direction}")
-    head = result["positions"]["C0"]
-    frame = {"force_N": result["load_factor"] * force[2],
-             "head_z_mm": (head[:, 2] - head[0, 2]) * 1e3}
-    order = list(BODIES)
-    for upper, lower in zip(order[:-1], order[1:]):
+    return guided_axial_curve(model, list(BODIES), "T1", "C0", force, load_steps, "head_z_mm",
+                              f"vertical loading {direction}")
+
+
+def guided_axial_curve(model: ResolvedModel, bodies: list[str], fixed_body: str, loaded_body: str,
+                       force: np.ndarray, load_steps: int, displacement_column: str, context: str) -> pd.DataFrame:
+    """Static axial column test: ``force`` [N, global] ramped at the CG of ``loaded_body``, which is
+    guided to pure vertical translation, ``fixed_body`` fixed. Returns per load step force_N (the z
+    component, tension +), ``displacement_column`` (the loaded body's z displacement [mm], up +)
+    and rotation_<upper>-<lower>_deg (sagittal) of every level of ``bodies``."""
+    built = build(model, BuildOptions(bodies=list(bodies), fixed_body=fixed_body, vertical_guide=loaded_body,
+                                      body_forces={loaded_body: lambda factor: factor * force}))
+    result = run_static(built, load_steps, context=context)
+    loaded = result["positions"][loaded_body]
+    frame = {"force_N": result["load_factor"] * force[2], displacement_column: (loaded[:, 2] - loaded[0, 2]) * 1e3}
+    for upper, lower in zip(bodies[:-1], bodies[1:]):
         frame[f"rotation_{upper}-{lower}_deg"] = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, 1])
     frame = pd.DataFrame(frame)
-    check_finite_and_bounded(frame, f"vertical loading {direction}")
+    check_finite_and_bounded(frame, context)
     return frame
 
 

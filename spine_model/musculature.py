@@ -198,6 +198,22 @@ def load_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.Data
     return muscles, paths
 
 
+def muscle_parameters(row) -> MuscleParameters:
+    """The Hill-law parameters of one row of a muscle table (muscles.csv layout)."""
+    return MuscleParameters(float(row.max_isometric_force_N), float(row.optimal_fibre_length_m),
+                            float(row.tendon_slack_length_m), float(row.pennation_at_optimal_rad))
+
+
+def muscle_path_rows(paths: pd.DataFrame, name: str) -> pd.DataFrame:
+    """The path points of muscle ``name`` (muscle_paths.csv layout), ordered origin to insertion."""
+    return paths[paths["muscle"] == name].sort_values("point_index")
+
+
+def muscle_path_points(paths: pd.DataFrame, name: str) -> np.ndarray:
+    """(n, 3) global points [m] at t = 0 of muscle ``name``, ordered origin to insertion."""
+    return muscle_path_rows(paths, name)[["x_m", "y_m", "z_m"]].to_numpy(float)
+
+
 def load_thoracolumbar_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
     """(muscles, paths) of the thoracolumbar erector spinae (iliocostalis, longissimus) and multifidus
     derived from MyoTorso by scripts/derive_thoracolumbar_muscles.py (thoracolumbar_muscles.csv,
@@ -249,9 +265,7 @@ class Musculature:
         self.names: list[str] = list(muscles["name"])
         if not self.names:
             raise ModelParameterError("musculature: no muscle selected")
-        self.parameters = [MuscleParameters(float(r.max_isometric_force_N), float(r.optimal_fibre_length_m),
-                                            float(r.tendon_slack_length_m), float(r.pennation_at_optimal_rad))
-                           for r in muscles.itertuples()]
+        self.parameters = [muscle_parameters(r) for r in muscles.itertuples()]
         self._array_parameters = _ArrayParameters(self.parameters)
         first = self.parameters[0]
         if any((p.activation_time_constant, p.deactivation_time_constant, p.minimum_activation)
@@ -267,7 +281,7 @@ class Musculature:
 
         point_body, point_global, seg_a, seg_b, seg_muscle = [], [], [], [], []
         for m, name in enumerate(self.names):
-            rows = paths[paths["muscle"] == name].sort_values("point_index")
+            rows = muscle_path_rows(paths, name)
             if len(rows) < 2:
                 raise ModelParameterError(f"muscle_paths.csv: muscle {name} has {len(rows)} points (>= 2 needed)")
             points = rows[["x_m", "y_m", "z_m"]].to_numpy(float)

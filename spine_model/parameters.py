@@ -133,6 +133,9 @@ class ResolvedModel:
         except KeyError:
             raise ModelParameterError(f"landmarks.csv: no landmark '{landmark}' on {body}") from None
 
+    def has_landmark(self, body: str, landmark: str) -> bool:
+        return (body, landmark) in self._landmark_points
+
     def joint_centre(self, level: str) -> np.ndarray:
         try:
             return self._joint_points[(level,)].copy()

@@ -314,7 +314,12 @@ def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated:
     vertical = config["vertical"]
     model = model_for(config, calibrated, articulation_nodes)
     curve = vertical_loading(model, vertical["max_force_N"], direction, vertical["load_steps"])
-    metrics = vertical_metrics(curve, "head_z_mm", "head_z_at_max_force_mm")
+    return _write_axial_case(model, curve, "head_z_mm", out_dir)
+
+
+def _write_axial_case(model, curve: pd.DataFrame, displacement_column: str, out_dir: Path) -> pd.DataFrame:
+    """curve.csv, metrics.csv (:func:`vertical_metrics`) and model.yaml of an axial loading case."""
+    metrics = vertical_metrics(curve, displacement_column, displacement_column.replace("_mm", "_at_max_force_mm"))
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curve)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
@@ -389,9 +394,4 @@ def write_whole_spine_vertical_case(config: dict, direction: str, out_dir: Path)
     model = model_for(config)
     curve = whole_spine.whole_spine_vertical_loading(model, whole["vertical_max_force_N"], direction,
                                                      whole["vertical_load_steps"])
-    metrics = vertical_metrics(curve, "t1_z_mm", "t1_z_at_max_force_mm")
-    with _CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "curve.csv", curve)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        model.write_yaml(tmp / "model.yaml")
-    return metrics
+    return _write_axial_case(model, curve, "t1_z_mm", out_dir)

@@ -9,12 +9,15 @@ pelvis / thigh contact: the sacrum is the only body that is driven.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 
 from spine_model import G_STANDARD
 from spine_model.builder import BuildOptions, build
-from spine_model.cases import axial_load, constant_loads, pose_table, postural_torques, ramped_loads, run_whiplash
+from spine_model.cases import (axial_load, constant_loads, guided_axial_curve, pose_table, postural_torques,
+                               ramped_loads, run_whiplash)
 from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
 from spine_model.pulses import Pulse
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations, run_dynamic,
@@ -142,21 +145,21 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     # extensors' resting tension bends the trunk back and the neck flexes by about 30 deg)
     torques = postural_torques(model, gravity, base=BASE,
                                extra_loads=None if musculature is None else rest_muscle_loads(model, musculature))
+    # the seated whole spine at rest (static loads ramp with the load factor); the dynamic run adds
+    # the pulse, holds the postural moments constant and attaches the muscles
+    rest_options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
+                                gravity=gravity, body_torques=ramped_loads(torques),
+                                level_rotational_stiffness=postural_stiffness(model, gravity),
+                                attachments=attachments)
     if musculature is None:
         coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     else:
         from spine_model.musculature import equilibrate
-        rest_options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
-                                    gravity=gravity, body_torques=ramped_loads(torques),
-                                    level_rotational_stiffness=postural_stiffness(model, gravity),
-                                    attachments=attachments)
         # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck)
         equilibrium = equilibrate(model, musculature, rest_options, load_steps=1, context=f"{case}: muscle equilibrium")
         coordinates = equilibrium.coordinates
-    built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
-                                      base_acceleration=pulse, gravity=gravity, body_torques=constant_loads(torques),
-                                      level_rotational_stiffness=postural_stiffness(model, gravity),
-                                      attachments=attachments, musculature=musculature))
+    built = build(model, dataclasses.replace(rest_options, base_acceleration=pulse, body_torques=constant_loads(torques),
+                                             musculature=musculature))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run, base_acceleration=pulse).rename(columns={"t1_accel_g": "sacrum_accel_g"})
     positions, rotations = run["positions"], run["rotations"]
@@ -283,17 +286,8 @@ def whole_spine_vertical_loading(model: ResolvedModel, force_N: float, direction
     ``direction`` 'compression' (force down) or 'tension'. Returns per load step force_N
     (tension +), t1_z_mm (up +) and rotation_<upper>-<lower>_deg of every level T1-T2 ... L5-S1."""
     force = axial_load(force_N, direction, "whole-spine vertical loading")
-    built = build(model, BuildOptions(bodies=list(THORACOLUMBAR_COLUMN), fixed_body=BASE,
-                                      body_forces={"T1": lambda factor: factor * force}, vertical_guide="T1"))
-    result = run_static(built, load_steps, context=f"whole-spine vertical loading {direction}")
-    t1 = result["positions"]["T1"]
-    frame = {"force_N": result["load_factor"] * force[2], "t1_z_mm": (t1[:, 2] - t1[0, 2]) * 1e3}
-    order = list(THORACOLUMBAR_COLUMN)
-    for upper, lower in zip(order[:-1], order[1:]):
-        frame[f"rotation_{upper}-{lower}_deg"] = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, 1])
-    frame = pd.DataFrame(frame)
-    check_finite_and_bounded(frame, f"whole-spine vertical loading {direction}")
-    return frame
+    return guided_axial_curve(model, list(THORACOLUMBAR_COLUMN), BASE, "T1", force, load_steps, "t1_z_mm",
+                              f"whole-spine vertical loading {direction}")
 
 
 # ---------------------------------------------------------------------------------------------

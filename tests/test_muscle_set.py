@@ -18,7 +18,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics
+from spine_model.musculature import muscle_parameters, muscle_path_points
+from spine_model.muscle import muscle_force, rigid_tendon_fibre_kinematics
 from spine_model.muscle_paths import (path_length, path_length_and_velocity, path_point_forces,
                                       path_point_velocities, path_points)
 
@@ -58,16 +59,6 @@ def bodies() -> pd.DataFrame:
 @pytest.fixture(scope="module")
 def provenance() -> dict:
     return yaml.safe_load((DATA / "muscle_provenance.yaml").read_text(encoding="utf-8"))
-
-
-def _points(paths, name) -> np.ndarray:
-    p = paths[paths.muscle == name].sort_values("point_index")
-    return p[["x_m", "y_m", "z_m"]].to_numpy()
-
-
-def _params(row) -> MuscleParameters:
-    return MuscleParameters(row.max_isometric_force_N, row.optimal_fibre_length_m, row.tendon_slack_length_m,
-                            row.pennation_at_optimal_rad)
 
 
 # --------------------------------------------------------------------------------------------
@@ -146,7 +137,7 @@ def test_left_right_pairs_mirror(muscles, paths):
         right = row.mirror_of
         assert by_name.loc[right, "mirror_of"] == row.name
         assert list(by_name.loc[right, cols]) == [getattr(row, c) for c in cols], row.name
-        pl, pr = _points(paths, row.name), _points(paths, right)
+        pl, pr = muscle_path_points(paths, row.name), muscle_path_points(paths, right)
         np.testing.assert_allclose(pl, pr @ MIRROR, atol=1e-9, err_msg=row.name)
         assert pl[:, 1].mean() > 0 > pr[:, 1].mean(), f"{row.name}: left muscle must lie at y > 0"
 
@@ -161,9 +152,9 @@ def test_paper_groups(muscles, provenance):
 def test_rest_state_columns_reproduce_from_paths(muscles, paths, provenance):
     total = 0.0
     for row in muscles.itertuples():
-        L = path_length(_points(paths, row.name))
+        L = path_length(muscle_path_points(paths, row.name))
         assert L == pytest.approx(row.mtu_length_rest_m, abs=1e-6), row.name
-        params = _params(row)
+        params = muscle_parameters(row)
         lm, _, alpha = rigid_tendon_fibre_kinematics(row.mtu_length_rest_m, 0.0, params)
         tol_norm = 1e-7 / params.optimal_fibre_length + 1e-6  # committed lengths are rounded to 1e-7 m
         assert lm / params.optimal_fibre_length == pytest.approx(row.normalised_fibre_length_rest, abs=tol_norm)
@@ -207,7 +198,7 @@ def test_point_forces_are_a_closed_system():
 
 def test_point_forces_of_committed_muscles_sum_to_zero(muscles, paths):
     for row in muscles[muscles.included == "true"].itertuples():
-        F = path_point_forces(_points(paths, row.name), row.max_isometric_force_N)
+        F = path_point_forces(muscle_path_points(paths, row.name), row.max_isometric_force_N)
         np.testing.assert_allclose(F.sum(axis=0), 0.0, atol=1e-9 * row.max_isometric_force_N)
 
 

@@ -20,7 +20,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.muscle import MuscleParameters, muscle_force
+from spine_model.musculature import muscle_parameters, muscle_path_points
+from spine_model.muscle import muscle_force
 from spine_model.muscle_paths import path_length
 
 REPO = Path(__file__).resolve().parents[1]
@@ -89,16 +90,6 @@ def centres(lm) -> dict:
            for b in THORACIC + LUMBAR}
     out["sacrum"] = lm[("sacrum", "endplate_superior_below_L5")]
     return out
-
-
-def _points(paths, name) -> np.ndarray:
-    p = paths[paths.muscle == name].sort_values("point_index")
-    return p[["x_m", "y_m", "z_m"]].to_numpy()
-
-
-def _params(row) -> MuscleParameters:
-    return MuscleParameters(row.max_isometric_force_N, row.optimal_fibre_length_m, row.tendon_slack_length_m,
-                            row.pennation_at_optimal_rad)
 
 
 # --------------------------------------------------------------------------------------------
@@ -192,7 +183,7 @@ def test_left_right_mirror_symmetry(muscles, paths):
         other = by_name.loc[row.mirror_of]
         assert other.mirror_of == row.name
         assert {row.side, other.side} == {"left", "right"}
-        a, b = _points(paths, row.name), _points(paths, row.mirror_of)
+        a, b = muscle_path_points(paths, row.name), muscle_path_points(paths, row.mirror_of)
         assert np.allclose(a, b @ MIRROR, atol=1e-12), row.name
         assert list(paths[paths.muscle == row.name].body) == list(paths[paths.muscle == row.mirror_of].body)
         for col in ("max_isometric_force_N", "optimal_fibre_length_m", "tendon_slack_length_m",
@@ -208,7 +199,7 @@ def test_asymmetry_and_source_sign_errors_reported(paths, provenance):
     # the source's LTpT_T12_l sites are copies of the right ones (z not negated): repaired, on the left now
     errors = sym["source_sign_errors"]
     assert {e["muscle"] for e in errors} == {"LTpT_T12_l"} and len(errors) == 5
-    assert (_points(paths, "LTpT_T12_l")[:, 1] > 0.015).all()
+    assert (muscle_path_points(paths, "LTpT_T12_l")[:, 1] > 0.015).all()
 
 
 # --------------------------------------------------------------------------------------------
@@ -318,14 +309,14 @@ def test_included_muscles_have_positive_parameters_and_span_two_bodies(muscles, 
 
 def test_rest_state_consistent_with_paths_and_parameters(muscles, paths):
     for row in muscles.itertuples():
-        L = path_length(_points(paths, row.name))
+        L = path_length(muscle_path_points(paths, row.name))
         assert row.mtu_length_rest_m == pytest.approx(L, abs=LENGTH_TOL), row.name
         fibre = row.mtu_length_rest_m - row.tendon_slack_length_m  # pennation 0
         assert row.fibre_length_rest_m == pytest.approx(fibre, abs=3 * LENGTH_TOL), row.name
         assert row.normalised_fibre_length_rest == pytest.approx(row.fibre_length_rest_m / row.optimal_fibre_length_m,
                                                                  abs=2e-6), row.name
         assert 0.4 < row.normalised_fibre_length_rest < 1.6, row.name
-        assert row.passive_force_rest_N == pytest.approx(float(muscle_force(L, 0.0, 0.0, _params(row))),
+        assert row.passive_force_rest_N == pytest.approx(float(muscle_force(L, 0.0, 0.0, muscle_parameters(row))),
                                                          abs=1e-4), row.name
 
 
