@@ -59,6 +59,8 @@ sensitivity:
   - {label: "facet contact stiffness x0.1", overrides: {facet.stiffness: 5.0e+5}}
   - {label: "all damping times x4 (20 ms)", overrides: {disc.damping_time: 0.02, ligament.damping_time: 0.02, articulation.damping_time: 0.02, facet.damping_time: 0.02}}
   - {label: "disc axial stiffness x2", overrides: {disc.k_axial: 1.9016e+6}}
+  - {label: "posterior bony contacts off (clearance +50 mm)", overrides: {bony_contact.extra_gap: 0.05}}
+  - {label: "bony contact clearances +1 mm", overrides: {bony_contact.extra_gap: 0.001}}
   - {label: "disc flexion stiffness 30 Nm/rad at every level (not fitted)", overrides: {disc.C2-C3.k_flexion: 30.0, disc.C3-C4.k_flexion: 30.0, disc.C4-C5.k_flexion: 30.0, disc.C5-C6.k_flexion: 30.0, disc.C6-C7.k_flexion: 30.0, disc.C7-T1.k_flexion: 30.0}}
   - {label: "the same plus disc shear stiffness x10", overrides: {disc.C2-C3.k_flexion: 30.0, disc.C3-C4.k_flexion: 30.0, disc.C4-C5.k_flexion: 30.0, disc.C5-C6.k_flexion: 30.0, disc.C6-C7.k_flexion: 30.0, disc.C7-T1.k_flexion: 30.0, disc.k_shear_x: 1.0e+6, disc.k_shear_y: 1.0e+6}}
 # Tolerance bands of the validation checks (results/summary/validation.csv). Each band says where

@@ -21,7 +21,11 @@ Elements
   x the fitted linear segment stiffness at T1-T2 ... T9-T10 (:func:`thoracolumbar_disc_stiffness`);
 - facet joints (left/right) at C2-C3 ... C7-T1 and T2-T3 ... L4-L5: frictionless, compression-only contact normal to
   the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
-  that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar).
+  that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar);
+- posterior bony contacts at C0-C1 ... C7-T1 (:func:`bony_contact_definitions`, data/bony_contacts.csv
+  from scripts/derive_bony_contacts.py): the facet law on a plane fixed in the lower vertebra where
+  the laminae / spinous processes / posterior arch of the meshes meet in extension; they stop the
+  unlimited sliding of the infinite-plane facets (included with the ligaments).
 
 The base body (``fixed_body``: T1 in whiplash cases, the lower vertebra in segment cases) is
 either the ground or, with ``driven_base``, a free rigid body whose pose is prescribed by a generic
@@ -131,6 +135,7 @@ class BuiltModel:
     ligaments: list[Ligament]
     facets: list  # FacetContact
     keep_alive: list = field(default_factory=list)  # user functions must outlive the system
+    bony_contacts: list = field(default_factory=list)  # FacetContact (posterior bone on bone)
 
 
 def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray, np.ndarray]:
@@ -277,6 +282,33 @@ def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetCont
                 level=level, side=side, upper=upper, lower=lower, point=point, frame=frame,
                 gap=model.value(gap_name), stiffness=model.value("facet.stiffness"),
                 toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
+    return contacts
+
+
+def bony_contact_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
+    """Posterior bony contacts (data/bony_contacts.csv, scripts/derive_bony_contacts.py) between
+    the bodies of ``levels``: where the laminae / spinous processes (C7-T1: articular
+    processes) of the meshes meet in extension. Each is a compression-only contact on a plane fixed
+    in the lower vertebra, with the facet law (facet.stiffness, toe_closure, damping_time) and the
+    table's gap plus ``bony_contact.extra_gap``. They stop the unlimited sliding that the
+    infinite-plane facets allow in extension."""
+    extra_gap = model.value("bony_contact.extra_gap")
+    contacts = []
+    for row in model.bony_contacts.itertuples(index=False):
+        if row.level not in levels:
+            continue
+        normal = np.array([row.normal_x, row.normal_y, row.normal_z], dtype=float)
+        normal /= np.linalg.norm(normal)
+        # in-plane axes: any pair orthogonal to the normal (the contact is frictionless)
+        helper = np.array([0.0, 1.0, 0.0]) if abs(normal[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+        axis_x = np.cross(helper, normal)
+        axis_x /= np.linalg.norm(axis_x)
+        contacts.append(FacetContact(
+            level=row.level, side=row.side, upper=row.upper, lower=row.lower,
+            point=np.array([row.x_m, row.y_m, row.z_m], dtype=float),
+            frame=np.column_stack([axis_x, np.cross(normal, axis_x), normal]),
+            gap=float(row.gap_m) + extra_gap, stiffness=model.value("facet.stiffness"),
+            toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
     return contacts
 
 
@@ -517,15 +549,18 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         ligament.object_index = int(index)
 
     facets = facet_definitions(model, [lv for lv in levels if has_facets(model, lv)]) if options.ligaments else []
-    for facet in facets:
-        user_function = (symbolic_facet_function(mbs, facet) if options.symbolic_user_functions
-                         else _facet_user_function(facet))
-        keep_alive.append(user_function)
-        facet.object_index = int(mbs.CreateRigidBodySpringDamper(
-            name=f"facet_{facet.side}_{facet.level}", itemNumbers=[item(facet.lower), item(facet.upper)],
-            localPosition0=local(facet.lower, facet.point), localPosition1=local(facet.upper, facet.point),
-            stiffness=np.diag([0, 0, facet.stiffness, 0, 0, 0]), damping=np.zeros((6, 6)),
-            rotationMatrixJoint=facet.frame, useGlobalFrame=False, springForceTorqueUserFunction=user_function))
+    bony_contacts = bony_contact_definitions(model, levels) if options.ligaments else []
+    for prefix, contacts in (("facet", facets), ("bony_contact", bony_contacts)):
+        for contact in contacts:
+            # one frictionless plane contact: normal force along the frame's z axis only
+            user_function = (symbolic_facet_function(mbs, contact) if options.symbolic_user_functions
+                             else _facet_user_function(contact))
+            keep_alive.append(user_function)
+            contact.object_index = int(mbs.CreateRigidBodySpringDamper(
+                name=f"{prefix}_{contact.side}_{contact.level}", itemNumbers=[item(contact.lower), item(contact.upper)],
+                localPosition0=local(contact.lower, contact.point), localPosition1=local(contact.upper, contact.point),
+                stiffness=np.diag([0, 0, contact.stiffness, 0, 0, 0]), damping=np.zeros((6, 6)),
+                rotationMatrixJoint=contact.frame, useGlobalFrame=False, springForceTorqueUserFunction=user_function))
 
     if options.musculature is not None:
         options.musculature.attach(mbs, body_index, cg, keep_alive)
@@ -534,4 +569,4 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
 
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
-                      ligaments, facets, keep_alive)
+                      ligaments, facets, keep_alive, bony_contacts)

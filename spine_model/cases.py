@@ -116,18 +116,39 @@ def postural_torques(model: ResolvedModel, gravity: float, base: str = "T1",
     return torques
 
 
-def gravity_equilibrium(model: ResolvedModel, gravity: float, load_steps: int = 10, context: str = "gravity",
+def gravity_equilibrium(model: ResolvedModel, gravity: float, load_steps: int | None = None, context: str = "gravity",
                         postural_hold: bool = True):
     """Static equilibrium of the head-neck (T1 held by the driven-base joint at its initial pose)
     under gravity, with the postural moments (:func:`postural_torques`) unless ``postural_hold`` is
     False: the posture a dynamic run with gravity starts from, at rest. Returns
-    (position coordinates, static result, built model)."""
+    (position coordinates, static result, built model).
+
+    ``load_steps`` default: 1 with the postural moments (Newton from the reference posture at full
+    load, as :func:`spine_model.whole_spine.whole_spine_equilibrium`: the held posture is within
+    about 1 deg of the reference, while a load ramp through the soft upper cervical neutral zones
+    can overshoot onto the stiff bony contacts and land on a flexed or extended branch), 10
+    without them (the head hangs far from the reference)."""
+    if load_steps is None:
+        load_steps = 1 if postural_hold else 10
     torques = postural_torques(model, gravity) if postural_hold else {}
     # static solve: user-function loads see t = load factor and ramp with gravity
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity,
                                       body_torques=ramped_loads(torques)))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
+    if postural_hold:
+        order = list(built.cg)
+        deviation = max(np.abs(np.degrees(relative_rotations(result["rotations"], u, l)[-1])).max()
+                        for u, l in zip(order[:-1], order[1:]))
+        if deviation > MAX_HELD_DEVIATION_DEG:
+            raise SimulationError(f"{context}: the held posture under gravity deviates {deviation:.1f} deg from the "
+                                  f"reference at one level (> {MAX_HELD_DEVIATION_DEG} deg): the static solve "
+                                  "landed on another branch")
     return static_coordinates(built), result, built
+
+
+MAX_HELD_DEVIATION_DEG = 3.0
+"""[deg] largest intervertebral rotation of the held posture under gravity accepted as the upright
+rest state (found: 0.7 deg, from the axial / shear deflections); beyond it the solve is wrong."""
 
 
 def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
@@ -289,6 +310,10 @@ def whiplash_metrics(series: pd.DataFrame) -> pd.DataFrame:
         force = series[f"articulation_axial_{level}_N"].to_numpy()
         add(f"max_articulation_tension_{level}_N", max(0.0, force.max()), "N")
         add(f"max_articulation_compression_{level}_N", max(0.0, -force.min()), "N")
+    for level in ("C0-C1", "C1-C2", *DISC_LEVELS):
+        penetration = series.filter(regex=f"^bony_contact_penetration_.*_{level}_mm$").to_numpy()
+        if penetration.size:
+            add(f"max_bony_contact_penetration_{level}_mm", max(0.0, penetration.max()), "mm")
     ratios = [c for c in series.columns if c.startswith("ligament_ratio_")]
     if ratios:
         add("max_ligament_failure_ratio", series[ratios].to_numpy().max(), "-")

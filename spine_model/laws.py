@@ -145,6 +145,10 @@ def articulation_moment(angle: float, angles: np.ndarray, moments: np.ndarray,
     moments = np.asarray(moments, dtype=float)
     if slopes is None:
         slopes = articulation_node_slopes(angles, moments)
+    if not np.isfinite(angle):
+        # a diverging Newton iterate: pass NaN on, so the solver rejects the step (an exception
+        # here would abort the solve instead of letting it reduce the load step)
+        return float("nan"), float("nan")
     if angle <= angles[0]:
         return float(moments[0] + slopes[0] * (angle - angles[0])), float(slopes[0])
     if angle >= angles[-1]:

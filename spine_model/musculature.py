@@ -595,16 +595,19 @@ class StaticMuscleLoads:
 
 
 def solve_static_with_muscles(built, static_loads: StaticMuscleLoads, load_steps: int = 10,
-                              context: str = "muscle equilibrium", retries: int = 2) -> None:
+                              context: str = "muscle equilibrium", retries: int = 2,
+                              initial_coordinates: np.ndarray | None = None) -> None:
     """Static solve of a model built with :class:`StaticMuscleLoads`: the settings of
     :func:`spine_model.simulate.run_static` (tolerances 1e-8 N / Nm, load ramp, retries with 4x
     more load steps from the unloaded state) plus the loads' Jacobian with respect to every ODE2
-    coordinate. Leaves the solution in the system's current configuration."""
+    coordinate. Leaves the solution in the system's current configuration. ``initial_coordinates``:
+    the ODE2 coordinates Newton starts from (default the reference configuration)."""
     mbs = built.mbs
     coordinates = list(range(mbs.systemData.ODE2Size()))
     for load in static_loads.load_numbers:
         mbs.systemData.AddODE2LoadDependencies(load, coordinates)
-    initial = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+    initial = (mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+               if initial_coordinates is None else list(initial_coordinates))
     error_text = ""
     for attempt in range(retries + 1):
         ss = static_settings(load_steps * 4 ** attempt)
@@ -634,7 +637,7 @@ def _free_bodies(options: BuildOptions) -> list[str]:
 
 
 def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOptions, load_steps: int = 10,
-                context: str = "muscle equilibrium") -> MuscleEquilibrium:
+                context: str = "muscle equilibrium", initial_coordinates: np.ndarray | None = None) -> MuscleEquilibrium:
     """Static equilibrium at rest with the muscle loads (rest activation, zero velocity) included.
 
     ``options``: the BuildOptions of the dynamic run (bodies, fixed / driven base, gravity, static
@@ -650,7 +653,7 @@ def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOp
     start = time.perf_counter()
     static = StaticMuscleLoads(musculature)
     built = build(model, dataclasses.replace(options, base_acceleration=None, base_motion=None, musculature=static))
-    solve_static_with_muscles(built, static, load_steps, context=context)
+    solve_static_with_muscles(built, static, load_steps, context=context, initial_coordinates=initial_coordinates)
     coordinates = static_coordinates(built)
     free = _free_bodies(options)
     out, cfg = exu.OutputVariableType, exu.ConfigurationType.Current

@@ -114,6 +114,9 @@ class ResolvedModel:
     joints: pd.DataFrame
     articulation_nodes: pd.DataFrame
     overrides: dict[str, float] = field(default_factory=dict)
+    # posterior bony contact sites (data/bony_contacts.csv, scripts/derive_bony_contacts.py);
+    # empty: no bony contacts
+    bony_contacts: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=BONY_CONTACT_COLUMNS))
 
     def value(self, name: str) -> float:
         try:
@@ -175,6 +178,7 @@ class ResolvedModel:
             "joints": self.joints.to_dict(orient="records"),
             "landmarks": self.landmarks.to_dict(orient="records"),
             "articulation_nodes": self.articulation_nodes.to_dict(orient="records"),
+            "bony_contacts": self.bony_contacts.to_dict(orient="records"),
         }
 
     def write_yaml(self, path: Path) -> None:
@@ -236,6 +240,35 @@ def read_articulation_nodes(source: Path | pd.DataFrame) -> pd.DataFrame:
     return nodes
 
 
+BONY_CONTACT_COLUMNS = ["level", "upper", "lower", "side", "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z",
+                        "gap_m"]
+
+
+def read_bony_contacts(path: Path) -> pd.DataFrame:
+    """The posterior bony contact table (one row per contact site), checked: required columns, finite
+    numbers, unit normals, gaps >= 0, one row per (level, side). A missing file means no contacts."""
+    path = Path(path)
+    if not path.exists():
+        return pd.DataFrame(columns=BONY_CONTACT_COLUMNS)
+    table = pd.read_csv(path)
+    missing = [c for c in BONY_CONTACT_COLUMNS if c not in table.columns]
+    if missing:
+        raise ModelParameterError(f"{path}: missing columns {missing}")
+    numbers = table[BONY_CONTACT_COLUMNS[4:]]
+    for line, row in enumerate(numbers.itertuples(index=False), start=2):
+        values = np.array(row, dtype=float)
+        if not np.all(np.isfinite(values)):
+            raise ModelParameterError(f"{path}: line {line}: non-finite value")
+        if abs(np.linalg.norm(values[3:6]) - 1.0) > 1e-5:
+            raise ModelParameterError(f"{path}: line {line}: normal_x/y/z must be a unit vector")
+        if values[6] < 0.0:
+            raise ModelParameterError(f"{path}: line {line}: gap_m must be >= 0, got {values[6]}")
+    duplicated = table.duplicated(["level", "side"])
+    if duplicated.any():
+        raise ModelParameterError(f"{path}: line {int(np.argmax(duplicated)) + 2}: duplicate (level, side)")
+    return table
+
+
 def read_geometry_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Bodies and landmarks of the whole spine: the cervical tables (bodies.csv, landmarks.csv)
     followed by the thoracolumbar ones (T2-T12, L1-L5, sacrum renamed S1), if present."""
@@ -281,5 +314,6 @@ def resolve_model(overrides: Mapping[str, float] | None = None, data_dir: Path =
         joints=pd.read_csv(data_dir / "joints.csv"),
         articulation_nodes=read_articulation_nodes(nodes_source),
         overrides=applied,
+        bony_contacts=read_bony_contacts(data_dir / "bony_contacts.csv"),
     )
     return model

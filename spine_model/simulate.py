@@ -183,12 +183,12 @@ def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]
     return out
 
 
-def facet_closures(built: BuiltModel, positions, rotations) -> list[tuple]:
-    """(facet, closure [m] over time): approach of the two articular surfaces along the lower
-    vertebra's facet normal at the contact point (positive = closing; the contact engages once
-    the closure exceeds the facet gap)."""
+def facet_closures(built: BuiltModel, positions, rotations, contacts: list | None = None) -> list[tuple]:
+    """(contact, closure [m] over time): approach of the two surfaces along the lower vertebra's
+    contact normal at the contact point (positive = closing; the contact engages once the closure
+    exceeds its gap). ``contacts``: default the facets (built.bony_contacts for the bony contacts)."""
     out = []
-    for facet in built.facets:
+    for facet in (built.facets if contacts is None else contacts):
         top = point_trajectory(positions, rotations, built, facet.upper, facet.point)
         bottom = point_trajectory(positions, rotations, built, facet.lower, facet.point)
         normal = np.einsum("nij,j->ni", rotations[facet.lower], facet.frame[:, 2])
@@ -233,6 +233,9 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
             columns[f"articulation_axial_{level}_N"] = force[:, 2]
     for facet, closure in facet_closures(built, positions, rotations):
         columns[f"facet_closure_{facet.side}_{facet.level}_mm"] = closure * 1e3
+    for contact, closure in facet_closures(built, positions, rotations, built.bony_contacts):
+        # closure beyond the gap: > 0 while bone presses on bone
+        columns[f"bony_contact_penetration_{contact.side}_{contact.level}_mm"] = (closure - contact.gap) * 1e3
     for ligament, elongation in ligament_elongations(built, positions, rotations):
         columns[f"ligament_ratio_{ligament.kind}_{ligament.level}"] = np.array(
             [laws.ligament_failure_ratio(e, ligament.failure_elongation) for e in elongation])
@@ -261,6 +264,23 @@ def static_settings(load_steps: int) -> exu.SimulationSettings:
     return ss
 
 
+MAX_STATIC_ROTATION_STEP = np.radians(60.0)
+"""[rad] largest rotation of a body between two converged load steps of a static ramp that is still
+taken as one loading path (the upper cervical neutral zones give up to about 20 deg in the first step)."""
+
+
+def largest_rotation_step(rotations: dict[str, np.ndarray]) -> float:
+    """Largest rotation angle [rad] of any body between consecutive stored poses."""
+    largest = 0.0
+    for matrices in rotations.values():
+        if len(matrices) < 2:
+            continue
+        relative = np.einsum("nji,njk->nik", matrices[:-1], matrices[1:])
+        cosine = np.clip((np.trace(relative, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+        largest = max(largest, float(np.arccos(cosine).max()))
+    return largest
+
+
 def run_static(built: BuiltModel, load_steps: int, context: str = "static solve", retries: int = 2) -> dict:
     """Static equilibrium under loads ramped by the load factor (user-function loads see t = factor).
 
@@ -274,15 +294,22 @@ def run_static(built: BuiltModel, load_steps: int, context: str = "static solve"
     for attempt in range(retries + 1):
         ss = static_settings(load_steps * 4 ** attempt)
         try:
-            if built.mbs.SolveStatic(ss) is not False:
-                break
-            error_text = "did not converge"
+            if built.mbs.SolveStatic(ss) is False:
+                error_text = "did not converge"
+                continue
         except Exception as error:  # Exudyn raises SolverError when Newton fails at the minimum step
             error_text = str(error)
+            continue
+        factors, positions, rotations = body_poses(built, sensors)
+        jump = largest_rotation_step(rotations)
+        if jump <= MAX_STATIC_ROTATION_STEP:
+            break
+        # a converged but distant equilibrium (e.g. a segment folded over its stiff bony contact):
+        # Newton jumped branches within one load step; smaller steps follow the loading path
+        error_text = f"a body rotated {np.degrees(jump):.0f} deg within one load step (branch jump)"
     else:
         raise SimulationError(f"{context}: the static solver failed with {load_steps}..{ss.staticSolver.numberOfLoadSteps} "
                               f"load steps: {error_text}")
-    factors, positions, rotations = body_poses(built, sensors)
     # the solver may insert intermediate load steps (step reduction): keep every converged step
     if abs(factors[-1] - 1.0) > 1e-9:
         raise SimulationError(f"{context}: the static solver stopped at load factor {factors[-1]:.3f}")

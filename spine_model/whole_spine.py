@@ -155,8 +155,14 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
         coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
     else:
         from spine_model.musculature import equilibrate
-        # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck)
-        equilibrium = equilibrate(model, musculature, rest_options, load_steps=1, context=f"{case}: muscle equilibrium")
+        # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck),
+        # Newton starting from the rest posture without muscles: the postural moments balance the
+        # muscles' resting moments, so the two postures are close, and Newton from the reference
+        # pose can overshoot into a diverging iterate (the soft thoracolumbar discs, slack-free
+        # ligaments at their toe)
+        start, _, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
+        equilibrium = equilibrate(model, musculature, rest_options, load_steps=1, context=f"{case}: muscle equilibrium",
+                                  initial_coordinates=start)
         coordinates = equilibrium.coordinates
     built = build(model, dataclasses.replace(rest_options, base_acceleration=pulse, body_torques=constant_loads(torques),
                                              musculature=musculature))

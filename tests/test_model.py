@@ -114,3 +114,19 @@ def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
             results.append(np.degrees(relative_rotations(run["rotations"], bodies[0], bodies[-1])[:, 1]))
         assert np.abs(results[0]).max() > 2.0  # the segment moves into the ligament / facet range
         assert np.allclose(results[0], results[1], rtol=0.0, atol=1e-9)
+
+
+def test_largest_rotation_step_detects_a_branch_jump():
+    """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
+    step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""
+    from spine_model.simulate import MAX_STATIC_ROTATION_STEP, largest_rotation_step
+
+    def about_y(angle_deg):
+        c, s = np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+    smooth = {"C3": np.array([about_y(a) for a in (0.0, -1.0, -2.5, -4.0)])}
+    jumped = {"C3": np.array([about_y(a) for a in (0.0, -1.0, -2.5, -164.0)]), "C4": np.array([np.eye(3)] * 4)}
+    assert largest_rotation_step(smooth) == pytest.approx(np.radians(1.5))
+    assert largest_rotation_step(jumped) == pytest.approx(np.radians(161.5))
+    assert largest_rotation_step(smooth) < MAX_STATIC_ROTATION_STEP < largest_rotation_step(jumped)

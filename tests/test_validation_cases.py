@@ -10,7 +10,7 @@ from spine_model.cases import gravity_equilibrium, postural_torques, run_lateral
 from spine_model.config import REPO
 from spine_model.nbdl import lateral_pulse_shape, read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
 from spine_model.parameters import BODIES
-from spine_model.simulate import SolverSettings, body_poses, run_dynamic
+from spine_model.simulate import SolverSettings, body_poses, relative_rotations, run_dynamic
 
 NBDL = REPO / "reference_data" / "nbdl15g_frontal"
 
@@ -140,3 +140,19 @@ def test_vertical_loading_is_monotonic_and_stiffening(model, direction, sign):
     tangent = np.diff(np.abs(force)) / np.diff(np.abs(displacement))
     assert tangent[-1] >= tangent[0]  # the column does not soften
     assert curve.filter(like="rotation_").abs().to_numpy().max() < 20.0
+
+
+def test_held_posture_far_from_the_reference_raises(model, monkeypatch):
+    """gravity_equilibrium fails loudly, rather than returning a posture on another branch, when
+    the held posture deviates from the reference by more than MAX_HELD_DEVIATION_DEG."""
+    import spine_model.cases as cases
+    from spine_model.simulate import SimulationError
+
+    _, held, built = gravity_equilibrium(model, G_STANDARD)
+    order = list(built.cg)
+    deviation = max(np.abs(np.degrees(relative_rotations(held["rotations"], u, l)[-1])).max()
+                    for u, l in zip(order[:-1], order[1:]))
+    assert 0.0 < deviation < cases.MAX_HELD_DEVIATION_DEG
+    monkeypatch.setattr(cases, "MAX_HELD_DEVIATION_DEG", 0.5 * deviation)
+    with pytest.raises(SimulationError, match="held posture under gravity deviates"):
+        gravity_equilibrium(model, G_STANDARD)

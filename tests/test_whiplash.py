@@ -24,21 +24,21 @@ def findings(whiplash_8g5):
     return {r["quantity"]: r for r in rows}
 
 
-# Known deficiency (closing note of the foundation issue, report "Findings" page): beyond the
-# +/-1 Nm calibration range the ligamentous model is too compliant in extension, so at 8.5 g the
-# head extends far beyond the paper's response and these findings fail. strict=True: the day
-# they pass, the marker must go.
-TOO_COMPLIANT = pytest.mark.xfail(strict=True, reason="model too compliant in extension beyond +/-1 Nm")
+# Known deficiency (closing note of the foundation issue, report "Findings" page): with the
+# posterior bony contacts the C-shape timing and the time of peak extension are reproduced, but
+# the head still drops more than "about 6 cm" (-86.7 mm against the -75..-45 mm band).
+# strict=True: the day it passes, the marker must go.
+HEAD_DROP_TOO_LARGE = pytest.mark.xfail(strict=True, reason="8.5 g head drop -86.7 mm, below the -75 mm band")
 
 
 @pytest.mark.parametrize("quantity", [
-    pytest.param("minimum head z (vertical) displacement", marks=TOO_COMPLIANT),
+    pytest.param("minimum head z (vertical) displacement", marks=HEAD_DROP_TOO_LARGE),
     "head x at the end of the pulse",
     "head z at the end of the pulse",
     "net rotation C0-C1..C2-C3 at 60 ms (S-shape, upper flexed)",
     "net rotation C5-C6..C7-T1 at 60 ms (S-shape, lower extended)",
-    pytest.param("time the upper levels (C0-C3) turn from flexion to extension", marks=TOO_COMPLIANT),
-    pytest.param("time of maximum head extension", marks=TOO_COMPLIANT),
+    "time the upper levels (C0-C3) turn from flexion to extension",
+    "time of maximum head extension",
     "levels in extension at peak head extension (C-shape)",
     "head rotation when head x first reaches -10 mm",
 ])

@@ -81,6 +81,8 @@ CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabul
 MUSCLE_TABLE_COLUMNS = ["name", "group", "side", "max_isometric_force_N", "optimal_fibre_length_m",
                         "tendon_slack_length_m", "pennation_at_optimal_rad", "normalised_fibre_length_rest",
                         "passive_force_rest_N", "included", "source"]
+BONY_CONTACT_TABLE_COLUMNS = ["level", "side", "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "gap_m",
+                              "mesh_contact_angle_deg", "reference_extension_deg", "engagement_angle_deg"]
 RESOLVED_MODEL = Path("cases") / "whiplash_8.5g_none" / "model.yaml"
 
 
@@ -199,6 +201,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     put("muscle_table.md", R.markdown_table(muscles[MUSCLE_TABLE_COLUMNS], float_format="{:.4g}")
         if muscles is not None else R.not_available("The muscle set (spine_model/data/muscles.csv)"),
         muscles is not None)
+    contacts = read_csv(DATA_DIR / "bony_contacts.csv", BONY_CONTACT_TABLE_COLUMNS)
+    put("bony_contacts.md", R.markdown_table(contacts[BONY_CONTACT_TABLE_COLUMNS], float_format="{:.4g}")
+        if contacts is not None else R.not_available("The bony contacts (spine_model/data/bony_contacts.csv)"),
+        contacts is not None)
     lpath = results_dir / "summary" / "muscle_latency_sensitivity.csv"
     latency = read_csv(lpath, ["latency_ms", "peak_head_extension_deg"])
     put("muscle_sensitivity.md", R.markdown_table(latency, float_format="{:.1f}") if latency is not None

@@ -1,0 +1,238 @@
+#!/usr/bin/env python
+"""Derive the cervical posterior bony contacts (C0-C1 ... C7-T1) from the HYOID vertebra meshes.
+
+Usage::
+
+    python scripts/derive_bony_contacts.py [--shared PATH] [--out DIR] [--quiet]
+
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``). Writes
+``bony_contacts.csv`` and ``bony_contacts_provenance.yaml``. Deterministic.
+
+Why
+---
+The facet element (builder.facet_definitions) is a frictionless plane of unlimited extent: in
+extension the upper vertebra can slide down and back along it without limit, and at 8.5 g the
+model's C5-C6 facets slid 15 mm (the articular surfaces are about 10 mm long). In a spine, and in
+the CT-derived solid model of the paper (MSC.visualNastran 4D works on the bone solids), extension
+ends when bone meets bone: the laminae and spinous processes of neighbouring vertebrae, and at C7-T1
+the inferior articular processes on T1. This script finds where the HYOID meshes (the same meshes
+and frame as scripts/derive_geometry.py) first meet in extension and writes one compression-only
+point-on-plane contact per site for the builder (builder.bony_contact_definitions).
+
+Method, per level (upper on lower)
+----------------------------------
+1. Centre of rotation c: the disc centre (spine_model.builder.disc_frame, from the committed
+   landmarks.csv) at C2-C3 ... C7-T1, the articulation centre (joints.csv) at C0-C1 and C1-C2.
+2. Candidates: the upper mesh's vertices of the posterior elements near the mid-plane (at least
+   POSTERIOR_MARGIN behind c and within POSTERIOR_HALF_WIDTH of y = 0: laminae, spinous processes,
+   the posterior arch of C1, the occipital squama; the articular pillars and condyles, at |y| >= 13
+   mm, are left to the facet and articulation elements) that are not already inside the lower mesh
+   in the reference pose (the coarse meshes overlap a little at rest; generalised winding number
+   >= 0.5 = inside).
+3. The upper mesh is rotated rigidly about c (about the y axis, extension = negative flexion) in
+   ANGLE_STEP steps up to MAX_ANGLE; the first step at which a candidate enters the lower mesh is
+   the mesh contact angle. The site = the deepest entering vertex there (exact distance to the lower
+   mesh, derive_thoracolumbar_geometry.closest_points); its point in the reference pose is the
+   contact point, the outward normal of the lower mesh's closest triangle there the contact normal.
+4. Symmetry: a site within MIDLINE_HALF_WIDTH of y = 0 becomes one contact on the mid-plane (y = 0,
+   normal projected onto the sagittal plane); a lateral site becomes a left/right pair (mirror image).
+5. Clearance (gap): the closure of the contact under the rigid rotation, closure(theta) =
+   -n . ((R(theta) - I)(p - c)), at the engagement angle theta_e = max(mesh contact angle, Panjabi
+   2001 extension at -1 N m of that level). The second term is a data constraint: Panjabi measured
+   that much extension under 1 N m, so bone cannot have stopped the segment before; where the coarse
+   generic meshes put the posterior elements closer than that (C3-C4, C4-C5, C6-C7, C0-C1, C1-C2), the
+   data win. C7-T1 has no Panjabi row: the C6-C7 value is used.
+
+The contact law, stiffness and damping are those of the facets (parameters.csv facet.*: assumptions).
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+
+def _load_script(name: str):
+    """Import scripts/<name>.py (works whether or not scripts/ is on sys.path)."""
+    path = Path(__file__).resolve().parent / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault(name, mod)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+dg = _load_script("derive_geometry")
+tg = _load_script("derive_thoracolumbar_geometry")
+
+LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
+ARTICULATIONS = ["C0-C1", "C1-C2"]
+POSTERIOR_MARGIN = 5e-3
+"""m: candidate vertices lie at least this far behind the centre of rotation (x < c_x - margin)."""
+POSTERIOR_HALF_WIDTH = 10e-3
+"""m: candidate vertices lie within this distance of the mid-plane (|y| <= half width): the posterior
+elements, not the articular pillars (facet centres at |y| = 15-20 mm, occipital condyles at 13.7 mm)."""
+ANGLE_STEP = 0.05
+"""deg: rotation step of the contact search."""
+MAX_ANGLE = 45.0
+"""deg: search range; a level without contact up to this extension gets no contact (none here)."""
+MIDLINE_HALF_WIDTH = 3e-3
+"""m: sites with |y| below this are mid-sagittal (spinous processes, laminae)."""
+PANJABI_ROM = "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv"
+COLUMNS = ["level", "upper", "lower", "side", "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "gap_m",
+           "mesh_contact_angle_deg", "reference_extension_deg", "engagement_angle_deg", "method"]
+
+
+def rotation_y(angle_rad: float) -> np.ndarray:
+    c, s = np.cos(angle_rad), np.sin(angle_rad)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def closure(point: np.ndarray, normal: np.ndarray, centre: np.ndarray, extension_deg: float) -> float:
+    """Approach [m] of ``point`` (on the upper body) towards the plane with ``normal`` (fixed on the
+    lower body) when the upper body is rotated rigidly about ``centre`` by ``extension_deg`` (> 0 =
+    extension): -n . ((R - I)(p - c)). The builder's contact measures the same quantity."""
+    R = rotation_y(-np.radians(extension_deg))
+    return float(-normal @ ((R - np.eye(3)) @ (point - centre)))
+
+
+def inside(points: np.ndarray, mesh_points: np.ndarray, tris: np.ndarray) -> np.ndarray:
+    return np.abs(tg.winding_number(points, mesh_points, tris)) >= 0.5
+
+
+def first_contact(upper: dict, lower: dict, centre: np.ndarray) -> dict:
+    """Rigid extension of ``upper`` about ``centre`` until a posterior vertex enters ``lower``."""
+    P, (Q, T) = upper["points"], (lower["points"], lower["tris"])
+    at_rest = inside(P, Q, T)
+    candidates = np.where(~at_rest & (P[:, 0] < centre[0] - POSTERIOR_MARGIN)
+                          & (np.abs(P[:, 1]) <= POSTERIOR_HALF_WIDTH))[0]
+    for k in range(1, int(round(MAX_ANGLE / ANGLE_STEP)) + 1):
+        angle = k * ANGLE_STEP
+        moved = (P[candidates] - centre) @ rotation_y(-np.radians(angle)).T + centre
+        entering = inside(moved, Q, T)
+        if entering.any():
+            depth, _, feature = tg.closest_points(moved[entering], Q, T)
+            j = int(np.argmax(depth))
+            vertex = int(candidates[np.nonzero(entering)[0][j]])
+            _, normals, _ = dg.triangle_geometry(Q, T)
+            return {"angle_deg": angle, "vertex": vertex, "point": P[vertex].copy(),
+                    "normal": normals[int(feature[j, 0])].copy(), "depth_m": float(depth[j]),
+                    "candidates": int(len(candidates)), "inside_at_rest": int(at_rest.sum())}
+    raise ValueError(f"no posterior contact within {MAX_ANGLE} deg of extension")
+
+
+def reference_extension(level: str) -> tuple[float, str]:
+    """Panjabi 2001 extension [deg, > 0] at -1 N m for the level (C6-C7's at C7-T1)."""
+    import pandas as pd
+
+    rom = pd.read_csv(REPO / PANJABI_ROM)
+    source_level = "C6-C7" if level == "C7-T1" else level
+    row = rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")]
+    if len(row) != 1:
+        raise ValueError(f"{PANJABI_ROM}: no flexion_extension row for {source_level}")
+    note = "" if source_level == level else " (no C7-T1 data: C6-C7 value)"
+    return float(-row["rotation_at_minus_1Nm_deg"].iloc[0]), f"Panjabi 2001 extension at -1 Nm{note}"
+
+
+def derive(shared: Path) -> dict:
+    from spine_model.builder import disc_frame
+    from spine_model.parameters import resolve_model
+
+    res = dg.derive(shared)
+    meshes, origin = res["data"]["meshes"], res["origin_unshifted"]
+    model = resolve_model({})
+    rows, diagnostics = [], {}
+    for level in LEVELS:
+        up, lo = level.split("-")
+        upper = {"points": meshes[up]["points"] - origin, "tris": meshes[up]["tris"]}
+        lower = {"points": meshes[lo]["points"] - origin, "tris": meshes[lo]["tris"]}
+        centre = model.joint_centre(level) if level in ARTICULATIONS else disc_frame(model, up, lo)[0]
+        hit = first_contact(upper, lower, centre)
+        reference_deg, reference_note = reference_extension(level)
+        engagement = max(hit["angle_deg"], reference_deg)
+        point, normal = hit["point"], hit["normal"]
+        if abs(point[1]) < MIDLINE_HALF_WIDTH:
+            point, normal = point * [1.0, 0.0, 1.0], normal * [1.0, 0.0, 1.0]
+            sites = [("centre", point, normal / np.linalg.norm(normal))]
+        else:
+            point = point * [1.0, np.sign(point[1]), 1.0]  # left-side copy (y > 0), then mirror
+            normal = normal * [1.0, np.sign(hit["point"][1]), 1.0]
+            sites = [("left", point, normal), ("right", point * [1, -1, 1], normal * [1, -1, 1])]
+        governed = "mesh contact angle" if hit["angle_deg"] >= reference_deg else reference_note
+        for side, p, n in sites:
+            gap = closure(p, n, centre, engagement)
+            rows.append([level, up, lo, side, *map(dg.fmt_length, p), *(f"{round(float(v), 7) + 0.0:.7f}" for v in n), dg.fmt_length(gap),
+                         f"{hit['angle_deg']:.2f}", f"{reference_deg:.3f}", f"{engagement:.3f}",
+                         f"first posterior vertex of {up} entering {lo} under rigid extension about the "
+                         f"{'articulation' if level in ARTICULATIONS else 'disc'} centre; gap = closure at "
+                         f"{engagement:.2f} deg ({governed})"])
+        diagnostics[level] = {"centre_m": [round(float(v), 7) for v in centre],
+                              "mesh_contact_angle_deg": hit["angle_deg"], "reference_extension_deg": reference_deg,
+                              "engagement_angle_deg": engagement, "governed_by": governed,
+                              "site_vertex_index": hit["vertex"], "site_depth_at_contact_step_m": round(hit["depth_m"], 7),
+                              "candidate_vertices": hit["candidates"], "upper_vertices_inside_lower_at_rest": hit["inside_at_rest"]}
+    return {"rows": rows, "diagnostics": diagnostics, "geometry": res}
+
+
+def provenance(res: dict, shared: Path) -> dict:
+    hdir = shared / dg.HYOID_REL
+    return {
+        "dataset": "cervical posterior bony contacts (spine_model/data/bony_contacts.csv)",
+        "derived_by": "scripts/derive_bony_contacts.py",
+        "sources": {
+            "hyoid_model": {"file": f"{dg.HYOID_REL}/{dg.OSIM_NAME}", "sha1": dg.sha1_file(hdir / dg.OSIM_NAME),
+                            "commit": dg.source_commit(hdir / "README.md"),
+                            "citation": "Mortensen et al. 2018, HYOID OpenSim neck model (vertebra meshes, pose)"},
+            "panjabi2001": {"file": PANJABI_ROM, "sha1": dg.sha1_file(REPO / PANJABI_ROM),
+                            "citation": "Panjabi et al. 2001, Spine 26(24):2692-2700 (digitised, SAFER HBM validation)"},
+            "landmarks": "spine_model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation",
+        },
+        "frame": "spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre [m]",
+        "method": __doc__.split("Method, per level (upper on lower)")[1].split("The contact law")[0].strip(),
+        "parameters": {"posterior_margin_m": POSTERIOR_MARGIN, "posterior_half_width_m": POSTERIOR_HALF_WIDTH,
+                       "angle_step_deg": ANGLE_STEP,
+                       "max_angle_deg": MAX_ANGLE, "midline_half_width_m": MIDLINE_HALF_WIDTH},
+        "per_level": res["diagnostics"],
+        "caveats": [
+            "The HYOID meshes are coarse (142 vertices per cervical vertebra): a site is a mesh vertex and the "
+            "normal that of one triangle, so the contact location is known to a few millimetres.",
+            "At C0-C1, C1-C2, C3-C4, C4-C5 and C6-C7 the meshes meet before the Panjabi 2001 extension at 1 N m: "
+            "the gap there is set by the data (engagement at the measured angle), not by the mesh.",
+            "The contact is a point on a plane fixed in the lower vertebra (like the facets): valid for the few "
+            "millimetres of approach it is meant to stop, not for sliding across the bone.",
+            "No data in shared/ give the stiffness of bone-on-bone contact: the facet law is reused (assumption).",
+        ],
+    }
+
+
+def write_outputs(res: dict, shared: Path, out: Path) -> None:
+    import yaml
+
+    out.mkdir(parents=True, exist_ok=True)
+    dg._write_csv(out / "bony_contacts.csv", COLUMNS, res["rows"])
+    text = yaml.safe_dump(provenance(res, shared), sort_keys=False, allow_unicode=True, width=100)
+    (out / "bony_contacts_provenance.yaml").write_text(text, encoding="utf-8")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
+    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
+    args = ap.parse_args(argv)
+    res = derive(args.shared)
+    write_outputs(res, args.shared, args.out)
+    if not args.quiet:
+        for row in res["rows"]:
+            print(*row[:14])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
