@@ -284,9 +284,10 @@ def largest_rotation_step(rotations: dict[str, np.ndarray]) -> float:
 def run_static(built: BuiltModel, load_steps: int, context: str = "static solve", retries: int = 2) -> dict:
     """Static equilibrium under loads ramped by the load factor (user-function loads see t = factor).
 
-    Newton can cycle where a ligament engages within a load step (the laws are only C1), so a
-    failed solve is repeated from the unloaded state with 4x more load steps, ``retries`` times;
-    then it raises. Returns the load factors and the poses at every converged load step.
+    Newton can cycle where a ligament engages within a load step (the laws are only C1), or
+    converge on a distant, folded equilibrium (a body turning by more than
+    MAX_STATIC_ROTATION_STEP within one load step), so such a solve is repeated from the unloaded
+    state with 4x more load steps, ``retries`` times; then it raises. Returns the load factors and the poses at every converged load step.
     """
     sensors = _add_body_sensors(built)
     built.mbs.Assemble()
