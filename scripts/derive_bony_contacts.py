@@ -40,7 +40,7 @@ Method, per level (upper on lower)
    -n . ((R(theta) - I)(p - c)), at the engagement angle theta_e = max(mesh contact angle, Panjabi
    2001 extension at -1 N m of that level). The second term is a data constraint: Panjabi measured
    that much extension under 1 N m, so bone cannot have stopped the segment before; where the coarse
-   generic meshes put the posterior elements closer than that (C3-C4, C4-C5, C6-C7, C0-C1, C1-C2), the
+   generic meshes put the posterior elements closer than that (C0-C1, C3-C4, C4-C5, C6-C7), the
    data win. C7-T1 has no Panjabi row: the C6-C7 value is used.
 
 The contact law, stiffness and damping are those of the facets (parameters.csv facet.*: assumptions).
@@ -202,7 +202,7 @@ def provenance(res: dict, shared: Path) -> dict:
         "caveats": [
             "The HYOID meshes are coarse (142 vertices per cervical vertebra): a site is a mesh vertex and the "
             "normal that of one triangle, so the contact location is known to a few millimetres.",
-            "At C0-C1, C1-C2, C3-C4, C4-C5 and C6-C7 the meshes meet before the Panjabi 2001 extension at 1 N m: "
+            "At C0-C1, C3-C4, C4-C5 and C6-C7 the meshes meet before the Panjabi 2001 extension at 1 N m: "
             "the gap there is set by the data (engagement at the measured angle), not by the mesh.",
             "The contact is a point on a plane fixed in the lower vertebra (like the facets): valid for the few "
             "millimetres of approach it is meant to stop, not for sliding across the bone.",
