@@ -68,8 +68,8 @@ def _load_script(name: str):
     return mod
 
 
-dg = _load_script("derive_geometry")
 tg = _load_script("derive_thoracolumbar_geometry")
+dg = tg.dg  # scripts/derive_geometry.py, as loaded by the thoracolumbar script
 
 LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
 ARTICULATIONS = ["C0-C1", "C1-C2"]
@@ -127,11 +127,19 @@ def first_contact(upper: dict, lower: dict, centre: np.ndarray) -> dict:
     raise ValueError(f"no posterior contact within {MAX_ANGLE} deg of extension")
 
 
-def reference_extension(level: str) -> tuple[float, str]:
-    """Panjabi 2001 extension [deg, > 0] at -1 N m for the level (C6-C7's at C7-T1)."""
-    import pandas as pd
+def rotation_centre(model, level: str) -> np.ndarray:
+    """Centre of the rigid extension [m]: the articulation centre (joints.csv) at C0-C1 and C1-C2,
+    the disc centre (spine_model.builder.disc_frame) below."""
+    from spine_model.builder import disc_frame
 
-    rom = pd.read_csv(REPO / PANJABI_ROM)
+    if level in ARTICULATIONS:
+        return model.joint_centre(level)
+    return disc_frame(model, *level.split("-"))[0]
+
+
+def reference_extension(rom, level: str) -> tuple[float, str]:
+    """Panjabi 2001 extension [deg, > 0] at -1 N m for the level (C6-C7's at C7-T1), from the
+    table ``rom`` (PANJABI_ROM)."""
     source_level = "C6-C7" if level == "C7-T1" else level
     row = rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")]
     if len(row) != 1:
@@ -141,20 +149,22 @@ def reference_extension(level: str) -> tuple[float, str]:
 
 
 def derive(shared: Path) -> dict:
-    from spine_model.builder import disc_frame
+    import pandas as pd
+
     from spine_model.parameters import resolve_model
 
     res = dg.derive(shared)
     meshes, origin = res["data"]["meshes"], res["origin_unshifted"]
     model = resolve_model({})
+    rom = pd.read_csv(REPO / PANJABI_ROM)
     rows, diagnostics = [], {}
     for level in LEVELS:
         up, lo = level.split("-")
         upper = {"points": meshes[up]["points"] - origin, "tris": meshes[up]["tris"]}
         lower = {"points": meshes[lo]["points"] - origin, "tris": meshes[lo]["tris"]}
-        centre = model.joint_centre(level) if level in ARTICULATIONS else disc_frame(model, up, lo)[0]
+        centre = rotation_centre(model, level)
         hit = first_contact(upper, lower, centre)
-        reference_deg, reference_note = reference_extension(level)
+        reference_deg, reference_note = reference_extension(rom, level)
         engagement = max(hit["angle_deg"], reference_deg)
         point, normal = hit["point"], hit["normal"]
         if abs(point[1]) < MIDLINE_HALF_WIDTH:

@@ -16,7 +16,8 @@ from spine_model.parameters import (BODIES, DISC_LEVELS, LEVELS, THORACOLUMBAR_L
 from spine_model.pulses import Pulse
 from spine_model import G_STANDARD
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations,
-                                  point_trajectory, run_dynamic, run_static, static_coordinates, timeseries)
+                                  point_trajectory, run_dynamic, run_static, static_coordinates, timeseries,
+                                  upright_deviation_deg)
 
 # Motion-segment loads of the paper's Fig 6: name -> (kind, axis index, sign). Signs per the
 # paper's caption: +AS anterior shear (+x), +LLS left lateral shear (+y), +TNS tension (+z),
@@ -136,9 +137,7 @@ def gravity_equilibrium(model: ResolvedModel, gravity: float, load_steps: int | 
                                       body_torques=ramped_loads(torques)))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
     if postural_hold:
-        order = list(built.cg)
-        deviation = max(np.abs(np.degrees(relative_rotations(result["rotations"], u, l)[-1])).max()
-                        for u, l in zip(order[:-1], order[1:]))
+        deviation = upright_deviation_deg(built, result)
         if deviation > MAX_HELD_DEVIATION_DEG:
             raise SimulationError(f"{context}: the held posture under gravity deviates {deviation:.1f} deg from the "
                                   f"reference at one level (> {MAX_HELD_DEVIATION_DEG} deg): the static solve "

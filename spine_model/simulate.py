@@ -264,6 +264,14 @@ def static_settings(load_steps: int) -> exu.SimulationSettings:
     return ss
 
 
+def upright_deviation_deg(built: BuiltModel, result: dict) -> float:
+    """Largest |intervertebral rotation| [deg] (any axis) of a static result, relative to the reference."""
+    order = list(built.cg)
+    rotations = result["rotations"]
+    return float(max(np.abs(np.degrees(relative_rotations(rotations, u, l)[-1])).max()
+                     for u, l in zip(order[:-1], order[1:])))
+
+
 MAX_STATIC_ROTATION_STEP = np.radians(60.0)
 """[rad] largest rotation of a body between two converged load steps of a static ramp that is still
 taken as one loading path (the upper cervical neutral zones give up to about 20 deg in the first step)."""
@@ -287,7 +295,8 @@ def run_static(built: BuiltModel, load_steps: int, context: str = "static solve"
     Newton can cycle where a ligament engages within a load step (the laws are only C1), or
     converge on a distant, folded equilibrium (a body turning by more than
     MAX_STATIC_ROTATION_STEP within one load step), so such a solve is repeated from the unloaded
-    state with 4x more load steps, ``retries`` times; then it raises. Returns the load factors and the poses at every converged load step.
+    state with 4x more load steps, ``retries`` times; then it raises. Returns the load factors and
+    the poses at every converged load step.
     """
     sensors = _add_body_sensors(built)
     built.mbs.Assemble()

@@ -20,8 +20,8 @@ from spine_model.cases import (axial_load, constant_loads, guided_axial_curve, p
                                ramped_loads, run_whiplash)
 from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
 from spine_model.pulses import Pulse
-from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations, run_dynamic,
-                                  run_static, static_coordinates, timeseries)
+from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, run_dynamic, run_static,
+                                  static_coordinates, timeseries, upright_deviation_deg)
 
 BASE = "S1"
 MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM = 1700.0  # about twice the head CG height above the sacrum
@@ -75,14 +75,6 @@ def whole_spine_equilibrium(model: ResolvedModel, gravity: float = G_STANDARD, l
                                       attachments=attachments))
     result = run_static(built, load_steps, context=f"{context}: static equilibrium under gravity")
     return static_coordinates(built), result, built
-
-
-def upright_deviation_deg(built, result) -> float:
-    """Largest |intervertebral rotation| [deg] (any axis) of a static result, relative to the reference."""
-    order = list(built.cg)
-    rotations = result["rotations"]
-    return float(max(np.abs(np.degrees(relative_rotations(rotations, u, l)[-1])).max()
-                     for u, l in zip(order[:-1], order[1:])))
 
 
 def _sagittal_angle(rotations: dict, upper: str, lower: str) -> np.ndarray:

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.builder import BuildOptions, bony_contact_definitions, build, disc_frame
+from spine_model.builder import BuildOptions, bony_contact_definitions, build
 from spine_model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
 from spine_model.simulate import facet_closures, relative_rotations, run_static
 
@@ -67,9 +67,9 @@ def test_contacts_are_posterior_with_unit_normals_and_open_gaps(table, model):
     normals = table[["normal_x", "normal_y", "normal_z"]].to_numpy()
     assert np.allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-6)
     assert (table["gap_m"] > 0).all() and (table["gap_m"] < 0.02).all()
+    script = _script()
     for row in table.itertuples():
-        upper, lower = row.level.split("-")
-        centre = model.joint_centre(row.level) if row.level in ("C0-C1", "C1-C2") else disc_frame(model, upper, lower)[0]
+        centre = script.rotation_centre(model, row.level)
         assert row.x_m < centre[0] - 0.005, row.level  # posterior elements
 
 
@@ -79,8 +79,7 @@ def test_gap_is_the_closure_at_the_engagement_angle_and_never_inside_the_measure
     script = _script()
     rom = pd.read_csv(REPO / script.PANJABI_ROM)
     for row in table.itertuples():
-        upper, lower = row.level.split("-")
-        centre = model.joint_centre(row.level) if row.level in ("C0-C1", "C1-C2") else disc_frame(model, upper, lower)[0]
+        centre = script.rotation_centre(model, row.level)
         point, normal = np.array([row.x_m, row.y_m, row.z_m]), np.array([row.normal_x, row.normal_y, row.normal_z])
         source_level = "C6-C7" if row.level == "C7-T1" else row.level
         measured = -rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")][

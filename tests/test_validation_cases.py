@@ -10,7 +10,7 @@ from spine_model.cases import gravity_equilibrium, postural_torques, run_lateral
 from spine_model.config import REPO
 from spine_model.nbdl import lateral_pulse_shape, read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
 from spine_model.parameters import BODIES
-from spine_model.simulate import SolverSettings, body_poses, relative_rotations, run_dynamic
+from spine_model.simulate import SolverSettings, body_poses, run_dynamic, upright_deviation_deg
 
 NBDL = REPO / "reference_data" / "nbdl15g_frontal"
 
@@ -149,9 +149,7 @@ def test_held_posture_far_from_the_reference_raises(model, monkeypatch):
     from spine_model.simulate import SimulationError
 
     _, held, built = gravity_equilibrium(model, G_STANDARD)
-    order = list(built.cg)
-    deviation = max(np.abs(np.degrees(relative_rotations(held["rotations"], u, l)[-1])).max()
-                    for u, l in zip(order[:-1], order[1:]))
+    deviation = upright_deviation_deg(built, held)
     assert 0.0 < deviation < cases.MAX_HELD_DEVIATION_DEG
     monkeypatch.setattr(cases, "MAX_HELD_DEVIATION_DEG", 0.5 * deviation)
     with pytest.raises(SimulationError, match="held posture under gravity deviates"):
