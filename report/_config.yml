@@ -1,13 +1,15 @@
 # Jupyter Book 1.x configuration of the spine_model validation report.
 # Builds offline: no notebook execution, no launch / repository buttons, no remote resources
-# fetched at build time. Pages only include what workflow/scripts/render_report_inputs.py wrote
-# into _generated/ (fragments and figures).
+# fetched at build time, and MathJax served from the book itself (sphinx-mathjax-offline), so the
+# equations render without a network. Pages only include what workflow/scripts/render_report_inputs.py
+# wrote into _generated/ (fragments, figures, and numbers.yml: the numbers quoted in the prose,
+# written {{key}} in the pages and loaded as MyST substitutions by _ext/generated_numbers.py).
 title: spine_model validation report
 author: spine_model contributors
 copyright: "2025"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, _generated, README.md, .gitignore]
+exclude_patterns: [_build, _generated, _ext, README.md, .gitignore]
 
 execute:
   execute_notebooks: "off"
@@ -18,6 +20,7 @@ parse:
     - colon_fence
     - deflist
     - dollarmath
+    - substitution
 
 html:
   use_edit_page_button: false
@@ -41,6 +44,10 @@ repository:
 
 sphinx:
   recursive_update: true
+  local_extensions:
+    generated_numbers: _ext
+  extra_extensions:
+    - sphinx-mathjax-offline
   config:
     html_theme_options:
       use_download_button: false

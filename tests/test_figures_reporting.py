@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -388,3 +389,60 @@ def test_render_and_build_book(tmp_path, complete):
         assert "Panjabi MM et al. (2001)" in (html / "provenance.html").read_text(encoding="utf-8")
         model = (html / "model.html").read_text(encoding="utf-8")
         assert "disc.C2-C3.k_flexion" in model and "articulation_nodes (15 entries)" in model
+        # the quoted numbers of the prose are those generated from this results tree
+        numbers = yaml.safe_load((gen / "numbers.yml").read_text(encoding="utf-8"))
+        assert f"It extends {numbers['w85_peak_head_extension']} relative to T1" in whiplash
+        assert "{{" not in whiplash
+        # MathJax is served by the book itself, not by a CDN
+        assert (html / "_static" / "mathjax" / "tex-chtml.js").is_file()
+        assert "cdn.jsdelivr.net" not in model and "_static/mathjax/tex-chtml.js" in model
+
+
+# ---------------------------------------------------------------------------------------------
+# The built pages in a real browser, with the network off (slow; needs Chromium)
+# ---------------------------------------------------------------------------------------------
+CHROMIUM_NAMES = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
+
+
+def chromium_binary() -> str | None:
+    return next((path for path in map(shutil.which, CHROMIUM_NAMES) if path), None)
+
+
+def chromium(binary: str, page: Path, profile: Path, *output: str) -> subprocess.CompletedProcess:
+    """Headless Chromium on ``page`` with every remote host unreachable (an unreachable proxy and
+    no name resolution), so that anything the page needs from the network fails to load."""
+    return subprocess.run([binary, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                           "--disable-component-update", "--disable-sync", "--no-first-run",
+                           f"--user-data-dir={profile}", "--proxy-server=127.0.0.1:9",
+                           "--host-resolver-rules=MAP * ~NOTFOUND", "--virtual-time-budget=10000",
+                           *output, page.as_uri()], capture_output=True, text=True, timeout=180)
+
+
+@pytest.mark.slow
+def test_built_pages_render_equations_offline(tmp_path):
+    """model.html, opened in headless Chromium without network access, shows typeset equations:
+    one MathJax container per maths element of the page and no raw TeX delimiters left."""
+    binary = chromium_binary()
+    if binary is None:
+        pytest.skip(f"Chromium not found (looked for {', '.join(CHROMIUM_NAMES)}); install it "
+                    "(Debian: apt-get install chromium) to check that the report's equations render")
+    write_results_tree(tmp_path, complete=True)
+    shutil.copytree(REPO / "report", tmp_path / "report", ignore=shutil.ignore_patterns("_build", "_generated"))
+    assert _run_render(tmp_path).returncode == 0
+    b = _build_book(tmp_path)
+    assert b.returncode == 0, (b.stdout + b.stderr)[-5000:]
+    page = tmp_path / "report" / "_build" / "html" / "model.html"
+    source = page.read_text(encoding="utf-8")
+    n_math = source.count('class="math notranslate nohighlight"')
+    assert n_math >= 5, "model.html should hold the element laws' equations"
+    run = chromium(binary, page, tmp_path / "profile", "--dump-dom")
+    assert run.returncode == 0, run.stderr[-3000:]
+    dom = run.stdout
+    assert dom.count("<mjx-container") >= n_math, f"{dom.count('<mjx-container')} typeset of {n_math} maths elements"
+    text = re.sub(r"<script.*?</script>", " ", dom, flags=re.S)
+    for raw in ("\\(", "\\[", "$$"):
+        assert raw not in text, f"raw TeX {raw!r} left in the rendered page"
+    assert "<mjx-merror" not in dom, "MathJax reported a TeX error"
+    shot = tmp_path / "model.png"
+    chromium(binary, page, tmp_path / "profile2", f"--screenshot={shot}", "--window-size=1280,2400")
+    assert shot.is_file() and shot.stat().st_size > 10_000

@@ -149,8 +149,11 @@ def read_yaml(path: Path):
 # ---------------------------------------------------------------------------------------------
 # Fragments
 # ---------------------------------------------------------------------------------------------
-def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
-    """Write every fragment and figure; returns the manifest (also written as manifest.json)."""
+def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None) -> dict:
+    """Write every fragment and figure; returns the manifest (also written as manifest.json).
+
+    ``config``: the run's configuration (the numbers the prose restates from it, see
+    :func:`render_quoted_numbers`); None leaves those numbers "n/a"."""
     results_dir, reference_dir, out_dir = Path(results_dir), Path(reference_dir), Path(out_dir)
     figures_dir = Path(figures_dir) if figures_dir else results_dir / "figures"
     manifest: dict = {"fragments": {}, "figures": {}}
@@ -310,8 +313,25 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     manifest["figures"] = {k: ("copied" if v else "placeholder") for k, v in status.items()}
     put("figures_status.md", R.figure_status_table(status), True)
 
+    render_quoted_numbers(results_dir, out_dir, config, put, manifest)
+
     write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return manifest
+
+
+def render_quoted_numbers(results_dir: Path, out_dir: Path, config, put, manifest: dict) -> None:
+    """The numbers the prose quotes (``{{key}}`` in report/*.md): ``numbers.yml`` for the book's
+    substitutions and ``report_numbers.md``, the table of every quoted number with its source.
+    Numbers whose input is not in this run are "n/a" and listed in the manifest."""
+    from spine_model import report_numbers as N
+    try:
+        numbers = N.quoted_numbers(results_dir, config)
+    except N.NumberInputError as exc:
+        raise InputError(str(exc)) from exc
+    write_atomic(out_dir / "numbers.yml", N.substitutions_yaml(numbers))
+    unavailable = sorted(key for key, n in numbers.items() if not n.available)
+    put("report_numbers.md", R.markdown_table(N.numbers_table(numbers)), True)  # n/a rows are listed in it
+    manifest["numbers"] = {"quoted": len(numbers), "unavailable": unavailable}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -330,6 +350,7 @@ def _from_snakemake(sm) -> dict:
     reference_dir = getattr(params, "reference_dir", "reference_data")
     figures_dir = getattr(params, "figures_dir", None)
     out_dir = getattr(params, "out_dir", None)
+    config = getattr(params, "config", None) or getattr(sm, "config", None)
     outputs = [Path(p) for p in sm.output]
     if out_dir is None:
         if outputs:
@@ -339,7 +360,7 @@ def _from_snakemake(sm) -> dict:
             out_dir = Path("report") / "_generated"
 
     def run() -> dict:
-        manifest = render(results_dir, reference_dir, out_dir, figures_dir)
+        manifest = render(results_dir, reference_dir, out_dir, figures_dir, config)
         summary = _summary(manifest, out_dir)
         print(summary)
         for path in outputs:
@@ -357,11 +378,36 @@ def _from_snakemake(sm) -> dict:
     return run()
 
 
+def _load_run_config(configfile) -> dict:
+    """config/config.yaml with ``configfile`` merged over it, as Snakemake does (validated)."""
+    from spine_model.config import ConfigError, REPO, validate_config
+    merged = read_yaml(REPO / "config" / "config.yaml") or {}
+    if configfile:
+        if not Path(configfile).is_file():
+            raise InputError(f"{configfile}: configuration file not found")
+        _merge(merged, read_yaml(Path(configfile)) or {})
+    try:
+        return validate_config(merged, origin=str(configfile or REPO / "config" / "config.yaml"))
+    except ConfigError as exc:
+        raise InputError(str(exc)) from exc
+
+
+def _merge(base: dict, update: dict) -> dict:
+    for key, value in update.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
 def _summary(manifest: dict, out_dir) -> str:
     n_ph = sum(v == "placeholder" for v in manifest["fragments"].values())
     n_fig = sum(v == "placeholder" for v in manifest["figures"].values())
+    numbers = manifest.get("numbers", {})
     return (f"render_report_inputs: {len(manifest['fragments'])} fragments ({n_ph} placeholders), "
-            f"{len(manifest['figures'])} figures ({n_fig} placeholders) -> {out_dir}")
+            f"{len(manifest['figures'])} figures ({n_fig} placeholders), "
+            f"{numbers.get('quoted', 0)} quoted numbers ({len(numbers.get('unavailable', []))} n/a) -> {out_dir}")
 
 
 def main(argv=None) -> int:
@@ -372,9 +418,12 @@ def main(argv=None) -> int:
     ap.add_argument("--figures", default=None, help="figure folder (default: <results>/figures)")
     ap.add_argument("--out", default="report/_generated",
                     help="output folder (default: report/_generated)")
+    ap.add_argument("--configfile", default=None,
+                    help="the run's configuration, merged over config/config.yaml (default: config/config.yaml)")
     args = ap.parse_args(argv)
     try:
-        manifest = render(args.results, args.reference_data, args.out, args.figures)
+        config = _load_run_config(args.configfile)
+        manifest = render(args.results, args.reference_data, args.out, args.figures, config)
     except InputError as exc:
         print(f"render_report_inputs: {exc}", file=sys.stderr)
         return 2
