@@ -357,7 +357,7 @@ def _w85_contacts_off(tree):
     try:
         row = _contacts_off_row(tree)
     except NoSuchRun:
-        return "not among the sensitivity runs of this configuration"
+        return "not configured"
     return f"“{row['label']}”: peak head extension {with_unit(row['peak_head_extension_deg'], '°')}"
 
 

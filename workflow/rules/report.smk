@@ -9,6 +9,9 @@ rule report_inputs:
         sensitivity="results/summary/sensitivity.csv",
         muscle_sensitivity=MUSCLE_SENSITIVITY,
         figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES],
+        calibrated=CALIBRATED,  # quoted in the prose (spine_model.report_numbers)
+    params:
+        config=config,  # the prose quotes configured inputs (reflex latency, pulse peaks): rerun on change
     output:
         done="report/_generated/.complete",
     log:
@@ -21,6 +24,7 @@ rule report:
     input:
         generated="report/_generated/.complete",
         pages=REPORT_PAGES,
+        extension="report/_ext/generated_numbers.py",
     output:
         index="report/_build/html/index.html",
     log:
