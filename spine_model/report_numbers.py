@@ -528,20 +528,23 @@ def _rear_thoracic(tree):
     return range_text([tree.metric(case, f"max_extension_{level}_deg") for level in THORACIC[1:]], "°")
 
 
-def _signed_metric(tree, passive: bool, name: str, decimals: int) -> str:
-    case = _rear_impact_cases(tree)[1 if passive else 0]
-    return with_unit(tree.metric(case, name), "°", decimals)
+def _rear_rotation(metric: str, passive: bool, decimals: int) -> Callable[[ResultsTree], str]:
+    """A signed peak rotation of the rear impact without (or with passive) trunk muscles."""
+    def text(tree):
+        case = _rear_impact_cases(tree)[1 if passive else 0]
+        return with_unit(tree.metric(case, metric), "°", decimals)
+    return text
 
 
-for _key, _name, _passive, _decimals in (
+for _key, _metric, _passive, _decimals in (
         ("rear_t1_rotation", "min_t1_rotation_deg", False, 0),
         ("rear_head_rotation_t1", "min_head_rotation_t1_deg", False, 0),
         ("rear_t1_rotation_precise", "min_t1_rotation_deg", False, 1),
         ("rear_t1_rotation_passive", "min_t1_rotation_deg", True, 1),
         ("rear_head_rotation_t1_precise", "min_head_rotation_t1_deg", False, 1),
         ("rear_head_rotation_t1_passive", "min_head_rotation_t1_deg", True, 1)):
-    quoted(_key, f"results/cases/rear_impact_whole_spine_<peak>g{'_passive' if _passive else ''}/metrics.csv: {_name}")(
-        lambda tree, _n=_name, _p=_passive, _d=_decimals: _signed_metric(tree, _p, _n, _d))
+    quoted(_key, f"results/cases/rear_impact_whole_spine_<peak>g{'_passive' if _passive else ''}/metrics.csv: "
+                 f"{_metric}")(_rear_rotation(_metric, _passive, _decimals))
 
 
 def _rest_t1_x_mm(tree, case: str) -> float:

@@ -365,3 +365,16 @@ def test_parameter_change_changes_the_prose(tmp_path):
                if base[k] != opened[k]]
     assert changed, f"2 mm more bony-contact clearance left the quoted numbers unchanged: {base}"
     assert base_prose != opened_prose
+
+
+def test_contacts_off_sensitivity_run_is_found_by_its_override(tmp_path):
+    summary = tmp_path / "results" / "summary"
+    summary.mkdir(parents=True)
+    table = pd.DataFrame({"label": ["baseline", "clearances +1 mm", "contacts off"],
+                          "overrides": ["-", "bony_contact.extra_gap = 0.001", "bony_contact.extra_gap = 0.05"],
+                          "peak_head_extension_deg": [101.0, 104.0, 187.6]})
+    table.to_csv(summary / "sensitivity.csv", index=False)
+    texts = N.substitutions(N.quoted_numbers(tmp_path / "results"))
+    assert texts["w85_contacts_off"] == "“contacts off”: peak head extension 188°"
+    table.iloc[:2].to_csv(summary / "sensitivity.csv", index=False)  # only a 1 mm opening: not "off"
+    assert N.substitutions(N.quoted_numbers(tmp_path / "results"))["w85_contacts_off"] == "not configured"
