@@ -445,6 +445,23 @@ def _vertical_force(tree):
     return with_unit(tree.metric("vertical_compression", "max_force_N"), "N")
 
 
+@quoted("consistency_pulse", "the run's configuration: whole_spine.consistency_peak_g, whiplash.duration_ms")
+def _consistency_pulse(tree):
+    peak = float(tree.config_value("whole_spine", "consistency_peak_g"))
+    return f"{peak:g} g, {with_unit(float(tree.config_value('whiplash', 'duration_ms')), 'ms')}"
+
+
+def _segment_load(key: str, unit: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        return f"{float(tree.config_value('segment', key)):g} {unit}"
+    return text
+
+
+for _key, _config_key, _unit in (("segment_moment", "moment_Nm", "N m"), ("segment_shear", "shear_force_N", "N"),
+                                 ("segment_axial", "axial_force_N", "N")):
+    quoted(_key, f"the run's configuration: segment.{_config_key}")(_segment_load(_config_key, _unit))
+
+
 # --- model (model.md): the posterior bony contacts, package data ---------------------------------
 @quoted("bony_contact_c7t1_offset", "spine_model/data/bony_contacts.csv: |y_m| of the C7-T1 pair")
 def _c7t1_offset(tree):
@@ -545,6 +562,21 @@ for _key, _metric, _passive, _decimals in (
         ("rear_head_rotation_t1_passive", "min_head_rotation_t1_deg", True, 1)):
     quoted(_key, f"results/cases/rear_impact_whole_spine_<peak>g{'_passive' if _passive else ''}/metrics.csv: "
                  f"{_metric}")(_rear_rotation(_metric, _passive, _decimals))
+
+
+def _rear_parameter(name: str, scale: float, unit: str, decimals: int) -> Callable[[ResultsTree], str]:
+    """A resolved parameter of the rear-impact model (overridable: read from the case's model.yaml)."""
+    def text(tree):
+        return with_unit(tree.resolved_parameter(_rear_impact_cases(tree)[0], name) * scale, unit, decimals)
+    return text
+
+
+for _key, _name, _scale, _unit, _decimals in (
+        ("rib_cage_factor", "thoracic.rib_cage_factor", 1.0, "×", 1),
+        ("seat_toe", "seat.back_toe_closure", 1e3, "mm", 0),
+        ("seat_stiffness", "seat.back_stiffness", 1e-3, "N/mm", 0)):
+    quoted(_key, f"results/cases/rear_impact_whole_spine_<peak>g/model.yaml: {_name}")(
+        _rear_parameter(_name, _scale, _unit, _decimals))
 
 
 def _rest_t1_x_mm(tree, case: str) -> float:
