@@ -229,6 +229,15 @@ _VALIDATION = "results/summary/validation.csv"
 
 
 # --- whiplash at 8.5 g (whiplash.md, intro.md) -------------------------------------------------
+@quoted("w85_missing_note", f"{_W85_METRICS}: present or not")
+def _w85_missing_note(tree):
+    """Empty when the run has the paper's 8.5 g case; else says why its numbers read n/a."""
+    if (tree.root / "cases" / _W85 / "metrics.csv").is_file():
+        return ""
+    return (f"*This run has no {peak_label(PAPER_PEAK_G).replace('g', ' g')} case (config `whiplash.peaks_g`): "
+            f"its numbers below read {NOT_AVAILABLE}.*")
+
+
 @quoted("w85_peak_head_extension", f"{_W85_METRICS}: peak_head_extension_deg")
 def _w85_peak(tree):
     return with_unit(tree.metric(_W85, "peak_head_extension_deg"), "°")

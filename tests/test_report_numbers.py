@@ -259,6 +259,7 @@ def test_prose_follows_the_results(tmp_path):
     assert "fails at 0.37" in prose_a and "passes at 0.13" in prose_b
     assert "band −75 to −45 mm" in prose_a
     assert "{{" not in prose_a
+    assert a["w85_missing_note"] == ""
 
 
 def test_missing_results_are_n_a_and_listed(tmp_path):
@@ -268,6 +269,7 @@ def test_missing_results_are_n_a_and_listed(tmp_path):
     assert not numbers["w85_peak_head_extension"].available
     assert "metrics.csv not in this run" in numbers["w85_peak_head_extension"].source
     assert numbers["muscle_latency"].text == N.NOT_AVAILABLE  # no config given
+    assert "no 8.5 g case" in numbers["w85_missing_note"].text
     # package data (the bony contacts) does not depend on the results
     assert numbers["bony_contact_c7t1_offset"].available
 
