@@ -446,3 +446,13 @@ def test_built_pages_render_equations_offline(tmp_path):
     shot = tmp_path / "model.png"
     chromium(binary, page, tmp_path / "profile2", f"--screenshot={shot}", "--window-size=1280,2400")
     assert shot.is_file() and shot.stat().st_size > 10_000
+
+
+def test_chromium_lookup_reports_absence(tmp_path, monkeypatch):
+    """Where no Chromium is on the PATH the browser test skips (it does not fail)."""
+    monkeypatch.setenv("PATH", str(tmp_path))
+    assert chromium_binary() is None
+    fake = tmp_path / "chromium"
+    fake.write_text("#!/bin/sh\n")
+    fake.chmod(0o755)
+    assert chromium_binary() == str(fake)
