@@ -376,3 +376,11 @@ def test_contacts_off_sensitivity_run_is_found_by_its_override(tmp_path):
     assert texts["w85_contacts_off"] == "“contacts off”: peak head extension 188°"
     table.iloc[:2].to_csv(summary / "sensitivity.csv", index=False)  # only a 1 mm opening: not "off"
     assert N.substitutions(N.quoted_numbers(tmp_path / "results"))["w85_contacts_off"] == "not configured"
+
+
+def test_quoted_validation_rows_are_those_validation_writes():
+    """The validation.csv quantities the prose quotes are the names spine_model.validation writes
+    (a renamed row would otherwise turn the quoted numbers into n/a)."""
+    source = (REPO / "spine_model" / "validation.py").read_text(encoding="utf-8")
+    for quantity in (N.Q_HEAD_DROP, N.Q_REBOUND, N.Q_C_SHAPE_TRANSITION, N.Q_PEAK_TIME):
+        assert f'"{quantity}"' in source, quantity
