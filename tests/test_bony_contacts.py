@@ -18,6 +18,7 @@ import pytest
 from spine_model.builder import BuildOptions, bony_contact_definitions, build
 from spine_model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
 from spine_model.simulate import facet_closures, relative_rotations, run_static
+from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 SCRIPT = REPO / "scripts" / "derive_bony_contacts.py"
@@ -44,7 +45,7 @@ def test_script_reproduces_committed_tables(tmp_path):
     subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=600)
     for name in ("bony_contacts.csv", "bony_contacts_provenance.yaml"):
-        assert (tmp_path / name).read_bytes() == (DATA_DIR / name).read_bytes(), f"{name} differs from the committed file"
+        assert_files_match(tmp_path / name, DATA_DIR / name, DERIVED_TABLES)
 
 
 def test_every_cervical_level_has_a_symmetric_contact(table):

@@ -22,6 +22,7 @@ from spine_model.musculature import muscle_parameters, muscle_path_points
 from spine_model.muscle import muscle_force, rigid_tendon_fibre_kinematics
 from spine_model.muscle_paths import (path_length, path_length_and_velocity, path_point_forces,
                                       path_point_velocities, path_points)
+from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "data"
@@ -69,7 +70,7 @@ def test_script_reproduces_committed_files(tmp_path):
     subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
-        assert (tmp_path / name).read_bytes() == (DATA / name).read_bytes(), f"{name} differs from the committed file"
+        assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)
 
 
 @needs_shared

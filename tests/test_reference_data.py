@@ -24,6 +24,7 @@ if str(REPO) not in sys.path:  # importable without an installed package or a co
     sys.path.insert(0, str(REPO))
 
 from spine_model.laws import ligament_elastic_force  # noqa: E402
+from numeric_compare import DERIVED_TABLES, assert_files_match  # noqa: E402
 SHARED = REPO.parent / "shared"
 RD = REPO / "reference_data"
 SCRIPT = REPO / "scripts" / "derive_reference_data.py"
@@ -81,18 +82,19 @@ def derived(tmp_path_factory) -> Path:
 
 
 @needs_shared
-def test_derivation_reproduces_committed_files_byte_for_byte(derived):
+def test_derivation_reproduces_committed_files(derived):
     for name in DERIVED_DATASETS:
         new = sorted(p.name for p in (derived / name).iterdir())
         committed = sorted(p.name for p in (RD / name).iterdir())
         assert new == committed, f"{name}: derived files {new} != committed {committed}"
         for fname in new:
-            a, b = (derived / name / fname).read_bytes(), (RD / name / fname).read_bytes()
-            assert a == b, f"{name}/{fname} differs from a fresh derivation: rerun the script"
+            assert_files_match(derived / name / fname, RD / name / fname, DERIVED_TABLES)
 
 
 @needs_shared
 def test_rerun_is_deterministic(derived, tmp_path):
+    # byte for byte on purpose: two runs on the same machine use the same kernels, so any
+    # difference is nondeterminism in the script (set order, unseeded randomness), not round-off
     subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path)],
                    check=True, capture_output=True, timeout=120)
     for name in DERIVED_DATASETS:
@@ -574,7 +576,7 @@ def test_nbdl_derivation_reproduces_committed_files_and_no_verbatim_copies(deriv
     assert new == sorted(p.name for p in NBDL.iterdir())
     assert new == ["head.csv", "peaks.csv", "provenance.yaml", "t1.csv", "zero_flags.csv"]
     for fname in new:
-        assert (derived / NBDL.name / fname).read_bytes() == (NBDL / fname).read_bytes(), fname
+        assert_files_match(derived / NBDL.name / fname, NBDL / fname, DERIVED_TABLES)
     prov = _provenance(NBDL)
     assert prov["derivation_function"] == "derive_nbdl15g_frontal"
     assert not [k for k in REQUIRED_KEYS if not prov.get(k)]

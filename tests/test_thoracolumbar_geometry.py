@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "data"
@@ -107,7 +108,7 @@ def test_script_reproduces_committed_tables(tmp_path):
     subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
-        assert (tmp_path / name).read_bytes() == (DATA / name).read_bytes(), f"{name} differs from the committed file"
+        assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)
 
 
 @pytest.mark.skipif(not HAVE_SOURCES, reason=SKIP_REASON)

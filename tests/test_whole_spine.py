@@ -1,4 +1,6 @@
 """Whole spine (C0 ... T1, T2-T12, L1-L5, S1): tables, builder, thoracolumbar calibration, cases."""
+import re
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -12,6 +14,7 @@ from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, 
 from spine_model.pulses import Pulse, triangular_pulse
 from spine_model.simulate import SolverSettings, relative_rotations
 from spine_model import whole_spine
+from numeric_compare import Tolerance
 
 SHORT = SolverSettings(end_time=0.06, step_size=1e-4, output_period=1e-3)
 
@@ -108,13 +111,38 @@ def test_whole_spine_gravity_equilibrium_stays_upright(model):
 
 
 # --- stage 2: calibration ---------------------------------------------------------------------------
+# The fits stop at xatol 1e-5 in log k (minimize_scalar) or xtol 1e-6 relative in log k (least
+# squares, log k ~ 13: 1.3e-5 in k), and write 6 significant digits: another CPU / BLAS kernel
+# ends a few of those apart. 1e-4 is ten times that, and still far below any change of data or method.
+FIT_VALUE = Tolerance(rel=1e-4, abs=0.0)
+# Where the objective is flat or not smooth (a disc far softer than the ligaments and facets around
+# it, e.g. T4-T5 / T5-T6 flexion against the assumed linear law), another kernel's optimiser stops
+# elsewhere (measured with OPENBLAS_CORETYPE=Prescott: T5-T6 k_flexion 1.415 vs 1.277 Nm/rad, same
+# RMS error 0.83 deg; T4-T5 4.045 vs 3.940 Nm/rad, RMS 0.80 vs 0.68 deg). There the committed value
+# must fit at least as well: its RMS error no more than 0.02 (deg or mm; two units of the printed
+# 0.01) above the fresh fit's.
+FIT_QUALITY_MARGIN = 0.02
+RMS_ERROR = re.compile(r"RMS error (\d+\.\d+) (deg|mm)")
+
+
+def _rms_error(source: str, name: str) -> float:
+    match = RMS_ERROR.search(source)
+    assert match, f"{name}: the source names no 'RMS error <value> deg|mm': {source}"
+    return float(match.group(1))
+
+
 def test_calibrated_table_is_the_fit_and_loaded(model):
     committed = read_parameter_table(DATA_DIR / THORACOLUMBAR_CALIBRATED)
     fitted = fit_thoracolumbar()
     assert set(fitted["name"]) == set(committed)
     for row in fitted.itertuples():
-        assert committed[row.name].value == pytest.approx(row.value, rel=1e-9)
-        assert model.value(row.name) == committed[row.name].value
+        stored = committed[row.name]
+        if not FIT_VALUE.agree(stored.value, row.value):
+            fresh_rms, stored_rms = _rms_error(row.source, row.name), _rms_error(stored.source, row.name)
+            assert stored_rms <= fresh_rms + FIT_QUALITY_MARGIN, (
+                f"{row.name}: a fresh fit gives {row.value:g} with RMS error {fresh_rms}, better than the committed "
+                f"{stored.value:g} (RMS error {stored_rms}): regenerate {THORACOLUMBAR_CALIBRATED}")
+        assert model.value(row.name) == stored.value  # the loaded model uses the committed table as is
     for level in THORACOLUMBAR_LEVELS:
         for name in ("k_flexion", "k_lateral_bending", "k_axial_rotation", "k_axial"):
             assert f"disc.{level}.{name}" in committed

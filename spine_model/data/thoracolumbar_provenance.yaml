@@ -58,7 +58,7 @@ sources:
   - path: reference_sources/opensim_HYOID_Mortensen2018_neck/Geometry/tlspine.vtp
     sha1: 897b06d1551986edbe9465f7eefb383c37ba055d
   - path: notes/literature.md
-    sha1: d3e1f06e7382372151ba343475a40f26d72d086e
+    sha1: 506a1c7f34145a35ce1eeedbac50682e4430bbb1
   myotorso:
     citation: Walia R et al. (2025) MyoBack, bioRxiv doi:10.1101/2025.03.13.643057; converted from Christophy
       et al. 2012 (Lumbar_C_210)
