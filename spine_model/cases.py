@@ -13,7 +13,7 @@ import pandas as pd
 from spine_model.builder import BuildOptions, build, disc_frame
 from spine_model.parameters import (BODIES, DISC_LEVELS, LEVELS, THORACOLUMBAR_LEVELS, WHOLE_SPINE_BODIES,
                                     ResolvedModel)
-from spine_model.pulses import Pulse
+from spine_model.pulses import Pulse, warn_if_implausible
 from spine_model import G_STANDARD
 from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, relative_rotations,
                                   point_trajectory, run_dynamic, run_static, static_coordinates, timeseries,
@@ -47,6 +47,8 @@ DIRECTION_AXIS = {"flexion_extension": (1, +1), "lateral_bending": (0, -1), "axi
 def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = 0.0,
                  case: str = "whiplash") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """T1 translates along x with the pulse; no muscles. Returns (timeseries, metrics, run info)."""
+    if isinstance(pulse, Pulse):
+        warn_if_implausible(pulse, settings.end_time, context=case)
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse,
                                       gravity=gravity))
     run = run_dynamic(built, settings, context=case)

@@ -6,7 +6,6 @@ files appear only after the whole case succeeded, so a failed case leaves nothin
 from __future__ import annotations
 
 import shutil
-import tempfile
 import time
 from pathlib import Path
 
@@ -17,10 +16,10 @@ from spine_model import G_STANDARD, calibration, calibration_thoracolumbar, nbdl
 from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
                                segment_response, vertical_loading)
 from spine_model.config import peak_label
-from spine_model.io import atomic_write_csv, atomic_write_text
+from spine_model.io import atomic_write_csv, atomic_write_text, temporary_directory
 from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
 from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
-from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse
+from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse, warn_if_implausible
 from spine_model.simulate import SolverSettings
 
 REPO = Path(__file__).resolve().parent.parent
@@ -46,7 +45,9 @@ def pulse_for(config: dict, pulse_label: str) -> Pulse:
             return triangular_pulse(peak, whiplash["duration_ms"], whiplash["peak_time_ms"])
     for measured in config["measured_pulses"]:
         if measured["name"] == pulse_label:
-            return read_pulse_csv(REPO / measured["file"], measured.get("scale", 1.0))
+            pulse = read_pulse_csv(REPO / measured["file"], measured.get("scale", 1.0))
+            warn_if_implausible(pulse, whiplash["end_time_ms"] * 1e-3, context=f"measured pulse '{pulse_label}'")
+            return pulse
     raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
 
 
@@ -58,7 +59,7 @@ class _CaseDirectory:
 
     def __enter__(self) -> Path:
         self.out_dir.parent.mkdir(parents=True, exist_ok=True)
-        self.tmp = Path(tempfile.mkdtemp(dir=self.out_dir.parent, prefix=f".{self.out_dir.name}."))
+        self.tmp = temporary_directory(self.out_dir.parent, self.out_dir.name)
         return self.tmp
 
     def __exit__(self, kind, value, traceback):

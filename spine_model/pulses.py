@@ -3,12 +3,17 @@
 A pulse is a function a(t) [m/s^2] -> 3-vector in the global frame (x anterior), zero after its
 last sample. CSV pulses: a header naming the time column with its unit (``time_ms`` or ``time_s``)
 and the acceleration column with its unit (``accel_g`` or ``accel_m_per_s2``); optional ``#``
-comment lines before the header.
+comment lines before the header; a UTF-8 byte-order mark (as spreadsheets write) is accepted, other
+separators than ',' are named in the error.
+
+Implausible pulses (too long, too weak or too strong for a sled test, or longer than the simulated
+time) give a loud :class:`PulseWarning`: usually a unit error in the file's header.
 """
 from __future__ import annotations
 
 import csv
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,8 +25,21 @@ TIME_UNITS = {"time_ms": 1e-3, "time_s": 1.0}
 ACCELERATION_UNITS = {"accel_g": G_STANDARD, "accel_m_per_s2": 1.0}
 
 
+# Plausible sled pulses (ASSUMPTION: bounds of a loud warning, not of an error, since a deliberate
+# test may pass them): the whiplash and NBDL sled tests of the sources peak at 2.5 ... 15 g and last
+# about 0.1 ... 0.3 s (paper: 2.5-8.5 g, 105 ms; reference_data/nbdl15g_frontal: 15 g, 299 ms).
+MIN_PLAUSIBLE_PEAK_G = 0.5  # below: hardly a crash pulse (an accel_m_per_s2 column holding g is 9.81x too weak)
+MAX_PLAUSIBLE_PEAK_G = 50.0  # the schema's maximum of whiplash.peaks_g (an accel_g column holding m/s^2 is 9.81x too strong)
+MAX_PLAUSIBLE_DURATION_S = 2.0  # the schema's maximum simulated time, 2000 ms (a time_s column holding ms is 1000x too long)
+SEPARATORS = {";": "semicolon", "\t": "tab", "|": "vertical bar"}
+
+
 class PulseError(ValueError):
     """A pulse definition or pulse file is invalid; the message names file, line and expectation."""
+
+
+class PulseWarning(UserWarning):
+    """A pulse is implausible for a sled test (probably a unit error); the run goes on."""
 
 
 @dataclass(frozen=True)
@@ -50,6 +68,41 @@ class Pulse:
         return float(np.max(np.abs(self.acceleration)) / G_STANDARD)
 
 
+def pulse_concerns(pulse: Pulse, end_time_s: float | None = None) -> list[str]:
+    """Why ``pulse`` looks implausible for a sled test (empty when it does not); ``end_time_s``: the
+    simulated time [s], which the pulse should not outlast."""
+    concerns = []
+    duration = float(pulse.time_s[-1])
+    if duration > MAX_PLAUSIBLE_DURATION_S:
+        concerns.append(f"the pulse lasts {duration:g} s, longer than any sled pulse (< {MAX_PLAUSIBLE_DURATION_S:g} s): "
+                        "does a time_s column hold milliseconds? (then name it time_ms)")
+    if end_time_s is not None and duration > end_time_s * (1 + 1e-9):
+        concerns.append(f"the pulse extends to {duration * 1e3:g} ms, past the simulated time {end_time_s * 1e3:g} ms: "
+                        "its rest is not applied")
+    peak = pulse.peak_g
+    if peak < MIN_PLAUSIBLE_PEAK_G:
+        concerns.append(f"the pulse peaks at {peak:.3g} g, implausibly weak for a crash pulse (< {MIN_PLAUSIBLE_PEAK_G:g} g): "
+                        "does an accel_m_per_s2 column hold g, or is the scale wrong?")
+    if peak > MAX_PLAUSIBLE_PEAK_G:
+        concerns.append(f"the pulse peaks at {peak:.3g} g, implausibly strong for a whiplash sled (> {MAX_PLAUSIBLE_PEAK_G:g} g): "
+                        "does an accel_g column hold m/s^2, or is the scale wrong?")
+    return concerns
+
+
+_WARNED: set[tuple[str, str]] = set()
+
+
+def warn_if_implausible(pulse: Pulse, end_time_s: float | None = None, context: str = "pulse") -> list[str]:
+    """Issue a :class:`PulseWarning` for every concern of :func:`pulse_concerns` (each once per
+    pulse and process); returns the concerns."""
+    concerns = pulse_concerns(pulse, end_time_s)
+    for concern in concerns:
+        if (pulse.label, concern) not in _WARNED:
+            _WARNED.add((pulse.label, concern))
+            warnings.warn(f"{context}: {pulse.label}: IMPLAUSIBLE PULSE: {concern}", PulseWarning, stacklevel=2)
+    return concerns
+
+
 def triangular_pulse(peak_g: float, duration_ms: float, peak_time_ms: float | None = None) -> Pulse:
     """Triangle from 0 at t = 0 to ``peak_g`` at ``peak_time_ms`` (default: mid-pulse) back to 0."""
     if not (duration_ms > 0):
@@ -69,13 +122,23 @@ def read_pulse_csv(path: Path, scale: float = 1.0) -> Pulse:
     path = Path(path)
     if not path.is_file():
         raise PulseError(f"{path}: pulse file not found")
-    with open(path, newline="") as stream:
-        lines = [(number, line) for number, line in enumerate(stream, start=1)
-                 if line.strip() and not line.lstrip().startswith("#")]
+    try:
+        # utf-8-sig: spreadsheets start a UTF-8 CSV with a byte-order mark, which would else stick to
+        # the first column name
+        with open(path, newline="", encoding="utf-8-sig") as stream:
+            lines = [(number, line) for number, line in enumerate(stream, start=1)
+                     if line.strip() and not line.lstrip().startswith("#")]
+    except UnicodeDecodeError as error:
+        raise PulseError(f"{path}: not a UTF-8 text file ({error}); save the CSV as UTF-8") from None
     if not lines:
         raise PulseError(f"{path}: empty pulse file; expected a header and at least two rows")
     header_line, header_text = lines[0]
     header = [name.strip() for name in next(csv.reader([header_text]))]
+    if len(header) == 1:
+        for separator, name in SEPARATORS.items():
+            if separator in header_text:
+                raise PulseError(f"{path}, line {header_line}: the fields are separated by '{separator}' ({name}); "
+                                 "expected ',' (comma) with '.' as the decimal point, e.g. 'time_ms,accel_g'")
     time_column = [name for name in header if name in TIME_UNITS]
     accel_column = [name for name in header if name in ACCELERATION_UNITS]
     if len(time_column) != 1 or len(accel_column) != 1:
@@ -109,4 +172,6 @@ def read_pulse_csv(path: Path, scale: float = 1.0) -> Pulse:
     if time_s[0] < 0:
         raise PulseError(f"{path}, line {times[0][1]}: the pulse must start at t >= 0")
     acceleration = np.array(accelerations) * ACCELERATION_UNITS[accel_column[0]] * scale
-    return Pulse(time_s, acceleration, f"{path.name}" + (f" x {scale:g}" if scale != 1.0 else ""))
+    pulse = Pulse(time_s, acceleration, f"{path.name}" + (f" x {scale:g}" if scale != 1.0 else ""))
+    warn_if_implausible(pulse, context=str(path))
+    return pulse

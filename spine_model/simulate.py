@@ -6,6 +6,7 @@ raises :class:`SimulationError`; nothing is returned that could pass for a resul
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,13 +32,56 @@ MAX_LEVEL_ROTATION_DEG = 150.0
 MAX_HEAD_DISPLACEMENT_MM = 500.0
 
 
+# Non-physical but reported results: beyond this the head has turned more than half a turn relative
+# to T1 (about any axis), i.e. through the chest (flexion) or the upper back (extension); the model has
+# no head-trunk contact to stop it. The ligamentous NBDL 15 g frontal case reaches about 190 deg (a
+# failed validation, reported as such), so this is a loud warning, not an error.
+MAX_PLAUSIBLE_HEAD_ROTATION_DEG = 180.0
+
+
+class PhysicalBoundWarning(UserWarning):
+    """A result left the physically possible range but is still returned (and reported)."""
+
+
+class SolverSettingsError(ValueError):
+    """A solver setting is not a finite positive number (or out of its range)."""
+
+
 @dataclass
 class SolverSettings:
+    """Time integration settings; every value is checked when set (also after construction)."""
+
     end_time: float = 0.3  # [s]
     step_size: float = 1e-4  # [s]
     output_period: float = 5e-4  # [s]
-    spectral_radius: float = 0.8
-    newton_tolerance: float = 1e-8
+    spectral_radius: float = 0.8  # [-] generalized-alpha rho_inf, 0 ... 1
+    newton_tolerance: float = 1e-8  # [-] relative
+
+    # name: (unit, lower bound, lower bound allowed, upper bound or None)
+    _BOUNDS = {"end_time": ("s", 0.0, False, None), "step_size": ("s", 0.0, False, None),
+               "output_period": ("s", 0.0, False, None), "spectral_radius": ("-", 0.0, True, 1.0),
+               "newton_tolerance": ("-", 0.0, False, None)}
+
+    def __setattr__(self, name, value):
+        if name in self._BOUNDS:
+            value = self._checked(name, value)
+        super().__setattr__(name, value)
+        if all(hasattr(self, key) for key in self._BOUNDS) and self.step_size > self.end_time:
+            raise SolverSettingsError(f"SolverSettings: step_size {self.step_size} s is longer than end_time "
+                                      f"{self.end_time} s")
+
+    def _checked(self, name: str, value) -> float:
+        unit, lower, inclusive, upper = self._BOUNDS[name]
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise SolverSettingsError(f"SolverSettings: {name} must be a number [{unit}], got {value!r}")
+        value = float(value)
+        if not np.isfinite(value):
+            raise SolverSettingsError(f"SolverSettings: {name} must be a finite number [{unit}], got {value}")
+        if value < lower or (value == lower and not inclusive) or (upper is not None and value > upper):
+            expected = (f"{'>=' if inclusive else '>'} {lower:g}" if upper is None
+                        else f"in [{lower:g}, {upper:g}]")
+            raise SolverSettingsError(f"SolverSettings: {name} must be {expected} [{unit}], got {value:g}")
+        return value
 
 
 def rotation_vector(matrix: np.ndarray) -> np.ndarray:
@@ -128,6 +172,15 @@ def check_finite_and_bounded(frame: pd.DataFrame, context: str) -> None:
         peak = frame[head_columns].abs().to_numpy().max()
         if peak > MAX_HEAD_DISPLACEMENT_MM:
             raise SimulationError(f"{context}: head displacement reached {peak:.0f} mm: the simulation diverged")
+    head_rotation = [c for c in ("head_rotation_deg", "head_lateral_bending_deg", "head_axial_rotation_deg")
+                     if c in frame.columns]
+    if head_rotation:
+        peaks = frame[head_rotation].abs().max()
+        if peaks.max() > MAX_PLAUSIBLE_HEAD_ROTATION_DEG:
+            warnings.warn(f"{context}: NON-PHYSICAL RESULT: {peaks.idxmax()} reached {peaks.max():.0f} deg "
+                          f"(> {MAX_PLAUSIBLE_HEAD_ROTATION_DEG:.0f} deg: the head turned through the trunk, "
+                          "which the model has no contact to prevent); the result is kept, but it describes no "
+                          "possible motion", PhysicalBoundWarning, stacklevel=2)
 
 
 def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "simulation",

@@ -1,10 +1,11 @@
 # Shared helpers: config validation, case lists and target lists (no logic in rules or lambdas).
 from pathlib import Path
-from spine_model.config import validate_config, whiplash_cases, peak_label
+from spine_model.config import validate_workflow_config, whiplash_cases, peak_label
 from spine_model.cases import SEGMENT_LOADS
 from spine_model.parameters import LEVELS
 
-validated = validate_config(config, origin="config (config/config.yaml and --config)")
+# --config values arrive as text: read by the schema's types; messages name the file or option of the key
+validated = validate_workflow_config(config, workflow.config_settings.configfiles, workflow.config_settings.config)
 config.clear()
 config.update(validated)
 
