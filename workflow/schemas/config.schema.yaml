@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: Configuration of the spine_model pipeline (config/config.yaml). Every key has a default.
+description: "Configuration of the spine_model pipeline (config/config.yaml). Every key has a default. Every number must be finite: the type 'number' is checked as a finite number (spine_model.config.FiniteValidator), so .nan and .inf are rejected; values given on the command line (--config) are read by these types."
 type: object
 additionalProperties: false
 properties:
