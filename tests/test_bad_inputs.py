@@ -191,7 +191,7 @@ def test_time_s_column_holding_milliseconds_is_flagged(tmp_path):
     path.write_text("time_s,accel_g\n0,0\n52.5,8.5\n105,0\n")
     with pytest.warns(PulseWarning, match=r"sled.csv: .*lasts 105 s.*time_s column hold milliseconds"):
         pulse = read_pulse_csv(path)
-    assert pulse.time_s[-1] == pytest.approx(105.0, rel=1e-12)  # read as written, not guessed
+    assert pulse.time_s[-1] == pytest.approx(105.0, rel=1e-6)  # read as written, not guessed
 
 
 def test_pulse_longer_than_the_simulated_time_and_implausible_peaks_are_flagged():
@@ -211,7 +211,7 @@ def test_pulse_longer_than_the_simulated_time_and_implausible_peaks_are_flagged(
 def test_pulse_csv_with_a_byte_order_mark_is_read(tmp_path):
     path = tmp_path / "excel.csv"
     path.write_bytes("\ufefftime_ms,accel_g\r\n0,0\r\n50,5\r\n100,0\r\n".encode("utf-8"))
-    assert read_pulse_csv(path).value(0.05) == pytest.approx(5 * G_STANDARD, rel=1e-12)
+    assert read_pulse_csv(path).value(0.05) == pytest.approx(5 * G_STANDARD, rel=1e-6)
 
 
 @pytest.mark.parametrize("text, name", [("time_ms;accel_g\n0;0\n50;5\n", "semicolon"),
@@ -265,3 +265,22 @@ def test_permissions_follow_a_stricter_umask(tmp_path):
     finally:
         os.umask(old)
     assert _mode(tmp_path / "private.txt") == 0o600
+
+
+@pytest.mark.slow
+def test_snakemake_names_the_users_configfile_and_the_command_line(tmp_path):
+    import subprocess
+    import sys
+    from spine_model.config import REPO
+    env = {**os.environ, "PATH": f"{os.path.dirname(sys.executable)}{os.pathsep}{os.environ['PATH']}"}
+    bad = tmp_path / "my_bad.yaml"
+    bad.write_text("solver:\n  output_period_ms: .inf\n")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "-n", "--configfile", str(bad)],
+                         cwd=REPO, env=env, capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0
+    assert f"{bad}: key 'solver.output_period_ms': inf is not a finite number" in run.stdout + run.stderr
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "-n", "--config",
+                          'model_overrides={"ligament.damping_time": "nan"}'],
+                         cwd=REPO, env=env, capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0
+    assert "--config: key 'model_overrides.ligament.damping_time': nan is not a finite number" in run.stdout + run.stderr

@@ -124,7 +124,9 @@ def test_contact_stops_extension_beyond_the_measured_range_and_leaves_flexion_al
     # flexion: the contact opens, the response is the same with or without it
     flexion, flexion_penetration, _ = _segment(model, level, 3.0)
     free_flexion, _, _ = _segment(without_contacts, level, 3.0)
-    assert flexion_penetration < 0 and flexion == pytest.approx(free_flexion, abs=1e-9)
+    # two Newton solves of different systems: equal to the static solver's goal (residual 1e-8 Nm over a
+    # segment stiffness above 0.5 Nm/rad: ~1e-6 deg); 1e-5 deg is far below an engaged contact's effect
+    assert flexion_penetration < 0 and flexion == pytest.approx(free_flexion, abs=1e-5)
 
 
 def test_bony_contacts_only_between_bodies_of_the_model(model):
