@@ -172,8 +172,11 @@ def check_finite_and_bounded(frame: pd.DataFrame, context: str) -> None:
         peak = frame[head_columns].abs().to_numpy().max()
         if peak > MAX_HEAD_DISPLACEMENT_MM:
             raise SimulationError(f"{context}: head displacement reached {peak:.0f} mm: the simulation diverged")
-    head_rotation = [c for c in ("head_rotation_deg", "head_lateral_bending_deg", "head_axial_rotation_deg")
-                     if c in frame.columns]
+    # the head relative to T1: head_rotation_* are relative to the fixed body, which is T1 in the cervical
+    # cases, the sacrum in the whole-spine rear impact (there head_rotation_t1_deg is the head on T1)
+    head_rotation = (["head_rotation_t1_deg"] if "head_rotation_t1_deg" in frame.columns else
+                     [c for c in ("head_rotation_deg", "head_lateral_bending_deg", "head_axial_rotation_deg")
+                      if c in frame.columns])
     if head_rotation:
         peaks = frame[head_rotation].abs().max()
         if peaks.max() > MAX_PLAUSIBLE_HEAD_ROTATION_DEG:

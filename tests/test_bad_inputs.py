@@ -171,6 +171,10 @@ def test_head_rotation_through_the_trunk_is_flagged_loudly():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_finite_and_bounded(_series(101.0), "case y")  # the 8.5 g peak extension: no warning
+        # whole spine: head_rotation_deg is relative to the sacrum; the head on T1 is what is bounded
+        check_finite_and_bounded(_series(-200.0).assign(head_rotation_t1_deg=[0.0, -84.0]), "rear impact")
+    with pytest.warns(PhysicalBoundWarning, match="head_rotation_t1_deg reached 190 deg"):
+        check_finite_and_bounded(_series(-250.0).assign(head_rotation_t1_deg=[0.0, -190.0]), "rear impact")
 
 
 @pytest.mark.slow

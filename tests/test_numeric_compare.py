@@ -61,7 +61,8 @@ def test_committed_provenance_passes_with_last_digits_changed_and_fails_with_a_r
     changed.write_text(perturbed, encoding="utf-8")
     assert_files_match(changed, PROVENANCE, DERIVED_TABLES)
     # the registration scale moved in its 4th significant digit: a real change of the derivation
-    changed.write_text(text.replace("scale: 1.149425", "scale: 1.149725", 1), encoding="utf-8")
+    assert "\n  scale: 1.149425\n" in text, "the committed registration scale changed: update this test"
+    changed.write_text(text.replace("\n  scale: 1.149425\n", "\n  scale: 1.149725\n", 1), encoding="utf-8")
     with pytest.raises(AssertionError, match=r"line \d+: numbers differ"):
         assert_files_match(changed, PROVENANCE, DERIVED_TABLES)
 
