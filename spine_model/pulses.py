@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from spine_model import G_STANDARD
+from spine_model.logs import LoudWarning
 
 TIME_UNITS = {"time_ms": 1e-3, "time_s": 1.0}
 ACCELERATION_UNITS = {"accel_g": G_STANDARD, "accel_m_per_s2": 1.0}
@@ -38,7 +39,7 @@ class PulseError(ValueError):
     """A pulse definition or pulse file is invalid; the message names file, line and expectation."""
 
 
-class PulseWarning(UserWarning):
+class PulseWarning(LoudWarning):
     """A pulse is implausible for a sled test (probably a unit error); the run goes on."""
 
 

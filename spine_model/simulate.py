@@ -16,6 +16,7 @@ from exudyn.itemInterface import SensorBody, SensorObject
 
 from spine_model import G_STANDARD, laws
 from spine_model.builder import BuiltModel
+from spine_model.logs import LoudWarning
 from spine_model.parameters import DISC_LEVELS, THORACOLUMBAR_LEVELS
 
 
@@ -39,7 +40,7 @@ MAX_HEAD_DISPLACEMENT_MM = 500.0
 MAX_PLAUSIBLE_HEAD_ROTATION_DEG = 180.0
 
 
-class PhysicalBoundWarning(UserWarning):
+class PhysicalBoundWarning(LoudWarning):
     """A result left the physically possible range but is still returned (and reported)."""
 
 

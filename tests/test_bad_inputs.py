@@ -288,3 +288,18 @@ def test_snakemake_names_the_users_configfile_and_the_command_line(tmp_path):
                          cwd=REPO, env=env, capture_output=True, text=True, timeout=300)
     assert run.returncode != 0
     assert "--config: key 'model_overrides.ligament.damping_time': nan is not a finite number" in run.stdout + run.stderr
+
+
+def test_loud_warnings_of_a_job_reach_the_log_and_the_console(tmp_path, capsys):
+    from spine_model.logs import redirect_to_log
+    log = tmp_path / "logs" / "case.log"
+    with redirect_to_log(log):
+        with warnings.catch_warnings():
+            warnings.simplefilter("always")
+            warnings.warn("a 105 s pulse", PulseWarning)
+            warnings.warn("an ordinary remark", UserWarning)
+            print("progress")
+    console = capsys.readouterr().err
+    assert "WARNING (case.log): a 105 s pulse" in console and "ordinary remark" not in console
+    text = log.read_text()
+    assert "a 105 s pulse" in text and "an ordinary remark" in text and "progress" in text
