@@ -46,7 +46,9 @@ def pulse_for(config: dict, pulse_label: str) -> Pulse:
     for measured in config["measured_pulses"]:
         if measured["name"] == pulse_label:
             pulse = read_pulse_csv(REPO / measured["file"], measured.get("scale", 1.0))
-            warn_if_implausible(pulse, whiplash["end_time_ms"] * 1e-3, context=f"measured pulse '{pulse_label}'")
+            # read_pulse_csv warned of its implausible duration or peak; here: longer than the run?
+            warn_if_implausible(pulse, whiplash["end_time_ms"] * 1e-3, context=f"measured pulse '{pulse_label}'",
+                                intrinsic=False)
             return pulse
     raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
 

@@ -69,38 +69,33 @@ class Pulse:
         return float(np.max(np.abs(self.acceleration)) / G_STANDARD)
 
 
-def pulse_concerns(pulse: Pulse, end_time_s: float | None = None) -> list[str]:
+def pulse_concerns(pulse: Pulse, end_time_s: float | None = None, intrinsic: bool = True) -> list[str]:
     """Why ``pulse`` looks implausible for a sled test (empty when it does not); ``end_time_s``: the
-    simulated time [s], which the pulse should not outlast."""
+    simulated time [s], which the pulse should not outlast; ``intrinsic`` False: only that check."""
     concerns = []
     duration = float(pulse.time_s[-1])
-    if duration > MAX_PLAUSIBLE_DURATION_S:
+    if intrinsic and duration > MAX_PLAUSIBLE_DURATION_S:
         concerns.append(f"the pulse lasts {duration:g} s, longer than any sled pulse (< {MAX_PLAUSIBLE_DURATION_S:g} s): "
                         "does a time_s column hold milliseconds? (then name it time_ms)")
     if end_time_s is not None and duration > end_time_s * (1 + 1e-9):
         concerns.append(f"the pulse extends to {duration * 1e3:g} ms, past the simulated time {end_time_s * 1e3:g} ms: "
                         "its rest is not applied")
     peak = pulse.peak_g
-    if peak < MIN_PLAUSIBLE_PEAK_G:
+    if intrinsic and peak < MIN_PLAUSIBLE_PEAK_G:
         concerns.append(f"the pulse peaks at {peak:.3g} g, implausibly weak for a crash pulse (< {MIN_PLAUSIBLE_PEAK_G:g} g): "
                         "does an accel_m_per_s2 column hold g, or is the scale wrong?")
-    if peak > MAX_PLAUSIBLE_PEAK_G:
+    if intrinsic and peak > MAX_PLAUSIBLE_PEAK_G:
         concerns.append(f"the pulse peaks at {peak:.3g} g, implausibly strong for a whiplash sled (> {MAX_PLAUSIBLE_PEAK_G:g} g): "
                         "does an accel_g column hold m/s^2, or is the scale wrong?")
     return concerns
 
 
-_WARNED: set[tuple[str, str]] = set()
-
-
-def warn_if_implausible(pulse: Pulse, end_time_s: float | None = None, context: str = "pulse") -> list[str]:
-    """Issue a :class:`PulseWarning` for every concern of :func:`pulse_concerns` (each once per
-    pulse and process); returns the concerns."""
-    concerns = pulse_concerns(pulse, end_time_s)
+def warn_if_implausible(pulse: Pulse, end_time_s: float | None = None, context: str = "pulse",
+                        intrinsic: bool = True) -> list[str]:
+    """Issue a :class:`PulseWarning` for every concern of :func:`pulse_concerns`; returns the concerns."""
+    concerns = pulse_concerns(pulse, end_time_s, intrinsic)
     for concern in concerns:
-        if (pulse.label, concern) not in _WARNED:
-            _WARNED.add((pulse.label, concern))
-            warnings.warn(f"{context}: {pulse.label}: IMPLAUSIBLE PULSE: {concern}", PulseWarning, stacklevel=2)
+        warnings.warn(f"{context}: {pulse.label}: IMPLAUSIBLE PULSE: {concern}", PulseWarning, stacklevel=2)
     return concerns
 
 

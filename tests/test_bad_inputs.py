@@ -203,6 +203,7 @@ def test_pulse_longer_than_the_simulated_time_and_implausible_peaks_are_flagged(
     assert pulse_concerns(pulse) == []
     concerns = pulse_concerns(pulse, end_time_s=0.3)
     assert len(concerns) == 1 and "extends to 400 ms, past the simulated time 300 ms" in concerns[0]
+    assert pulse_concerns(triangular_pulse(100.0, 400.0), end_time_s=0.3, intrinsic=False) == concerns
     assert "implausibly weak" in pulse_concerns(triangular_pulse(0.1, 105.0))[0]
     assert "implausibly strong" in pulse_concerns(triangular_pulse(100.0, 105.0))[0]
     for peak in (2.5, 8.5, 15.0):
@@ -303,3 +304,14 @@ def test_loud_warnings_of_a_job_reach_the_log_and_the_console(tmp_path, capsys):
     assert "WARNING (case.log): a 105 s pulse" in console and "ordinary remark" not in console
     text = log.read_text()
     assert "a 105 s pulse" in text and "an ordinary remark" in text and "progress" in text
+
+
+def test_measured_pulse_of_the_pipeline_longer_than_the_run_is_flagged(tmp_path, monkeypatch):
+    from spine_model import pipeline
+    (tmp_path / "long.csv").write_text("time_ms,accel_g\n0,0\n200,8\n400,0\n")
+    monkeypatch.setattr(pipeline, "REPO", tmp_path)
+    config = validate_config({"measured_pulses": [{"name": "long", "file": "long.csv"}]})
+    with pytest.warns(PulseWarning, match=r"measured pulse 'long': long.csv: IMPLAUSIBLE PULSE: the pulse extends "
+                                          r"to 400 ms, past the simulated time 300 ms"):
+        pulse = pipeline.pulse_for(config, "long")
+    assert pulse.peak_g == pytest.approx(8.0, rel=1e-6)
