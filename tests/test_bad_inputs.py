@@ -9,7 +9,6 @@ import warnings
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
 from spine_model import G_STANDARD
 from spine_model.config import ConfigError, coerce_to_schema, load_schema, validate_config, validate_workflow_config
