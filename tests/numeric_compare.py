@@ -40,6 +40,12 @@ DERIVED_TABLES = Tolerance(
         "symmetry checks of 1e-16 ... 1e-5) are that small, and their digits are noise between machines")
 
 
+# A refit that lands elsewhere in a flat or non-smooth objective is equally valid when it fits as well:
+# RMS errors agree within 0.02 (deg or mm), two units of the 0.01 to which the calibration sources
+# print them, and 1/20 or less of the calibration errors themselves (0.4 ... 1.5 deg).
+FIT_RMS_MARGIN = 0.02
+
+
 def split_numbers(text: str) -> tuple[str, list[float]]:
     """The text with every number replaced by a placeholder, and the numbers in order."""
     numbers = [float(match.group()) for match in NUMBER.finditer(text)]

@@ -8,7 +8,22 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from numeric_compare import FIT_RMS_MARGIN, Tolerance
+from spine_model.calibration import REFERENCE, calibration_check
+from spine_model.parameters import resolve_model
+
 REPO = Path(__file__).resolve().parent.parent
+# least squares on log values stop at xtol 1e-6 (about 1e-5 relative in the value) and the table keeps
+# 6 digits; 1e-3 leaves room for the optimiser's path on another machine or thread count
+CALIBRATED_VALUE = Tolerance(rel=1e-3, abs=0.0)
+
+
+def _fit_of(name: str) -> tuple[str, str]:
+    """(level, direction) of the fit that determines a calibrated parameter (C7-T1 copies C6-C7)."""
+    _, level, parameter = name.split(".")
+    direction = {"k_lateral_bending": "lateral_bending", "k_axial_rotation": "axial_rotation"}.get(parameter,
+                                                                                                  "flexion_extension")
+    return ("C6-C7" if level == "C7-T1" else level), direction
 
 
 @pytest.mark.slow
@@ -35,12 +50,24 @@ def test_pipeline_end_to_end(tmp_path):
     metrics = pd.read_csv(copy / "results/cases/whiplash_8.5g_none/metrics.csv").set_index("metric")
     for name in ["min_head_x_mm", "min_head_z_mm"]:
         assert metrics.loc[name, "value"] == pytest.approx(stored.loc[name, "value"], rel=0.03), name
-    # the pipeline's calibration step reproduces the committed calibrated table
+    # the pipeline's calibration step reproduces the committed calibrated table: each value within
+    # rel 1e-3, or, where the fit does not determine it (e.g. an ALL slack beyond the extension
+    # reached at -1 Nm), the committed table fits that level and direction at least as well
     fresh = pd.read_csv(copy / "results/calibration/calibrated_parameters.csv", comment="#").set_index("name")
     committed = pd.read_csv(REPO / "spine_model/data/calibrated_parameters.csv", comment="#").set_index("name")
     assert list(fresh.index) == list(committed.index)
+    fresh_rms = pd.read_csv(copy / "results/summary/calibration_errors.csv").set_index(["level", "direction"])["rms_error_deg"]
+    committed_rms = None
     for name in committed.index:
-        assert fresh.loc[name, "value"] == pytest.approx(committed.loc[name, "value"], rel=1e-3), name
+        if CALIBRATED_VALUE.agree(fresh.loc[name, "value"], committed.loc[name, "value"]):
+            continue
+        if committed_rms is None:
+            _, errors = calibration_check(resolve_model(), REPO / REFERENCE, load_steps=12)
+            committed_rms = errors.set_index(["level", "direction"])["rms_error_deg"]
+        key = _fit_of(name)
+        assert committed_rms[key] <= fresh_rms[key] + FIT_RMS_MARGIN, (
+            f"{name}: the pipeline's calibration gives {fresh.loc[name, 'value']:g} (RMS {fresh_rms[key]:.3f} deg at "
+            f"{key}), a better fit than the committed {committed.loc[name, 'value']:g} (RMS {committed_rms[key]:.3f} deg)")
     # tolerance-band regression: every validated quantity keeps the status of the stored production
     # run (a quantity leaving its band, or entering it, fails until the stored file is regenerated)
     stored_status = pd.read_csv(REPO / "tests/regression/validation_status.csv", comment="#")

@@ -14,7 +14,7 @@ from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, 
 from spine_model.pulses import Pulse, triangular_pulse
 from spine_model.simulate import SolverSettings, relative_rotations
 from spine_model import whole_spine
-from numeric_compare import Tolerance
+from numeric_compare import FIT_RMS_MARGIN, Tolerance
 
 SHORT = SolverSettings(end_time=0.06, step_size=1e-4, output_period=1e-3)
 
@@ -119,9 +119,7 @@ FIT_VALUE = Tolerance(rel=1e-4, abs=0.0)
 # it, e.g. T4-T5 / T5-T6 flexion against the assumed linear law), another kernel's optimiser stops
 # elsewhere (measured with OPENBLAS_CORETYPE=Prescott: T5-T6 k_flexion 1.415 vs 1.277 Nm/rad, same
 # RMS error 0.83 deg; T4-T5 4.045 vs 3.940 Nm/rad, RMS 0.80 vs 0.68 deg). There the committed value
-# must fit at least as well: its RMS error no more than 0.02 (deg or mm; two units of the printed
-# 0.01) above the fresh fit's.
-FIT_QUALITY_MARGIN = 0.02
+# must fit at least as well: its RMS error no more than FIT_RMS_MARGIN (0.02 deg or mm) above the fresh fit's.
 RMS_ERROR = re.compile(r"RMS error (\d+\.\d+) (deg|mm)")
 
 
@@ -139,7 +137,7 @@ def test_calibrated_table_is_the_fit_and_loaded(model):
         stored = committed[row.name]
         if not FIT_VALUE.agree(stored.value, row.value):
             fresh_rms, stored_rms = _rms_error(row.source, row.name), _rms_error(stored.source, row.name)
-            assert stored_rms <= fresh_rms + FIT_QUALITY_MARGIN, (
+            assert stored_rms <= fresh_rms + FIT_RMS_MARGIN, (
                 f"{row.name}: a fresh fit gives {row.value:g} with RMS error {fresh_rms}, better than the committed "
                 f"{stored.value:g} (RMS error {stored_rms}): regenerate {THORACOLUMBAR_CALIBRATED}")
         assert model.value(row.name) == stored.value  # the loaded model uses the committed table as is
