@@ -100,8 +100,8 @@ class BuildOptions:
     # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
     # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
     level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
-    # ligament and facet laws as Exudyn symbolic user functions (evaluated in C++; the same
-    # expressions as spine_model.laws); False: Python user functions calling spine_model.laws
+    # ligament, facet and articulation laws as Exudyn symbolic user functions (evaluated in C++; the
+    # same expressions as spine_model.laws); False: Python user functions calling spine_model.laws
     symbolic_user_functions: bool = True
 
 
@@ -400,6 +400,75 @@ def _articulation_user_function(law: dict):
     return force_torque
 
 
+def _symbolic_articulation_axis(angle, angular_velocity, angles, moments, slopes, tau: float):
+    """Moment + tau * tangent * rate of :func:`spine_model.laws.articulation_moment` as an
+    exudyn.symbolic expression: the same Hermite basis per interval, the intervals and the linear
+    continuations selected by nested IfThenElse (the Python law's searchsorted branches)."""
+    esym = exu.symbolic
+    angles = [float(a) for a in angles]
+    moments = [float(m) for m in moments]
+    slopes = [float(k) for k in slopes]
+
+    def linear(node: int):
+        return moments[node] + slopes[node] * (angle - angles[node]) + tau * slopes[node] * angular_velocity
+
+    def cubic(i: int):
+        h = angles[i + 1] - angles[i]
+        s = (angle - angles[i]) / h
+        s2, s3 = s * s, s * s * s
+        moment = ((2.0 * s3 - 3.0 * s2 + 1.0) * moments[i] + (s3 - 2.0 * s2 + s) * (h * slopes[i])
+                  + (-2.0 * s3 + 3.0 * s2) * moments[i + 1] + (s3 - s2) * (h * slopes[i + 1]))
+        tangent = (((6.0 * s2 - 6.0 * s) * moments[i] + (-6.0 * s2 + 6.0 * s) * moments[i + 1]) / h
+                   + (3.0 * s2 - 4.0 * s + 1.0) * slopes[i] + (3.0 * s2 - 2.0 * s) * slopes[i + 1])
+        return moment + tau * tangent * angular_velocity
+
+    expression = linear(len(angles) - 1)  # angle >= the last node
+    for i in reversed(range(len(angles) - 1)):
+        expression = esym.IfThenElse(angle <= angles[i + 1], cubic(i), expression)
+    return esym.IfThenElse(angle <= angles[0], linear(0), expression)
+
+
+def symbolic_articulation_function(mbs, law: dict):
+    """The articulation law of :func:`_articulation_user_function` (stiff Kelvin-Voigt translations,
+    :func:`spine_model.laws.articulation_moment` per rotation axis with Kelvin-Voigt damping on the
+    tangent) as an Exudyn symbolic springForceTorqueUserFunction, evaluated in C++: the Python
+    version was the largest share of a whiplash case's time (one call per articulation and
+    residual evaluation). tests/test_model.py checks it equals the Python law."""
+    nodes = [(*law["laws"][axis], laws.articulation_node_slopes(*law["laws"][axis])) for axis in AXES]
+    k_translation = float(law["k_translation"])
+    tau = float(law["damping_time"])
+
+    def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     stiffness, damping, rotJ0, rotJ1, offset):
+        out = [k_translation * (displacement[i] + tau * velocity[i]) for i in range(3)]
+        for i, (angles, moments, slopes) in enumerate(nodes):
+            out.append(_symbolic_articulation_axis(rotation[i], angularVelocity[i], angles, moments, slopes, tau))
+        return out
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, force_torque, "springForceTorqueUserFunction",
+                                      itemTypeName="ObjectConnectorRigidBodySpringDamper")
+
+
+def _set_dalembert_loads_each_step(mbs, loads: list[tuple[int, float]], base_acceleration: Vector3Function,
+                                   keep_alive: list) -> None:
+    """A pre-step user function that sets the d'Alembert load vectors -m a(t) for the step to come
+    (Exudyn calls it with t = the end time of that step, where generalized-alpha evaluates the
+    loads, so the loads equal a load user function's), then calls a pre-step function already
+    set (the musculature's)."""
+    previous = mbs.GetPreStepUserFunction()
+    previous = None if previous in (None, 0) else previous  # Exudyn returns 0 when unset
+
+    def pre_step(mbs_, t):
+        a = np.asarray(base_acceleration(t), dtype=float)
+        for load, mass in loads:
+            mbs_.SetLoadParameter(load, "loadVector", [-mass * a[0], -mass * a[1], -mass * a[2]])
+        return True if previous is None else previous(mbs_, t)
+
+    keep_alive.append(pre_step)
+    mbs.SetPreStepUserFunction(pre_step)
+
+
 def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     """Create and assemble the Exudyn system; returns handles for loads, sensors and outputs."""
     bodies = list(options.bodies)
@@ -423,8 +492,10 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     cg: dict[str, np.ndarray] = {}
     keep_alive: list = []
     base_acceleration = options.base_acceleration
-    # the base acceleration at the time of the last call: every body's d'Alembert load asks for
-    # the same a(t), and a pulse lookup per body and evaluation was a large share of a case's time
+    # d'Alembert loads -m a(t) of the bodies without further forces: constant load vectors that one
+    # pre-step function sets once per time step (a Python call per body and residual evaluation
+    # was a large share of a case's time); (load number, mass) per body
+    dalembert_loads: list[tuple[int, float]] = []
     last_acceleration = {"t": None, "value": np.zeros(3)}
 
     def acceleration_at(t: float) -> np.ndarray:
@@ -442,13 +513,12 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(data["cg"]),
                                                gravity=[0.0, 0.0, -options.gravity])
         force = options.body_forces.get(name)
-        if base_acceleration is not None or force is not None:
-            mass = data["mass"]
-
+        mass = data["mass"]
+        if base_acceleration is not None and force is None:
+            load = mbs.CreateForce(itemNumber=body_index[name], loadVector=list(-mass * acceleration_at(0.0)))
+            dalembert_loads.append((int(load), mass))
+        elif force is not None:
             def body_load(mbs_, t, load_vector, mass=mass, force=force):
-                if force is None:  # d'Alembert load only (the whiplash and rear-impact cases)
-                    a = acceleration_at(t)
-                    return [-mass * a[0], -mass * a[1], -mass * a[2]]
                 total = np.asarray(force(t), dtype=float).copy()
                 if base_acceleration is not None:
                     total -= mass * acceleration_at(t)  # d'Alembert load
@@ -500,7 +570,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         if level in ARTICULATION_LEVELS:
             centre, frame = model.joint_centre(level), np.eye(3)
             law = articulation_laws(model, level)
-            user_function = _articulation_user_function(law)
+            user_function = (symbolic_articulation_function(mbs, law) if options.symbolic_user_functions
+                             else _articulation_user_function(law))
             keep_alive.append(user_function)
             stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
             connectors[level] = mbs.CreateRigidBodySpringDamper(
@@ -567,6 +638,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     for attachment in options.attachments:
         attachment.attach(mbs, body_index, cg, keep_alive)
 
+    if dalembert_loads:
+        _set_dalembert_loads_each_step(mbs, dalembert_loads, base_acceleration, keep_alive)
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
                       ligaments, facets, keep_alive, bony_contacts)

@@ -116,6 +116,43 @@ def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
         assert np.allclose(results[0], results[1], rtol=0.0, atol=1e-9)
 
 
+def test_symbolic_articulation_law_equals_the_python_law(model):
+    """The C0-C1 / C1-C2 articulation law (monotone C1 cubic through the nodes, linear beyond the
+    end nodes, Kelvin-Voigt on the tangent) as an Exudyn symbolic user function gives the motion of
+    the Python user function calling spine_model.laws.articulation_moment. Case: C0-C1-C2 (C2 fixed,
+    ligaments off: the articulations alone) under a 5 Hz moment about all three axes, large
+    enough to drive every axis of both levels through the cubic intervals on both sides of 0 and
+    several beyond their end nodes (the linear continuation). Tolerance 1e-6 deg: round-off of two evaluation orders
+    of the same expressions, amplified over 2000 steps."""
+    from spine_model.simulate import relative_rotations
+
+    def moment(t):
+        return np.array([6.0, 6.0, 6.0]) * np.sin(2 * np.pi * 5.0 * t)
+
+    settings = SolverSettings(end_time=0.2, step_size=1e-4, output_period=1e-3)
+    bodies = ["C0", "C1", "C2"]
+    results = []
+    for symbolic in (True, False):
+        built = build(model, BuildOptions(bodies=bodies, fixed_body="C2", ligaments=False,
+                                          body_torques={"C0": moment}, symbolic_user_functions=symbolic))
+        run = run_dynamic(built, settings, context="symbolic articulation check")
+        results.append(np.degrees(np.stack([relative_rotations(run["rotations"], "C0", "C1"),
+                                            relative_rotations(run["rotations"], "C1", "C2")])))
+    symbolic_deg, python_deg = results
+    branches = set()  # (level, axis, branch): 0 = below the first node, i = i-th cubic, n = beyond the last
+    for i, level in enumerate(("C0-C1", "C1-C2")):
+        for axis_index, axis in enumerate("xyz"):
+            angles, _ = model.articulation_law(level, axis)
+            reached = np.radians(symbolic_deg[i, :, axis_index])
+            branches |= {(level, axis, b) for b in np.searchsorted(angles, reached)}
+    for level in ("C0-C1", "C1-C2"):
+        for axis in "xyz":  # every axis turns both ways: the cubics on both sides of the origin node
+            assert len({b for lv, ax, b in branches if (lv, ax) == (level, axis)}) >= 3, (level, axis)
+    nodes = len(model.articulation_law("C0-C1", "x")[0])
+    assert {b for _, _, b in branches} == set(range(nodes + 1))  # every branch of the law is exercised
+    assert np.abs(symbolic_deg - python_deg).max() < 1e-6
+
+
 def test_largest_rotation_step_detects_a_branch_jump():
     """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
     step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""
