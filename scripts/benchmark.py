@@ -1,8 +1,14 @@
 """Benchmark: seconds per case (one whiplash, one segment case) and the whole pipeline from clean.
 
-Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline]
-Writes rows: case, simulated_s, steps, wall_s, cores, note. The whole-pipeline row runs
-`snakemake --cores 2` in a temporary copy of the repository (so results/ here is untouched).
+Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline] [--skip-convergence]
+Writes rows: case, simulated_s, steps, wall_s, cores, note, total_s (with set-up / equilibria where
+given), reference_s (the fixed reference workload with the same steps, :func:`reference_chain_seconds`,
+timed right after the case) and ratio = wall_s / reference_s: the ratio holds on a loaded machine.
+The whole-pipeline row runs `snakemake --cores 2` in a temporary copy of the repository (so
+results/ here is untouched). Beside --out: benchmark_convergence.csv (every 8.5 g whiplash metric at
+h = 0.05 ... 1 ms against the 0.05 ms run, with the tolerance of :func:`metric_tolerance`) and
+benchmark_convergence_summary.csv (per step: wall time, reference, Newton iterations, metrics
+outside their tolerance).
 """
 from __future__ import annotations
 
@@ -30,21 +36,80 @@ from spine_model.pipeline import excitation_for, model_for, solver_settings  # n
 from spine_model.pulses import triangular_pulse  # noqa: E402
 
 
+REFERENCE_CHAIN_BODIES = 9
+
+
+def reference_chain_seconds(steps: int, end_time: float = 0.3) -> float:
+    """Wall time [s] of the fixed reference workload: a pure-Exudyn chain of 9 rigid bodies (0.5 kg,
+    2 cm apart) joined to the ground and to each other by 8 linear 6-DOF
+    RigidBodySpringDampers (no user functions), loaded by a constant 8.5 g mass-proportional load
+    along x, integrated with fixed solver settings (generalized-alpha, spectral radius 0.8, modified
+    Newton with Exudyn's default tolerances, one thread) over ``steps`` steps. Timed in the same process as a case, the ratio case / chain
+    holds on a loaded machine where the absolute seconds do not."""
+    import numpy as np
+    import exudyn as exu
+    import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
+
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+    previous = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
+    stiffness = np.diag([1e6, 1e6, 1e6, 20.0, 20.0, 20.0])  # [N/m, Nm/rad]
+    inertia = exu.utilities.RigidBodyInertia(mass=0.5, inertiaTensor=np.diag([2e-4, 2e-4, 3e-4]))  # [kg, kg m^2]
+    for i in range(REFERENCE_CHAIN_BODIES):
+        position = [0.0, 0.0, 0.02 * (i + 1)]
+        body = mbs.CreateRigidBody(inertia=inertia, referencePosition=position, gravity=[-8.5 * 9.81, 0.0, 0.0])
+        mbs.CreateRigidBodySpringDamper(itemNumbers=[previous, body], localPosition0=[0.0, 0.0, 0.01],
+                                        localPosition1=[0.0, 0.0, -0.01], stiffness=stiffness,
+                                        damping=0.005 * stiffness, useGlobalFrame=False)
+        previous = body
+    mbs.Assemble()
+    # fixed solver settings (Exudyn's Newton defaults), independent of the production settings, so
+    # that the workload stays the same when those change
+    ss = exu.SimulationSettings()
+    ss.timeIntegration.numberOfSteps = steps
+    ss.timeIntegration.endTime = end_time
+    ss.timeIntegration.generalizedAlpha.spectralRadius = 0.8
+    ss.timeIntegration.newton.useModifiedNewton = True
+    ss.timeIntegration.verboseMode = 0
+    ss.solution.file.write = False
+    ss.parallel.numberOfThreads = 1
+    start = time.perf_counter()
+    mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    wall = time.perf_counter() - start
+    return wall
+
+
+class RowsWithReference(list):
+    """Benchmark rows; appending a dynamic case's row times the reference workload with the same
+    step count and simulated time right away (the load of a shared machine drifts) and adds
+    ``reference_s`` and ``ratio`` = wall_s / reference_s."""
+
+    def append(self, row: dict) -> None:
+        steps, simulated = row.get("steps"), row.get("simulated_s")
+        if simulated and steps and simulated > 0:
+            reference = reference_chain_seconds(int(steps), float(simulated))
+            row = {**row, "reference_s": round(reference, 3), "ratio": round(row["wall_s"] / reference, 2)}
+        super().append(row)
+
+
 def bench_cases(config: dict) -> list[dict]:
     model = model_for(config)
     settings = solver_settings(config)
-    rows = []
+    rows = RowsWithReference()
+    start = time.perf_counter()
     _, _, info = run_whiplash(model, triangular_pulse(8.5, 105.0), settings, case="whiplash_8.5g_none")
     rows.append({"case": "whiplash_8.5g_none", "simulated_s": settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
-                 "note": f"solver only, h = {settings.step_size * 1e3:g} ms, generalized-alpha, one thread"})
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "total_s": round(time.perf_counter() - start, 3),
+                 "note": (f"solver only, h = {settings.step_size * 1e3:g} ms, generalized-alpha, one thread; "
+                          f"{info['newton_iterations'] / info['steps']:.2f} Newton iterations per step, "
+                          f"{info['jacobians']} Jacobians; total_s: build, solve and results tables")})
     for state in ("passive", "active"):
         start = time.perf_counter()
         _, _, info = run_whiplash_muscles(model, triangular_pulse(8.5, 105.0), settings, state, excitation_for(config),
                                           case=f"whiplash_8.5g_{state}")
         total = time.perf_counter() - start
         rows.append({"case": f"whiplash_8.5g_{state}", "simulated_s": settings.end_time, "steps": info["steps"],
-                     "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                     "wall_s": round(info["wall_seconds"], 3), "cores": 1, "total_s": round(total, 3),
                      "note": f"solver only, 72 muscles; {total:.1f} s with the static muscle equilibrium and set-up"})
     start = time.perf_counter()
     segment = config["segment"]
@@ -88,6 +153,52 @@ def bench_cases(config: dict) -> list[dict]:
     return rows
 
 
+CONVERGENCE_STEPS_MS = (0.05, 0.1, 0.2, 0.5, 1.0)
+
+
+def metric_tolerance(unit: str) -> tuple[str, float]:
+    """Accuracy a production step must keep on a whiplash metric (issue 14): 0.5 deg for angles,
+    0.5 mm for displacements, 1 % of the reference value for every other metric (forces, times,
+    ratios). Returns (kind, value) with kind 'absolute' or 'relative'."""
+    return ("absolute", 0.5) if unit in ("deg", "mm") else ("relative", 0.01)
+
+
+def convergence_table(config: dict, steps_ms=CONVERGENCE_STEPS_MS) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Every metric of the 8.5 g whiplash case without muscles at each step size ``steps_ms``
+    against the run at the smallest one. Returns (per metric and step: value, reference, error,
+    tolerance, within; per step: wall time, reference workload, Newton iterations, metrics outside
+    their tolerance)."""
+    model = model_for(config)
+    runs = {}
+    for step_ms in sorted(steps_ms):
+        settings = solver_settings(config)
+        settings.step_size = step_ms * 1e-3
+        _, metrics, info = run_whiplash(model, triangular_pulse(8.5, 105.0), settings, case=f"whiplash_8.5g_h{step_ms:g}ms")
+        runs[step_ms] = (metrics.set_index(["metric", "unit"])["value"], info,
+                         reference_chain_seconds(int(info["steps"]), settings.end_time))
+    reference_step = min(runs)
+    reference = runs[reference_step][0]
+    rows, summary = [], []
+    for step_ms, (values, info, chain) in runs.items():
+        outside = 0
+        for (metric, unit), value in values.items():
+            kind, tolerance = metric_tolerance(unit)
+            error = float(value - reference[(metric, unit)])
+            scale = abs(reference[(metric, unit)]) if kind == "relative" else 1.0
+            within = abs(error) <= tolerance * scale
+            outside += not within
+            rows.append({"step_ms": step_ms, "metric": metric, "unit": unit, "value": float(value),
+                         "reference_value": float(reference[(metric, unit)]), "error": error,
+                         "relative_error": error / scale if kind == "relative" and scale > 0 else float("nan"),
+                         "tolerance": tolerance, "tolerance_kind": kind, "within": bool(within)})
+        summary.append({"step_ms": step_ms, "reference_step_ms": reference_step, "steps": int(info["steps"]),
+                        "wall_s": round(info["wall_seconds"], 3), "reference_s": round(chain, 3),
+                        "ratio": round(info["wall_seconds"] / chain, 2),
+                        "newton_per_step": round(info["newton_iterations"] / info["steps"], 2),
+                        "jacobians": info["jacobians"], "metrics": len(values), "outside_tolerance": outside})
+    return pd.DataFrame(rows), pd.DataFrame(summary)
+
+
 def bench_pipeline() -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / "repo"
@@ -105,8 +216,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default=str(REPO / "results" / "benchmark.csv"))
     parser.add_argument("--skip-pipeline", action="store_true")
+    parser.add_argument("--skip-convergence", action="store_true")
     args = parser.parse_args()
     config = load_config(REPO / "config" / "config.yaml")
+    if not args.skip_convergence:
+        table, summary = convergence_table(config)
+        out = Path(args.out)
+        atomic_write_csv(out.with_name("benchmark_convergence.csv"), table)
+        atomic_write_csv(out.with_name("benchmark_convergence_summary.csv"), summary)
+        print(summary.to_string(index=False))
     rows = bench_cases(config)
     if not args.skip_pipeline:
         rows.append(bench_pipeline())

@@ -84,8 +84,10 @@ class BuildOptions:
     driven_base: bool = False
     base_motion: Callable[[float], np.ndarray] | None = None
     gravity: float = 0.0  # [m/s^2] along -z
-    body_forces: dict[str, Vector3Function] = field(default_factory=dict)   # [N] at the CG, global
-    body_torques: dict[str, Vector3Function] = field(default_factory=dict)  # [Nm], global
+    # [N] at the CG / [Nm], global: a function of t (static solves: of the load factor), or a constant
+    # 3-vector, applied without a user function (dynamic runs only: a static ramp needs a function)
+    body_forces: dict[str, Vector3Function | np.ndarray] = field(default_factory=dict)
+    body_torques: dict[str, Vector3Function | np.ndarray] = field(default_factory=dict)
     ligaments: bool = True  # ligaments and facet contacts (False: discs and articulations only)
     vertical_guide: str | None = None  # a body held to pure vertical translation (axial column tests)
     # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
@@ -352,7 +354,14 @@ def symbolic_facet_function(mbs, contact: FacetContact):
     """:func:`spine_model.laws.facet_contact_force` of ``contact`` as an Exudyn symbolic
     springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
     same expressions as the Python law (tests/test_model.py checks they agree)."""
-    gap, k, toe, tau = float(contact.gap), float(contact.stiffness), float(contact.toe_closure), float(contact.damping_time)
+    return symbolic_contact_function(mbs, contact.gap, contact.stiffness, contact.toe_closure, contact.damping_time)
+
+
+def symbolic_contact_function(mbs, gap: float, stiffness: float, toe_closure: float, damping_time: float):
+    """:func:`spine_model.laws.facet_contact_force` with these constants ([m], [N/m], [m], [s]) as an
+    Exudyn symbolic springForceTorqueUserFunction of a RigidBodySpringDamper: the normal force along
+    its joint z axis only (frictionless), no moment."""
+    gap, k, toe, tau = float(gap), float(stiffness), float(toe_closure), float(damping_time)
 
     def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                      stiffness, damping, rotJ0, rotJ1, offset):
@@ -450,19 +459,26 @@ def symbolic_articulation_function(mbs, law: dict):
                                       itemTypeName="ObjectConnectorRigidBodySpringDamper")
 
 
-def _set_dalembert_loads_each_step(mbs, loads: list[tuple[int, float]], base_acceleration: Vector3Function,
-                                   keep_alive: list) -> None:
-    """A pre-step user function that sets the d'Alembert load vectors -m a(t) for the step to come
+def _set_dalembert_loads_each_step(mbs, loads: list[tuple[int, float, np.ndarray]],
+                                   base_acceleration: Vector3Function, keep_alive: list) -> None:
+    """A pre-step user function that sets the load vectors F - m a(t) (F a constant force, d'Alembert
+    load -m a(t)) for the step to come
     (Exudyn calls it with t = the end time of that step, where generalized-alpha evaluates the
     loads, so the loads equal a load user function's), then calls a pre-step function already
     set (the musculature's)."""
-    previous = mbs.GetPreStepUserFunction()
-    previous = None if previous in (None, 0) else previous  # Exudyn returns 0 when unset
+    previous = mbs.GetPreStepUserFunction()  # Exudyn returns 0 when unset, else {'function': f, 'type': ...}
+    if isinstance(previous, dict):
+        previous = previous.get("function")
+    if previous in (None, 0):
+        previous = None
+    elif not callable(previous):
+        raise ModelParameterError(f"build: cannot chain the system's pre-step user function {previous!r}")
 
     def pre_step(mbs_, t):
         a = np.asarray(base_acceleration(t), dtype=float)
-        for load, mass in loads:
-            mbs_.SetLoadParameter(load, "loadVector", [-mass * a[0], -mass * a[1], -mass * a[2]])
+        for load, mass, force in loads:
+            mbs_.SetLoadParameter(load, "loadVector", [force[0] - mass * a[0], force[1] - mass * a[1],
+                                                       force[2] - mass * a[2]])
         return True if previous is None else previous(mbs_, t)
 
     keep_alive.append(pre_step)
@@ -492,10 +508,11 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     cg: dict[str, np.ndarray] = {}
     keep_alive: list = []
     base_acceleration = options.base_acceleration
-    # d'Alembert loads -m a(t) of the bodies without further forces: constant load vectors that one
-    # pre-step function sets once per time step (a Python call per body and residual evaluation
-    # was a large share of a case's time); (load number, mass) per body
-    dalembert_loads: list[tuple[int, float]] = []
+    # d'Alembert loads -m a(t) of the bodies without further forces (or with a constant one):
+    # constant load vectors that one pre-step function sets once per time step (a Python call per
+    # body and residual evaluation was a large share of a case's time); (load number, mass,
+    # constant force) per body
+    dalembert_loads: list[tuple[int, float, np.ndarray]] = []
     last_acceleration = {"t": None, "value": np.zeros(3)}
 
     def acceleration_at(t: float) -> np.ndarray:
@@ -514,9 +531,13 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
                                                gravity=[0.0, 0.0, -options.gravity])
         force = options.body_forces.get(name)
         mass = data["mass"]
-        if base_acceleration is not None and force is None:
-            load = mbs.CreateForce(itemNumber=body_index[name], loadVector=list(-mass * acceleration_at(0.0)))
-            dalembert_loads.append((int(load), mass))
+        constant_force = None if force is None or callable(force) else np.asarray(force, dtype=float)
+        if base_acceleration is not None and (force is None or constant_force is not None):
+            offset = np.zeros(3) if constant_force is None else constant_force
+            load = mbs.CreateForce(itemNumber=body_index[name], loadVector=list(offset - mass * acceleration_at(0.0)))
+            dalembert_loads.append((int(load), mass, offset))
+        elif constant_force is not None:
+            mbs.CreateForce(itemNumber=body_index[name], loadVector=list(constant_force))
         elif force is not None:
             def body_load(mbs_, t, load_vector, mass=mass, force=force):
                 total = np.asarray(force(t), dtype=float).copy()
@@ -528,7 +549,9 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mbs.CreateForce(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
                             loadVectorUserFunction=body_load)
         torque = options.body_torques.get(name)
-        if torque is not None:
+        if torque is not None and not callable(torque):  # a constant torque: no user function
+            mbs.CreateTorque(itemNumber=body_index[name], loadVector=list(np.asarray(torque, dtype=float)))
+        elif torque is not None:
             def body_torque(mbs_, t, load_vector, torque=torque):
                 return list(np.asarray(torque(t), dtype=float))
 

@@ -53,13 +53,15 @@ def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, g
     series = timeseries(built, run, base_acceleration=pulse)
     check_finite_and_bounded(series, case)
     info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
+            "newton_iterations": run["newton_iterations"], "jacobians": run["jacobians"],
             "poses": pose_table(built, run)}
     return series, whiplash_metrics(series), info
 
 
 def constant_loads(vectors: dict[str, np.ndarray]) -> dict:
-    """Body load functions returning a constant vector (dynamic runs)."""
-    return {body: (lambda t, v=v: v) for body, v in vectors.items()}
+    """Constant body loads (dynamic runs): the vectors themselves, which the builder applies as
+    constant loads without a user function (a Python call per body and residual evaluation)."""
+    return {body: np.array(v, dtype=float) for body, v in vectors.items()}
 
 
 def ramped_loads(vectors: dict[str, np.ndarray]) -> dict:

@@ -37,7 +37,7 @@ class SolverSettings:
     step_size: float = 1e-4  # [s]
     output_period: float = 5e-4  # [s]
     spectral_radius: float = 0.8
-    newton_tolerance: float = 1e-8
+    newton_tolerance: float = 1e-7  # relative residual reduction per step (see MODIFIED_NEWTON_CONTRACTIVITY)
 
 
 def rotation_vector(matrix: np.ndarray) -> np.ndarray:
@@ -67,6 +67,15 @@ def _add_connector_sensors(built: BuiltModel) -> dict[str, int]:
             for level, index in built.connectors.items()}
 
 
+# Modified Newton: the Jacobian is recomputed when the residual contracts by less than this factor
+# per iteration (Exudyn's default 0.5). With the default and the relative tolerance 1e-8 the stale
+# Jacobians needed 6.4 iterations per step at 8.5 g (h = 0.1 ms); with 0.1 and 1e-7 it needs 4.3
+# (1.5x the Jacobians, each about 13 residual evaluations), and the 8.5 g metrics move by < 1e-6 deg
+# / 1e-6 mm / 1e-6 relative. 1e-6 (3.7 iterations) let round-off break the sagittal symmetry of
+# the muscle cases by 2e-6 deg (tests/test_musculature.py allows 1e-6).
+MODIFIED_NEWTON_CONTRACTIVITY = 0.1
+
+
 def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
     ss = exu.SimulationSettings()
     ss.timeIntegration.numberOfSteps = int(round(settings.end_time / settings.step_size))
@@ -74,6 +83,7 @@ def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
     ss.timeIntegration.generalizedAlpha.spectralRadius = settings.spectral_radius
     ss.timeIntegration.newton.useModifiedNewton = True
     ss.timeIntegration.newton.relativeTolerance = settings.newton_tolerance
+    ss.timeIntegration.newton.modifiedNewtonContractivity = MODIFIED_NEWTON_CONTRACTIVITY
     ss.timeIntegration.verboseMode = 0
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = settings.output_period
@@ -101,10 +111,22 @@ def body_poses(built: BuiltModel, sensors) -> tuple[np.ndarray, dict[str, np.nda
     return time_s, positions, rotations
 
 
+def rotation_vectors(matrices: np.ndarray) -> np.ndarray:
+    """:func:`rotation_vector` of each of ``matrices`` [n,3,3] at once: [n,3] (rad)."""
+    cos_angle = np.clip(0.5 * (np.trace(matrices, axis1=1, axis2=2) - 1.0), -1.0, 1.0)
+    angle = np.arccos(cos_angle)
+    skew = np.stack([matrices[:, 2, 1] - matrices[:, 1, 2], matrices[:, 0, 2] - matrices[:, 2, 0],
+                     matrices[:, 1, 0] - matrices[:, 0, 1]], axis=1)
+    small = angle < 1e-8
+    with np.errstate(divide="ignore", invalid="ignore"):
+        factor = np.where(small, 0.5, angle / (2.0 * np.sin(angle)))
+    return factor[:, None] * skew
+
+
 def relative_rotations(rotations: dict[str, np.ndarray], upper: str, lower: str) -> np.ndarray:
     """Rotation vector [n,3] (rad) of upper relative to lower, in the lower body's frame."""
     relative = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])
-    return np.array([rotation_vector(m) for m in relative])
+    return rotation_vectors(relative)
 
 
 def point_trajectory(positions, rotations, built: BuiltModel, body: str, point_global0: np.ndarray) -> np.ndarray:
@@ -160,6 +182,7 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     except Exception as error:  # Exudyn raises on Newton failure / user-function errors
         raise SimulationError(f"{context}: the solver stopped: {error}") from error
     wall = time.perf_counter() - start
+    iterations = built.mbs.sys["dynamicSolver"].it  # stored by SolveDynamic (storeSolver=True)
     if success is False:
         raise SimulationError(f"{context}: the solver did not converge")
     time_s, positions, rotations = body_poses(built, sensors)
@@ -170,7 +193,8 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
                      for body, pair in acceleration_sensors.items()}
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
-            "accelerations": accelerations, "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
+            "accelerations": accelerations, "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps,
+            "newton_iterations": int(iterations.newtonStepsCount), "jacobians": int(iterations.newtonJacobiCount)}
 
 
 def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]:

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from spine_model import G_STANDARD
-from spine_model.builder import BuildOptions, build
+from spine_model.builder import BuildOptions, build, symbolic_contact_function
 from spine_model.cases import (axial_load, constant_loads, guided_axial_curve, pose_table, postural_torques,
                                ramped_loads, run_whiplash)
 from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
@@ -306,7 +306,10 @@ class SeatBack:
     Used through ``BuildOptions.musculature``-style attachment (``attach``).
     """
 
-    def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES):
+    def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES, symbolic: bool = True):
+        # symbolic: the contact law as an Exudyn symbolic user function (C++, builder.symbolic_contact_function);
+        # False: a Python user function calling spine_model.laws (the reference it is tested against)
+        self.symbolic = symbolic
         self.points = {body: model.landmark(body, "spinous_tip") for body in bodies}
         self.plane_x = min(point[0] for point in self.points.values())
         self.stiffness = model.value("seat.back_stiffness")
@@ -332,6 +335,9 @@ class SeatBack:
                 # displacement[2]: the point's motion along +x (anterior) relative to the seat
                 return [0.0, 0.0, laws.facet_contact_force(displacement[2], velocity[2], gap, stiffness, toe, tau),
                         0.0, 0.0, 0.0]
+
+            if self.symbolic:
+                force_torque = symbolic_contact_function(mbs, gap, stiffness, toe, tau)
 
             keep_alive.append(force_torque)
             mbs.CreateRigidBodySpringDamper(

@@ -153,6 +153,33 @@ def test_symbolic_articulation_law_equals_the_python_law(model):
     assert np.abs(symbolic_deg - python_deg).max() < 1e-6
 
 
+def test_constant_loads_and_pre_step_base_loads_equal_load_functions(model):
+    """Constant body loads (3-vectors, applied without a user function) and the d'Alembert loads that
+    a pre-step function sets once per step give the motion of Python load functions evaluated at
+    every residual: C3 on a fixed C4 under a constant force and torque and a ramped base
+    acceleration, both ways. Tolerance 1e-9 m / 1e-6 deg: round-off over 500 steps."""
+    from spine_model.simulate import relative_rotations
+
+    force, torque = np.array([20.0, 0.0, -30.0]), np.array([0.0, 1.5, 0.0])
+
+    def ramp(t):
+        return np.array([min(t / 0.02, 1.0) * 80.0, 0.0, 0.0])
+
+    settings = SolverSettings(end_time=0.05, step_size=1e-4, output_period=1e-3)
+    runs = []
+    for constant in (True, False):
+        loads = ({"C3": force}, {"C3": torque}) if constant else ({"C3": lambda t: force}, {"C3": lambda t: torque})
+        options = BuildOptions(bodies=["C3", "C4"], fixed_body="C4", body_forces=loads[0], body_torques=loads[1],
+                               base_acceleration=ramp)
+        built = build(model, options)
+        runs.append(run_dynamic(built, settings, context="constant load check"))
+    with_constants, with_functions = runs
+    angle = np.degrees(relative_rotations(with_constants["rotations"], "C3", "C4")[:, 1])
+    assert np.abs(angle).max() > 1.0  # the loads move the segment
+    assert np.abs(angle - np.degrees(relative_rotations(with_functions["rotations"], "C3", "C4")[:, 1])).max() < 1e-6
+    assert np.abs(with_constants["positions"]["C3"] - with_functions["positions"]["C3"]).max() < 1e-9
+
+
 def test_largest_rotation_step_detects_a_branch_jump():
     """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
     step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""
@@ -167,3 +194,19 @@ def test_largest_rotation_step_detects_a_branch_jump():
     assert largest_rotation_step(smooth) == pytest.approx(np.radians(1.5))
     assert largest_rotation_step(jumped) == pytest.approx(np.radians(161.5))
     assert largest_rotation_step(smooth) < MAX_STATIC_ROTATION_STEP < largest_rotation_step(jumped)
+
+
+def test_rotation_vectors_of_many_matrices_equal_the_single_matrix_function():
+    """simulate.rotation_vectors (all poses at once, used for every level angle) recovers known
+    rotation vectors below 180 deg, including zero and tiny angles, and equals rotation_vector."""
+    from scipy.spatial.transform import Rotation
+    from spine_model.simulate import rotation_vector, rotation_vectors
+
+    rng = np.random.default_rng(1)
+    axes = rng.normal(size=(200, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    vectors = np.vstack([axes * rng.uniform(0.0, 3.0, size=(200, 1)), np.zeros((1, 3)), [[1e-10, 0.0, 0.0]]])
+    matrices = Rotation.from_rotvec(vectors).as_matrix()
+    many = rotation_vectors(matrices)
+    assert np.abs(many - vectors).max() < 1e-9
+    assert np.abs(many - np.array([rotation_vector(m) for m in matrices])).max() < 1e-12

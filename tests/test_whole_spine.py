@@ -264,6 +264,31 @@ def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
     assert supported["t1_x_mm"].min() > 0.5 * free["t1_x_mm"].min()  # less than half the free excursion
 
 
+def test_symbolic_seat_back_law_equals_the_python_law(model):
+    """The seat-back contacts as Exudyn symbolic user functions (builder.symbolic_contact_function)
+    give the motion of the Python user functions calling spine_model.laws.facet_contact_force:
+    L3-L4 on a fixed L5 with the seat back at L3 and L4, pushed back into it by an extension moment
+    and a posterior force, fast enough for the contact damping to act. Tolerance 1e-9 m (round-off
+    of the same expressions)."""
+    from spine_model.whole_spine import SeatBack
+
+    def push(t):
+        return np.array([-200.0 * np.sin(2 * np.pi * 10.0 * t) ** 2, 0.0, 0.0])
+
+    settings = SolverSettings(end_time=0.05, step_size=1e-4, output_period=1e-3)
+    runs = []
+    for symbolic in (True, False):
+        seat = SeatBack(model, bodies=("L3", "L4"), symbolic=symbolic)
+        built = build(model, BuildOptions(bodies=["L3", "L4", "L5"], fixed_body="L5", rib_cage=False,
+                                          body_forces={"L3": push}, attachments=(seat,)))
+        runs.append((seat, built, whole_spine.run_dynamic(built, settings, context="seat back check")))
+    (seat, built, symbolic_run), (_, _, python_run) = runs
+    from spine_model.simulate import point_trajectory
+    tip = point_trajectory(symbolic_run["positions"], symbolic_run["rotations"], built, "L3", seat.points["L3"])
+    assert tip[:, 0].min() < seat.plane_x - 1e-4  # the spinous tip presses > 0.1 mm into the seat back
+    assert np.abs(symbolic_run["positions"]["L3"] - python_run["positions"]["L3"]).max() < 1e-9
+
+
 def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(model):
     """'passive': the 126 thoracolumbar muscles (MyoTorso erector spinae and multifidus) take part in
     the rest equilibrium (no motion before the pulse) and pull at rest (every muscle tension > 0, at
