@@ -102,8 +102,9 @@ class BuildOptions:
     # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
     # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
     level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
-    # ligament, facet and articulation laws as Exudyn symbolic user functions (evaluated in C++; the
-    # same expressions as spine_model.laws); False: Python user functions calling spine_model.laws
+    # ligament, facet and articulation laws and the driven-base offset as Exudyn symbolic user
+    # functions (evaluated in C++; the same expressions as spine_model.laws); False: Python user
+    # functions calling spine_model.laws (and base_motion at every residual)
     symbolic_user_functions: bool = True
 
 
@@ -459,13 +460,34 @@ def symbolic_articulation_function(mbs, law: dict):
                                       itemTypeName="ObjectConnectorRigidBodySpringDamper")
 
 
-def _set_dalembert_loads_each_step(mbs, loads: list[tuple[int, float, np.ndarray]],
-                                   base_acceleration: Vector3Function, keep_alive: list) -> None:
-    """A pre-step user function that sets the load vectors F - m a(t) (F a constant force, d'Alembert
-    load -m a(t)) for the step to come
-    (Exudyn calls it with t = the end time of that step, where generalized-alpha evaluates the
-    loads, so the loads equal a load user function's), then calls a pre-step function already
-    set (the musculature's)."""
+def _dalembert_update(loads: list[tuple[int, float, np.ndarray]], base_acceleration: Vector3Function):
+    """Pre-step update that sets the load vectors F - m a(t) (F a constant force, d'Alembert load
+    -m a(t)) for the step to come."""
+    def update(mbs_, t):
+        a = np.asarray(base_acceleration(t), dtype=float)
+        for load, mass, force in loads:
+            mbs_.SetLoadParameter(load, "loadVector", [force[0] - mass * a[0], force[1] - mass * a[1],
+                                                       force[2] - mass * a[2]])
+
+    return update
+
+
+def symbolic_parameter_offset(mbs):
+    """A symbolic offsetUserFunction of a generic joint that returns its offsetUserFunctionParameters
+    (set once per step by a pre-step update): the driven-base motion without a Python call per
+    residual evaluation."""
+    def offset(mbs, t, itemNumber, offsetUserFunctionParameters):
+        return [offsetUserFunctionParameters[i] for i in range(6)]
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, offset, "offsetUserFunction", itemTypeName="ObjectJointGeneric")
+
+
+def _set_pre_step_updates(mbs, updates: list, keep_alive: list) -> None:
+    """One pre-step user function that runs ``updates`` (functions of (mbs, t)) for the step to come
+    (Exudyn calls it with t = the end time of that step, where generalized-alpha evaluates loads
+    and constraints, so a value set here equals a user function evaluated at every residual), then
+    a pre-step function already set (the musculature's)."""
     previous = mbs.GetPreStepUserFunction()  # Exudyn returns 0 when unset, else {'function': f, 'type': ...}
     if isinstance(previous, dict):
         previous = previous.get("function")
@@ -475,10 +497,8 @@ def _set_dalembert_loads_each_step(mbs, loads: list[tuple[int, float, np.ndarray
         raise ModelParameterError(f"build: cannot chain the system's pre-step user function {previous!r}")
 
     def pre_step(mbs_, t):
-        a = np.asarray(base_acceleration(t), dtype=float)
-        for load, mass, force in loads:
-            mbs_.SetLoadParameter(load, "loadVector", [force[0] - mass * a[0], force[1] - mass * a[1],
-                                                       force[2] - mass * a[2]])
+        for update in updates:
+            update(mbs_, t)
         return True if previous is None else previous(mbs_, t)
 
     keep_alive.append(pre_step)
@@ -559,16 +579,28 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mbs.CreateTorque(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
                              loadVectorUserFunction=body_torque)
 
+    pre_step_updates = []  # functions (mbs, t) run once per step (_set_pre_step_updates)
     if options.driven_base:
         base_motion = options.base_motion
+        drive = mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
+                                       position=list(cg[options.fixed_body]), useGlobalFrame=True,
+                                       constrainedAxes=[1] * 6, show=False)
+        if base_motion is not None and options.symbolic_user_functions:
+            offset_function = symbolic_parameter_offset(mbs)
+            keep_alive.append(offset_function)
+            mbs.SetObjectParameter(drive, "offsetUserFunctionParameters", [float(v) for v in base_motion(0.0)])
+            mbs.SetObjectParameter(drive, "offsetUserFunction", offset_function)
 
-        def base_offset(mbs_, t, itemNumber, parameters):
-            return [0.0] * 6 if base_motion is None else [float(v) for v in base_motion(t)]
+            def drive_update(mbs_, t):
+                mbs_.SetObjectParameter(drive, "offsetUserFunctionParameters", [float(v) for v in base_motion(t)])
 
-        keep_alive.append(base_offset)
-        mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
-                               position=list(cg[options.fixed_body]), useGlobalFrame=True,
-                               constrainedAxes=[1] * 6, offsetUserFunction=base_offset, show=False)
+            pre_step_updates.append(drive_update)
+        elif base_motion is not None:
+            def base_offset(mbs_, t, itemNumber, parameters):
+                return [float(v) for v in base_motion(t)]
+
+            keep_alive.append(base_offset)
+            mbs.SetObjectParameter(drive, "offsetUserFunction", base_offset)
     elif options.base_motion is not None:
         raise ModelParameterError("build options: base_motion needs driven_base=True")
     if options.vertical_guide is not None:
@@ -662,7 +694,9 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         attachment.attach(mbs, body_index, cg, keep_alive)
 
     if dalembert_loads:
-        _set_dalembert_loads_each_step(mbs, dalembert_loads, base_acceleration, keep_alive)
+        pre_step_updates.append(_dalembert_update(dalembert_loads, base_acceleration))
+    if pre_step_updates:
+        _set_pre_step_updates(mbs, pre_step_updates, keep_alive)
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
                       ligaments, facets, keep_alive, bony_contacts)

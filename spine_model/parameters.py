@@ -129,6 +129,15 @@ class ResolvedModel:
         # calibration builds the model hundreds of times
         self._landmark_points = _unique_points(self.landmarks, ["body", "landmark"], "landmarks.csv")
         self._joint_points = _unique_points(self.joints, ["level"], "joints.csv")
+        # body rows by name (a DataFrame filter per lookup was 2.5 ms; the whole-spine cases ask
+        # thousands of times): table mass [kg], CG [m], inertia [kg m^2]; None marks a duplicate name
+        self._body_rows: dict[str, tuple | None] = {}
+        for row in self.bodies.itertuples(index=False):
+            inertia = np.array([[row.Ixx_kgm2, row.Ixy_kgm2, row.Ixz_kgm2],
+                                [row.Ixy_kgm2, row.Iyy_kgm2, row.Iyz_kgm2],
+                                [row.Ixz_kgm2, row.Iyz_kgm2, row.Izz_kgm2]], dtype=float)
+            entry = (float(row.mass_kg), np.array([row.cg_x_m, row.cg_y_m, row.cg_z_m], dtype=float), inertia)
+            self._body_rows[row.body] = None if row.body in self._body_rows else entry
 
     def landmark(self, body: str, landmark: str) -> np.ndarray:
         try:
@@ -146,18 +155,14 @@ class ResolvedModel:
             raise ModelParameterError(f"joints.csv: no row for level {level}") from None
 
     def body(self, name: str) -> dict:
-        rows = self.bodies[self.bodies["body"] == name]
-        if len(rows) != 1:
+        entry = self._body_rows.get(name)
+        if entry is None:
             raise ModelParameterError(f"bodies.csv: expected exactly one row for body {name}")
-        row = rows.iloc[0]
-        inertia = np.array([[row.Ixx_kgm2, row.Ixy_kgm2, row.Ixz_kgm2],
-                            [row.Ixy_kgm2, row.Iyy_kgm2, row.Iyz_kgm2],
-                            [row.Ixz_kgm2, row.Iyz_kgm2, row.Izz_kgm2]], dtype=float)
+        table_mass, cg, inertia = entry
         mass_name = f"body.{name}.mass"
-        mass = self.value(mass_name) if mass_name in self.parameters else float(row.mass_kg)
+        mass = self.value(mass_name) if mass_name in self.parameters else table_mass
         # an overridden mass scales the inertia with it (same shape, same density distribution)
-        inertia = inertia * (mass / float(row.mass_kg))
-        return {"mass": mass, "cg": np.array([row.cg_x_m, row.cg_y_m, row.cg_z_m], dtype=float), "inertia": inertia}
+        return {"mass": mass, "cg": cg.copy(), "inertia": inertia * (mass / table_mass)}
 
     def articulation_law(self, level: str, axis: str) -> tuple[np.ndarray, np.ndarray]:
         rows = self.articulation_nodes[(self.articulation_nodes["level"] == level)

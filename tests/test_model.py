@@ -180,6 +180,27 @@ def test_constant_loads_and_pre_step_base_loads_equal_load_functions(model):
     assert np.abs(with_constants["positions"]["C3"] - with_functions["positions"]["C3"]).max() < 1e-9
 
 
+def test_driven_base_offset_set_per_step_equals_the_python_offset_function(model):
+    """The driven-base motion as a symbolic offset function whose parameters a pre-step function
+    sets once per step gives the motion of the Python offset function evaluated at every residual:
+    C3 on a driven C4 that translates and rotates (sagittal), both ways; and the base follows the
+    prescribed motion. Tolerance 1e-9 m: round-off."""
+    def motion(t):
+        return np.array([0.5 * 200.0 * t * t, 0.0, 0.0, 0.0, -0.5 * 300.0 * t * t, 0.0])  # [m], [rad]
+
+    settings = SolverSettings(end_time=0.05, step_size=1e-4, output_period=1e-3)
+    runs = []
+    for symbolic in (True, False):
+        built = build(model, BuildOptions(bodies=["C3", "C4"], fixed_body="C4", driven_base=True, base_motion=motion,
+                                          symbolic_user_functions=symbolic))
+        runs.append(run_dynamic(built, settings, context="driven base check"))
+    with_parameters, with_function = runs
+    time_s = with_parameters["time_s"]
+    base_x = with_parameters["positions"]["C4"][:, 0] - model.body("C4")["cg"][0]
+    assert np.abs(base_x - 100.0 * time_s ** 2).max() < 1e-9  # the prescribed base translation
+    assert np.abs(with_parameters["positions"]["C3"] - with_function["positions"]["C3"]).max() < 1e-9
+
+
 def test_largest_rotation_step_detects_a_branch_jump():
     """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
     step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""

@@ -71,3 +71,24 @@ def test_bad_parameter_table_names_file_and_row(tmp_path):
     bad.write_text("name,value\nx,1\n")
     with pytest.raises(ModelParameterError, match="missing columns"):
         read_parameter_table(bad)
+
+
+def test_body_lookup_matches_the_table_and_rejects_unknown_or_duplicate_names(model):
+    """ResolvedModel.body (looked up from a per-name cache) returns the bodies.csv row: mass [kg],
+    CG [m], symmetric inertia [kg m^2]; a returned CG is a copy (changing it leaves the model
+    alone); an unknown or duplicated body name raises naming bodies.csv."""
+    import dataclasses
+    import numpy as np
+
+    row = model.bodies[model.bodies["body"] == "C3"].iloc[0]
+    c3 = model.body("C3")
+    assert c3["mass"] == pytest.approx(float(row.mass_kg), rel=1e-12)
+    assert np.allclose(c3["cg"], [row.cg_x_m, row.cg_y_m, row.cg_z_m], rtol=0.0, atol=1e-12)
+    assert np.allclose(c3["inertia"], c3["inertia"].T) and c3["inertia"][0, 0] == pytest.approx(float(row.Ixx_kgm2))
+    c3["cg"][0] += 1.0
+    assert model.body("C3")["cg"][0] == pytest.approx(float(row.cg_x_m), abs=1e-12)
+    with pytest.raises(ModelParameterError, match="bodies.csv.*C9"):
+        model.body("C9")
+    duplicated = dataclasses.replace(model, bodies=pd.concat([model.bodies, model.bodies.iloc[[0]]]))
+    with pytest.raises(ModelParameterError, match="bodies.csv"):
+        duplicated.body(model.bodies.iloc[0]["body"])
