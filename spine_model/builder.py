@@ -84,8 +84,10 @@ class BuildOptions:
     driven_base: bool = False
     base_motion: Callable[[float], np.ndarray] | None = None
     gravity: float = 0.0  # [m/s^2] along -z
-    body_forces: dict[str, Vector3Function] = field(default_factory=dict)   # [N] at the CG, global
-    body_torques: dict[str, Vector3Function] = field(default_factory=dict)  # [Nm], global
+    # [N] at the CG / [Nm], global: a function of t (static solves: of the load factor), or a constant
+    # 3-vector, applied without a user function (dynamic runs only: a static ramp needs a function)
+    body_forces: dict[str, Vector3Function | np.ndarray] = field(default_factory=dict)
+    body_torques: dict[str, Vector3Function | np.ndarray] = field(default_factory=dict)
     ligaments: bool = True  # ligaments and facet contacts (False: discs and articulations only)
     vertical_guide: str | None = None  # a body held to pure vertical translation (axial column tests)
     # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
@@ -100,8 +102,9 @@ class BuildOptions:
     # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
     # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
     level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
-    # ligament and facet laws as Exudyn symbolic user functions (evaluated in C++; the same
-    # expressions as spine_model.laws); False: Python user functions calling spine_model.laws
+    # ligament, facet and articulation laws and the driven-base offset as Exudyn symbolic user
+    # functions (evaluated in C++; the same expressions as spine_model.laws); False: Python user
+    # functions calling spine_model.laws (and base_motion at every residual)
     symbolic_user_functions: bool = True
 
 
@@ -352,7 +355,14 @@ def symbolic_facet_function(mbs, contact: FacetContact):
     """:func:`spine_model.laws.facet_contact_force` of ``contact`` as an Exudyn symbolic
     springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
     same expressions as the Python law (tests/test_model.py checks they agree)."""
-    gap, k, toe, tau = float(contact.gap), float(contact.stiffness), float(contact.toe_closure), float(contact.damping_time)
+    return symbolic_contact_function(mbs, contact.gap, contact.stiffness, contact.toe_closure, contact.damping_time)
+
+
+def symbolic_contact_function(mbs, gap: float, stiffness: float, toe_closure: float, damping_time: float):
+    """:func:`spine_model.laws.facet_contact_force` with these constants ([m], [N/m], [m], [s]) as an
+    Exudyn symbolic springForceTorqueUserFunction of a RigidBodySpringDamper: the normal force along
+    its joint z axis only (frictionless), no moment."""
+    gap, k, toe, tau = float(gap), float(stiffness), float(toe_closure), float(damping_time)
 
     def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                      stiffness, damping, rotJ0, rotJ1, offset):
@@ -400,6 +410,101 @@ def _articulation_user_function(law: dict):
     return force_torque
 
 
+def _symbolic_articulation_axis(angle, angular_velocity, angles, moments, slopes, tau: float):
+    """Moment + tau * tangent * rate of :func:`spine_model.laws.articulation_moment` as an
+    exudyn.symbolic expression: the same Hermite basis per interval, the intervals and the linear
+    continuations selected by nested IfThenElse (the Python law's searchsorted branches)."""
+    esym = exu.symbolic
+    angles = [float(a) for a in angles]
+    moments = [float(m) for m in moments]
+    slopes = [float(k) for k in slopes]
+
+    def linear(node: int):
+        return moments[node] + slopes[node] * (angle - angles[node]) + tau * slopes[node] * angular_velocity
+
+    def cubic(i: int):
+        h = angles[i + 1] - angles[i]
+        s = (angle - angles[i]) / h
+        s2, s3 = s * s, s * s * s
+        moment = ((2.0 * s3 - 3.0 * s2 + 1.0) * moments[i] + (s3 - 2.0 * s2 + s) * (h * slopes[i])
+                  + (-2.0 * s3 + 3.0 * s2) * moments[i + 1] + (s3 - s2) * (h * slopes[i + 1]))
+        tangent = (((6.0 * s2 - 6.0 * s) * moments[i] + (-6.0 * s2 + 6.0 * s) * moments[i + 1]) / h
+                   + (3.0 * s2 - 4.0 * s + 1.0) * slopes[i] + (3.0 * s2 - 2.0 * s) * slopes[i + 1])
+        return moment + tau * tangent * angular_velocity
+
+    expression = linear(len(angles) - 1)  # angle >= the last node
+    for i in reversed(range(len(angles) - 1)):
+        expression = esym.IfThenElse(angle <= angles[i + 1], cubic(i), expression)
+    return esym.IfThenElse(angle <= angles[0], linear(0), expression)
+
+
+def symbolic_articulation_function(mbs, law: dict):
+    """The articulation law of :func:`_articulation_user_function` (stiff Kelvin-Voigt translations,
+    :func:`spine_model.laws.articulation_moment` per rotation axis with Kelvin-Voigt damping on the
+    tangent) as an Exudyn symbolic springForceTorqueUserFunction, evaluated in C++: the Python
+    version was the largest share of a whiplash case's time (one call per articulation and
+    residual evaluation). tests/test_model.py checks it equals the Python law."""
+    nodes = [(*law["laws"][axis], laws.articulation_node_slopes(*law["laws"][axis])) for axis in AXES]
+    k_translation = float(law["k_translation"])
+    tau = float(law["damping_time"])
+
+    def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     stiffness, damping, rotJ0, rotJ1, offset):
+        out = [k_translation * (displacement[i] + tau * velocity[i]) for i in range(3)]
+        for i, (angles, moments, slopes) in enumerate(nodes):
+            out.append(_symbolic_articulation_axis(rotation[i], angularVelocity[i], angles, moments, slopes, tau))
+        return out
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, force_torque, "springForceTorqueUserFunction",
+                                      itemTypeName="ObjectConnectorRigidBodySpringDamper")
+
+
+def _dalembert_update(loads: list[tuple[int, float, np.ndarray]], base_acceleration: Vector3Function):
+    """Pre-step update that sets the load vectors F - m a(t) (F a constant force, d'Alembert load
+    -m a(t)) for the step to come."""
+    def update(mbs_, t):
+        a = np.asarray(base_acceleration(t), dtype=float)
+        for load, mass, force in loads:
+            mbs_.SetLoadParameter(load, "loadVector", [force[0] - mass * a[0], force[1] - mass * a[1],
+                                                       force[2] - mass * a[2]])
+
+    return update
+
+
+def symbolic_parameter_offset(mbs):
+    """A symbolic offsetUserFunction of a generic joint that returns its offsetUserFunctionParameters
+    (set once per step by a pre-step update): the driven-base motion without a Python call per
+    residual evaluation."""
+    def offset(mbs, t, itemNumber, offsetUserFunctionParameters):
+        return [offsetUserFunctionParameters[i] for i in range(6)]
+
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+    return CreateSymbolicUserFunction(mbs, offset, "offsetUserFunction", itemTypeName="ObjectJointGeneric")
+
+
+def _set_pre_step_updates(mbs, updates: list, keep_alive: list) -> None:
+    """One pre-step user function that runs ``updates`` (functions of (mbs, t)) for the step to come
+    (Exudyn calls it with t = the end time of that step, where generalized-alpha evaluates loads
+    and constraints, so a value set here equals a user function evaluated at every residual), then
+    a pre-step function already set (the musculature's)."""
+    previous = mbs.GetPreStepUserFunction()  # Exudyn returns 0 when unset, else {'function': f, 'type': ...}
+    if isinstance(previous, dict):
+        previous = previous.get("function")
+    if previous in (None, 0):
+        previous = None
+    elif not callable(previous):
+        raise ModelParameterError(f"build: cannot chain the system's pre-step user function {previous!r}")
+
+    def pre_step(mbs_, t):
+        for update in updates:
+            update(mbs_, t)
+        return True if previous is None else previous(mbs_, t)
+
+    keep_alive.append(pre_step)
+    mbs.SetPreStepUserFunction(pre_step)
+
+
 def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     """Create and assemble the Exudyn system; returns handles for loads, sensors and outputs."""
     bodies = list(options.bodies)
@@ -423,8 +528,11 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     cg: dict[str, np.ndarray] = {}
     keep_alive: list = []
     base_acceleration = options.base_acceleration
-    # the base acceleration at the time of the last call: every body's d'Alembert load asks for
-    # the same a(t), and a pulse lookup per body and evaluation was a large share of a case's time
+    # d'Alembert loads -m a(t) of the bodies without further forces (or with a constant one):
+    # constant load vectors that one pre-step function sets once per time step (a Python call per
+    # body and residual evaluation was a large share of a case's time); (load number, mass,
+    # constant force) per body
+    dalembert_loads: list[tuple[int, float, np.ndarray]] = []
     last_acceleration = {"t": None, "value": np.zeros(3)}
 
     def acceleration_at(t: float) -> np.ndarray:
@@ -442,13 +550,16 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(data["cg"]),
                                                gravity=[0.0, 0.0, -options.gravity])
         force = options.body_forces.get(name)
-        if base_acceleration is not None or force is not None:
-            mass = data["mass"]
-
+        mass = data["mass"]
+        constant_force = None if force is None or callable(force) else np.asarray(force, dtype=float)
+        if base_acceleration is not None and (force is None or constant_force is not None):
+            offset = np.zeros(3) if constant_force is None else constant_force
+            load = mbs.CreateForce(itemNumber=body_index[name], loadVector=list(offset - mass * acceleration_at(0.0)))
+            dalembert_loads.append((int(load), mass, offset))
+        elif constant_force is not None:
+            mbs.CreateForce(itemNumber=body_index[name], loadVector=list(constant_force))
+        elif force is not None:
             def body_load(mbs_, t, load_vector, mass=mass, force=force):
-                if force is None:  # d'Alembert load only (the whiplash and rear-impact cases)
-                    a = acceleration_at(t)
-                    return [-mass * a[0], -mass * a[1], -mass * a[2]]
                 total = np.asarray(force(t), dtype=float).copy()
                 if base_acceleration is not None:
                     total -= mass * acceleration_at(t)  # d'Alembert load
@@ -458,7 +569,9 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mbs.CreateForce(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
                             loadVectorUserFunction=body_load)
         torque = options.body_torques.get(name)
-        if torque is not None:
+        if torque is not None and not callable(torque):  # a constant torque: no user function
+            mbs.CreateTorque(itemNumber=body_index[name], loadVector=list(np.asarray(torque, dtype=float)))
+        elif torque is not None:
             def body_torque(mbs_, t, load_vector, torque=torque):
                 return list(np.asarray(torque(t), dtype=float))
 
@@ -466,16 +579,28 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             mbs.CreateTorque(itemNumber=body_index[name], loadVector=[0.0, 0.0, 0.0],
                              loadVectorUserFunction=body_torque)
 
+    pre_step_updates = []  # functions (mbs, t) run once per step (_set_pre_step_updates)
     if options.driven_base:
         base_motion = options.base_motion
+        drive = mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
+                                       position=list(cg[options.fixed_body]), useGlobalFrame=True,
+                                       constrainedAxes=[1] * 6, show=False)
+        if base_motion is not None and options.symbolic_user_functions:
+            offset_function = symbolic_parameter_offset(mbs)
+            keep_alive.append(offset_function)
+            mbs.SetObjectParameter(drive, "offsetUserFunctionParameters", [float(v) for v in base_motion(0.0)])
+            mbs.SetObjectParameter(drive, "offsetUserFunction", offset_function)
 
-        def base_offset(mbs_, t, itemNumber, parameters):
-            return [0.0] * 6 if base_motion is None else [float(v) for v in base_motion(t)]
+            def drive_update(mbs_, t):
+                mbs_.SetObjectParameter(drive, "offsetUserFunctionParameters", [float(v) for v in base_motion(t)])
 
-        keep_alive.append(base_offset)
-        mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
-                               position=list(cg[options.fixed_body]), useGlobalFrame=True,
-                               constrainedAxes=[1] * 6, offsetUserFunction=base_offset, show=False)
+            pre_step_updates.append(drive_update)
+        elif base_motion is not None:
+            def base_offset(mbs_, t, itemNumber, parameters):
+                return [float(v) for v in base_motion(t)]
+
+            keep_alive.append(base_offset)
+            mbs.SetObjectParameter(drive, "offsetUserFunction", base_offset)
     elif options.base_motion is not None:
         raise ModelParameterError("build options: base_motion needs driven_base=True")
     if options.vertical_guide is not None:
@@ -500,7 +625,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         if level in ARTICULATION_LEVELS:
             centre, frame = model.joint_centre(level), np.eye(3)
             law = articulation_laws(model, level)
-            user_function = _articulation_user_function(law)
+            user_function = (symbolic_articulation_function(mbs, law) if options.symbolic_user_functions
+                             else _articulation_user_function(law))
             keep_alive.append(user_function)
             stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
             connectors[level] = mbs.CreateRigidBodySpringDamper(
@@ -567,6 +693,10 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     for attachment in options.attachments:
         attachment.attach(mbs, body_index, cg, keep_alive)
 
+    if dalembert_loads:
+        pre_step_updates.append(_dalembert_update(dalembert_loads, base_acceleration))
+    if pre_step_updates:
+        _set_pre_step_updates(mbs, pre_step_updates, keep_alive)
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
                       ligaments, facets, keep_alive, bony_contacts)

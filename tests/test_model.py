@@ -116,6 +116,91 @@ def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
         assert np.allclose(results[0], results[1], rtol=0.0, atol=1e-9)
 
 
+def test_symbolic_articulation_law_equals_the_python_law(model):
+    """The C0-C1 / C1-C2 articulation law (monotone C1 cubic through the nodes, linear beyond the
+    end nodes, Kelvin-Voigt on the tangent) as an Exudyn symbolic user function gives the motion of
+    the Python user function calling spine_model.laws.articulation_moment. Case: C0-C1-C2 (C2 fixed,
+    ligaments off: the articulations alone) under a 5 Hz moment about all three axes, large
+    enough to drive every axis of both levels through the cubic intervals on both sides of 0 and
+    several beyond their end nodes (the linear continuation). Tolerance 1e-6 deg: round-off of two evaluation orders
+    of the same expressions, amplified over 2000 steps."""
+    from spine_model.simulate import relative_rotations
+
+    def moment(t):
+        return np.array([6.0, 6.0, 6.0]) * np.sin(2 * np.pi * 5.0 * t)
+
+    settings = SolverSettings(end_time=0.2, step_size=1e-4, output_period=1e-3)
+    bodies = ["C0", "C1", "C2"]
+    results = []
+    for symbolic in (True, False):
+        built = build(model, BuildOptions(bodies=bodies, fixed_body="C2", ligaments=False,
+                                          body_torques={"C0": moment}, symbolic_user_functions=symbolic))
+        run = run_dynamic(built, settings, context="symbolic articulation check")
+        results.append(np.degrees(np.stack([relative_rotations(run["rotations"], "C0", "C1"),
+                                            relative_rotations(run["rotations"], "C1", "C2")])))
+    symbolic_deg, python_deg = results
+    branches = set()  # (level, axis, branch): 0 = below the first node, i = i-th cubic, n = beyond the last
+    for i, level in enumerate(("C0-C1", "C1-C2")):
+        for axis_index, axis in enumerate("xyz"):
+            angles, _ = model.articulation_law(level, axis)
+            reached = np.radians(symbolic_deg[i, :, axis_index])
+            branches |= {(level, axis, b) for b in np.searchsorted(angles, reached)}
+    for level in ("C0-C1", "C1-C2"):
+        for axis in "xyz":  # every axis turns both ways: the cubics on both sides of the origin node
+            assert len({b for lv, ax, b in branches if (lv, ax) == (level, axis)}) >= 3, (level, axis)
+    nodes = len(model.articulation_law("C0-C1", "x")[0])
+    assert {b for _, _, b in branches} == set(range(nodes + 1))  # every branch of the law is exercised
+    assert np.abs(symbolic_deg - python_deg).max() < 1e-6
+
+
+def test_constant_loads_and_pre_step_base_loads_equal_load_functions(model):
+    """Constant body loads (3-vectors, applied without a user function) and the d'Alembert loads that
+    a pre-step function sets once per step give the motion of Python load functions evaluated at
+    every residual: C3 on a fixed C4 under a constant force and torque and a ramped base
+    acceleration, both ways. Tolerance 1e-9 m / 1e-6 deg: round-off over 500 steps."""
+    from spine_model.simulate import relative_rotations
+
+    force, torque = np.array([20.0, 0.0, -30.0]), np.array([0.0, 1.5, 0.0])
+
+    def ramp(t):
+        return np.array([min(t / 0.02, 1.0) * 80.0, 0.0, 0.0])
+
+    settings = SolverSettings(end_time=0.05, step_size=1e-4, output_period=1e-3)
+    runs = []
+    for constant in (True, False):
+        loads = ({"C3": force}, {"C3": torque}) if constant else ({"C3": lambda t: force}, {"C3": lambda t: torque})
+        options = BuildOptions(bodies=["C3", "C4"], fixed_body="C4", body_forces=loads[0], body_torques=loads[1],
+                               base_acceleration=ramp)
+        built = build(model, options)
+        runs.append(run_dynamic(built, settings, context="constant load check"))
+    with_constants, with_functions = runs
+    angle = np.degrees(relative_rotations(with_constants["rotations"], "C3", "C4")[:, 1])
+    assert np.abs(angle).max() > 1.0  # the loads move the segment
+    assert np.abs(angle - np.degrees(relative_rotations(with_functions["rotations"], "C3", "C4")[:, 1])).max() < 1e-6
+    assert np.abs(with_constants["positions"]["C3"] - with_functions["positions"]["C3"]).max() < 1e-9
+
+
+def test_driven_base_offset_set_per_step_equals_the_python_offset_function(model):
+    """The driven-base motion as a symbolic offset function whose parameters a pre-step function
+    sets once per step gives the motion of the Python offset function evaluated at every residual:
+    C3 on a driven C4 that translates and rotates (sagittal), both ways; and the base follows the
+    prescribed motion. Tolerance 1e-9 m: round-off."""
+    def motion(t):
+        return np.array([0.5 * 200.0 * t * t, 0.0, 0.0, 0.0, -0.5 * 300.0 * t * t, 0.0])  # [m], [rad]
+
+    settings = SolverSettings(end_time=0.05, step_size=1e-4, output_period=1e-3)
+    runs = []
+    for symbolic in (True, False):
+        built = build(model, BuildOptions(bodies=["C3", "C4"], fixed_body="C4", driven_base=True, base_motion=motion,
+                                          symbolic_user_functions=symbolic))
+        runs.append(run_dynamic(built, settings, context="driven base check"))
+    with_parameters, with_function = runs
+    time_s = with_parameters["time_s"]
+    base_x = with_parameters["positions"]["C4"][:, 0] - model.body("C4")["cg"][0]
+    assert np.abs(base_x - 100.0 * time_s ** 2).max() < 1e-9  # the prescribed base translation
+    assert np.abs(with_parameters["positions"]["C3"] - with_function["positions"]["C3"]).max() < 1e-9
+
+
 def test_largest_rotation_step_detects_a_branch_jump():
     """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
     step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""
@@ -130,3 +215,19 @@ def test_largest_rotation_step_detects_a_branch_jump():
     assert largest_rotation_step(smooth) == pytest.approx(np.radians(1.5))
     assert largest_rotation_step(jumped) == pytest.approx(np.radians(161.5))
     assert largest_rotation_step(smooth) < MAX_STATIC_ROTATION_STEP < largest_rotation_step(jumped)
+
+
+def test_rotation_vectors_of_many_matrices_equal_the_single_matrix_function():
+    """simulate.rotation_vectors (all poses at once, used for every level angle) recovers known
+    rotation vectors below 180 deg, including zero and tiny angles, and equals rotation_vector."""
+    from scipy.spatial.transform import Rotation
+    from spine_model.simulate import rotation_vector, rotation_vectors
+
+    rng = np.random.default_rng(1)
+    axes = rng.normal(size=(200, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    vectors = np.vstack([axes * rng.uniform(0.0, 3.0, size=(200, 1)), np.zeros((1, 3)), [[1e-10, 0.0, 0.0]]])
+    matrices = Rotation.from_rotvec(vectors).as_matrix()
+    many = rotation_vectors(matrices)
+    assert np.abs(many - vectors).max() < 1e-9
+    assert np.abs(many - np.array([rotation_vector(m) for m in matrices])).max() < 1e-12
