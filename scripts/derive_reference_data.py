@@ -2079,6 +2079,160 @@ def derive_demetropoulos1998_lumbar(shared: Path, out: Path) -> None:
     write_yaml(d / "provenance.yaml", prov)
 
 
+# ---------------------------------------------------------------------------------------------
+# Nightingale 2007: cervical flexion / extension O-C2, C4-C5, C6-C7 to 3.5 Nm (mean, +-1 SD)
+# ---------------------------------------------------------------------------------------------
+NIGHTINGALE_FILE = f"{SAFER_DIR}/Nightingale-2007-cervical-spine/test.csv"
+NIGHTINGALE_CITATION = (
+    "Nightingale RW, Carol Chancey V, Ottaviano D, Luck JF, Tran L, Prange M, Myers BS (2007) "
+    "Flexion and extension structural properties and strengths for male cervical spine segments. "
+    "J Biomech 40(3):535-542.")
+NIGHTINGALE_SEGMENTS = {"OC2": "O-C2", "C45": "C4-C5", "C67": "C6-C7"}
+NIGHTINGALE_MODES = {"FLEX": ("flexion", 1.0), "EXT": ("extension", -1.0)}
+NIGHTINGALE_STEP_NM = 0.5
+NIGHTINGALE_STEPS = 8  # 0, 0.5, ..., 3.5 Nm
+NIGHTINGALE_ZERO_STEP_MAX_NM = 0.05  # the digitised first row lies this close to 0 Nm
+
+
+def read_nightingale_csv(path: Path) -> dict[tuple[str, str, str], np.ndarray]:
+    """``{(mode, segment, curve): array[[M_Nm, R_deg], ...]}`` from the SAFER Nightingale file.
+
+    Three header rows (mode FLEX / EXT; curve OC2A, OC2U, OC2L, ...; quantity M / R), then one
+    row per nominal 0.5 Nm load step. A = mean, U / L = mean +1 / -1 SD of the signed rotation.
+    """
+    lines = [ln for ln in path.read_text(encoding="utf-8-sig").splitlines() if ln.strip()]
+    if len(lines) != 3 + NIGHTINGALE_STEPS:
+        raise ValueError(f"{path}: expected 3 header rows and {NIGHTINGALE_STEPS} data rows, "
+                         f"found {len(lines)} lines")
+    modes, curves, quantities = ([c.strip() for c in ln.split(";")] for ln in lines[:3])
+    data = np.array([[float(c) for c in ln.split(";")] for ln in lines[3:]])
+    if not (len(modes) == len(curves) == len(quantities) == data.shape[1]):
+        raise ValueError(f"{path}: header rows and data rows differ in length")
+    out = {}
+    for j in range(0, len(modes), 2):
+        key = (modes[j], curves[j][:3], curves[j][3:])
+        if (modes[j + 1], curves[j + 1]) != (modes[j], curves[j]) or quantities[j:j + 2] != ["M", "R"] \
+                or modes[j] not in NIGHTINGALE_MODES or key[1] not in NIGHTINGALE_SEGMENTS \
+                or key[2] not in ("A", "U", "L"):
+            raise ValueError(f"{path}: unexpected header at column {j + 1}: {modes[j:j + 2]} "
+                             f"{curves[j:j + 2]} {quantities[j:j + 2]} (expected FLEX/EXT, OC2/C45/C67 "
+                             "+ A/U/L, M;R)")
+        if key in out:
+            raise ValueError(f"{path}: curve {key} appears twice")
+        out[key] = data[:, j:j + 2]
+    if len(out) != 2 * 3 * 3:
+        raise ValueError(f"{path}: {len(out)} curves, expected 18")
+    return out
+
+
+def nightingale_rotation_at_step(curve: np.ndarray, step: int, sign: float) -> float:
+    """Rotation [deg, source signs] of one digitised curve at the nominal moment of ``step``.
+
+    Step 0 (0 Nm): the digitised first row as is (it lies within 0.05 Nm of zero; extrapolating
+    the steep first interval to 0 Nm would invent a rotation). Steps 1..7: linear interpolation in
+    the curve's own digitised moments (they lie within 0.09 Nm of the nominal ones), linear
+    extrapolation from the two outermost rows beyond the last digitised moment.
+    """
+    if step == 0:
+        return float(curve[0, 1])
+    return rotation_at_moment(sign * curve[:, 0], curve[:, 1], step * NIGHTINGALE_STEP_NM)
+
+
+def nightingale_tidy_rows(shared: Path) -> list[dict]:
+    """One row per segment, direction and nominal step: mean, lower, upper rotation [deg]."""
+    curves = read_nightingale_csv(shared / NIGHTINGALE_FILE)
+    rows = []
+    for code, segment in NIGHTINGALE_SEGMENTS.items():
+        for mode, (direction, sign) in NIGHTINGALE_MODES.items():
+            for step in range(NIGHTINGALE_STEPS):
+                values, digitised = {}, {}
+                for kind in ("A", "U", "L"):
+                    curve = curves[(mode, code, kind)]
+                    moment = curve[step, 0]
+                    if step == 0 and abs(moment) > NIGHTINGALE_ZERO_STEP_MAX_NM:
+                        raise ValueError(f"{NIGHTINGALE_FILE}: {mode} {code}{kind} first row at {moment} Nm, "
+                                         f"expected within {NIGHTINGALE_ZERO_STEP_MAX_NM} Nm of 0")
+                    if step > 0 and not (sign * moment > 0 and abs(abs(moment) - step * NIGHTINGALE_STEP_NM) < 0.1):
+                        raise ValueError(f"{NIGHTINGALE_FILE}: {mode} {code}{kind} row {step + 1} at {moment} Nm, "
+                                         f"expected {sign * step * NIGHTINGALE_STEP_NM} Nm within 0.1 Nm")
+                    values[kind] = nightingale_rotation_at_step(curve, step, sign)
+                    digitised[kind] = moment
+                # the signed rotation: L = mean - SD, U = mean + SD (for extension L is the larger extension)
+                lower, upper = min(values["L"], values["U"]), max(values["L"], values["U"])
+                rows.append({"segment": segment, "direction": direction, "step": step,
+                             "moment_Nm": sign * step * NIGHTINGALE_STEP_NM, "mean_rotation_deg": values["A"],
+                             "lower_rotation_deg": lower, "upper_rotation_deg": upper,
+                             "sd_deg": 0.5 * (upper - lower), "digitised_moment_mean_Nm": digitised["A"]})
+    return rows
+
+
+def derive_nightingale2007_cervical_flexibility(shared: Path, out: Path) -> None:
+    """Nightingale et al. 2007: O-C2, C4-C5, C6-C7 flexion / extension, mean +-1 SD, 0-3.5 Nm."""
+    d = out / "nightingale2007_cervical_flexibility"
+    rows = nightingale_tidy_rows(shared)
+    write_csv(d / "flexibility.csv",
+              ["segment", "direction", "step", "moment_Nm", "mean_rotation_deg", "lower_rotation_deg",
+               "upper_rotation_deg", "sd_deg", "digitised_moment_mean_Nm"],
+              [[r["segment"], r["direction"], str(r["step"]), fmt(r["moment_Nm"], 1),
+                fmt(r["mean_rotation_deg"], 3), fmt(r["lower_rotation_deg"], 3), fmt(r["upper_rotation_deg"], 3),
+                fmt(r["sd_deg"], 3), fmt(r["digitised_moment_mean_Nm"], 4)] for r in rows])
+    end = {(r["segment"], r["direction"]): r for r in rows if r["step"] == NIGHTINGALE_STEPS - 1}
+    prov = {
+        "dataset": "nightingale2007_cervical_flexibility",
+        "description": "Quasi-static pure-moment flexion and extension of isolated male cervical "
+                       "segments O-C2 (occiput to C2: C0-C1 and C1-C2 together), C4-C5 and C6-C7 "
+                       "from 0 to 3.5 Nm in 0.5 Nm steps: mean rotation and mean -1 SD / +1 SD.",
+        "citation": NIGHTINGALE_CITATION,
+        "citation_note": SAFER_CITATION_NOTE,
+        "figure_table": "the paper's flexion and extension moment-rotation corridors; the figure "
+                        "number is not recorded in the SAFER catalogue README.",
+        "obtained": _safer_obtained("mean and mean +-1 SD curves (A, U, L), one digitised row per "
+                                    "nominal 0.5 Nm step")
+                    + ". Resampled here at the nominal moments (see files), rounded to 1e-3 deg. "
+                      "The SAFER notebook's hard-coded range-of-motion numbers do not match these "
+                      "curves (catalogue README); the curves are used.",
+        "units": {"moment_Nm": "Nm (nominal pure moment of the load step)", "step": "0..7 (moment = "
+                  "step x 0.5 Nm, signed)", "mean_rotation_deg": "degree", "lower_rotation_deg": "degree",
+                  "upper_rotation_deg": "degree", "sd_deg": "degree",
+                  "digitised_moment_mean_Nm": "Nm (digitised moment of the mean curve's row, signed)"},
+        "sign_convention": {
+            "source": "flexion positive, extension negative for both moment and rotation (catalogue "
+                      "README); U / L = mean +1 / -1 SD of the signed rotation.",
+            "kept": "source signs kept: flexion rows moment_Nm >= 0, rotations >= 0; extension rows "
+                    "moment_Nm <= 0, rotations <= 0. lower_rotation_deg <= mean_rotation_deg <= "
+                    "upper_rotation_deg always (for extension lower is the L curve, the larger "
+                    "extension).",
+            "project_frame": PROJECT_FRAME + " Flexion / extension: project rot_y = +rotation, "
+                             "M_y = +moment_Nm (same signs as Panjabi 2001 flexion_extension).",
+        },
+        "licence": SAFER_LICENCE.format("Nightingale et al. 2007"),
+        "source_files": [source_entry(shared, NIGHTINGALE_FILE), source_entry(shared, SAFER_README)],
+        **derivation("derive_nightingale2007_cervical_flexibility"),
+        "files": {
+            "flexibility.csv": "segment,direction,step,moment_Nm,mean_rotation_deg,lower_rotation_deg,"
+                               "upper_rotation_deg,sd_deg,digitised_moment_mean_Nm; 3 segments x 2 "
+                               "directions x 8 steps (48 rows). Step 0: each curve's first digitised row "
+                               f"as is (within {NIGHTINGALE_ZERO_STEP_MAX_NM} Nm of zero). Steps 1-7: each of "
+                               "the A, U, L curves linearly interpolated at the nominal moment in its own "
+                               "digitised moments (they lie within 0.1 Nm of the nominal ones), linearly "
+                               "extrapolated from its two outermost rows where its last digitised moment is "
+                               "short of 3.5 Nm. sd_deg = (upper - lower) / 2.",
+        },
+        "end_of_test_3p5Nm": [f"{seg} {direction}: {fmt(r['mean_rotation_deg'], 2)} deg "
+                              f"({fmt(r['lower_rotation_deg'], 2)} to {fmt(r['upper_rotation_deg'], 2)})"
+                              for (seg, direction), r in end.items()],
+        "notes": [
+            "The curves start at zero rotation at zero moment: rotations are measured from the "
+            "unloaded specimen, no neutral-zone (unloading) branch. Panjabi 2001 loading branches "
+            "(reference_data/panjabi2001_cervical_flexibility) start from the end of the neutral "
+            "zone, so the two data sets differ most near zero load (see report/calibration.md).",
+            "Mean and SD are those of the source's A / U / L curves; the number of specimens per "
+            "segment is not recorded in shared/.",
+        ],
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
 # =============================================================================================
 DATASETS = [
     derive_panjabi2001_cervical_flexibility,
@@ -2094,6 +2248,7 @@ DATASETS = [
     derive_wilke2017_thoracic_axial_rotation,
     derive_yamamoto1989_lumbar_flexibility,
     derive_demetropoulos1998_lumbar,
+    derive_nightingale2007_cervical_flexibility,
 ]
 
 

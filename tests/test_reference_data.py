@@ -987,3 +987,70 @@ def test_demetropoulos_values_are_the_source_rounded(deme):
         assert len(ref) == len(g), (case, k)
         assert np.abs(x - ref[:, 0]).max() <= 0.5e-4 + 1e-9, (case, k)
         assert np.abs(y - ref[:, 1]).max() <= 0.5e-3 + 1e-9, (case, k)
+
+
+# =============================================================================================
+# Nightingale 2007: O-C2, C4-C5, C6-C7 flexion / extension to 3.5 Nm
+# =============================================================================================
+NIGHTINGALE = RD / "nightingale2007_cervical_flexibility"
+
+
+@pytest.fixture(scope="module")
+def nightingale() -> pd.DataFrame:
+    return pd.read_csv(NIGHTINGALE / "flexibility.csv")
+
+
+@needs_shared
+def test_nightingale_derivation_reproduces_committed_values_within_rounding(derived, nightingale):
+    fresh = pd.read_csv(derived / NIGHTINGALE.name / "flexibility.csv")
+    assert list(fresh.columns) == list(nightingale.columns)
+    assert (fresh[["segment", "direction", "step"]] == nightingale[["segment", "direction", "step"]]).all().all()
+    numeric = [c for c in fresh.columns if c not in ("segment", "direction", "step")]
+    # written with 3 decimals (1e-4 for the digitised moment): agreement to half a unit of the last digit
+    np.testing.assert_allclose(fresh[numeric].to_numpy(), nightingale[numeric].to_numpy(), atol=6e-4)
+    assert _provenance(derived / NIGHTINGALE.name) == _provenance(NIGHTINGALE)
+
+
+@needs_shared
+def test_nightingale_source_sha1_and_no_verbatim_copy():
+    prov = _provenance(NIGHTINGALE)
+    for entry in prov["source_files"]:
+        assert _sha1(SHARED / entry["path"]) == entry["sha1"], entry["path"]
+        assert all(_sha1(p) != entry["sha1"] for p in NIGHTINGALE.iterdir())
+
+
+def test_nightingale_layout_and_signs(nightingale):
+    _documented_files_match(NIGHTINGALE.name)
+    assert len(nightingale) == 3 * 2 * 8
+    for (segment, direction), g in nightingale.groupby(["segment", "direction"]):
+        sign = 1.0 if direction == "flexion" else -1.0
+        np.testing.assert_allclose(g["moment_Nm"].to_numpy(), sign * 0.5 * np.arange(8), atol=1e-12)
+        # the digitised moments lie within 0.1 Nm of the nominal steps
+        assert np.all(np.abs(g["digitised_moment_mean_Nm"] - g["moment_Nm"]) < 0.1), (segment, direction)
+        loaded = g[g["step"] > 0]
+        assert np.all(sign * loaded["mean_rotation_deg"] > 0), (segment, direction)
+        assert np.all(g["lower_rotation_deg"] <= g["mean_rotation_deg"] + 1e-9)
+        assert np.all(g["mean_rotation_deg"] <= g["upper_rotation_deg"] + 1e-9)
+        np.testing.assert_allclose(g["sd_deg"], 0.5 * (g["upper_rotation_deg"] - g["lower_rotation_deg"]), atol=2e-3)
+
+
+def test_nightingale_rotation_grows_with_moment_and_stiffens(nightingale):
+    for (segment, direction), g in nightingale.groupby(["segment", "direction"]):
+        magnitude = np.abs(g.sort_values("step")["mean_rotation_deg"].to_numpy())
+        assert np.all(np.diff(magnitude[1:]) > 0), (segment, direction)
+        # beyond the toe region the increments per 0.5 Nm shrink: the first exceeds the last
+        increments = np.diff(magnitude)
+        assert increments[1] > increments[-1], (segment, direction)
+
+
+def test_nightingale_end_of_test_values_match_provenance_and_upper_spine_is_most_flexible(nightingale):
+    end = nightingale[nightingale["step"] == 7].set_index(["segment", "direction"])
+    listed = {tuple(m.group(1, 2)): float(m.group(3)) for m in
+              (re.match(r"(\S+) (\w+): (-?[\d.]+) deg", s) for s in _provenance(NIGHTINGALE)["end_of_test_3p5Nm"])}
+    assert set(listed) == set(end.index)
+    for key, r in end.iterrows():
+        assert listed[key] == pytest.approx(r["mean_rotation_deg"], abs=0.006), key  # 2 decimals there
+    for direction in ("flexion", "extension"):
+        oc2 = abs(end.loc[("O-C2", direction), "mean_rotation_deg"])
+        assert oc2 > 2 * abs(end.loc[("C4-C5", direction), "mean_rotation_deg"])
+        assert oc2 > 2 * abs(end.loc[("C6-C7", direction), "mean_rotation_deg"])

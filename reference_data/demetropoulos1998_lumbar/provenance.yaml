@@ -59,7 +59,7 @@ source_files:
 - path: reference_sources/saferhbm_validation/Demetropoulus-1988-lumbar-spine/experiment_data/lateral_bending.csv
   sha1: d43fe8e45af8c1b91f6b83c58726d2b1938a29f2
 - path: reference_sources/saferhbm_validation/README.md
-  sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
+  sha1: 204227a4e740f8e04921d347dac6a38a576f8742
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_demetropoulos1998_lumbar
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data

@@ -331,7 +331,7 @@ source_files:
 - path: reference_sources/arcgen_nbdl15g_matlab/README.md
   sha1: 33314503e1c168f301a04873676286434bd619b2
 - path: notes/literature.md
-  sha1: d3e1f06e7382372151ba343475a40f26d72d086e
+  sha1: 506a1c7f34145a35ce1eeedbac50682e4430bbb1
 excluded_source_files:
   reason: files tagged '(x)' are the curves the ARCGen script excludes 'to match the published Mattucci
     averaging'; they are excluded here too (from corridors, fits and failure points).

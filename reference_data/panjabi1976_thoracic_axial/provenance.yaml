@@ -36,7 +36,7 @@ source_files:
 - path: reference_sources/saferhbm_validation/Panjabi-1976-thoracic-spine/experiment_data/compression_panjabi.csv
   sha1: 9bec4510d26ca255a711e88610c5ab1b36047b29
 - path: reference_sources/saferhbm_validation/README.md
-  sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
+  sha1: 204227a4e740f8e04921d347dac6a38a576f8742
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_panjabi1976_thoracic_axial
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data

@@ -31,7 +31,7 @@ licence: facts stated in a published abstract (no licence needed for the numbers
   is project notes.
 source_files:
 - path: notes/literature.md
-  sha1: d3e1f06e7382372151ba343475a40f26d72d086e
+  sha1: 506a1c7f34145a35ce1eeedbac50682e4430bbb1
 - path: reference_sources/saferhbm_validation/Panjabi-2001-cervical-spine/experiment_data/flexion-extension.csv
   sha1: 3f59d165e714ffeea38f9c7184e6fb999bef128e
 - path: reference_sources/saferhbm_validation/Panjabi-2001-cervical-spine/experiment_data/lateral_bending.csv

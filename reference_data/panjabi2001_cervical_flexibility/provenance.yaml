@@ -34,7 +34,7 @@ source_files:
 - path: reference_sources/saferhbm_validation/Panjabi-2001-cervical-spine/experiment_data/axial_rotation.csv
   sha1: cbc30922722ccf69e4d16899e2a87a7c9a0d2d1e
 - path: reference_sources/saferhbm_validation/README.md
-  sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
+  sha1: 204227a4e740f8e04921d347dac6a38a576f8742
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_panjabi2001_cervical_flexibility
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data

@@ -97,7 +97,7 @@ source_files:
 - path: reference_sources/saferhbm_validation/Wilke-2017-thoracic-spine/experiment_data/gamma_axialT11-T12.txt
   sha1: 92f2417fb220e8cb892a247db57a73f0db367f4f
 - path: reference_sources/saferhbm_validation/README.md
-  sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
+  sha1: 204227a4e740f8e04921d347dac6a38a576f8742
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_wilke2017_thoracic_axial_rotation
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data

@@ -18,7 +18,7 @@ sign_convention: magnitudes of peaks
 licence: facts stated in published abstracts; shared/notes/literature.md is project notes.
 source_files:
 - path: notes/literature.md
-  sha1: d3e1f06e7382372151ba343475a40f26d72d086e
+  sha1: 506a1c7f34145a35ce1eeedbac50682e4430bbb1
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_yale_benchtop_peaks
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data

@@ -47,7 +47,7 @@ source_files:
 - path: reference_sources/saferhbm_validation/Yamamoto-1990-lumbar-spine/experiment_data/L5S1.csv
   sha1: 31d616f71e0f414766ef2cb33399147ed4b9374b
 - path: reference_sources/saferhbm_validation/README.md
-  sha1: 7a8fb3da2f46d7bddb8f70bab56a6010de89b655
+  sha1: 204227a4e740f8e04921d347dac6a38a576f8742
 derivation_script: scripts/derive_reference_data.py
 derivation_function: derive_yamamoto1989_lumbar_flexibility
 derivation_command: python scripts/derive_reference_data.py --shared ../shared --out reference_data
