@@ -37,11 +37,15 @@ Method, per level (upper on lower)
 4. Symmetry: a site within MIDLINE_HALF_WIDTH of y = 0 becomes one contact on the mid-plane (y = 0,
    normal projected onto the sagittal plane); a lateral site becomes a left/right pair (mirror image).
 5. Clearance (gap): the closure of the contact under the rigid rotation, closure(theta) =
-   -n . ((R(theta) - I)(p - c)), at the engagement angle theta_e = max(mesh contact angle, Panjabi
-   2001 extension at -1 N m of that level). The second term is a data constraint: Panjabi measured
-   that much extension under 1 N m, so bone cannot have stopped the segment before; where the coarse
-   generic meshes put the posterior elements closer than that (C0-C1, C3-C4, C4-C5, C6-C7), the
-   data win. C7-T1 has no Panjabi row: the C6-C7 value is used.
+   -n . ((R(theta) - I)(p - c)), at the engagement angle theta_e = max(mesh contact angle, largest
+   measured extension of that level). The second term is a data constraint: the segment was
+   measured to extend that far, so bone cannot have stopped it before; where the coarse generic
+   meshes put the posterior elements closer than that, the data win. The largest measured
+   extension (:func:`reference_extension`) is the Nightingale 2007 mean at -3.5 N m where the level
+   was tested to 3.5 N m (C4-C5, C6-C7); elsewhere the level's Panjabi 2001 extension at -1 N m plus
+   the Nightingale increment from -1 to -3.5 N m of its tested neighbour (ASSUMPTION: C2-C3 and
+   C3-C4 take C4-C5's, C5-C6 the mean of C4-C5's and C6-C7's; C0-C1 and C1-C2 their share of the
+   O-C2 increment, spine_model.calibration.upper_cervical_shares); C7-T1 (no data) takes C6-C7's.
 
 The contact law, stiffness and damping are those of the facets (parameters.csv facet.*: assumptions).
 """
@@ -85,6 +89,11 @@ MAX_ANGLE = 45.0
 MIDLINE_HALF_WIDTH = 3e-3
 """m: sites with |y| below this are mid-sagittal (spinous processes, laminae)."""
 PANJABI_ROM = "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv"
+PANJABI_CURVES = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
+NIGHTINGALE = "reference_data/nightingale2007_cervical_flexibility/flexibility.csv"
+# levels without 3.5 Nm data: the Nightingale segments whose increment beyond 1 Nm they take (ASSUMPTION)
+NIGHTINGALE_NEIGHBOURS = {"C0-C1": ["O-C2"], "C1-C2": ["O-C2"], "C2-C3": ["C4-C5"], "C3-C4": ["C4-C5"],
+                          "C5-C6": ["C4-C5", "C6-C7"]}
 COLUMNS = ["level", "upper", "lower", "side", "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "gap_m",
            "mesh_contact_angle_deg", "reference_extension_deg", "engagement_angle_deg", "method"]
 
@@ -137,15 +146,42 @@ def rotation_centre(model, level: str) -> np.ndarray:
     return disc_frame(model, *level.split("-"))[0]
 
 
-def reference_extension(rom, level: str) -> tuple[float, str]:
-    """Panjabi 2001 extension [deg, > 0] at -1 N m for the level (C6-C7's at C7-T1), from the
-    table ``rom`` (PANJABI_ROM)."""
-    source_level = "C6-C7" if level == "C7-T1" else level
-    row = rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")]
+def panjabi_extension(rom, level: str) -> float:
+    """Panjabi 2001 extension [deg, > 0] at -1 N m of the level, from the table ``rom`` (PANJABI_ROM)."""
+    row = rom[(rom["level"] == level) & (rom["direction"] == "flexion_extension")]
     if len(row) != 1:
-        raise ValueError(f"{PANJABI_ROM}: no flexion_extension row for {source_level}")
+        raise ValueError(f"{PANJABI_ROM}: no flexion_extension row for {level}")
+    return float(-row["rotation_at_minus_1Nm_deg"].iloc[0])
+
+
+def nightingale_extension(nightingale, segment: str, moment_Nm: float) -> float:
+    """Nightingale 2007 mean extension [deg, > 0] of ``segment`` at -``moment_Nm`` (a step of the table)."""
+    row = nightingale[(nightingale["segment"] == segment) & (nightingale["direction"] == "extension")
+                      & np.isclose(nightingale["moment_Nm"], -moment_Nm)]
+    if len(row) != 1:
+        raise ValueError(f"{NIGHTINGALE}: no {segment} extension step at -{moment_Nm} Nm")
+    return float(-row["mean_rotation_deg"].iloc[0])
+
+
+def reference_extension(rom, nightingale, shares, level: str) -> tuple[float, str]:
+    """Largest measured extension [deg, > 0] of the level (see the module text, step 5) and its source.
+
+    ``nightingale``: the Nightingale 2007 table (NIGHTINGALE); ``shares``: the C0-C1 / C1-C2 shares
+    of the O-C2 extension (spine_model.calibration.upper_cervical_shares(...)["extension"])."""
+    source_level = "C6-C7" if level == "C7-T1" else level
     note = "" if source_level == level else " (no C7-T1 data: C6-C7 value)"
-    return float(-row["rotation_at_minus_1Nm_deg"].iloc[0]), f"Panjabi 2001 extension at -1 Nm{note}"
+    peak = float(nightingale["moment_Nm"].abs().max())
+    if source_level in set(nightingale["segment"]):
+        return nightingale_extension(nightingale, source_level, peak), f"Nightingale 2007 extension at -{peak:g} Nm{note}"
+    neighbours = NIGHTINGALE_NEIGHBOURS[source_level]
+    increment = float(np.mean([nightingale_extension(nightingale, n, peak) - nightingale_extension(nightingale, n, 1.0)
+                               for n in neighbours]))
+    share = shares[source_level] if source_level in ARTICULATIONS else 1.0
+    extension = panjabi_extension(rom, source_level) + share * increment
+    what = (f"{share:.3f} x the O-C2" if source_level in ARTICULATIONS else "the " + " / ".join(neighbours) + " mean"
+            if len(neighbours) > 1 else f"the {neighbours[0]}")
+    return float(extension), (f"Panjabi 2001 extension at -1 Nm + {what} increment from -1 to -{peak:g} Nm of "
+                       f"Nightingale 2007 (ASSUMPTION){note}")
 
 
 def derive(shared: Path) -> dict:
@@ -155,8 +191,12 @@ def derive(shared: Path) -> dict:
 
     res = dg.derive(shared)
     meshes, origin = res["data"]["meshes"], res["origin_unshifted"]
+    from spine_model.calibration import load_reference, upper_cervical_shares
+
     model = resolve_model({})
     rom = pd.read_csv(REPO / PANJABI_ROM)
+    nightingale = pd.read_csv(REPO / NIGHTINGALE)
+    shares = upper_cervical_shares(load_reference(REPO / PANJABI_CURVES))["extension"]
     rows, diagnostics = [], {}
     for level in LEVELS:
         up, lo = level.split("-")
@@ -164,7 +204,7 @@ def derive(shared: Path) -> dict:
         lower = {"points": meshes[lo]["points"] - origin, "tris": meshes[lo]["tris"]}
         centre = rotation_centre(model, level)
         hit = first_contact(upper, lower, centre)
-        reference_deg, reference_note = reference_extension(rom, level)
+        reference_deg, reference_note = reference_extension(rom, nightingale, shares, level)
         engagement = max(hit["angle_deg"], reference_deg)
         point, normal = hit["point"], hit["normal"]
         if abs(point[1]) < MIDLINE_HALF_WIDTH:
@@ -201,6 +241,11 @@ def provenance(res: dict, shared: Path) -> dict:
                             "citation": "Mortensen et al. 2018, HYOID OpenSim neck model (vertebra meshes, pose)"},
             "panjabi2001": {"file": PANJABI_ROM, "sha1": dg.sha1_file(REPO / PANJABI_ROM),
                             "citation": "Panjabi et al. 2001, Spine 26(24):2692-2700 (digitised, SAFER HBM validation)"},
+            "panjabi2001_curves": {"file": PANJABI_CURVES, "sha1": dg.sha1_file(REPO / PANJABI_CURVES),
+                                   "use": "C0-C1 / C1-C2 shares of the O-C2 extension increment"},
+            "nightingale2007": {"file": NIGHTINGALE, "sha1": dg.sha1_file(REPO / NIGHTINGALE),
+                                "citation": "Nightingale et al. 2007, J Biomech 40(3):535-542 (digitised, SAFER HBM "
+                                            "validation)"},
             "landmarks": "spine_model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation",
         },
         "frame": "spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre [m]",
@@ -212,8 +257,9 @@ def provenance(res: dict, shared: Path) -> dict:
         "caveats": [
             "The HYOID meshes are coarse (142 vertices per cervical vertebra): a site is a mesh vertex and the "
             "normal that of one triangle, so the contact location is known to a few millimetres.",
-            "At C0-C1, C3-C4, C4-C5 and C6-C7 the meshes meet before the Panjabi 2001 extension at 1 N m: "
-            "the gap there is set by the data (engagement at the measured angle), not by the mesh.",
+            "Levels whose meshes meet before the largest measured extension ("
+            + ", ".join(lv for lv, d in res["diagnostics"].items() if d["governed_by"] != "mesh contact angle")
+            + "): the gap there is set by the data (engagement at the measured angle), not by the mesh.",
             "The contact is a point on a plane fixed in the lower vertebra (like the facets): valid for the few "
             "millimetres of approach it is meant to stop, not for sliding across the bone.",
             "No data in shared/ give the stiffness of bone-on-bone contact: the facet law is reused (assumption).",

@@ -3,7 +3,16 @@
 - C0-C1, C1-C2 (no disc): the articulation's moment-angle nodes are the loading branches of the
   Panjabi curves (points with |M| >= 0.05 Nm, plus the origin), i.e. the law is identified
   directly from the data; the neutral-zone points (rotation at zero load after unloading) cannot
-  be represented by an elastic law without laxity and are excluded. Lateral bending and axial
+  be represented by an elastic law without laxity and are excluded. Flexion and extension beyond
+  the neutral zone (:func:`fit_upper_flexion_extension`): Nightingale et al. 2007 measured O-C2
+  (C0-C1 and C1-C2 in series) to 3.5 Nm. Per side (flexion, extension) two values are fitted
+  jointly to Panjabi's C0-C1 and C1-C2 loading points and Nightingale's O-C2 steps (0.5 ... 3.5
+  Nm), each residual divided by its acceptance band (Panjabi: the validation band; Nightingale:
+  the SD at that step): a scale on the Panjabi node angles of both levels, and the O-C2 rotation
+  increment from the outermost Panjabi node to a node added at 3.5 Nm. ASSUMPTION (no per-level
+  data beyond 1 Nm): the increment is split between C0-C1 and C1-C2 in proportion to their
+  Panjabi compliance beyond the neutral zone (rotation between the innermost and outermost
+  loading points, :func:`upper_cervical_shares`). Lateral bending and axial
   rotation are made bilaterally symmetric (:func:`symmetric_branches`): a mean model of a
   bilaterally symmetric anatomy must mirror a left load onto a right one, and the left / right
   differences of the mean curves (up to 10.7 deg at C1-C2 in axial rotation) are not anatomical.
@@ -34,6 +43,13 @@ from spine_model.parameters import (ARTICULATION_LEVELS, DIRECTIONS, Parameter, 
                                     resolve_model)
 
 REFERENCE = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
+NIGHTINGALE = "reference_data/nightingale2007_cervical_flexibility/flexibility.csv"
+# Nightingale 2007 segment -> model flexibility unit (cases.flexibility_curve): O-C2 is C0, C1, C2
+NIGHTINGALE_UNITS = {"O-C2": "C0-C2", "C4-C5": "C4-C5", "C6-C7": "C6-C7"}
+NIGHTINGALE_SIDES = {"flexion": 1.0, "extension": -1.0}
+NIGHTINGALE_LOAD_STEPS_FACTOR = 3  # 3.5 Nm curves: 3x the +-1 Nm load steps (~0.1 Nm resolution)
+UPPER_SCALE_BOUNDS = (0.5, 1.5)  # [-] scale on the Panjabi node angles (fit bounds)
+UPPER_INCREMENT_BOUNDS_DEG = (0.1, 30.0)  # O-C2 rotation from the outermost Panjabi node to 3.5 Nm
 NEUTRAL_ZONE_MOMENT = 0.05  # [Nm] points below this are the neutral zone (excluded)
 CALIBRATED_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
 DISC_PARAMETER = {"flexion_extension": "k_flexion", "lateral_bending": "k_lateral_bending",
@@ -65,9 +81,51 @@ def symmetric_branches(angles: np.ndarray, moments: np.ndarray, what: str) -> tu
     return np.concatenate([-mean_angles[::-1], mean_angles]), np.concatenate([-mean_moments[::-1], mean_moments])
 
 
-def articulation_nodes(reference: pd.DataFrame) -> pd.DataFrame:
+def load_nightingale(path: Path) -> pd.DataFrame:
+    """Nightingale 2007 steps (reference_data/nightingale2007_cervical_flexibility), checked."""
+    table = pd.read_csv(path)
+    expected = {"segment", "direction", "step", "moment_Nm", "mean_rotation_deg", "lower_rotation_deg",
+                "upper_rotation_deg", "sd_deg"}
+    missing = expected - set(table.columns)
+    if missing:
+        raise ValueError(f"{path}: missing columns {sorted(missing)}")
+    unknown = set(table["segment"]) - set(NIGHTINGALE_UNITS) | set(table["direction"]) - set(NIGHTINGALE_SIDES)
+    if unknown:
+        raise ValueError(f"{path}: unknown segment / direction {sorted(unknown)}; expected "
+                         f"{sorted(NIGHTINGALE_UNITS)} and {sorted(NIGHTINGALE_SIDES)}")
+    return table
+
+
+def upper_cervical_shares(reference: pd.DataFrame) -> dict[str, dict[str, float]]:
+    """ASSUMPTION behind the O-C2 split: {side: {level: share}} of C0-C1 and C1-C2 (sum 1), each
+    level's Panjabi flexion / extension compliance beyond the neutral zone, i.e. the rotation
+    between its innermost and outermost loading points of that side (about 0.33 and 1 Nm)."""
+    shares = {}
+    for side, sign in NIGHTINGALE_SIDES.items():
+        compliance = {}
+        for level in ARTICULATION_LEVELS:
+            data = reference[(reference["level"] == level) & (reference["direction"] == "flexion_extension")
+                             & (np.sign(reference["moment_Nm"]) == sign)]
+            ordered = data.sort_values("moment_Nm", key=np.abs)["rotation_deg"].to_numpy()
+            compliance[level] = abs(ordered[-1] - ordered[0])
+        total = sum(compliance.values())
+        if total <= 0.0:
+            raise ValueError(f"{REFERENCE}: C0-C1 and C1-C2 {side} loading points show no compliance")
+        shares[side] = {level: float(value / total) for level, value in compliance.items()}
+    return shares
+
+
+def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, tuple[float, float]] | None = None,
+                       nightingale_moment: float = 3.5) -> pd.DataFrame:
     """Moment-angle nodes (project signs, rad) for C0-C1 and C1-C2 from the loading branches
-    (lateral bending and axial rotation made symmetric, see the module text)."""
+    (lateral bending and axial rotation made symmetric, see the module text).
+
+    ``upper_fit`` {side: (angle scale, O-C2 increment [rad])} (:func:`fit_upper_flexion_extension`):
+    on that side of the flexion / extension law the Panjabi node angles are scaled and a node at
+    ``nightingale_moment`` [Nm] is added, beyond the outermost node by the level's share of the
+    increment. Without it the law is Panjabi's loading branch, extrapolated linearly."""
+    upper_fit = upper_fit or {}
+    shares = upper_cervical_shares(reference) if upper_fit else {}
     rows = []
     for level in ARTICULATION_LEVELS:
         for direction in DIRECTIONS:
@@ -76,6 +134,20 @@ def articulation_nodes(reference: pd.DataFrame) -> pd.DataFrame:
             angles = np.radians(panjabi_sign * data["rotation_deg"].to_numpy())
             moments = panjabi_sign * data["moment_Nm"].to_numpy()
             source = f"Panjabi 2001 {direction} loading branch ({REFERENCE}); origin added"
+            if direction == "flexion_extension" and upper_fit:
+                angles, moments = angles.copy(), moments.copy()
+                notes = []
+                for side, (scale, increment) in upper_fit.items():
+                    sign = NIGHTINGALE_SIDES[side]
+                    on_side = np.sign(moments) == sign
+                    angles[on_side] *= scale
+                    outermost = angles[on_side][np.argmax(np.abs(moments[on_side]))]
+                    angles = np.append(angles, outermost + sign * shares[side][level] * increment)
+                    moments = np.append(moments, sign * nightingale_moment)
+                    notes.append(f"{side}: angles x {scale:.4g}, node at {sign * nightingale_moment:g} Nm "
+                                 f"{shares[side][level]:.3f} x {np.degrees(increment):.3g} deg beyond the outermost")
+                source = (f"Panjabi 2001 {direction} loading branch ({REFERENCE}), origin added; joint fit with "
+                          f"Nightingale 2007 O-C2 ({NIGHTINGALE}): " + "; ".join(notes))
             if direction in SYMMETRIC_DIRECTIONS:
                 angles, moments = symmetric_branches(angles, moments, f"{level} {direction}")
                 source = (f"Panjabi 2001 {direction} loading branches ({REFERENCE}), mean of left and right "
@@ -106,6 +178,63 @@ def _with_values(model: ResolvedModel, values: dict[str, float]) -> ResolvedMode
         parameter.value = float(value)
         updated.parameters[name] = parameter
     return updated
+
+
+def _with_nodes(model: ResolvedModel, nodes: pd.DataFrame) -> ResolvedModel:
+    updated = copy.copy(model)
+    updated.articulation_nodes = nodes
+    return updated
+
+
+def nightingale_targets(nightingale: pd.DataFrame, segment: str, side: str) -> pd.DataFrame:
+    """The loaded steps (0.5 ... 3.5 Nm) of one Nightingale segment and side."""
+    data = nightingale[(nightingale["segment"] == segment) & (nightingale["direction"] == side)
+                       & (nightingale["step"] > 0)].sort_values("step")
+    if data.empty:
+        raise ValueError(f"{NIGHTINGALE}: no {segment} {side} steps")
+    return data
+
+
+def fit_upper_flexion_extension(model: ResolvedModel, reference: pd.DataFrame, nightingale: pd.DataFrame,
+                                load_steps: int, panjabi_band_deg: float) -> dict[str, tuple[float, float]]:
+    """Joint least-squares fit of the C0-C1 / C1-C2 flexion-extension laws to Panjabi 2001 (+-1 Nm,
+    per level) and Nightingale 2007 (O-C2 to 3.5 Nm); see the module text. Residuals are in units of
+    each dataset's acceptance band (Panjabi: ``panjabi_band_deg``; Nightingale: the SD of the step),
+    so neither dataset wins by its number of points or its unit. Returns {side: (scale, increment [rad])}."""
+    fitted: dict[str, tuple[float, float]] = {}
+    for side, sign in NIGHTINGALE_SIDES.items():
+        targets = nightingale_targets(nightingale, "O-C2", side)
+        peak = float(targets["moment_Nm"].abs().max())
+        panjabi = {level: reference[(reference["level"] == level) & (reference["direction"] == "flexion_extension")
+                                    & (np.sign(reference["moment_Nm"]) == sign)] for level in ARTICULATION_LEVELS}
+
+        def residual(x):
+            trial_fit = {**fitted, side: (x[0], np.radians(np.exp(x[1])))}
+            trial = _with_nodes(model, articulation_nodes(reference, trial_fit, peak))
+            try:
+                parts = [(model_rotations(trial, level, "flexion_extension", data["moment_Nm"].to_numpy(), load_steps)
+                          - data["rotation_deg"].to_numpy()) / panjabi_band_deg for level, data in panjabi.items()]
+                oc2 = model_rotations(trial, NIGHTINGALE_UNITS["O-C2"], "flexion_extension",
+                                      targets["moment_Nm"].to_numpy(), load_steps * NIGHTINGALE_LOAD_STEPS_FACTOR)
+                parts.append((oc2 - targets["mean_rotation_deg"].to_numpy()) / targets["sd_deg"].to_numpy())
+            except SimulationError:
+                return np.full(sum(len(d) for d in panjabi.values()) + len(targets), 1e3)
+            return np.concatenate(parts)
+
+        lower = np.array([UPPER_SCALE_BOUNDS[0], np.log(UPPER_INCREMENT_BOUNDS_DEG[0])])
+        upper = np.array([UPPER_SCALE_BOUNDS[1], np.log(UPPER_INCREMENT_BOUNDS_DEG[1])])
+        solution = None
+        for start_increment in (2.0, 8.0):  # stiff and soft continuation beyond the Panjabi range
+            trial = least_squares(residual, np.array([1.0, np.log(start_increment)]), bounds=(lower, upper),
+                                  diff_step=1e-3, xtol=1e-6, ftol=1e-8, max_nfev=60)
+            if solution is None or trial.cost < solution.cost:
+                solution = trial
+        fitted[side] = (float(f"{solution.x[0]:.6g}"), float(f"{np.radians(np.exp(solution.x[1])):.6g}"))
+    # the accepted laws must solve cleanly (raises SimulationError otherwise)
+    accepted = _with_nodes(model, articulation_nodes(reference, fitted))
+    model_rotations(accepted, NIGHTINGALE_UNITS["O-C2"], "flexion_extension", np.array([3.5, -3.5]),
+                    load_steps * NIGHTINGALE_LOAD_STEPS_FACTOR)
+    return fitted
 
 
 def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_steps: int) -> dict[str, float]:
@@ -148,12 +277,20 @@ def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_st
 
 
 def calibrate(reference_path: Path, load_steps: int = 12, base_model: ResolvedModel | None = None,
-              articulation_nodes_path: Path | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Run the whole calibration; returns (calibrated parameter table, articulation nodes)."""
+              articulation_nodes_path: Path | None = None, nightingale_path: Path | None = None,
+              panjabi_band_deg: float = 1.5) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Run the whole calibration; returns (calibrated parameter table, articulation nodes).
+
+    ``nightingale_path``: Nightingale 2007 (:data:`NIGHTINGALE`); None = Panjabi 2001 only (the
+    upper cervical laws are then the Panjabi loading branches extrapolated linearly)."""
     reference = load_reference(reference_path)
-    nodes = articulation_nodes(reference)
     model = base_model if base_model is not None else resolve_model()
-    model.articulation_nodes = nodes
+    model.articulation_nodes = articulation_nodes(reference)
+    if nightingale_path is not None:
+        upper_fit = fit_upper_flexion_extension(model, reference, load_nightingale(nightingale_path),
+                                                load_steps, panjabi_band_deg)
+        model.articulation_nodes = articulation_nodes(reference, upper_fit)
+    nodes = model.articulation_nodes
     rows = []
     for level in CALIBRATED_LEVELS:
         fitted = fit_level(model, reference, level, load_steps)
@@ -197,4 +334,32 @@ def calibration_check(model: ResolvedModel, reference_path: Path, load_steps: in
                            "reference_rom_neg_deg": float(measured[negative]),
                            "model_rom_pos_deg": float(model_values[positive]),
                            "model_rom_neg_deg": float(model_values[negative])})
+    return pd.DataFrame(points), pd.DataFrame(errors)
+
+
+def nightingale_check(model: ResolvedModel, nightingale_path: Path, load_steps: int = 12) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Model vs Nightingale 2007 at every 0.5 Nm step; returns (points, errors per segment / side).
+
+    errors: rotation at the largest moment (3.5 Nm) against mean +-1 SD, and the RMS error over the
+    loaded steps against the mean SD over those steps."""
+    nightingale = load_nightingale(nightingale_path)
+    points, errors = [], []
+    for segment, unit in NIGHTINGALE_UNITS.items():
+        for side in NIGHTINGALE_SIDES:
+            targets = nightingale_targets(nightingale, segment, side)
+            moments = targets["moment_Nm"].to_numpy()
+            model_values = model_rotations(model, unit, "flexion_extension", moments,
+                                           load_steps * NIGHTINGALE_LOAD_STEPS_FACTOR)
+            for (_, target), value in zip(targets.iterrows(), model_values):
+                points.append({"segment": segment, "direction": side, "moment_Nm": target["moment_Nm"],
+                               "model_rotation_deg": value, "mean_rotation_deg": target["mean_rotation_deg"],
+                               "lower_rotation_deg": target["lower_rotation_deg"],
+                               "upper_rotation_deg": target["upper_rotation_deg"]})
+            end = targets.iloc[-1]
+            errors.append({"segment": segment, "direction": side, "moment_Nm": end["moment_Nm"],
+                           "model_rotation_deg": model_values[-1], "mean_rotation_deg": end["mean_rotation_deg"],
+                           "lower_rotation_deg": end["lower_rotation_deg"], "upper_rotation_deg": end["upper_rotation_deg"],
+                           "error_deg": model_values[-1] - end["mean_rotation_deg"], "sd_deg": end["sd_deg"],
+                           "rms_error_deg": float(np.sqrt(np.mean((model_values - targets["mean_rotation_deg"]) ** 2))),
+                           "mean_sd_deg": float(targets["sd_deg"].mean())})
     return pd.DataFrame(points), pd.DataFrame(errors)

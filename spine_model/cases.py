@@ -382,15 +382,21 @@ def flexibility_curve(model: ResolvedModel, level: str, direction: str, moment_N
                       load_steps: int = 12) -> pd.DataFrame:
     """Moment-rotation curve for +/- pure moments in Panjabi's sign convention.
 
+    ``level`` is a motion segment (C4-C5) or a multi-level unit (C0-C2: C0, C1 and C2, the
+    intermediate vertebra free, as Nightingale 2007 tested O-C2); the moment acts on the upper
+    body, the lower is fixed, the rotation is that of the upper relative to the lower body.
     Columns: level, direction, moment_Nm, rotation_deg (flexion / left bending / left axial rotation +).
     """
     axis, panjabi_sign = DIRECTION_AXIS[direction]
+    upper, lower = level.split("-")
+    if upper not in BODIES or lower not in BODIES or BODIES.index(lower) <= BODIES.index(upper):
+        raise ValueError(f"flexibility unit '{level}': expected <upper>-<lower> with bodies of {BODIES}, upper first")
+    bodies = BODIES[BODIES.index(upper):BODIES.index(lower) + 1]
     rows = []
     for sign in (+1, -1):
         vector = np.zeros(3)
         vector[axis] = sign * panjabi_sign * moment_Nm
-        upper, lower = level.split("-")
-        options = BuildOptions(bodies=[upper, lower], fixed_body=lower,
+        options = BuildOptions(bodies=bodies, fixed_body=lower,
                                body_torques={upper: (lambda factor, v=vector: factor * v)})
         built = build(model, options)
         result = run_static(built, load_steps, context=f"flexibility {level} {direction}")

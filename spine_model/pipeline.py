@@ -194,14 +194,17 @@ def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
     base = resolve_model(config.get("model_overrides", {}), calibrated=DATA_DIR / "calibration_start.csv",
                          articulation_nodes=nodes)
     start = time.perf_counter()
-    table, nodes = calibration.calibrate(REPO / calibration.REFERENCE, config["calibration"]["load_steps"], base)
+    table, nodes = calibration.calibrate(REPO / calibration.REFERENCE, config["calibration"]["load_steps"], base,
+                                         nightingale_path=REPO / calibration.NIGHTINGALE,
+                                         panjabi_band_deg=config["tolerances"]["calibration_rom_error_deg"]["upper"])
     wall = time.perf_counter() - start
     out_dir = Path(out_dir)
-    header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}); "
-              f"{wall:.0f} s on this machine.\n")
+    header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}) and Nightingale 2007 "
+              f"({calibration.NIGHTINGALE}); {wall:.0f} s on this machine.\n")
     atomic_write_text(out_dir / "calibrated_parameters.csv", header + table.to_csv(index=False, lineterminator="\n"))
     atomic_write_text(out_dir / "articulation_nodes.csv",
-                      "# Upper cervical articulation laws from the Panjabi 2001 loading branches (spine_model.calibration).\n"
+                      "# Upper cervical articulation laws from the Panjabi 2001 loading branches, flexion / extension "
+                      "fitted jointly with Nightingale 2007 O-C2 (spine_model.calibration).\n"
                       + nodes.to_csv(index=False, lineterminator="\n"))
     return table
 

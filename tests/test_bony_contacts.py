@@ -74,20 +74,36 @@ def test_contacts_are_posterior_with_unit_normals_and_open_gaps(table, model):
 
 
 def test_gap_is_the_closure_at_the_engagement_angle_and_never_inside_the_measured_range(table, model):
-    """gap = rigid-rotation closure at max(mesh contact angle, Panjabi 2001 extension at -1 Nm): the
-    contact cannot stop a segment before the extension Panjabi measured under 1 Nm."""
+    """gap = rigid-rotation closure at max(mesh contact angle, largest measured extension): the
+    contact cannot stop a segment before the extension Nightingale 2007 measured under 3.5 Nm (C4-C5,
+    C6-C7; neighbours: Panjabi 2001 at -1 Nm plus the neighbour's increment), nor before Panjabi's."""
     script = _script()
     rom = pd.read_csv(REPO / script.PANJABI_ROM)
+    nightingale = pd.read_csv(REPO / script.NIGHTINGALE)
+    end = nightingale[nightingale["moment_Nm"] == -3.5].set_index("segment")["mean_rotation_deg"]
+    at_1Nm = nightingale[nightingale["moment_Nm"] == -1.0].set_index("segment")["mean_rotation_deg"]
+    increment = {segment: at_1Nm[segment] - end[segment] for segment in end.index}  # > 0, deg
     for row in table.itertuples():
         centre = script.rotation_centre(model, row.level)
         point, normal = np.array([row.x_m, row.y_m, row.z_m]), np.array([row.normal_x, row.normal_y, row.normal_z])
         source_level = "C6-C7" if row.level == "C7-T1" else row.level
-        measured = -rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")][
+        panjabi = -rom[(rom["level"] == source_level) & (rom["direction"] == "flexion_extension")][
             "rotation_at_minus_1Nm_deg"].iloc[0]
+        if source_level in end.index:
+            measured = -end[source_level]
+        elif source_level in ("C2-C3", "C3-C4"):
+            measured = panjabi + increment["C4-C5"]
+        elif source_level == "C5-C6":
+            measured = panjabi + 0.5 * (increment["C4-C5"] + increment["C6-C7"])
+        else:  # C0-C1, C1-C2: a share of the O-C2 increment
+            measured = row.reference_extension_deg
+            assert panjabi < measured < panjabi + increment["O-C2"], row.level
+        assert measured >= panjabi - 1e-9, row.level
         assert row.reference_extension_deg == pytest.approx(measured, abs=1e-3)
         assert row.engagement_angle_deg == pytest.approx(max(row.mesh_contact_angle_deg, measured), abs=1e-3)
-        assert row.gap_m == pytest.approx(script.closure(point, normal, centre, row.engagement_angle_deg), abs=2e-7)
-        assert script.closure(point, normal, centre, measured) <= row.gap_m + 2e-7, row.level
+        # the table writes the engagement angle to 1e-3 deg: 1.7e-5 rad x a lever arm below 60 mm = 1e-6 m
+        assert row.gap_m == pytest.approx(script.closure(point, normal, centre, row.engagement_angle_deg), abs=1e-6)
+        assert script.closure(point, normal, centre, measured) <= row.gap_m + 1e-6, row.level
         # closing in extension, opening in flexion
         assert script.closure(point, normal, centre, 10.0) > 0 > script.closure(point, normal, centre, -10.0)
 
@@ -115,9 +131,10 @@ def test_contact_stops_extension_beyond_the_measured_range_and_leaves_flexion_al
     # within +/-1 Nm (the calibration range) the contact is not engaged, or only just
     rotation_1, penetration_1, built = _segment(model, level, -1.0)
     assert len(built.bony_contacts) == 1 and penetration_1 < 0.5e-3
-    # at 6 Nm extension bone presses on bone and the segment is stiffer than without the contact
-    rotation_6, penetration_6, _ = _segment(model, level, -6.0)
-    free_6, free_penetration, free_built = _segment(without_contacts, level, -6.0)
+    # at 10 Nm extension (beyond the Nightingale 2007 range, 3.5 Nm, where the clearance is set) bone
+    # presses on bone and the segment is stiffer than without the contact
+    rotation_6, penetration_6, _ = _segment(model, level, -10.0)
+    free_6, free_penetration, free_built = _segment(without_contacts, level, -10.0)
     assert penetration_6 > 0 and free_penetration < 0
     assert rotation_6 < 0 and abs(rotation_6) < abs(free_6) - 0.5
     # flexion: the contact opens, the response is the same with or without it

@@ -1,8 +1,12 @@
-"""Calibration to Panjabi 2001: the committed model reproduces the curves within the stated band."""
+"""Calibration to Panjabi 2001 (+-1 Nm) and Nightingale 2007 (to 3.5 Nm): the committed model
+reproduces the curves within the stated bands."""
+import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.calibration import REFERENCE, articulation_nodes, calibration_check, load_reference
+from spine_model.calibration import (NIGHTINGALE, REFERENCE, articulation_nodes, calibration_check, load_nightingale,
+                                     load_reference, nightingale_check, upper_cervical_shares)
+from spine_model.laws import check_articulation_nodes
 from spine_model.config import REPO, load_config
 from spine_model.parameters import DATA_DIR
 
@@ -25,7 +29,11 @@ def test_upper_cervical_laws_reproduce_the_curves(errors, level):
     coupling errors remain); lateral bending and axial rotation symmetric, so the model's ROM is
     the mean of the measured left and right ROM (error = half their difference, opposite signs)."""
     rows = errors[errors["level"] == level].set_index("direction")
-    assert rows.loc["flexion_extension", "rms_error_deg"] < 0.1
+    # flexion-extension: fitted jointly with Nightingale 2007 O-C2, still within the Panjabi band
+    fe = rows.loc["flexion_extension"]
+    assert fe["rms_error_deg"] <= BAND["upper"]
+    assert BAND["lower"] <= fe["rom_error_pos_deg"] <= BAND["upper"]
+    assert BAND["lower"] <= fe["rom_error_neg_deg"] <= BAND["upper"]
     for direction in ("lateral_bending", "axial_rotation"):
         row = rows.loc[direction]
         assert row["model_rom_pos_deg"] == pytest.approx(-row["model_rom_neg_deg"], abs=0.05)
@@ -57,7 +65,83 @@ def test_range_of_motion_within_the_band_where_the_model_can_follow(errors):
 
 
 def test_articulation_nodes_are_the_panjabi_loading_branches():
+    """Lateral bending and axial rotation: the (symmetrised) Panjabi branches. Flexion-extension: per
+    side the Panjabi node angles x one scale shared by C0-C1 and C1-C2, plus a node at 3.5 Nm whose
+    distance beyond the outermost node is split between the levels by upper_cervical_shares."""
+    reference = load_reference(REPO / REFERENCE)
     committed = pd.read_csv(DATA_DIR / "articulation_nodes.csv", comment="#")
-    derived = articulation_nodes(load_reference(REPO / REFERENCE))
-    pd.testing.assert_frame_equal(committed.reset_index(drop=True), derived.reset_index(drop=True),
-                                  check_dtype=False, rtol=1e-7)
+    derived = articulation_nodes(reference)
+    other = ["x", "z"]
+    pd.testing.assert_frame_equal(committed[committed["axis"].isin(other)].reset_index(drop=True),
+                                  derived[derived["axis"].isin(other)].reset_index(drop=True), check_dtype=False, rtol=1e-7)
+    shares = upper_cervical_shares(reference)
+    for side, sign in (("flexion", 1.0), ("extension", -1.0)):
+        scales, increments = [], []
+        for level in ("C0-C1", "C1-C2"):
+            fitted = committed[(committed["level"] == level) & (committed["axis"] == "y")
+                               & (np.sign(committed["moment_Nm"]) == sign)].sort_values("moment_Nm", key=np.abs)
+            panjabi = derived[(derived["level"] == level) & (derived["axis"] == "y")
+                              & (np.sign(derived["moment_Nm"]) == sign)].sort_values("moment_Nm", key=np.abs)
+            assert len(fitted) == len(panjabi) + 1
+            assert fitted["moment_Nm"].iloc[-1] == pytest.approx(sign * 3.5, abs=1e-12)
+            ratio = fitted["angle_rad"].to_numpy()[:-1] / panjabi["angle_rad"].to_numpy()
+            assert ratio == pytest.approx(np.full(len(ratio), ratio[0]), rel=1e-6)  # one scale per level and side
+            scales.append(ratio[0])
+            increments.append(sign * (fitted["angle_rad"].iloc[-1] - fitted["angle_rad"].iloc[-2]) / shares[side][level])
+        assert scales[0] == pytest.approx(scales[1], rel=1e-6)
+        assert increments[0] == pytest.approx(increments[1], rel=1e-5) and increments[0] > 0
+    for (level, axis), group in committed.groupby(["level", "axis"]):
+        check_articulation_nodes(group.sort_values("angle_rad")["angle_rad"], group.sort_values("angle_rad")["moment_Nm"],
+                                 f"{level} {axis}")
+
+
+def test_upper_cervical_shares_split_the_o_c2_increment():
+    shares = upper_cervical_shares(load_reference(REPO / REFERENCE))
+    for side in ("flexion", "extension"):
+        assert set(shares[side]) == {"C0-C1", "C1-C2"}
+        assert all(0.0 < v < 1.0 for v in shares[side].values())
+        assert sum(shares[side].values()) == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.fixture(scope="module")
+def nightingale_errors(model):
+    _, table = nightingale_check(model, REPO / NIGHTINGALE, load_steps=12)
+    return table.set_index(["segment", "direction"])
+
+
+def test_nightingale_rotation_at_3p5Nm_within_one_sd(nightingale_errors):
+    """Calibration target (issue 11): every Nightingale 2007 mean rotation at 3.5 Nm within +-1 SD."""
+    assert len(nightingale_errors) == 6
+    for key, row in nightingale_errors.iterrows():
+        assert row["lower_rotation_deg"] <= row["model_rotation_deg"] <= row["upper_rotation_deg"], key
+
+
+def test_nightingale_rms_within_one_sd_except_the_o_c2_extension_conflict(nightingale_errors):
+    """RMS error over the 0.5 Nm steps within the mean SD, except O-C2 extension, which cannot meet it
+    while C0-C1 and C1-C2 stay within the Panjabi band (see the next test); there it is bounded."""
+    for key, row in nightingale_errors.iterrows():
+        if key == ("O-C2", "extension"):
+            assert row["rms_error_deg"] < 1.5 * row["mean_sd_deg"], key
+        else:
+            assert row["rms_error_deg"] <= row["mean_sd_deg"], key
+
+
+def test_panjabi_and_nightingale_disagree_on_o_c2_extension_at_1Nm():
+    """The data conflict behind the O-C2 extension miss: Panjabi's C0-C1 + C1-C2 extension at -1 Nm lies
+    beyond Nightingale's mean - 1 SD at -1 Nm by more than twice the Panjabi band (both levels at the
+    band's edge still miss)."""
+    rom = pd.read_csv(REPO / "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv")
+    fe = rom[rom["direction"] == "flexion_extension"].set_index("level")["rotation_at_minus_1Nm_deg"]
+    nightingale = load_nightingale(REPO / NIGHTINGALE)
+    at_1Nm = nightingale[(nightingale["segment"] == "O-C2") & (nightingale["moment_Nm"] == -1.0)].iloc[0]
+    panjabi_oc2 = fe["C0-C1"] + fe["C1-C2"]
+    assert panjabi_oc2 + 2 * BAND["upper"] < at_1Nm["lower_rotation_deg"]
+
+
+def test_panjabi_pass_rate_at_least_90_percent(errors):
+    """Issue 11 target: at least 90 % of the Panjabi rows (ROM at +1 / -1 Nm and RMS, 7 levels x 3
+    directions) within the band."""
+    values = errors[["rom_error_pos_deg", "rom_error_neg_deg", "rms_error_deg"]].to_numpy()
+    inside = (values[:, :2] >= BAND["lower"]) & (values[:, :2] <= BAND["upper"])
+    passed = inside.sum() + (values[:, 2] <= BAND["upper"]).sum()
+    assert passed / values.size >= 0.9

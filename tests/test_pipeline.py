@@ -41,6 +41,13 @@ def test_pipeline_end_to_end(tmp_path):
     assert list(fresh.index) == list(committed.index)
     for name in committed.index:
         assert fresh.loc[name, "value"] == pytest.approx(committed.loc[name, "value"], rel=1e-3), name
+    # ... and the committed upper cervical laws (flexion-extension fitted with Nightingale 2007)
+    fresh_nodes = pd.read_csv(copy / "results/calibration/articulation_nodes.csv", comment="#")
+    committed_nodes = pd.read_csv(REPO / "spine_model/data/articulation_nodes.csv", comment="#")
+    assert list(fresh_nodes[["level", "axis"]].itertuples(index=False)) == list(
+        committed_nodes[["level", "axis"]].itertuples(index=False))
+    assert fresh_nodes["moment_Nm"].to_numpy() == pytest.approx(committed_nodes["moment_Nm"].to_numpy(), rel=1e-6)
+    assert fresh_nodes["angle_rad"].to_numpy() == pytest.approx(committed_nodes["angle_rad"].to_numpy(), rel=1e-3)
     # tolerance-band regression: every validated quantity keeps the status of the stored production
     # run (a quantity leaving its band, or entering it, fails until the stored file is regenerated)
     stored_status = pd.read_csv(REPO / "tests/regression/validation_status.csv", comment="#")

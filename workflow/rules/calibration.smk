@@ -4,6 +4,7 @@
 rule calibrate:
     input:
         reference="reference_data/panjabi2001_cervical_flexibility/flexibility.csv",
+        nightingale="reference_data/nightingale2007_cervical_flexibility/flexibility.csv",
         start="spine_model/data/calibration_start.csv",
     output:
         calibrated=CALIBRATED,
