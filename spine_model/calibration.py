@@ -363,3 +363,33 @@ def nightingale_check(model: ResolvedModel, nightingale_path: Path, load_steps: 
                            "rms_error_deg": float(np.sqrt(np.mean((model_values - targets["mean_rotation_deg"]) ** 2))),
                            "mean_sd_deg": float(targets["sd_deg"].mean())})
     return pd.DataFrame(points), pd.DataFrame(errors)
+
+
+def beyond_neutral_zone_curves(model: ResolvedModel, load_steps: int = 12) -> pd.DataFrame:
+    """Model flexion / extension curves to +-3.5 Nm of the Nightingale 2007 units (segment, moment_Nm,
+    rotation_deg; O-C2 = the model's C0-C2), for the calibration figure."""
+    frames = []
+    for segment, unit in NIGHTINGALE_UNITS.items():
+        curve = flexibility_curve(model, unit, "flexion_extension", 3.5, load_steps * NIGHTINGALE_LOAD_STEPS_FACTOR)
+        frames.append(pd.concat([pd.DataFrame({"moment_Nm": [0.0], "rotation_deg": [0.0]}),
+                                 curve[["moment_Nm", "rotation_deg"]]]).assign(segment=segment))
+    return pd.concat(frames, ignore_index=True).sort_values(["segment", "moment_Nm"], kind="stable")
+
+
+def panjabi_sagittal_points(reference: pd.DataFrame) -> pd.DataFrame:
+    """Panjabi 2001 flexion-extension loading points per Nightingale segment (segment, moment_Nm,
+    rotation_deg): C4-C5 and C6-C7 as measured; O-C2 the sum of C0-C1 and C1-C2 at C0-C1's moments
+    (C1-C2 interpolated on its branch of the same sign), for comparison with Nightingale's O-C2."""
+    fe = reference[reference["direction"] == "flexion_extension"]
+    rows = []
+    for segment in NIGHTINGALE_UNITS:
+        if segment != "O-C2":
+            for _, r in fe[fe["level"] == segment].iterrows():
+                rows.append({"segment": segment, "moment_Nm": r["moment_Nm"], "rotation_deg": r["rotation_deg"]})
+            continue
+        upper, lower = (fe[fe["level"] == level] for level in ARTICULATION_LEVELS)
+        for _, r in upper.iterrows():
+            branch = lower[np.sign(lower["moment_Nm"]) == np.sign(r["moment_Nm"])].sort_values("moment_Nm")
+            rotation = r["rotation_deg"] + np.interp(r["moment_Nm"], branch["moment_Nm"], branch["rotation_deg"])
+            rows.append({"segment": segment, "moment_Nm": r["moment_Nm"], "rotation_deg": rotation})
+    return pd.DataFrame(rows)

@@ -313,6 +313,54 @@ def plot_calibration(calib: pd.DataFrame, direction: str, title: str | None = No
     return fig
 
 
+def plot_calibration_beyond_neutral_zone(curves: pd.DataFrame, nightingale: pd.DataFrame,
+                                         panjabi: pd.DataFrame) -> Figure:
+    """Flexion / extension to +-3.5 Nm per Nightingale 2007 segment (O-C2, C4-C5, C6-C7): the model
+    curve (line), Nightingale's mean (markers) and +-1 SD corridor (band), and Panjabi 2001's loading
+    points within +-1 Nm (O-C2: C0-C1 + C1-C2). Moment on y, rotation on x, as the other calibration
+    figures. Inputs: spine_model.calibration.beyond_neutral_zone_curves, load_nightingale,
+    panjabi_sagittal_points."""
+    _require_columns(curves, ["segment", "moment_Nm", "rotation_deg"], "model curves")
+    _require_columns(nightingale, ["segment", "moment_Nm", "mean_rotation_deg", "lower_rotation_deg",
+                                   "upper_rotation_deg"], "Nightingale table")
+    _require_columns(panjabi, ["segment", "moment_Nm", "rotation_deg"], "Panjabi points")
+    segments = list(dict.fromkeys(nightingale["segment"]))
+    pw, ph = STYLE["panel_size"]
+    fig, axes = _new_figure((1.3 * pw * len(segments), 1.3 * ph + 0.6), ncols=len(segments), squeeze=False)
+    for ax, segment in zip(axes[0], segments):
+        model = curves[curves["segment"] == segment].sort_values("moment_Nm")
+        data = nightingale[nightingale["segment"] == segment].sort_values("moment_Nm")
+        ax.fill_betweenx(data["moment_Nm"], data["lower_rotation_deg"], data["upper_rotation_deg"],
+                         color=STYLE["colors"]["reference"], alpha=STYLE["band_alpha"], linewidth=0,
+                         label="Nightingale 2007, mean ± 1 SD")
+        ax.plot(data["mean_rotation_deg"], data["moment_Nm"], linestyle="none", marker=STYLE["marker"],
+                markersize=STYLE["markersize"], color=STYLE["colors"]["reference"], label="Nightingale 2007, mean")
+        points = panjabi[panjabi["segment"] == segment]
+        ax.plot(points["rotation_deg"], points["moment_Nm"], linestyle="none", marker="s",
+                markersize=STYLE["markersize"], markerfacecolor="none", color=STYLE["colors"]["extension"],
+                label="Panjabi 2001 (O-C2: C0-C1 + C1-C2)")
+        ax.plot(model["rotation_deg"], model["moment_Nm"], color=STYLE["colors"]["model"],
+                linewidth=STYLE["linewidth"], label="model")
+        ax.axhline(0.0, color="0.5", linewidth=0.6, zorder=0, label="_zero")
+        ax.axvline(0.0, color="0.5", linewidth=0.6, zorder=0, label="_zero")
+        _style_axes(ax, "Rotation (deg)", "Moment (Nm)")
+        ax.set_title(segment, fontsize=STYLE["font_size"] + 1)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize=STYLE["font_size"])
+    fig.suptitle("Flexion (+) / extension (−) beyond the neutral zone, to ±3.5 Nm", fontsize=STYLE["title_size"])
+    return fig
+
+
+def plot_calibration_nightingale(model, load_steps: int = 12) -> Figure:
+    """:func:`plot_calibration_beyond_neutral_zone` for ``model`` and the committed reference data."""
+    from spine_model import calibration
+    from spine_model.config import REPO
+    return plot_calibration_beyond_neutral_zone(
+        calibration.beyond_neutral_zone_curves(model, load_steps),
+        calibration.load_nightingale(REPO / calibration.NIGHTINGALE),
+        calibration.panjabi_sagittal_points(calibration.load_reference(REPO / calibration.REFERENCE)))
+
+
 # ---------------------------------------------------------------------------------------------
 # Placeholder and writer
 # ---------------------------------------------------------------------------------------------

@@ -266,6 +266,46 @@ def calibration_errors_table(errors_df: pd.DataFrame) -> str:
     return markdown_table(df, float_format=fmt)
 
 
+def nightingale_before_after(validation_df: pd.DataFrame, previous_df: pd.DataFrame,
+                             conflict: dict | None = None) -> str:
+    """Markdown: Nightingale 2007 per segment and side, the previous model (``previous_df``, the
+    stored nightingale_check of the model before the calibration beyond the neutral zone) beside this
+    run's validation rows; the Panjabi 2001 pass rate of this run; and, if given, the O-C2 data
+    conflict at -1 Nm (``conflict``: panjabi_deg, nightingale_mean_deg, nightingale_lower_deg)."""
+    check_validation_columns(validation_df)
+    rows = []
+    for _, prev in previous_df.iterrows():
+        label = f"Nightingale 2007 {prev['segment']} {prev['direction']}"
+        at = validation_df[validation_df["quantity"].astype(str).str.endswith(f"({label})")]
+        end = at[at["quantity"].str.startswith("rotation at")]
+        rms = at[at["quantity"].str.startswith("RMS")]
+        if end.empty or rms.empty:
+            continue
+        end, rms = end.iloc[0], rms.iloc[0]
+        rows.append({"segment": prev["segment"], "direction": prev["direction"],
+                     "mean (−1 SD … +1 SD) at 3.5 Nm [deg]":
+                         f"{prev['mean_rotation_deg']:.1f} ({prev['lower_rotation_deg']:.1f} … {prev['upper_rotation_deg']:.1f})",
+                     "previous model [deg]": f"{prev['model_rotation_deg']:.1f}",
+                     "this model [deg]": f"{end['model']:.1f}", "3.5 Nm status": end["status"],
+                     "RMS previous / this / mean SD [deg]":
+                         f"{prev['rms_error_deg']:.1f} / {rms['model']:.1f} / {rms['upper']:.1f}",
+                     "RMS status": rms["status"]})
+    if not rows:
+        return not_available("Nightingale 2007 validation rows")
+    text = markdown_table(pd.DataFrame(rows))
+    panjabi = validation_df[validation_df["case"].astype(str).str.endswith("_flexibility")
+                            & validation_df["source"].astype(str).str.startswith("Panjabi")]
+    if not panjabi.empty:
+        passed = int((panjabi["status"] == "pass").sum())
+        text += (f"\nPanjabi 2001 (±1 N m, 7 levels × 3 directions × 3 quantities): {passed} of {len(panjabi)} "
+                 f"rows pass ({100.0 * passed / len(panjabi):.0f} %).\n")
+    if conflict:
+        text += (f"\nO-C2 extension at −1 N m: Panjabi 2001 C0-C1 + C1-C2 {conflict['panjabi_deg']:.1f}°, "
+                 f"Nightingale 2007 {conflict['nightingale_mean_deg']:.1f}° (mean − 1 SD "
+                 f"{conflict['nightingale_lower_deg']:.1f}°).\n")
+    return text
+
+
 def table1_markdown(table1_df: pd.DataFrame) -> str:
     """The paper's Table 1 layout (rows: quantity x muscles, columns: levels); each cell reads
     ``this model / paper's model`` in N."""

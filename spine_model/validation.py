@@ -161,6 +161,28 @@ def calibration_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
     return rows
 
 
+NIGHTINGALE_SOURCE = "Nightingale et al. 2007 (reference_data/nightingale2007_cervical_flexibility)"
+
+
+def nightingale_rows(errors: pd.DataFrame) -> list[dict]:
+    """Per Nightingale 2007 segment (O-C2 = model unit C0-C2, C4-C5, C6-C7) and side: the rotation at
+    3.5 Nm against the mean +-1 SD, and the RMS error over the 0.5 Nm steps against the mean SD
+    (issue 11 targets; ``errors`` from :func:`spine_model.calibration.nightingale_check`)."""
+    from spine_model.calibration import NIGHTINGALE_UNITS
+    rows = []
+    for _, error in errors.iterrows():
+        case = f"segment_{NIGHTINGALE_UNITS[error['segment']].replace('-', '')}_flexibility"
+        label = f"Nightingale 2007 {error['segment']} {error['direction']}"
+        rows.append(row(case, f"rotation at {error['moment_Nm']:+g} Nm ({label})", "deg", error["model_rotation_deg"],
+                        error["mean_rotation_deg"],
+                        {"lower": error["lower_rotation_deg"], "upper": error["upper_rotation_deg"],
+                         "source": f"{NIGHTINGALE_SOURCE}; band: mean +-1 SD at that moment"}))
+        rows.append(row(case, f"RMS rotation error over the 0.5 Nm steps ({label})", "deg", error["rms_error_deg"],
+                        0.0, {"lower": 0.0, "upper": error["mean_sd_deg"],
+                              "source": f"{NIGHTINGALE_SOURCE}; band: 0 to the mean SD over the steps"}))
+    return rows
+
+
 def capsule_laxity_rows(model, laxity: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Capsule (JC) elongation at 5 N in the model (slack + law) vs Ivancic et al. 2008 Table 2."""
     from spine_model import laws

@@ -388,3 +388,50 @@ def test_render_and_build_book(tmp_path, complete):
         assert "Panjabi MM et al. (2001)" in (html / "provenance.html").read_text(encoding="utf-8")
         model = (html / "model.html").read_text(encoding="utf-8")
         assert "disc.C2-C3.k_flexion" in model and "articulation_nodes (15 entries)" in model
+
+
+# ---------------------------------------------------------------------------------------------
+# Nightingale 2007 (calibration beyond the neutral zone): validation rows, table, figure
+# ---------------------------------------------------------------------------------------------
+def _nightingale_errors(model_at_end: float, rms: float) -> pd.DataFrame:
+    """Synthetic nightingale_check errors: one segment / side, band -12 ... -6 deg, mean SD 2 deg."""
+    return pd.DataFrame([{"segment": "C4-C5", "direction": "extension", "moment_Nm": -3.5,
+                          "model_rotation_deg": model_at_end, "mean_rotation_deg": -9.0, "lower_rotation_deg": -12.0,
+                          "upper_rotation_deg": -6.0, "error_deg": model_at_end + 9.0, "sd_deg": 3.0,
+                          "rms_error_deg": rms, "mean_sd_deg": 2.0}])
+
+
+def test_nightingale_rows_status_against_one_sd():
+    from spine_model.validation import nightingale_rows
+    inside = nightingale_rows(_nightingale_errors(-7.0, 1.5))
+    assert [r["case"] for r in inside] == ["segment_C4C5_flexibility"] * 2
+    assert [r["status"] for r in inside] == ["pass", "pass"]
+    assert inside[0]["quantity"] == "rotation at -3.5 Nm (Nightingale 2007 C4-C5 extension)"
+    assert (inside[0]["lower"], inside[0]["upper"]) == (-12.0, -6.0)
+    outside = nightingale_rows(_nightingale_errors(-5.0, 2.5))
+    assert [r["status"] for r in outside] == ["fail", "fail"]
+
+
+def test_nightingale_before_after_table_reads_the_validation_rows():
+    from spine_model.validation import nightingale_rows, to_frame
+    validation = to_frame(nightingale_rows(_nightingale_errors(-8.0, 0.5)))
+    previous = _nightingale_errors(-5.0, 2.5)
+    text = R.nightingale_before_after(validation, previous, {"panjabi_deg": -30.0, "nightingale_mean_deg": -20.0,
+                                                             "nightingale_lower_deg": -25.0})
+    line = [ln for ln in text.splitlines() if ln.startswith("| C4-C5")][0]
+    assert "| -5.0 | -8.0 | pass |" in line and "2.5 / 0.5 / 2.0" in line
+    assert "-30.0°" in text and "-25.0°" in text
+    assert "not available" in R.nightingale_before_after(validation.iloc[0:0], previous).lower()
+
+
+def test_plot_calibration_beyond_neutral_zone():
+    moments = np.linspace(-3.5, 3.5, 15)
+    curves = pd.DataFrame({"segment": "C4-C5", "moment_Nm": moments, "rotation_deg": 2.5 * moments})
+    steps = np.arange(-7, 8) * 0.5
+    nightingale = pd.DataFrame({"segment": "C4-C5", "moment_Nm": steps, "mean_rotation_deg": 2.4 * steps,
+                                "lower_rotation_deg": 2.4 * steps - 1, "upper_rotation_deg": 2.4 * steps + 1})
+    panjabi = pd.DataFrame({"segment": "C4-C5", "moment_Nm": [-1.0, 1.0], "rotation_deg": [-2.0, 2.0]})
+    fig = F.plot_calibration_beyond_neutral_zone(curves, nightingale, panjabi)
+    assert isinstance(fig, Figure) and len(fig.axes) == 1 and fig.axes[0].get_title() == "C4-C5"
+    with pytest.raises(ValueError, match="Nightingale table"):
+        F.plot_calibration_beyond_neutral_zone(curves, nightingale.drop(columns="lower_rotation_deg"), panjabi)

@@ -32,7 +32,8 @@ FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig
            "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
            "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",
            "fig16_max_rotation_C4-C5", "fig17_max_rotation_C5-C6", "fig18_max_rotation_C6-C7",
-           "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation"]
+           "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation",
+           "calibration_nightingale2007"]
 if len(MUSCLE_STATES) > 1:
     FIGURES.append("muscles_kinematics_8.5g")
 VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",

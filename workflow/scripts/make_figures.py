@@ -42,4 +42,5 @@ with redirect_to_log(snakemake.log[0]):
     calibration = pd.read_csv(snakemake.input.calibration)
     for direction in ["flexion_extension", "lateral_bending", "axial_rotation"]:
         figures.save_figure(figures.plot_calibration(calibration, direction), out / f"calibration_{direction}")
+    figures.save_figure(figures.plot_calibration_nightingale(model), out / "calibration_nightingale2007")
     print("figures written to", out)

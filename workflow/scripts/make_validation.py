@@ -3,7 +3,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from spine_model import validation
+from spine_model import calibration, validation
+from spine_model.config import REPO
 from spine_model.validation_figures import segment_comparison_rows
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
@@ -26,6 +27,7 @@ with redirect_to_log(snakemake.log[0]):
     rows += validation.calibration_rows(pd.read_csv(snakemake.input.calibration), tolerances)
     model = resolve_model(config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
                           articulation_nodes=Path(snakemake.input.nodes))
+    rows += validation.nightingale_rows(calibration.nightingale_check(model, REPO / calibration.NIGHTINGALE)[1])
     rows += validation.capsule_laxity_rows(model, pd.read_csv(snakemake.input.laxity), tolerances)
     rows += validation.published_peak_rows(peaks, pd.read_csv(snakemake.input.peaks), model, tolerances)
     head_reference = pd.read_csv(snakemake.input.nbdl_head)

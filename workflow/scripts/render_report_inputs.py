@@ -59,6 +59,7 @@ FIGURES = (
     "calibration_flexion_extension",
     "calibration_lateral_bending",
     "calibration_axial_rotation",
+    "calibration_nightingale2007",
     "muscles_kinematics_8.5g",
     "fig04_nbdl15g_frontal",
     "fig04_nbdl15g_frontal_subjects",
@@ -228,6 +229,27 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
         R.calibration_errors_table(errors) if errors is not None
         else R.not_available("Calibration errors (results/summary/calibration_errors.csv)"),
         errors is not None)
+
+    # calibration beyond the neutral zone (Nightingale 2007), before / after ------------------
+    if validation is not None:
+        from spine_model import calibration
+        from spine_model.parameters import DATA_DIR
+        previous = pd.read_csv(DATA_DIR / "previous_model_nightingale2007.csv", comment="#")
+        panjabi_path = reference_dir / "panjabi2001_cervical_flexibility" / "flexibility.csv"
+        nightingale_path = reference_dir / "nightingale2007_cervical_flexibility" / "flexibility.csv"
+        conflict = None
+        if panjabi_path.is_file() and nightingale_path.is_file():
+            # the O-C2 extension at -1 Nm of both data sets (the conflict the chapter explains)
+            panjabi = calibration.panjabi_sagittal_points(calibration.load_reference(panjabi_path))
+            oc2 = panjabi[(panjabi["segment"] == "O-C2") & (panjabi["moment_Nm"] < 0)]
+            at_1Nm = oc2.loc[(oc2["moment_Nm"] + 1.0).abs().idxmin()]
+            ng = calibration.load_nightingale(nightingale_path)
+            ng_1Nm = ng[(ng["segment"] == "O-C2") & (ng["moment_Nm"] == -1.0)].iloc[0]
+            conflict = {"panjabi_deg": at_1Nm["rotation_deg"], "nightingale_mean_deg": ng_1Nm["mean_rotation_deg"],
+                        "nightingale_lower_deg": ng_1Nm["lower_rotation_deg"]}
+        put("calibration_nightingale.md", R.nightingale_before_after(validation, previous, conflict), True)
+    else:
+        put("calibration_nightingale.md", R.not_available("Validation results (results/summary/validation.csv)"), False)
 
     # table 1 ------------------------------------------------------------------------------
     tpath = results_dir / "tables" / "table1_disc_forces.csv"
