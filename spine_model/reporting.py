@@ -306,6 +306,23 @@ def nightingale_before_after(validation_df: pd.DataFrame, previous_df: pd.DataFr
     return text
 
 
+def whiplash_before_after(previous_df: pd.DataFrame, metrics_by_state: dict[str, pd.DataFrame]) -> str:
+    """Markdown: the stored 8.5 g metrics of the previous model (``previous_df``: metric, unit and one
+    column per muscle state) beside this run's ``metrics.csv`` per state, as 'previous → this'."""
+    states = [s for s in MUSCLE_ORDER if s in previous_df.columns and s in metrics_by_state]
+    if not states:
+        return not_available("8.5 g whiplash metrics (results/cases/whiplash_8.5g_<state>/metrics.csv)")
+    now = {s: dict(zip(m["metric"], m["value"])) for s, m in metrics_by_state.items()}
+    rows = []
+    for _, prev in previous_df.iterrows():
+        row = {"metric": prev["metric"], "unit": prev["unit"]}
+        for s in states:
+            value = now[s].get(prev["metric"])
+            row[f"{s}: previous → this"] = (f"{prev[s]:.4g} → " + (NA_REP if _is_missing(value) else f"{float(value):.4g}"))
+        rows.append(row)
+    return markdown_table(pd.DataFrame(rows))
+
+
 def table1_markdown(table1_df: pd.DataFrame) -> str:
     """The paper's Table 1 layout (rows: quantity x muscles, columns: levels); each cell reads
     ``this model / paper's model`` in N."""

@@ -435,3 +435,14 @@ def test_plot_calibration_beyond_neutral_zone():
     assert isinstance(fig, Figure) and len(fig.axes) == 1 and fig.axes[0].get_title() == "C4-C5"
     with pytest.raises(ValueError, match="Nightingale table"):
         F.plot_calibration_beyond_neutral_zone(curves, nightingale.drop(columns="lower_rotation_deg"), panjabi)
+
+
+def test_whiplash_before_after_pairs_previous_and_this_run():
+    previous = pd.DataFrame({"metric": ["min_head_z_mm", "max_disc_tension_C2-C3_N"], "unit": ["mm", "N"],
+                             "none": [-80.0, 1500.0], "passive": [-70.0, 900.0]})
+    now = {"none": pd.DataFrame({"metric": ["min_head_z_mm"], "value": [-60.0]})}
+    text = R.whiplash_before_after(previous, now)
+    assert "none: previous → this" in text and "passive" not in text
+    assert "| min\\_head\\_z\\_mm | mm | -80 → -60 |" in text  # markdown-escaped underscores
+    assert f"1500 → {R.NA_REP}" in text
+    assert "not available" in R.whiplash_before_after(previous, {}).lower()

@@ -251,6 +251,16 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     else:
         put("calibration_nightingale.md", R.not_available("Validation results (results/summary/validation.csv)"), False)
 
+    # 8.5 g whiplash before / after the calibration beyond the neutral zone ---------------------
+    from spine_model.parameters import DATA_DIR as _data_dir
+    previous_whiplash = pd.read_csv(_data_dir / "previous_model_whiplash_8.5g.csv", comment="#")
+    whiplash_metrics = {}
+    for state in ("none", "passive", "active"):
+        frame = read_csv(results_dir / "cases" / f"whiplash_8.5g_{state}" / "metrics.csv", ["metric", "value"])
+        if frame is not None:
+            whiplash_metrics[state] = frame
+    put("whiplash_before_after.md", R.whiplash_before_after(previous_whiplash, whiplash_metrics), bool(whiplash_metrics))
+
     # table 1 ------------------------------------------------------------------------------
     tpath = results_dir / "tables" / "table1_disc_forces.csv"
     table1 = read_csv(tpath, ["muscles", "quantity", "level", "model_N", "paper_N"])
