@@ -145,3 +145,19 @@ def test_panjabi_pass_rate_at_least_90_percent(errors):
     inside = (values[:, :2] >= BAND["lower"]) & (values[:, :2] <= BAND["upper"])
     passed = inside.sum() + (values[:, 2] <= BAND["upper"]).sum()
     assert passed / values.size >= 0.9
+
+
+def test_multi_level_unit_is_the_levels_in_series(model):
+    """O-C2 under a pure moment: the same moment passes through C0-C1 and C1-C2, so the unit's
+    rotation is the sum of the two levels' (within 0.5 deg: the joints' small translations and the
+    finite-rotation composition differ between the two set-ups)."""
+    from spine_model.cases import flexibility_curve
+    moments = np.array([-3.0, -1.0, 1.0, 3.0])
+
+    def at(level):
+        curve = flexibility_curve(model, level, "flexion_extension", 3.0, 36)
+        return np.interp(moments, curve["moment_Nm"], curve["rotation_deg"])
+
+    assert at("C0-C2") == pytest.approx(at("C0-C1") + at("C1-C2"), abs=0.5)
+    with pytest.raises(ValueError, match="upper first"):
+        flexibility_curve(model, "C2-C0", "flexion_extension")
