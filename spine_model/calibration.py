@@ -8,8 +8,11 @@
   (C0-C1 and C1-C2 in series) to 3.5 Nm. Per side (flexion, extension) two values are fitted
   jointly to Panjabi's C0-C1 and C1-C2 loading points and Nightingale's O-C2 steps (0.5 ... 3.5
   Nm), each residual divided by its acceptance band (Panjabi: the validation band; Nightingale:
-  the SD at that step): a scale on the Panjabi node angles of both levels, and the O-C2 rotation
-  increment from the outermost Panjabi node to a node added at 3.5 Nm. ASSUMPTION (no per-level
+  the SD at that step): the O-C2 rotation increment from the outermost Panjabi node to a node
+  added at 3.5 Nm (within +-1 Nm the law stays Panjabi's, as identified). A scale on the Panjabi
+  node angles as a second fitted value (it brings O-C2 extension nearer Nightingale's near zero
+  load) was tried and dropped: any scale below 1 made the whole-spine muscle equilibrium
+  (spine_model.whole_spine, one-load-step Newton) fail. ASSUMPTION (no per-level
   data beyond 1 Nm): the increment is split between C0-C1 and C1-C2 in proportion to their
   Panjabi compliance beyond the neutral zone (rotation between the innermost and outermost
   loading points, :func:`upper_cervical_shares`). Lateral bending and axial
@@ -52,7 +55,6 @@ NIGHTINGALE = "reference_data/nightingale2007_cervical_flexibility/flexibility.c
 NIGHTINGALE_UNITS = {"O-C2": "C0-C2", "C4-C5": "C4-C5", "C6-C7": "C6-C7"}
 NIGHTINGALE_SIDES = {"flexion": 1.0, "extension": -1.0}
 NIGHTINGALE_LOAD_STEPS_FACTOR = 3  # 3.5 Nm curves: 3x the +-1 Nm load steps (~0.1 Nm resolution)
-UPPER_SCALE_BOUNDS = (0.5, 1.5)  # [-] scale on the Panjabi node angles (fit bounds)
 UPPER_INCREMENT_BOUNDS_DEG = (0.1, 30.0)  # O-C2 rotation from the outermost Panjabi node to 3.5 Nm
 NEUTRAL_ZONE_MOMENT = 0.05  # [Nm] points below this are the neutral zone (excluded)
 CALIBRATED_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
@@ -119,15 +121,14 @@ def upper_cervical_shares(reference: pd.DataFrame) -> dict[str, dict[str, float]
     return shares
 
 
-def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, tuple[float, float]] | None = None,
+def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, float] | None = None,
                        nightingale_moment: float = 3.5) -> pd.DataFrame:
     """Moment-angle nodes (project signs, rad) for C0-C1 and C1-C2 from the loading branches
     (lateral bending and axial rotation made symmetric, see the module text).
 
-    ``upper_fit`` {side: (angle scale, O-C2 increment [rad])} (:func:`fit_upper_flexion_extension`):
-    on that side of the flexion / extension law the Panjabi node angles are scaled and a node at
-    ``nightingale_moment`` [Nm] is added, beyond the outermost node by the level's share of the
-    increment. Without it the law is Panjabi's loading branch, extrapolated linearly."""
+    ``upper_fit`` {side: O-C2 increment [rad]} (:func:`fit_upper_flexion_extension`): on that side
+    of the flexion / extension law a node at ``nightingale_moment`` [Nm] is added, beyond the
+    outermost Panjabi node by the level's share of the increment. Without it the law is Panjabi's loading branch, extrapolated linearly."""
     upper_fit = upper_fit or {}
     shares = upper_cervical_shares(reference) if upper_fit else {}
     rows = []
@@ -141,14 +142,13 @@ def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, tuple[float
             if direction == "flexion_extension" and upper_fit:
                 angles, moments = angles.copy(), moments.copy()
                 notes = []
-                for side, (scale, increment) in upper_fit.items():
+                for side, increment in upper_fit.items():
                     sign = NIGHTINGALE_SIDES[side]
                     on_side = np.sign(moments) == sign
-                    angles[on_side] *= scale
                     outermost = angles[on_side][np.argmax(np.abs(moments[on_side]))]
                     angles = np.append(angles, outermost + sign * shares[side][level] * increment)
                     moments = np.append(moments, sign * nightingale_moment)
-                    notes.append(f"{side}: angles x {scale:.4g}, node at {sign * nightingale_moment:g} Nm "
+                    notes.append(f"{side}: node at {sign * nightingale_moment:g} Nm "
                                  f"{shares[side][level]:.3f} x {np.degrees(increment):.3g} deg beyond the outermost")
                 source = (f"Panjabi 2001 {direction} loading branch ({REFERENCE}), origin added; joint fit with "
                           f"Nightingale 2007 O-C2 ({NIGHTINGALE}): " + "; ".join(notes))
@@ -200,12 +200,12 @@ def nightingale_targets(nightingale: pd.DataFrame, segment: str, side: str) -> p
 
 
 def fit_upper_flexion_extension(model: ResolvedModel, reference: pd.DataFrame, nightingale: pd.DataFrame,
-                                load_steps: int, panjabi_band_deg: float) -> dict[str, tuple[float, float]]:
+                                load_steps: int, panjabi_band_deg: float) -> dict[str, float]:
     """Joint least-squares fit of the C0-C1 / C1-C2 flexion-extension laws to Panjabi 2001 (+-1 Nm,
     per level) and Nightingale 2007 (O-C2 to 3.5 Nm); see the module text. Residuals are in units of
     each dataset's acceptance band (Panjabi: ``panjabi_band_deg``; Nightingale: the SD of the step),
-    so neither dataset wins by its number of points or its unit. Returns {side: (scale, increment [rad])}."""
-    fitted: dict[str, tuple[float, float]] = {}
+    so neither dataset wins by its number of points or its unit. Returns {side: increment [rad]}."""
+    fitted: dict[str, float] = {}
     for side, sign in NIGHTINGALE_SIDES.items():
         targets = nightingale_targets(nightingale, "O-C2", side)
         peak = float(targets["moment_Nm"].abs().max())
@@ -213,7 +213,7 @@ def fit_upper_flexion_extension(model: ResolvedModel, reference: pd.DataFrame, n
                                     & (np.sign(reference["moment_Nm"]) == sign)] for level in ARTICULATION_LEVELS}
 
         def residual(x):
-            trial_fit = {**fitted, side: (x[0], np.radians(np.exp(x[1])))}
+            trial_fit = {**fitted, side: float(np.radians(np.exp(x[0])))}
             trial = _with_nodes(model, articulation_nodes(reference, trial_fit, peak))
             try:
                 parts = [(model_rotations(trial, level, "flexion_extension", data["moment_Nm"].to_numpy(), load_steps)
@@ -225,15 +225,14 @@ def fit_upper_flexion_extension(model: ResolvedModel, reference: pd.DataFrame, n
                 return np.full(sum(len(d) for d in panjabi.values()) + len(targets), 1e3)
             return np.concatenate(parts)
 
-        lower = np.array([UPPER_SCALE_BOUNDS[0], np.log(UPPER_INCREMENT_BOUNDS_DEG[0])])
-        upper = np.array([UPPER_SCALE_BOUNDS[1], np.log(UPPER_INCREMENT_BOUNDS_DEG[1])])
+        lower, upper = np.log(UPPER_INCREMENT_BOUNDS_DEG)
         solution = None
         for start_increment in (2.0, 8.0):  # stiff and soft continuation beyond the Panjabi range
-            trial = least_squares(residual, np.array([1.0, np.log(start_increment)]), bounds=(lower, upper),
+            trial = least_squares(residual, np.array([np.log(start_increment)]), bounds=(lower, upper),
                                   diff_step=1e-3, xtol=1e-6, ftol=1e-8, max_nfev=60)
             if solution is None or trial.cost < solution.cost:
                 solution = trial
-        fitted[side] = (float(f"{solution.x[0]:.6g}"), float(f"{np.radians(np.exp(solution.x[1])):.6g}"))
+        fitted[side] = float(f"{np.radians(np.exp(solution.x[0])):.6g}")
     # the accepted laws must solve cleanly (raises SimulationError otherwise)
     accepted = _with_nodes(model, articulation_nodes(reference, fitted))
     model_rotations(accepted, NIGHTINGALE_UNITS["O-C2"], "flexion_extension", np.array([3.5, -3.5]),
