@@ -1,8 +1,12 @@
-"""Calibration to Panjabi 2001: the committed model reproduces the curves within the stated band."""
+"""Calibration to Panjabi 2001 (+-1 Nm) and Nightingale 2007 (to 3.5 Nm): the committed model
+reproduces the curves within the stated bands."""
+import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.calibration import REFERENCE, articulation_nodes, calibration_check, load_reference
+from spine_model.calibration import (NIGHTINGALE, REFERENCE, articulation_nodes, calibration_check, load_nightingale,
+                                     load_reference, nightingale_check, upper_cervical_shares)
+from spine_model.laws import check_articulation_nodes
 from spine_model.config import REPO, load_config
 from spine_model.parameters import DATA_DIR
 
@@ -25,6 +29,7 @@ def test_upper_cervical_laws_reproduce_the_curves(errors, level):
     coupling errors remain); lateral bending and axial rotation symmetric, so the model's ROM is
     the mean of the measured left and right ROM (error = half their difference, opposite signs)."""
     rows = errors[errors["level"] == level].set_index("direction")
+    # flexion-extension: within +-1 Nm as measured (the Nightingale node lies beyond 1 Nm)
     assert rows.loc["flexion_extension", "rms_error_deg"] < 0.1
     for direction in ("lateral_bending", "axial_rotation"):
         row = rows.loc[direction]
@@ -57,7 +62,102 @@ def test_range_of_motion_within_the_band_where_the_model_can_follow(errors):
 
 
 def test_articulation_nodes_are_the_panjabi_loading_branches():
+    """The (symmetrised) Panjabi branches, plus per side of flexion-extension a node at 3.5 Nm whose
+    distance beyond the outermost Panjabi node is split between the levels by upper_cervical_shares."""
+    reference = load_reference(REPO / REFERENCE)
     committed = pd.read_csv(DATA_DIR / "articulation_nodes.csv", comment="#")
-    derived = articulation_nodes(load_reference(REPO / REFERENCE))
-    pd.testing.assert_frame_equal(committed.reset_index(drop=True), derived.reset_index(drop=True),
-                                  check_dtype=False, rtol=1e-7)
+    derived = articulation_nodes(reference)
+    beyond = (committed["axis"] == "y") & (committed["moment_Nm"].abs() == 3.5)
+    assert beyond.sum() == 4  # two levels x two sides
+    columns = ["level", "axis", "angle_rad", "moment_Nm"]
+    pd.testing.assert_frame_equal(committed.loc[~beyond, columns].reset_index(drop=True),
+                                  derived[columns].reset_index(drop=True), check_dtype=False, rtol=1e-7)
+    shares = upper_cervical_shares(reference)
+    for side, sign in (("flexion", 1.0), ("extension", -1.0)):
+        increments = []
+        for level in ("C0-C1", "C1-C2"):
+            fitted = committed[(committed["level"] == level) & (committed["axis"] == "y")
+                               & (np.sign(committed["moment_Nm"]) == sign)].sort_values("moment_Nm", key=np.abs)
+            increments.append(sign * (fitted["angle_rad"].iloc[-1] - fitted["angle_rad"].iloc[-2]) / shares[side][level])
+        # one O-C2 increment per side, split by the shares (rounding of the node table: 1e-8 rad)
+        assert increments[0] == pytest.approx(increments[1], rel=1e-4) and increments[0] > 0
+    for (level, axis), group in committed.groupby(["level", "axis"]):
+        group = group.sort_values("angle_rad")
+        check_articulation_nodes(group["angle_rad"], group["moment_Nm"], f"{level} {axis}")
+
+
+def test_upper_cervical_shares_split_the_o_c2_increment():
+    shares = upper_cervical_shares(load_reference(REPO / REFERENCE))
+    for side in ("flexion", "extension"):
+        assert set(shares[side]) == {"C0-C1", "C1-C2"}
+        assert all(0.0 < v < 1.0 for v in shares[side].values())
+        assert sum(shares[side].values()) == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.fixture(scope="module")
+def nightingale_errors(model):
+    _, table = nightingale_check(model, REPO / NIGHTINGALE, load_steps=12)
+    return table.set_index(["segment", "direction"])
+
+
+O_C2_EXTENSION = ("O-C2", "extension")  # the data conflict (see the test below): known miss
+
+
+def test_nightingale_rotation_at_3p5Nm_within_one_sd(nightingale_errors):
+    """Calibration target (issue 11): every Nightingale 2007 mean rotation at 3.5 Nm within +-1 SD,
+    except O-C2 extension: Panjabi's O-C2 extension at 1 Nm already lies beyond Nightingale's -1 SD
+    at 3.5 Nm, and the law cannot give rotation back; there the fit stops the joint at 1 Nm, so the
+    miss is at most the Panjabi band."""
+    assert len(nightingale_errors) == 6
+    for key, row in nightingale_errors.iterrows():
+        if key == O_C2_EXTENSION:
+            assert row["lower_rotation_deg"] - BAND["upper"] <= row["model_rotation_deg"] < row["lower_rotation_deg"]
+        else:
+            assert row["lower_rotation_deg"] <= row["model_rotation_deg"] <= row["upper_rotation_deg"], key
+
+
+def test_nightingale_rms_within_one_sd_except_the_o_c2_extension_conflict(nightingale_errors):
+    """RMS error over the 0.5 Nm steps within the mean SD, except O-C2 extension (see above), where it
+    stays below twice the mean SD."""
+    for key, row in nightingale_errors.iterrows():
+        if key == O_C2_EXTENSION:
+            assert row["rms_error_deg"] < 2.0 * row["mean_sd_deg"], key
+        else:
+            assert row["rms_error_deg"] <= row["mean_sd_deg"], key
+
+
+def test_panjabi_and_nightingale_disagree_on_o_c2_extension_at_1Nm():
+    """The data conflict behind the O-C2 extension miss: Panjabi's C0-C1 + C1-C2 extension at -1 Nm lies
+    beyond Nightingale's mean - 1 SD at -1 Nm by more than twice the Panjabi band (both levels at the
+    band's edge still miss)."""
+    rom = pd.read_csv(REPO / "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv")
+    fe = rom[rom["direction"] == "flexion_extension"].set_index("level")["rotation_at_minus_1Nm_deg"]
+    nightingale = load_nightingale(REPO / NIGHTINGALE)
+    at_1Nm = nightingale[(nightingale["segment"] == "O-C2") & (nightingale["moment_Nm"] == -1.0)].iloc[0]
+    panjabi_oc2 = fe["C0-C1"] + fe["C1-C2"]
+    assert panjabi_oc2 + 2 * BAND["upper"] < at_1Nm["lower_rotation_deg"]
+
+
+def test_panjabi_pass_rate_at_least_90_percent(errors):
+    """Issue 11 target: at least 90 % of the Panjabi rows (ROM at +1 / -1 Nm and RMS, 7 levels x 3
+    directions) within the band."""
+    values = errors[["rom_error_pos_deg", "rom_error_neg_deg", "rms_error_deg"]].to_numpy()
+    inside = (values[:, :2] >= BAND["lower"]) & (values[:, :2] <= BAND["upper"])
+    passed = inside.sum() + (values[:, 2] <= BAND["upper"]).sum()
+    assert passed / values.size >= 0.9
+
+
+def test_multi_level_unit_is_the_levels_in_series(model):
+    """O-C2 under a pure moment: the same moment passes through C0-C1 and C1-C2, so the unit's
+    rotation is the sum of the two levels' (within 0.5 deg: the joints' small translations and the
+    finite-rotation composition differ between the two set-ups)."""
+    from spine_model.cases import flexibility_curve
+    moments = np.array([-3.0, -1.0, 1.0, 3.0])
+
+    def at(level):
+        curve = flexibility_curve(model, level, "flexion_extension", 3.0, 36)
+        return np.interp(moments, curve["moment_Nm"], curve["rotation_deg"])
+
+    assert at("C0-C2") == pytest.approx(at("C0-C1") + at("C1-C2"), abs=0.5)
+    with pytest.raises(ValueError, match="upper first"):
+        flexibility_curve(model, "C2-C0", "flexion_extension")

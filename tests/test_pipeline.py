@@ -68,6 +68,13 @@ def test_pipeline_end_to_end(tmp_path):
         assert committed_rms[key] <= fresh_rms[key] + FIT_RMS_MARGIN, (
             f"{name}: the pipeline's calibration gives {fresh.loc[name, 'value']:g} (RMS {fresh_rms[key]:.3f} deg at "
             f"{key}), a better fit than the committed {committed.loc[name, 'value']:g} (RMS {committed_rms[key]:.3f} deg)")
+    # ... and the committed upper cervical laws (flexion-extension fitted with Nightingale 2007)
+    fresh_nodes = pd.read_csv(copy / "results/calibration/articulation_nodes.csv", comment="#")
+    committed_nodes = pd.read_csv(REPO / "spine_model/data/articulation_nodes.csv", comment="#")
+    assert list(fresh_nodes[["level", "axis"]].itertuples(index=False)) == list(
+        committed_nodes[["level", "axis"]].itertuples(index=False))
+    assert fresh_nodes["moment_Nm"].to_numpy() == pytest.approx(committed_nodes["moment_Nm"].to_numpy(), rel=1e-6)
+    assert fresh_nodes["angle_rad"].to_numpy() == pytest.approx(committed_nodes["angle_rad"].to_numpy(), rel=1e-3)
     # tolerance-band regression: every validated quantity keeps the status of the stored production
     # run (a quantity leaving its band, or entering it, fails until the stored file is regenerated)
     stored_status = pd.read_csv(REPO / "tests/regression/validation_status.csv", comment="#")
