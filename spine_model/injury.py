@@ -1,0 +1,296 @@
+"""Neck injury criteria per case: NIC, Nkm, IV-NIC, upper-neck loads, T1 acceleration, head rebound.
+
+Small pure functions in SI units; :func:`injury_table` assembles the rows of
+``results/cases/<case>/injury.csv`` (criterion, value, unit, time of the maximum, source) from a
+case's time series, and :func:`write_injury_table` writes it atomically.
+
+Signs. The model frame is x anterior, y left, z superior (SPEC section 4). Injury criteria use the
+SAE J211 frame, x forward, y right, z down (shared/notes/frames.md): both are right-handed and differ
+by a half turn about x, so a vector (force or moment alike) maps as (x, y, z) -> (x, -y, -z)
+(:func:`project_to_sae_j211`, its own inverse). Upper-neck loads are the load that the neck (below)
+exerts on the head (above), expressed in the head frame, as an upper-neck load cell fixed to the
+head measures it: then SAE J211 gives tension as +Fz and a flexion moment as +My (the neck resisting
+a flexed head pushes the chin up: +y about the SAE right-pointing axis), and +Fx is a forward push on
+the head (the head lagging behind the neck, as early in a rear impact).
+
+Which model element each criterion uses:
+- NIC, T1 x-acceleration, head rebound: kinematics only (head CG relative to T1, the T1 input).
+- Upper-neck Fx, Fz, My and Nkm: the time-series columns ``upper_neck_*`` written by
+  :func:`spine_model.simulate.timeseries`: the C0-C1 articulation bushing (6-DOF, at the C0-C1 joint
+  centre = occipital condyles) plus the C0-C1 posterior bony contact, moved to the joint centre,
+  in the head frame. No other element joins the head to the neck in the cases without muscles; with
+  muscles the head-neck muscles' share is NOT included (those columns are then the passive joint
+  load).
+- IV-NIC: the sagittal intervertebral rotations ``rotation_<level>_deg``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from spine_model import G_STANDARD
+from spine_model.io import atomic_write_csv
+from spine_model.signals import cfc_filter, uniform_step
+
+REPO = Path(__file__).resolve().parent.parent
+PANJABI_ROM_FILE = REPO / "reference_data" / "panjabi2001_cervical_flexibility" / "rom_1Nm.csv"
+
+
+class InjuryInputError(ValueError):
+    """A time series or a range table cannot give an injury criterion (missing column, bad data)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Frames
+# ---------------------------------------------------------------------------------------------
+def project_to_sae_j211(vector) -> np.ndarray:
+    """A vector (or an [n, 3] array) of the model frame (x anterior, y left, z superior) in SAE J211
+    axes (x forward, y right, z down): (x, -y, -z). Forces and moments map alike (proper rotation)."""
+    vector = np.asarray(vector, dtype=float)
+    if vector.shape[-1] != 3:
+        raise InjuryInputError(f"project_to_sae_j211: expected 3 components in the last axis, got shape {vector.shape}")
+    return vector * np.array([1.0, -1.0, -1.0])
+
+
+def sae_j211_to_project(vector) -> np.ndarray:
+    """Inverse of :func:`project_to_sae_j211` (the same map: a half turn about x)."""
+    return project_to_sae_j211(vector)
+
+
+# ---------------------------------------------------------------------------------------------
+# NIC (Bostrom et al. 1996)
+# ---------------------------------------------------------------------------------------------
+NIC_SOURCE = ("Bostrom O, Svensson MY, Aldman B et al. (1996) A new neck injury criterion candidate based on "
+              "injury findings in the cervical spinal ganglia after experimental neck extension trauma, IRCOBI "
+              "(definition as in shared/notes/literature.md; title from the bibliographic record, not in shared/)")
+NIC_CFC = 60  # SAE J211 channel class of the accelerations in the NIC definition (literature.md)
+
+
+def relative_acceleration_from_displacement(time_s, relative_x_m) -> np.ndarray:
+    """a_rel = a_T1,x - a_head,x [m/s^2] from the head displacement relative to T1 along x [m]
+    (x_rel = x_head - x_T1): a_rel = -d^2 x_rel / dt^2 (second-order central differences)."""
+    time_s = np.asarray(time_s, dtype=float)
+    step = uniform_step(time_s)
+    relative_x_m = _finite_1d(relative_x_m, "relative x displacement", len(time_s))
+    return -np.gradient(np.gradient(relative_x_m, step, edge_order=2), step, edge_order=2)
+
+
+def nic(time_s, relative_acceleration, cfc: float = NIC_CFC) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """NIC(t) = 0.2 a_rel + v_rel^2 [m^2/s^2] (Bostrom et al. 1996).
+
+    ``relative_acceleration``: a_rel(t) = a_T1,x - a_head,x [m/s^2], unfiltered; it is CFC filtered
+    (class ``cfc``, default 60: the filter is linear, so filtering the difference equals the
+    difference of the filtered channels) and integrated from v_rel(0) = 0 (trapezoidal rule).
+    Returns (NIC, filtered a_rel, v_rel)."""
+    time_s = np.asarray(time_s, dtype=float)
+    step = uniform_step(time_s)
+    acceleration = cfc_filter(_finite_1d(relative_acceleration, "relative acceleration", len(time_s)), step, cfc)
+    velocity = np.concatenate([[0.0], np.cumsum(0.5 * (acceleration[1:] + acceleration[:-1]) * step)])
+    return 0.2 * acceleration + velocity ** 2, acceleration, velocity
+
+
+# ---------------------------------------------------------------------------------------------
+# Nkm (Schmitt et al. 2001/2002)
+# ---------------------------------------------------------------------------------------------
+NKM_SOURCE = ("Schmitt KU, Muser MH, Walz FH, Niederer PF (2002) Nkm - a proposal for a neck protection criterion "
+              "for low-speed rear-end impacts, Traffic Inj Prev 3(2):117-126 (title from the bibliographic record); "
+              "intercepts as in shared/notes/literature.md")
+NKM_SHEAR_INTERCEPT_N = 845.0  # [N] anterior and posterior shear (Schmitt et al. 2002)
+NKM_FLEXION_INTERCEPT_NM = 88.1  # [N m] (Schmitt et al. 2002)
+NKM_EXTENSION_INTERCEPT_NM = 47.5  # [N m] (Schmitt et al. 2002)
+NKM_COMBINATIONS = ("Nfa", "Nfp", "Nea", "Nep")  # flexion / extension x anterior / posterior shear
+
+
+def nkm(fx_sae_N, my_sae_Nm) -> dict[str, np.ndarray]:
+    """The four Nkm combinations over time from the upper-neck shear Fx [N] and moment My [N m] at
+    the occipital condyles, SAE J211 signs (+Fx anterior, +My flexion).
+
+    Nkm(t) = Fx(t) / F_int + My(t) / M_int. Every time sample belongs to the one combination its
+    signs select (f: My >= 0, e: My < 0; a: Fx >= 0, p: Fx < 0), where both terms are >= 0; the
+    other three are 0 there. Returns {"Nfa", "Nfp", "Nea", "Nep"} -> array."""
+    fx = _finite_1d(fx_sae_N, "upper-neck Fx")
+    my = _finite_1d(my_sae_Nm, "upper-neck My", len(fx))
+    flexion, anterior = my >= 0.0, fx >= 0.0
+    moment_term = np.where(flexion, my / NKM_FLEXION_INTERCEPT_NM, -my / NKM_EXTENSION_INTERCEPT_NM)
+    value = np.abs(fx) / NKM_SHEAR_INTERCEPT_N + moment_term
+    masks = {"Nfa": flexion & anterior, "Nfp": flexion & ~anterior, "Nea": ~flexion & anterior,
+             "Nep": ~flexion & ~anterior}
+    return {name: np.where(mask, value, 0.0) for name, mask in masks.items()}
+
+
+# ---------------------------------------------------------------------------------------------
+# IV-NIC (Panjabi et al. 1999)
+# ---------------------------------------------------------------------------------------------
+IVNIC_SOURCE = ("Panjabi MM, Wang JL, Delson N (1999) Neck injury criterion based on intervertebral motions and "
+                "its evaluation using an instrumented neck dummy, IRCOBI (title from the bibliographic record); physiological ranges: Panjabi et al. "
+                "2001 Spine 26(24):2692-2700, rotation at +1 N m (flexion) and -1 N m (extension), "
+                "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv")
+
+
+@dataclass(frozen=True)
+class PhysiologicalRange:
+    level: str
+    flexion_deg: float  # > 0
+    extension_deg: float  # > 0 (magnitude)
+
+
+def physiological_ranges(path: Path = PANJABI_ROM_FILE) -> dict[str, PhysiologicalRange]:
+    """Sagittal physiological ranges per level from a ``rom_1Nm.csv`` table (Panjabi et al. 2001, the
+    average curves at +1 N m and -1 N m; levels C0-C1 ... C6-C7, no C7-T1).
+
+    ASSUMPTION: Panjabi et al. 1999 divide by the physiological range of the same specimens; the
+    model has none of its own, so the ranges of the data it is calibrated to (+-1 N m) stand in."""
+    path = Path(path)
+    try:
+        table = pd.read_csv(path)
+    except (OSError, pd.errors.ParserError) as error:
+        raise InjuryInputError(f"{path}: cannot read the range table: {error}") from error
+    needed = ["level", "direction", "rotation_at_plus_1Nm_deg", "rotation_at_minus_1Nm_deg"]
+    missing = [c for c in needed if c not in table.columns]
+    if missing:
+        raise InjuryInputError(f"{path}: missing columns {missing}; expected {needed}")
+    ranges = {}
+    for index, row in table[table["direction"] == "flexion_extension"].iterrows():
+        flexion, extension = float(row["rotation_at_plus_1Nm_deg"]), -float(row["rotation_at_minus_1Nm_deg"])
+        if not (np.isfinite(flexion) and np.isfinite(extension) and flexion > 0 and extension > 0):
+            raise InjuryInputError(f"{path}, line {index + 2} ({row['level']}): expected flexion > 0 at +1 N m and "
+                                   f"extension < 0 at -1 N m, got {row['rotation_at_plus_1Nm_deg']} / "
+                                   f"{row['rotation_at_minus_1Nm_deg']} deg")
+        ranges[str(row["level"])] = PhysiologicalRange(str(row["level"]), flexion, extension)
+    if not ranges:
+        raise InjuryInputError(f"{path}: no flexion_extension rows")
+    return ranges
+
+
+def iv_nic(rotation_deg, physiological: PhysiologicalRange) -> tuple[np.ndarray, np.ndarray]:
+    """IV-NIC(t) of one level: (flexion ratio, extension ratio), each the rotation in that direction
+    (from the start posture, flexion positive) over the physiological range of that direction; 0
+    while the level turns the other way."""
+    rotation = _finite_1d(rotation_deg, f"rotation of {physiological.level}")
+    rotation = rotation - rotation[0]
+    return (np.maximum(rotation, 0.0) / physiological.flexion_deg,
+            np.maximum(-rotation, 0.0) / physiological.extension_deg)
+
+
+# ---------------------------------------------------------------------------------------------
+# Head rebound, peaks
+# ---------------------------------------------------------------------------------------------
+def head_rebound_velocity(time_s, relative_x_m) -> tuple[float, float]:
+    """Largest forward (+x) velocity [m/s] of the head relative to T1 after its largest rearward
+    displacement, and its time [s]; (0, time of the rearward peak) if it never moves forward."""
+    time_s = np.asarray(time_s, dtype=float)
+    step = uniform_step(time_s)
+    x = _finite_1d(relative_x_m, "relative x displacement", len(time_s))
+    velocity = np.gradient(x, step, edge_order=2)
+    start = int(np.argmin(x))
+    index = start + int(np.argmax(velocity[start:]))
+    return max(0.0, float(velocity[index])), float(time_s[index] if velocity[index] > 0 else time_s[start])
+
+
+def peak(time_s, values, end_time_s: float | None = None) -> tuple[float, float]:
+    """(maximum, its time) of ``values`` over t <= ``end_time_s`` (the whole record if None)."""
+    time_s = np.asarray(time_s, dtype=float)
+    values = _finite_1d(values, "signal", len(time_s))
+    mask = np.ones(len(time_s), bool) if end_time_s is None else time_s <= end_time_s
+    if not mask.any():
+        raise InjuryInputError(f"peak: no samples at or before {end_time_s} s")
+    index = int(np.argmax(np.where(mask, values, -np.inf)))
+    return float(values[index]), float(time_s[index])
+
+
+# ---------------------------------------------------------------------------------------------
+# The table of a case
+# ---------------------------------------------------------------------------------------------
+UPPER_NECK_COLUMNS = {"force": [f"upper_neck_force_{a}_N" for a in "xyz"],
+                      "moment": [f"upper_neck_moment_{a}_Nm" for a in "xyz"]}
+UPPER_NECK_SOURCE = ("model: C0-C1 articulation + C0-C1 bony contact, load of the neck on the head at the "
+                     "occipital condyles (C0-C1 joint centre), head frame, SAE J211 signs")
+INJURY_COLUMNS = ["criterion", "value", "unit", "time_ms", "source"]
+
+
+def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | None = None,
+                 relative_x_column: str = "head_x_mm", nic_end_time_s: float | None = None,
+                 context: str = "time series") -> pd.DataFrame:
+    """Rows of ``injury.csv`` from a case time series (report/contract.md columns).
+
+    ``relative_x_column``: head CG x displacement relative to T1 [mm] along T1's initial x axis
+    (``head_x_mm`` in the cervical cases, ``head_x_t1_mm`` in the whole spine). NIC uses the head
+    CG: the x axis of the T1 frame, valid while T1 does not rotate (ASSUMPTION where it does).
+    ``nic_end_time_s``: end of the NIC window. Bostrom et al. 1996 take the maximum before head
+    restraint contact; the model has no head restraint, so by default the whole record is used and
+    the row's source says so. Criteria whose channels the series lacks are left out."""
+    if "time_ms" not in series.columns:
+        raise InjuryInputError(f"{context}: no time_ms column")
+    time_s = series["time_ms"].to_numpy(dtype=float) * 1e-3
+    rows = []
+
+    def add(criterion, value, unit, time, source):
+        rows.append({"criterion": criterion, "value": float(value), "unit": unit,
+                     "time_ms": float(time) * 1e3 if time is not None else np.nan, "source": source})
+
+    if relative_x_column in series.columns:
+        relative_x = series[relative_x_column].to_numpy(dtype=float) * 1e-3
+        nic_values, _, _ = nic(time_s, relative_acceleration_from_displacement(time_s, relative_x))
+        value, time = peak(time_s, nic_values, nic_end_time_s)
+        window = ("whole record (no head restraint in the model)" if nic_end_time_s is None
+                  else f"t <= {nic_end_time_s * 1e3:g} ms")
+        add("NIC_max", value, "m^2/s^2", time, f"{NIC_SOURCE}; head CG relative to T1 ({relative_x_column}), "
+                                               f"CFC {NIC_CFC}; maximum over {window}")
+        rebound, time = head_rebound_velocity(time_s, relative_x)
+        add("head_rebound_velocity", rebound, "m/s", time,
+            f"model: largest forward head CG velocity relative to T1 after its largest rearward displacement "
+            f"({relative_x_column})")
+    if "t1_accel_g" in series.columns:
+        step = uniform_step(time_s)
+        t1 = cfc_filter(series["t1_accel_g"].to_numpy(dtype=float) * G_STANDARD, step, NIC_CFC)
+        value, time = peak(time_s, np.abs(t1))
+        add("T1_accel_x_peak", value / G_STANDARD, "g", time, f"model input: |T1 x-acceleration|, CFC {NIC_CFC}")
+
+    if all(c in series.columns for c in UPPER_NECK_COLUMNS["force"] + UPPER_NECK_COLUMNS["moment"]):
+        force = project_to_sae_j211(series[UPPER_NECK_COLUMNS["force"]].to_numpy(dtype=float))
+        moment = project_to_sae_j211(series[UPPER_NECK_COLUMNS["moment"]].to_numpy(dtype=float))
+        for name, values, unit in (("Fx", force[:, 0], "N"), ("Fz", force[:, 2], "N"), ("My", moment[:, 1], "N m")):
+            for sense, signed in (("max", values), ("min", -values)):
+                value, time = peak(time_s, signed)
+                add(f"upper_neck_{name}_{sense}", value if sense == "max" else -value, unit, time, UPPER_NECK_SOURCE)
+        combinations = nkm(force[:, 0], moment[:, 1])
+        best = None
+        for name in NKM_COMBINATIONS:
+            value, time = peak(time_s, combinations[name])
+            add(name, value, "-", time, f"{NKM_SOURCE}; loads at the occipital condyles (no load-cell offset)")
+            best = (name, value, time) if best is None or value > best[1] else best
+        add("Nkm_max", best[1], "-", best[2], f"{NKM_SOURCE}; largest of the four ({best[0]})")
+
+    ranges = physiological_ranges() if ranges is None else ranges
+    for level, physiological in ranges.items():
+        column = f"rotation_{level}_deg"
+        if column not in series.columns:
+            continue
+        flexion, extension = iv_nic(series[column].to_numpy(dtype=float), physiological)
+        for sense, values in (("flexion", flexion), ("extension", extension)):
+            value, time = peak(time_s, values)
+            add(f"IV-NIC_{sense}_{level}", value, "-", time, IVNIC_SOURCE)
+    if not rows:
+        raise InjuryInputError(f"{context}: none of the channels of an injury criterion is present")
+    return pd.DataFrame(rows, columns=INJURY_COLUMNS)
+
+
+def write_injury_table(series: pd.DataFrame, path: Path, **options) -> pd.DataFrame:
+    """Compute :func:`injury_table` and write it to ``path`` atomically (nothing on error)."""
+    table = injury_table(series, context=str(path), **options)
+    atomic_write_csv(Path(path), table)
+    return table
+
+
+def _finite_1d(values, what: str, length: int | None = None) -> np.ndarray:
+    values = np.asarray(values, dtype=float)
+    if values.ndim != 1 or len(values) < 3:
+        raise InjuryInputError(f"{what}: expected a 1-D signal of at least 3 samples, got shape {values.shape}")
+    if length is not None and len(values) != length:
+        raise InjuryInputError(f"{what}: {len(values)} samples for a time base of {length}")
+    if not np.all(np.isfinite(values)):
+        raise InjuryInputError(f"{what}: non-finite samples")
+    return values

@@ -1,0 +1,224 @@
+"""Injury criteria on analytic signals with known answers, SAE J211 signs, bad input.
+
+The CFC filter's SAE J211 frequency-response corridor is tested in tests/test_signals.py.
+"""
+import numpy as np
+import pandas as pd
+import pytest
+
+from spine_model import G_STANDARD
+from spine_model.injury import (NKM_EXTENSION_INTERCEPT_NM, NKM_FLEXION_INTERCEPT_NM, NKM_SHEAR_INTERCEPT_N,
+                                InjuryInputError, PhysiologicalRange, head_rebound_velocity, injury_table, iv_nic,
+                                nic, nkm, peak, physiological_ranges, project_to_sae_j211,
+                                relative_acceleration_from_displacement, sae_j211_to_project, write_injury_table)
+from spine_model.signals import SignalError
+
+DT = 5e-4  # [s] the output period of the dynamic cases
+TIME = np.arange(0.0, 0.3 + DT / 2, DT)
+
+
+# --- frames ---------------------------------------------------------------------------------------
+def test_sae_conversion_round_trip_and_axes():
+    vectors = np.random.default_rng(1).normal(size=(20, 3))
+    assert np.allclose(sae_j211_to_project(project_to_sae_j211(vectors)), vectors, atol=1e-12)
+    # forward stays forward; left becomes -right; up becomes -down
+    assert np.allclose(project_to_sae_j211([1.0, 2.0, 3.0]), [1.0, -2.0, -3.0], atol=1e-12)
+
+
+def test_sae_signs_of_tension_and_flexion():
+    # neck in tension pulls the head down (model -z): SAE tension is +Fz
+    assert project_to_sae_j211([0.0, 0.0, -100.0])[2] == pytest.approx(100.0, abs=1e-9)
+    # head flexed (chin down, +y in the model): the neck's restoring moment on the head is -y (model);
+    # SAE J211 counts that moment as flexion, +My
+    assert project_to_sae_j211([0.0, -10.0, 0.0])[1] == pytest.approx(10.0, abs=1e-9)
+    # proper rotation: the cross product is kept (moments map like forces)
+    a, b = np.array([1.0, 2.0, 3.0]), np.array([-0.5, 0.3, 2.0])
+    assert np.allclose(np.cross(project_to_sae_j211(a), project_to_sae_j211(b)),
+                       project_to_sae_j211(np.cross(a, b)), atol=1e-12)
+
+
+def test_bad_vector_shape_is_rejected():
+    with pytest.raises(InjuryInputError, match="3 components"):
+        project_to_sae_j211([1.0, 2.0])
+
+
+# --- NIC ------------------------------------------------------------------------------------------
+def test_nic_of_constant_relative_acceleration_is_closed_form():
+    a0 = 30.0  # [m/s^2]
+    values, filtered, velocity = nic(TIME, np.full_like(TIME, a0))
+    assert np.allclose(filtered, a0, rtol=1e-9)
+    assert np.allclose(velocity, a0 * TIME, rtol=1e-9, atol=1e-12)
+    assert np.allclose(values, 0.2 * a0 + (a0 * TIME) ** 2, rtol=1e-9)
+
+
+def test_nic_of_linear_ramp_is_closed_form_away_from_the_ends():
+    c = 400.0  # [m/s^3]
+    values, _, velocity = nic(TIME, c * TIME)
+    inner = slice(100, -100)  # the zero-phase filter's end transients
+    expected = 0.2 * c * TIME + (c * TIME ** 2 / 2) ** 2
+    assert np.allclose(values[inner], expected[inner], rtol=1e-4)
+    assert np.allclose(velocity[inner], c * TIME[inner] ** 2 / 2, rtol=1e-3)
+
+
+def test_relative_acceleration_sign_head_lagging_behind_t1_is_positive():
+    # T1 accelerates forward at a0 while the head stays in space: head relative to T1 = -a0 t^2 / 2
+    a0 = 50.0
+    relative = relative_acceleration_from_displacement(TIME, -0.5 * a0 * TIME ** 2)
+    assert np.allclose(relative, a0, rtol=1e-6)
+    values, _, _ = nic(TIME, relative)
+    assert values.min() > 0
+
+
+def test_nic_filters_high_frequency_noise():
+    a0 = 20.0
+    noise = 5.0 * np.sin(2 * np.pi * 600.0 * TIME)  # far above the CFC 60 corridor
+    _, filtered, _ = nic(TIME, a0 + noise)
+    assert np.abs(filtered[50:-50] - a0).max() < 0.05 * 5.0
+
+
+def test_peak_window():
+    values = np.sin(2 * np.pi * TIME / 0.3)  # max at 75 ms
+    assert peak(TIME, values) == pytest.approx((1.0, 0.075), abs=1e-6)
+    value, time = peak(TIME, TIME, end_time_s=0.1)
+    assert value == pytest.approx(0.1, abs=1e-9) and time == pytest.approx(0.1, abs=1e-9)
+    with pytest.raises(InjuryInputError, match="no samples"):
+        peak(TIME, values, end_time_s=-1.0)
+
+
+# --- Nkm ------------------------------------------------------------------------------------------
+def test_nkm_intercepts_and_sign_combinations():
+    fx = np.array([NKM_SHEAR_INTERCEPT_N, -NKM_SHEAR_INTERCEPT_N, 0.0, 0.0, -0.5 * NKM_SHEAR_INTERCEPT_N])
+    my = np.array([0.0, 0.0, NKM_FLEXION_INTERCEPT_NM, -NKM_EXTENSION_INTERCEPT_NM, -0.5 * NKM_EXTENSION_INTERCEPT_NM])
+    values = nkm(fx, my)
+    expected = {"Nfa": [1, 0, 1, 0, 0], "Nfp": [0, 1, 0, 0, 0], "Nea": [0, 0, 0, 1, 0], "Nep": [0, 0, 0, 0, 1]}
+    for name, column in expected.items():
+        assert np.allclose(values[name], column, atol=1e-12), name
+    # every sample belongs to exactly one combination
+    stacked = np.vstack([values[name] for name in values])
+    assert np.all((stacked > 0).sum(axis=0) == 1)
+
+
+def test_nkm_is_linear_in_each_load_within_a_combination():
+    fx = np.linspace(-400.0, -100.0, 7)  # posterior
+    my = np.linspace(-5.0, -30.0, 7)  # extension
+    values = nkm(fx, my)
+    assert np.allclose(values["Nep"], -fx / 845.0 - my / 47.5, rtol=1e-12)
+    assert np.all(np.diff(values["Nep"]) != 0)
+
+
+def test_nkm_bad_input():
+    with pytest.raises(InjuryInputError, match="non-finite"):
+        nkm([1.0, np.nan, 2.0], [0.0, 0.0, 0.0])
+    with pytest.raises(InjuryInputError, match="samples for a time base"):
+        nkm([1.0, 2.0, 3.0], [0.0, 0.0, 0.0, 0.0])
+
+
+# --- IV-NIC ---------------------------------------------------------------------------------------
+def test_physiological_ranges_from_panjabi_2001_table():
+    ranges = physiological_ranges()
+    assert list(ranges) == ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
+    # the committed rom_1Nm.csv (Panjabi 2001 average curves): C0-C1 extension 19.786 deg at -1 N m
+    assert ranges["C0-C1"].extension_deg == pytest.approx(19.786, abs=1e-3)
+    assert ranges["C1-C2"].flexion_deg == pytest.approx(12.245, abs=1e-3)
+
+
+def test_iv_nic_ratios_from_the_start_posture():
+    physiological = PhysiologicalRange("C5-C6", flexion_deg=5.0, extension_deg=4.0)
+    rotation = 2.0 + np.concatenate([np.linspace(0.0, 2.5, 50), np.linspace(2.5, -8.0, 100)])
+    flexion, extension = iv_nic(rotation, physiological)
+    assert flexion.max() == pytest.approx(0.5, abs=1e-9)
+    assert extension.max() == pytest.approx(2.0, abs=1e-9)
+    assert np.all((flexion == 0) | (extension == 0))
+
+
+def test_range_table_errors_name_file_and_line(tmp_path):
+    missing = tmp_path / "missing_columns.csv"
+    missing.write_text("level,direction,rom_deg\nC0-C1,flexion_extension,26\n")
+    with pytest.raises(InjuryInputError, match="missing_columns.csv: missing columns"):
+        physiological_ranges(missing)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("level,direction,rotation_at_plus_1Nm_deg,rotation_at_minus_1Nm_deg\n"
+                   "C0-C1,flexion_extension,6.9,-19.8\nC1-C2,flexion_extension,12.2,3.0\n")
+    with pytest.raises(InjuryInputError, match=r"bad.csv, line 3 \(C1-C2\)"):
+        physiological_ranges(bad)
+    with pytest.raises(InjuryInputError, match="cannot read"):
+        physiological_ranges(tmp_path / "absent.csv")
+
+
+# --- rebound --------------------------------------------------------------------------------------
+def test_head_rebound_velocity_of_a_half_sine_excursion():
+    amplitude, omega = 0.05, np.pi / 0.3  # 50 mm back and forward again in 300 ms
+    velocity, time = head_rebound_velocity(TIME, -amplitude * np.sin(omega * TIME))
+    assert velocity == pytest.approx(amplitude * omega, rel=1e-4)
+    assert time == pytest.approx(0.3, abs=1e-9)
+    assert head_rebound_velocity(TIME, -TIME)[0] == 0.0  # still moving rearward: no rebound
+
+
+# --- the table ------------------------------------------------------------------------------------
+def synthetic_series(a0=40.0):
+    """T1 at constant a0 forward, head left behind in space; constant neck loads; one level extending."""
+    return pd.DataFrame({
+        "time_ms": TIME * 1e3,
+        "t1_accel_g": np.full_like(TIME, a0 / G_STANDARD),
+        "head_x_mm": -0.5 * a0 * TIME ** 2 * 1e3,
+        "upper_neck_force_x_N": np.full_like(TIME, 200.0),  # model frame: forward push on the head
+        "upper_neck_force_y_N": np.zeros_like(TIME),
+        "upper_neck_force_z_N": np.full_like(TIME, -300.0),  # pulls the head down: tension
+        "upper_neck_moment_x_Nm": np.zeros_like(TIME),
+        "upper_neck_moment_y_Nm": np.full_like(TIME, 9.5),  # model +y: SAE -My, extension
+        "upper_neck_moment_z_Nm": np.zeros_like(TIME),
+        "rotation_C5-C6_deg": -np.linspace(0.0, 4.456, len(TIME)),
+    })
+
+
+def test_injury_table_values_from_analytic_series():
+    a0 = 40.0
+    table = injury_table(synthetic_series(a0)).set_index("criterion")
+    assert list(table.columns) == ["value", "unit", "time_ms", "source"]
+    assert table.loc["NIC_max", "value"] == pytest.approx(0.2 * a0 + (a0 * 0.3) ** 2, rel=1e-6)
+    assert table.loc["NIC_max", "time_ms"] == pytest.approx(300.0, abs=1e-6)
+    assert table.loc["NIC_max", "unit"] == "m^2/s^2"
+    assert table.loc["T1_accel_x_peak", "value"] == pytest.approx(a0 / G_STANDARD, rel=1e-9)
+    assert table.loc["upper_neck_Fx_max", "value"] == pytest.approx(200.0, rel=1e-12)
+    assert table.loc["upper_neck_Fz_max", "value"] == pytest.approx(300.0, rel=1e-12)  # tension +
+    assert table.loc["upper_neck_My_min", "value"] == pytest.approx(-9.5, rel=1e-12)  # extension -
+    assert table.loc["Nea", "value"] == pytest.approx(200.0 / 845.0 + 9.5 / 47.5, rel=1e-12)
+    assert table.loc["Nfa", "value"] == 0.0 and table.loc["Nep", "value"] == 0.0
+    assert table.loc["Nkm_max", "value"] == pytest.approx(table.loc["Nea", "value"], rel=1e-12)
+    assert "Nea" in table.loc["Nkm_max", "source"]
+    assert table.loc["IV-NIC_extension_C5-C6", "value"] == pytest.approx(1.0, abs=1e-6)
+    assert table.loc["IV-NIC_flexion_C5-C6", "value"] == 0.0
+    assert "IV-NIC_extension_C0-C1" not in table.index  # no channel, no row
+    assert all(table["source"].str.len() > 10)
+
+
+def test_nic_window_limits_the_maximum():
+    table = injury_table(synthetic_series(), nic_end_time_s=0.1).set_index("criterion")
+    assert table.loc["NIC_max", "value"] == pytest.approx(0.2 * 40.0 + (40.0 * 0.1) ** 2, rel=1e-6)
+    assert "t <= 100 ms" in table.loc["NIC_max", "source"]
+
+
+def test_injury_table_bad_input():
+    with pytest.raises(InjuryInputError, match="no time_ms"):
+        injury_table(pd.DataFrame({"head_x_mm": [0.0, 1.0, 2.0]}))
+    with pytest.raises(InjuryInputError, match="none of the channels"):
+        injury_table(pd.DataFrame({"time_ms": TIME * 1e3}))
+    series = synthetic_series()
+    series.loc[10, "head_x_mm"] = np.nan
+    with pytest.raises(InjuryInputError, match="non-finite"):
+        injury_table(series)
+    series = synthetic_series()
+    series.loc[10, "time_ms"] += 0.2
+    with pytest.raises(SignalError, match="not uniform"):
+        injury_table(series)
+
+
+def test_writer_writes_all_or_nothing(tmp_path):
+    path = tmp_path / "injury.csv"
+    written = write_injury_table(synthetic_series(), path)
+    assert pd.read_csv(path)["criterion"].tolist() == written["criterion"].tolist()
+    bad = tmp_path / "bad" / "injury.csv"
+    bad.parent.mkdir()
+    with pytest.raises(InjuryInputError, match=str(bad)):
+        write_injury_table(pd.DataFrame({"time_ms": TIME * 1e3}), bad)
+    assert list(bad.parent.iterdir()) == []
