@@ -112,6 +112,74 @@ def _add_connector_sensors(built: BuiltModel) -> dict[str, int]:
             for level, index in built.connectors.items()}
 
 
+# ---------------------------------------------------------------------------------------------
+# Upper-neck load: the load of the neck on the head at the occipital condyles
+# ---------------------------------------------------------------------------------------------
+UPPER_NECK_LEVEL = "C0-C1"
+
+
+def upper_neck_elements(built: BuiltModel) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """(object index, joint rotation J, head-marker point [m, global at t = 0]) of every element
+    joining the head (C0) to C1: the C0-C1 articulation (J = I, at the joint centre = occipital
+    condyles) and the C0-C1 posterior bony contacts. Muscles are not included. Empty if the
+    model has no C0-C1 level."""
+    if UPPER_NECK_LEVEL not in built.connectors:
+        return []
+    elements = [(built.connectors[UPPER_NECK_LEVEL], np.eye(3), built.model.joint_centre(UPPER_NECK_LEVEL))]
+    elements += [(contact.object_index, contact.frame, contact.point) for contact in built.bony_contacts
+                 if contact.level == UPPER_NECK_LEVEL]
+    return elements
+
+
+def add_upper_neck_sensors(built: BuiltModel) -> list[tuple[int, int]]:
+    """ForceLocal and TorqueLocal sensors of :func:`upper_neck_elements` (before Assemble)."""
+    return [tuple(built.mbs.AddSensor(SensorObject(objectNumber=index, storeInternal=True, outputVariableType=kind))
+                  for kind in (exu.OutputVariableType.ForceLocal, exu.OutputVariableType.TorqueLocal))
+            for index, _, _ in upper_neck_elements(built)]
+
+
+def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions: dict[str, np.ndarray],
+                    rotations: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Force [N] and moment about the occipital condyles [N m] of the neck on the head, [n, 3] each,
+    in the head (C0) frame, model axes (x anterior, y left, z superior), summed over
+    :func:`upper_neck_elements`; the OC is the C0-C1 joint centre as a point of the head.
+
+    Each element is an Exudyn RigidBodySpringDamper with the intrinsic formulation: its local force
+    f and torque m are those on the lower body (C1), in the mid frame A = R_C1 R_half J (R_half:
+    half of the C1-to-C0 relative rotation), and the force acts at the midpoint of its two markers.
+    So the load on the head, head frame, is F = -R_half^T J f and M_OC = -R_half^T J m + r x F, r the
+    lever from the OC to the marker midpoint (tests/test_injury.py checks static equilibrium)."""
+    elements = upper_neck_elements(built)
+    relative = np.einsum("nji,njk->nik", rotations["C1"], rotations["C0"])  # C0 in C1
+    half = np.array([_rotation_matrix(0.5 * rotation_vector(matrix)) for matrix in relative])
+    oc = built.model.joint_centre(UPPER_NECK_LEVEL)
+
+    def on_body(body, point):  # global trajectory of a point given at t = 0 (reference frame = global)
+        return positions[body] + np.einsum("nij,j->ni", rotations[body], point - built.cg[body])
+
+    oc_global = on_body("C0", oc)
+    force_total, moment_total = 0.0, 0.0
+    for (index, joint, point), (force_sensor, torque_sensor) in zip(elements, sensors):
+        to_head = -np.einsum("nji,jk->nik", half, joint)  # -R_half^T J
+        force = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(force_sensor)[:, 1:4])
+        torque = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(torque_sensor)[:, 1:4])
+        midpoint = 0.5 * (on_body("C0", point) + on_body("C1", point))
+        lever = np.einsum("nji,nj->ni", rotations["C0"], midpoint - oc_global)  # in the head frame
+        force_total = force_total + force
+        moment_total = moment_total + torque + np.cross(lever, force)
+    return force_total, moment_total
+
+
+def _rotation_matrix(vector: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a rotation vector (Rodrigues)."""
+    angle = float(np.linalg.norm(vector))
+    if angle < 1e-12:
+        return np.eye(3)
+    axis = vector / angle
+    skew = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * skew + (1.0 - np.cos(angle)) * skew @ skew
+
+
 def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
     ss = exu.SimulationSettings()
     ss.timeIntegration.numberOfSteps = int(round(settings.end_time / settings.step_size))
@@ -198,6 +266,7 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     """
     sensors = _add_body_sensors(built)
     connector_sensors = _add_connector_sensors(built)
+    neck_sensors = add_upper_neck_sensors(built)
     acceleration_sensors = {
         body: tuple(built.mbs.AddSensor(SensorBody(bodyNumber=built.body_index[body], storeInternal=True,
                                                    outputVariableType=kind))
@@ -226,8 +295,10 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     forces = {level: built.mbs.GetSensorStoredData(sensor)[:, 1:7] for level, sensor in connector_sensors.items()}
     accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
                      for body, pair in acceleration_sensors.items()}
+    upper_neck = upper_neck_load(built, neck_sensors, positions, rotations) if neck_sensors else None
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
-            "accelerations": accelerations, "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps}
+            "accelerations": accelerations, "upper_neck": upper_neck, "wall_seconds": wall,
+            "steps": ss.timeIntegration.numberOfSteps}
 
 
 def ligament_elongations(built: BuiltModel, positions, rotations) -> list[tuple]:
@@ -288,6 +359,11 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
             columns[f"disc_shear_x_{level}_N"] = force[:, 0]
         else:  # articulations: joint frame = global axes at t = 0
             columns[f"articulation_axial_{level}_N"] = force[:, 2]
+    if run.get("upper_neck") is not None:
+        # the neck's load on the head at the occipital condyles, head frame (spine_model.injury: SAE J211)
+        for name, values, unit in (("force", run["upper_neck"][0], "N"), ("moment", run["upper_neck"][1], "Nm")):
+            for axis, component in zip("xyz", values.T):
+                columns[f"upper_neck_{name}_{axis}_{unit}"] = component
     for facet, closure in facet_closures(built, positions, rotations):
         columns[f"facet_closure_{facet.side}_{facet.level}_mm"] = closure * 1e3
     for contact, closure in facet_closures(built, positions, rotations, built.bony_contacts):

@@ -222,3 +222,76 @@ def test_writer_writes_all_or_nothing(tmp_path):
     with pytest.raises(InjuryInputError, match=str(bad)):
         write_injury_table(pd.DataFrame({"time_ms": TIME * 1e3}), bad)
     assert list(bad.parent.iterdir()) == []
+
+
+# --- the upper-neck load of the model: static equilibrium of the head ----------------------------
+def _static_upper_neck(force, torque, ligaments):
+    """Static C0 on a fixed C1 under a load at the head CG: (neck force and moment on the head at
+    the OC from all C0-C1 elements, the same from the articulation alone, the loads that balance the
+    applied one), head frame."""
+    from spine_model.builder import BuildOptions, build
+    from spine_model.parameters import resolve_model
+    from spine_model.simulate import add_upper_neck_sensors, run_static, upper_neck_load
+
+    model = resolve_model({})
+    built = build(model, BuildOptions(bodies=["C0", "C1"], fixed_body="C1", ligaments=ligaments,
+                                      body_forces={"C0": lambda factor: factor * force},
+                                      body_torques={"C0": lambda factor: factor * torque}))
+    sensors = add_upper_neck_sensors(built)
+    result = run_static(built, 10, context="upper-neck statics")
+    total = [values[-1] for values in upper_neck_load(built, sensors, result["positions"], result["rotations"])]
+    articulation = [values[-1] for values in upper_neck_load(built, sensors[:1], result["positions"], result["rotations"])]
+    rotation, position = result["rotations"]["C0"][-1], result["positions"]["C0"][-1]
+    # equilibrium of the head: neck load + applied load = 0, moments about the (displaced) OC
+    oc = position + rotation @ (model.joint_centre("C0-C1") - model.body("C0")["cg"])
+    balance = [-rotation.T @ force, -rotation.T @ (torque + np.cross(position - oc, force))]
+    return total, articulation, balance
+
+
+@pytest.mark.parametrize("force, torque", [
+    (np.array([50.0, 0.0, -100.0]), np.array([0.0, 2.0, 0.0])),  # forward push, flexion
+    (np.array([-80.0, 0.0, 40.0]), np.array([0.0, -0.6, 0.0])),  # rearward, tension, extension
+])
+def test_upper_neck_load_of_the_articulation_balances_the_applied_load(force, torque):
+    (neck_force, neck_moment), _, (expected_force, expected_moment) = _static_upper_neck(force, torque, False)
+    assert np.allclose(neck_force, expected_force, atol=1e-3 * np.linalg.norm(force))
+    assert np.allclose(neck_moment, expected_moment, atol=1e-3 * np.linalg.norm(expected_moment))
+
+
+def test_upper_neck_load_includes_the_closed_bony_contact():
+    # -15 N m extension (far beyond Panjabi's -1 N m) closes the C0-C1 posterior bony contacts
+    force, torque = np.array([0.0, 0.0, -40.0]), np.array([0.0, -15.0, 0.0])
+    (neck_force, neck_moment), articulation, (expected_force, expected_moment) = _static_upper_neck(force, torque, True)
+    tolerance = 2e-3 * np.linalg.norm(expected_moment)
+    # the contacts carry a share of the load: the articulation alone does not balance it
+    assert np.linalg.norm(articulation[1] - expected_moment) > 10 * tolerance
+    assert np.allclose(neck_force, expected_force, atol=2e-3 * np.linalg.norm(force) + 0.05)
+    assert np.allclose(neck_moment, expected_moment, atol=tolerance)
+
+
+def test_upper_neck_load_is_the_head_inertia_load_in_the_whiplash_case():
+    """Dynamic equilibrium of the head, 8.5 g whiplash without muscles (no gravity): the neck's force
+    on the head is m a_head (absolute) and its moment about the OC balances I alpha - (OC - CG) x F."""
+    from spine_model.builder import BuildOptions, build
+    from spine_model.parameters import BODIES, resolve_model
+    from spine_model.pulses import triangular_pulse
+    from spine_model.simulate import SolverSettings, run_dynamic, timeseries
+
+    model = resolve_model({})
+    pulse = triangular_pulse(8.5, 105.0)
+    built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse))
+    run = run_dynamic(built, SolverSettings(end_time=0.15), acceleration_bodies=("C0",))
+    series = timeseries(built, run, base_acceleration=pulse)
+    rotation = run["rotations"]["C0"]
+    force = np.einsum("nij,nj->ni", rotation, series[[f"upper_neck_force_{a}_N" for a in "xyz"]].to_numpy())
+    moment = np.einsum("nij,nj->ni", rotation, series[[f"upper_neck_moment_{a}_Nm" for a in "xyz"]].to_numpy())
+    linear, angular = run["accelerations"]["C0"]  # relative to the moving T1 frame (d'Alembert loads)
+    head = model.body("C0")
+    absolute = linear + np.array([pulse(t) for t in run["time_s"]])
+    inertia_force = head["mass"] * absolute
+    assert np.abs(force - inertia_force).max() < 1e-3 * np.abs(inertia_force).max()  # found: 3e-9 relative
+    # about the CG: I alpha + omega x I omega; planar motion about y: omega x I omega has no y part
+    inertia = np.einsum("nij,jk,nlk->nil", rotation, head["inertia"], rotation)
+    lever = np.einsum("nij,j->ni", rotation, model.joint_centre("C0-C1") - head["cg"])
+    expected_my = np.einsum("nij,nj->ni", inertia, angular)[:, 1] - np.cross(lever, force)[:, 1]
+    assert np.abs(moment[:, 1] - expected_my).max() < 2e-3 * np.abs(expected_my).max()  # found: 3e-4
