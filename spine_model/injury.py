@@ -285,6 +285,25 @@ def write_injury_table(series: pd.DataFrame, path: Path, **options) -> pd.DataFr
     return table
 
 
+def case_relative_x_column(series: pd.DataFrame) -> str:
+    """The head-relative-to-T1 x column of a case: ``head_x_t1_mm`` in the whole spine (whose
+    ``head_x_mm`` is relative to the sacrum), else ``head_x_mm``."""
+    return "head_x_t1_mm" if "head_x_t1_mm" in series.columns else "head_x_mm"
+
+
+def write_case_injury(case_dir: Path, **options) -> pd.DataFrame:
+    """``<case_dir>/injury.csv`` from ``<case_dir>/timeseries.csv`` (the pipeline's adapter; the
+    in-memory series of a run gives the same rows up to the CSV rounding, see tests)."""
+    case_dir = Path(case_dir)
+    path = case_dir / "timeseries.csv"
+    try:
+        series = pd.read_csv(path)
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as error:
+        raise InjuryInputError(f"{path}: cannot read the time series: {error}") from error
+    options.setdefault("relative_x_column", case_relative_x_column(series))
+    return write_injury_table(series, case_dir / "injury.csv", **options)
+
+
 def _finite_1d(values, what: str, length: int | None = None) -> np.ndarray:
     values = np.asarray(values, dtype=float)
     if values.ndim != 1 or len(values) < 3:

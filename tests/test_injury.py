@@ -295,3 +295,19 @@ def test_upper_neck_load_is_the_head_inertia_load_in_the_whiplash_case():
     lever = np.einsum("nij,j->ni", rotation, model.joint_centre("C0-C1") - head["cg"])
     expected_my = np.einsum("nij,nj->ni", inertia, angular)[:, 1] - np.cross(lever, force)[:, 1]
     assert np.abs(moment[:, 1] - expected_my).max() < 2e-3 * np.abs(expected_my).max()  # found: 3e-4
+
+
+def test_case_writer_reads_the_time_series_and_picks_the_t1_column(tmp_path):
+    from spine_model.injury import write_case_injury
+
+    series = synthetic_series().rename(columns={"head_x_mm": "head_x_t1_mm"})
+    series["head_x_mm"] = 0.0  # whole spine: relative to the sacrum, not the NIC channel
+    series.to_csv(tmp_path / "timeseries.csv", index=False, float_format="%.6g")  # the pipeline's rounding
+    table = write_case_injury(tmp_path).set_index("criterion")
+    assert (tmp_path / "injury.csv").exists()
+    assert "head_x_t1_mm" in table.loc["NIC_max", "source"]
+    # 6 significant digits of a 1.8 m displacement, differentiated twice: within 1 % (found 0.7 %);
+    # the pipeline should pass the in-memory series (write_injury_table) instead
+    assert table.loc["NIC_max", "value"] == pytest.approx(0.2 * 40.0 + (40.0 * 0.3) ** 2, rel=1e-2)
+    with pytest.raises(InjuryInputError, match="timeseries.csv: cannot read"):
+        write_case_injury(tmp_path / "absent")
