@@ -110,7 +110,10 @@ def nkm(fx_sae_N, my_sae_Nm) -> dict[str, np.ndarray]:
 
     Nkm(t) = Fx(t) / F_int + My(t) / M_int. Every time sample belongs to the one combination its
     signs select (f: My >= 0, e: My < 0; a: Fx >= 0, p: Fx < 0), where both terms are >= 0; the
-    other three are 0 there. Returns {"Nfa", "Nfp", "Nea", "Nep"} -> array."""
+    other three are 0 there. Returns {"Nfa", "Nfp", "Nea", "Nep"} -> array.
+
+    ASSUMPTION: "anterior" (a) is the positive SAE J211 shear, +Fx (the neck pushing the head
+    forward); the label-to-sign mapping of Schmitt et al. is not in shared/, the intercepts are."""
     fx = _finite_1d(fx_sae_N, "upper-neck Fx")
     my = _finite_1d(my_sae_Nm, "upper-neck My", len(fx))
     flexion, anterior = my >= 0.0, fx >= 0.0
