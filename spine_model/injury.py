@@ -17,10 +17,9 @@ Which model element each criterion uses:
 - NIC, T1 x-acceleration, head rebound: kinematics only (head CG relative to T1, the T1 input).
 - Upper-neck Fx, Fz, My and Nkm: the time-series columns ``upper_neck_*`` written by
   :func:`spine_model.simulate.timeseries`: the C0-C1 articulation bushing (6-DOF, at the C0-C1 joint
-  centre = occipital condyles) plus the C0-C1 posterior bony contact, moved to the joint centre,
-  in the head frame. No other element joins the head to the neck in the cases without muscles; with
-  muscles the head-neck muscles' share is NOT included (those columns are then the passive joint
-  load).
+  centre = occipital condyles) plus the C0-C1 posterior bony contacts plus, with muscles, the path
+  forces of every muscle attached to the head, moved to the joint centre, in the head frame: every
+  element that joins the head to the rest (the section load; tests check the head's equilibrium).
 - IV-NIC: the sagittal intervertebral rotations ``rotation_<level>_deg``.
 """
 from __future__ import annotations
@@ -209,8 +208,8 @@ def peak(time_s, values, end_time_s: float | None = None) -> tuple[float, float]
 # ---------------------------------------------------------------------------------------------
 UPPER_NECK_COLUMNS = {"force": [f"upper_neck_force_{a}_N" for a in "xyz"],
                       "moment": [f"upper_neck_moment_{a}_Nm" for a in "xyz"]}
-UPPER_NECK_SOURCE = ("model: C0-C1 articulation + C0-C1 bony contact, load of the neck on the head at the "
-                     "occipital condyles (C0-C1 joint centre), head frame, SAE J211 signs")
+UPPER_NECK_SOURCE = ("model: C0-C1 articulation + C0-C1 bony contacts + head muscles (if any), load of the neck on "
+                     "the head at the occipital condyles (C0-C1 joint centre), head frame, SAE J211 signs")
 INJURY_COLUMNS = ["criterion", "value", "unit", "time_ms", "source"]
 
 

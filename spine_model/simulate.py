@@ -121,8 +121,8 @@ UPPER_NECK_LEVEL = "C0-C1"
 def upper_neck_elements(built: BuiltModel) -> list[tuple[int, np.ndarray, np.ndarray]]:
     """(object index, joint rotation J, head-marker point [m, global at t = 0]) of every element
     joining the head (C0) to C1: the C0-C1 articulation (J = I, at the joint centre = occipital
-    condyles) and the C0-C1 posterior bony contacts. Muscles are not included. Empty if the
-    model has no C0-C1 level."""
+    condyles) and the C0-C1 posterior bony contacts. The muscles' share is added by
+    :func:`muscle_load_on_head` (run_dynamic). Empty if the model has no C0-C1 level."""
     if UPPER_NECK_LEVEL not in built.connectors:
         return []
     elements = [(built.connectors[UPPER_NECK_LEVEL], np.eye(3), built.model.joint_centre(UPPER_NECK_LEVEL))]
@@ -168,6 +168,39 @@ def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions
         force_total = force_total + force
         moment_total = moment_total + torque + np.cross(lever, force)
     return force_total, moment_total
+
+
+def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], rotations: dict[str, np.ndarray],
+                        cg: dict[str, np.ndarray], oc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Force [N] and moment about the OC [N m] of the muscles on the head, [n, 3] each, head frame:
+    per muscle with path points on C0, the path point forces (:func:`spine_model.muscle_paths.path_point_forces`,
+    the recorded tension interpolated to the output times) at its head points. The tension is the
+    musculature's per-step record (the Exudyn load lags it by one step)."""
+    from spine_model.muscle_paths import path_point_forces
+
+    tensions = musculature.timeseries_columns(time_s)
+    # point -> muscle, in path order (the musculature has no public accessor for it)
+    owners = np.array(musculature._point_muscle_names())
+    bodies = np.array(musculature.point_body)
+
+    def on_body(body, point):
+        return positions[body] + np.einsum("nij,j->ni", rotations[body], point - cg[body])
+
+    oc_global = on_body("C0", oc)
+    force, moment = np.zeros((len(time_s), 3)), np.zeros((len(time_s), 3))
+    for name in musculature.names:
+        index = np.nonzero(owners == name)[0]
+        if "C0" not in bodies[index] or np.all(bodies[index] == "C0"):
+            continue
+        points = np.stack([on_body(bodies[i], musculature.point_global0[i]) for i in index], axis=1)  # [n, p, 3]
+        tension = tensions[f"muscle_force_{name}_N"].to_numpy()
+        for k in range(len(time_s)):
+            point_forces = path_point_forces(points[k], tension[k])
+            on_head = bodies[index] == "C0"
+            force[k] += point_forces[on_head].sum(axis=0)
+            moment[k] += np.cross(points[k][on_head] - oc_global[k], point_forces[on_head]).sum(axis=0)
+    to_head = lambda vectors: np.einsum("nji,nj->ni", rotations["C0"], vectors)  # noqa: E731
+    return to_head(force), to_head(moment)
 
 
 def _rotation_matrix(vector: np.ndarray) -> np.ndarray:
@@ -296,6 +329,11 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
                      for body, pair in acceleration_sensors.items()}
     upper_neck = upper_neck_load(built, neck_sensors, positions, rotations) if neck_sensors else None
+    musculature = built.options.musculature
+    if upper_neck is not None and musculature is not None and "C0" in getattr(musculature, "point_body", ()):
+        muscles = muscle_load_on_head(musculature, time_s, positions, rotations, built.cg,
+                                      built.model.joint_centre(UPPER_NECK_LEVEL))
+        upper_neck = (upper_neck[0] + muscles[0], upper_neck[1] + muscles[1])
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
             "accelerations": accelerations, "upper_neck": upper_neck, "wall_seconds": wall,
             "steps": ss.timeIntegration.numberOfSteps}

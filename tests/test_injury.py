@@ -269,32 +269,54 @@ def test_upper_neck_load_includes_the_closed_bony_contact():
     assert np.allclose(neck_moment, expected_moment, atol=tolerance)
 
 
-def test_upper_neck_load_is_the_head_inertia_load_in_the_whiplash_case():
-    """Dynamic equilibrium of the head, 8.5 g whiplash without muscles (no gravity): the neck's force
-    on the head is m a_head (absolute) and its moment about the OC balances I alpha - (OC - CG) x F."""
+def _head_balance(muscles: str | None, end_time: float):
+    """8.5 g whiplash without gravity, run with the head's accelerations recorded: (neck force on
+    the head, global; m a_head; neck My about the OC, global; I alpha - (OC - CG) x F, y)."""
     from spine_model.builder import BuildOptions, build
+    from spine_model.musculature import Musculature, equilibrate
     from spine_model.parameters import BODIES, resolve_model
     from spine_model.pulses import triangular_pulse
     from spine_model.simulate import SolverSettings, run_dynamic, timeseries
 
     model = resolve_model({})
     pulse = triangular_pulse(8.5, 105.0)
-    built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse))
-    run = run_dynamic(built, SolverSettings(end_time=0.15), acceleration_bodies=("C0",))
+    musculature = None if muscles is None else Musculature(model, muscles)
+    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse, musculature=musculature)
+    start = None if musculature is None else equilibrate(model, musculature, options).coordinates
+    built = build(model, options)
+    run = run_dynamic(built, SolverSettings(end_time=end_time), acceleration_bodies=("C0",), initial_coordinates=start)
     series = timeseries(built, run, base_acceleration=pulse)
     rotation = run["rotations"]["C0"]
     force = np.einsum("nij,nj->ni", rotation, series[[f"upper_neck_force_{a}_N" for a in "xyz"]].to_numpy())
     moment = np.einsum("nij,nj->ni", rotation, series[[f"upper_neck_moment_{a}_Nm" for a in "xyz"]].to_numpy())
     linear, angular = run["accelerations"]["C0"]  # relative to the moving T1 frame (d'Alembert loads)
     head = model.body("C0")
-    absolute = linear + np.array([pulse(t) for t in run["time_s"]])
-    inertia_force = head["mass"] * absolute
-    assert np.abs(force - inertia_force).max() < 1e-3 * np.abs(inertia_force).max()  # found: 3e-9 relative
+    inertia_force = head["mass"] * (linear + np.array([pulse(t) for t in run["time_s"]]))
     # about the CG: I alpha + omega x I omega; planar motion about y: omega x I omega has no y part
     inertia = np.einsum("nij,jk,nlk->nil", rotation, head["inertia"], rotation)
-    lever = np.einsum("nij,j->ni", rotation, model.joint_centre("C0-C1") - head["cg"])
+    lever = run["positions"]["C0"] + np.einsum("nij,j->ni", rotation, model.joint_centre("C0-C1") - head["cg"])
+    lever = lever - run["positions"]["C0"]
     expected_my = np.einsum("nij,nj->ni", inertia, angular)[:, 1] - np.cross(lever, force)[:, 1]
-    assert np.abs(moment[:, 1] - expected_my).max() < 2e-3 * np.abs(expected_my).max()  # found: 3e-4
+    return force, inertia_force, moment[:, 1], expected_my
+
+
+def test_upper_neck_load_is_the_head_inertia_load_in_the_whiplash_case():
+    """Dynamic equilibrium of the head, 8.5 g whiplash without muscles (no gravity): the neck's force
+    on the head is m a_head (absolute) and its moment about the OC balances I alpha - (OC - CG) x F."""
+    force, inertia_force, my, expected_my = _head_balance(None, 0.15)
+    assert np.abs(force - inertia_force).max() < 1e-3 * np.abs(inertia_force).max()  # found: 3e-9 relative
+    assert np.abs(my - expected_my).max() < 2e-3 * np.abs(expected_my).max()  # found: 3e-4
+
+
+def test_upper_neck_load_includes_the_muscles():
+    """With passive muscles the neck's load on the head includes the muscles' share: the head's
+    dynamic equilibrium holds within the one-step lag of the muscle loads."""
+    # the muscles' share reaches about 860 N and 76 N m here. Found: largest error 2.1 % of the peak
+    # (11 N, 1.6 N m) at 108 ms, just after the pulse ends, where the muscle tension, recorded per
+    # step and lagging the solver by one step (spine_model.musculature), changes fastest; 0.4 % RMS
+    force, inertia_force, my, expected_my = _head_balance("passive", 0.15)
+    assert np.abs(force - inertia_force).max() < 0.03 * np.abs(inertia_force).max()
+    assert np.abs(my - expected_my).max() < 0.03 * np.abs(expected_my).max()
 
 
 def test_case_writer_reads_the_time_series_and_picks_the_t1_column(tmp_path):
