@@ -121,6 +121,107 @@ def _add_connector_sensors(built: BuiltModel) -> dict[str, int]:
 MODIFIED_NEWTON_CONTRACTIVITY = 0.1
 
 
+# ---------------------------------------------------------------------------------------------
+# Upper-neck load: the load of the neck on the head at the occipital condyles
+# ---------------------------------------------------------------------------------------------
+UPPER_NECK_LEVEL = "C0-C1"
+
+
+def upper_neck_elements(built: BuiltModel) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """(object index, joint rotation J, head-marker point [m, global at t = 0]) of every element
+    joining the head (C0) to C1: the C0-C1 articulation (J = I, at the joint centre = occipital
+    condyles) and the C0-C1 posterior bony contacts. The muscles' share is added by
+    :func:`muscle_load_on_head` (run_dynamic). Empty if the model has no C0-C1 level."""
+    if UPPER_NECK_LEVEL not in built.connectors:
+        return []
+    elements = [(built.connectors[UPPER_NECK_LEVEL], np.eye(3), built.model.joint_centre(UPPER_NECK_LEVEL))]
+    elements += [(contact.object_index, contact.frame, contact.point) for contact in built.bony_contacts
+                 if contact.level == UPPER_NECK_LEVEL]
+    return elements
+
+
+def add_upper_neck_sensors(built: BuiltModel) -> list[tuple[int, int]]:
+    """ForceLocal and TorqueLocal sensors of :func:`upper_neck_elements` (before Assemble)."""
+    return [tuple(built.mbs.AddSensor(SensorObject(objectNumber=index, storeInternal=True, outputVariableType=kind))
+                  for kind in (exu.OutputVariableType.ForceLocal, exu.OutputVariableType.TorqueLocal))
+            for index, _, _ in upper_neck_elements(built)]
+
+
+def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions: dict[str, np.ndarray],
+                    rotations: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Force [N] and moment about the occipital condyles [N m] of the neck on the head, [n, 3] each,
+    in the head (C0) frame, model axes (x anterior, y left, z superior), summed over
+    :func:`upper_neck_elements`; the OC is the C0-C1 joint centre as a point of the head.
+
+    Each element is an Exudyn RigidBodySpringDamper with the intrinsic formulation: its local force
+    f and torque m are those on the lower body (C1), in the mid frame A = R_C1 R_half J (R_half:
+    half of the C1-to-C0 relative rotation), and the force acts at the midpoint of its two markers.
+    So the load on the head, head frame, is F = -R_half^T J f and M_OC = -R_half^T J m + r x F, r the
+    lever from the OC to the marker midpoint (tests/test_injury.py checks static equilibrium)."""
+    elements = upper_neck_elements(built)
+    relative = np.einsum("nji,njk->nik", rotations["C1"], rotations["C0"])  # C0 in C1
+    half = np.array([_rotation_matrix(0.5 * rotation_vector(matrix)) for matrix in relative])
+    oc = built.model.joint_centre(UPPER_NECK_LEVEL)
+
+    def on_body(body, point):  # global trajectory of a point given at t = 0 (reference frame = global)
+        return positions[body] + np.einsum("nij,j->ni", rotations[body], point - built.cg[body])
+
+    oc_global = on_body("C0", oc)
+    force_total, moment_total = 0.0, 0.0
+    for (index, joint, point), (force_sensor, torque_sensor) in zip(elements, sensors):
+        to_head = -np.einsum("nji,jk->nik", half, joint)  # -R_half^T J
+        force = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(force_sensor)[:, 1:4])
+        torque = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(torque_sensor)[:, 1:4])
+        midpoint = 0.5 * (on_body("C0", point) + on_body("C1", point))
+        lever = np.einsum("nji,nj->ni", rotations["C0"], midpoint - oc_global)  # in the head frame
+        force_total = force_total + force
+        moment_total = moment_total + torque + np.cross(lever, force)
+    return force_total, moment_total
+
+
+def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], rotations: dict[str, np.ndarray],
+                        cg: dict[str, np.ndarray], oc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Force [N] and moment about the OC [N m] of the muscles on the head, [n, 3] each, head frame:
+    per muscle with path points on C0, the path point forces (:func:`spine_model.muscle_paths.path_point_forces`,
+    the recorded tension interpolated to the output times) at its head points. The tension is the
+    musculature's per-step record (the Exudyn load lags it by one step)."""
+    from spine_model.muscle_paths import path_point_forces
+
+    tensions = musculature.timeseries_columns(time_s)
+    # point -> muscle, in path order (the musculature has no public accessor for it)
+    owners = np.array(musculature._point_muscle_names())
+    bodies = np.array(musculature.point_body)
+
+    def on_body(body, point):
+        return positions[body] + np.einsum("nij,j->ni", rotations[body], point - cg[body])
+
+    oc_global = on_body("C0", oc)
+    force, moment = np.zeros((len(time_s), 3)), np.zeros((len(time_s), 3))
+    for name in musculature.names:
+        index = np.nonzero(owners == name)[0]
+        if "C0" not in bodies[index] or np.all(bodies[index] == "C0"):
+            continue
+        points = np.stack([on_body(bodies[i], musculature.point_global0[i]) for i in index], axis=1)  # [n, p, 3]
+        tension = tensions[f"muscle_force_{name}_N"].to_numpy()
+        for k in range(len(time_s)):
+            point_forces = path_point_forces(points[k], tension[k])
+            on_head = bodies[index] == "C0"
+            force[k] += point_forces[on_head].sum(axis=0)
+            moment[k] += np.cross(points[k][on_head] - oc_global[k], point_forces[on_head]).sum(axis=0)
+    to_head = lambda vectors: np.einsum("nji,nj->ni", rotations["C0"], vectors)  # noqa: E731
+    return to_head(force), to_head(moment)
+
+
+def _rotation_matrix(vector: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a rotation vector (Rodrigues)."""
+    angle = float(np.linalg.norm(vector))
+    if angle < 1e-12:
+        return np.eye(3)
+    axis = vector / angle
+    skew = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * skew + (1.0 - np.cos(angle)) * skew @ skew
+
+
 def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
     ss = exu.SimulationSettings()
     ss.timeIntegration.numberOfSteps = int(round(settings.end_time / settings.step_size))
@@ -220,6 +321,7 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     """
     sensors = _add_body_sensors(built)
     connector_sensors = _add_connector_sensors(built)
+    neck_sensors = add_upper_neck_sensors(built)
     acceleration_sensors = {
         body: tuple(built.mbs.AddSensor(SensorBody(bodyNumber=built.body_index[body], storeInternal=True,
                                                    outputVariableType=kind))
@@ -249,8 +351,15 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     forces = {level: built.mbs.GetSensorStoredData(sensor)[:, 1:7] for level, sensor in connector_sensors.items()}
     accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
                      for body, pair in acceleration_sensors.items()}
+    upper_neck = upper_neck_load(built, neck_sensors, positions, rotations) if neck_sensors else None
+    musculature = built.options.musculature
+    if upper_neck is not None and musculature is not None and "C0" in getattr(musculature, "point_body", ()):
+        muscles = muscle_load_on_head(musculature, time_s, positions, rotations, built.cg,
+                                      built.model.joint_centre(UPPER_NECK_LEVEL))
+        upper_neck = (upper_neck[0] + muscles[0], upper_neck[1] + muscles[1])
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
-            "accelerations": accelerations, "wall_seconds": wall, "steps": ss.timeIntegration.numberOfSteps,
+            "accelerations": accelerations, "upper_neck": upper_neck, "wall_seconds": wall,
+            "steps": ss.timeIntegration.numberOfSteps,
             "newton_iterations": int(iterations.newtonStepsCount), "jacobians": int(iterations.newtonJacobiCount)}
 
 
@@ -312,6 +421,11 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
             columns[f"disc_shear_x_{level}_N"] = force[:, 0]
         else:  # articulations: joint frame = global axes at t = 0
             columns[f"articulation_axial_{level}_N"] = force[:, 2]
+    if run.get("upper_neck") is not None:
+        # the neck's load on the head at the occipital condyles, head frame (spine_model.injury: SAE J211)
+        for name, values, unit in (("force", run["upper_neck"][0], "N"), ("moment", run["upper_neck"][1], "Nm")):
+            for axis, component in zip("xyz", values.T):
+                columns[f"upper_neck_{name}_{axis}_{unit}"] = component
     for facet, closure in facet_closures(built, positions, rotations):
         columns[f"facet_closure_{facet.side}_{facet.level}_mm"] = closure * 1e3
     for contact, closure in facet_closures(built, positions, rotations, built.bony_contacts):
