@@ -56,8 +56,8 @@ def whiplash(overrides: dict, detail_levels=("C2-C3", "C6-C7")) -> None:
           f"C0-C1 articulation max tension {series['articulation_axial_C0-C1_N'].max():.0f} N")
     k_axial, tau = model.value("disc.k_axial"), model.value("disc.damping_time")
     print(f"{'level':<7}{'disc T':>8}{'t':>7}{'elastic':>8}{'viscous':>8}{'disc C':>7}{'sect T':>7}{'sect C':>7}"
-          f"{'ext M':>7}{'t':>7}   moment share at that time [N m]: disc torque / ALL / other ligaments / facets / bony"
-          f"  | at peak disc T: M, facets, bony [N m]")
+          f"{'ext M':>7}{'t':>7}   moment share at that time [N m]: disc / ALL / other ligaments / facets / bony"
+          f"  | at peak disc T: M, facets, bony [N m]; disc = its torque + the moment of its force at the upper marker")
     details = []
     for level in DISC_LEVELS:
         upper, lower = level.split("-")
@@ -70,9 +70,13 @@ def whiplash(overrides: dict, detail_levels=("C2-C3", "C6-C7")) -> None:
             return np.cross(point - centre, force)[:, 1]
 
         disc_force = run["connector_forces"][level][:, :3]
-        parts = {"disc": (-np.einsum("nij,nj->ni", joint, disc_force),
-                          -np.einsum("nij,nj->ni", joint, data(torque_sensors[level])[:, 1:4])[:, 1])}
-        elements = [("disc", parts["disc"][0], parts["disc"][1], centre)]  # (name, force, moment, point) over time
+        # the bushing's force acts on the upper body at its own marker, the disc-centre point of the
+        # upper vertebra (it separates from the lower one by the disc's shear / axial deflection)
+        disc_point = point_trajectory(pos, rot, built, upper, centre0)
+        disc_on_upper = -np.einsum("nij,nj->ni", joint, disc_force)
+        parts = {"disc": (disc_on_upper, moment(disc_point, disc_on_upper)
+                          - np.einsum("nij,nj->ni", joint, data(torque_sensors[level])[:, 1:4])[:, 1])}
+        elements = [("disc", parts["disc"][0], parts["disc"][1], disc_point)]  # (name, force, moment, point) over time
         for lig, s in ligament_sensors:
             if lig.level != level:
                 continue
