@@ -148,8 +148,10 @@ def test_symbolic_articulation_law_equals_the_python_law(model):
     for level in ("C0-C1", "C1-C2"):
         for axis in "xyz":  # every axis turns both ways: the cubics on both sides of the origin node
             assert len({b for lv, ax, b in branches if (lv, ax) == (level, axis)}) >= 3, (level, axis)
+    # every branch of the 7-node laws is exercised (the flexion-extension laws have two more nodes
+    # at +/-3.5 N m, 0.1 deg beyond their -1 N m node in extension: too narrow to be sampled reliably)
     nodes = len(model.articulation_law("C0-C1", "x")[0])
-    assert {b for _, _, b in branches} == set(range(nodes + 1))  # every branch of the law is exercised
+    assert set(range(nodes + 1)) <= {b for _, _, b in branches}
     assert np.abs(symbolic_deg - python_deg).max() < 1e-6
 
 
