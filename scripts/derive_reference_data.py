@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import hashlib
 import io
 import math
@@ -1176,19 +1177,89 @@ def derive_paper_findings(shared: Path, out: Path) -> None:
 # =============================================================================================
 # NBDL 15 g frontal volunteers (Ewing & Thomas 1972), head and T1 kinematics
 # =============================================================================================
-def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
-    """NBDL 15 g frontal sled volunteers (paper Fig 4): per-subject head and T1 curves + mean +-1 SD.
+@dataclasses.dataclass(frozen=True)
+class NBDLFrontalSource:
+    """What differs between the ARCGen NBDL frontal test cases (15 g, 8 g); the derivation
+    (:func:`_derive_nbdl_frontal`) is the same for both."""
 
-    Reads the ARCGen csv conversions (one file per channel, 7 subjects; one point-wise mean / +-1 SD
-    file per channel), checks the common time base, recomputes the mean and SD from the subjects,
-    records every run of exact zeros (the ARCGen script replaced NaN by 0), checks the frames of
-    the accelerations against the displacements, and writes one wide table per body.
+    dataset: str               # output folder and provenance 'dataset'
+    function: str              # the public derive_<dataset> function
+    source_dir: str            # relative to shared/, the ARCGen folder (csv/ and README.md inside)
+    prefix: str                # csv file prefix, e.g. 'NBDL15g'
+    subjects: tuple            # source column names = output ids, in file order
+    average_header: tuple      # the three statistics columns of the _PointWiseAvg files
+    nominal_g: int             # nominal sled deceleration of the test series [g]
+    noun: str                  # what one curve is: 'subjects' (15 g) or 'runs' (8 g)
+    description: str
+    figure_table: str
+    testcase: str              # the ARCGen test case name
+    obtained: str
+    source_digits: str         # how many digits the source csv carry (text)
+    mean_tolerance: float      # relative to max(1, channel peak): source mean vs recomputed mean
+    zero_finding: object       # callable(context dict) -> the zero_check 'finding' text
+    t1_rotation_in_radians: bool = False  # ASSUMPTION decided from the data (see the 8 g function)
+
+    @property
+    def readme(self) -> str:
+        return f"{self.source_dir}/README.md"
+
+
+def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
+    """NBDL 15 g frontal sled volunteers (paper Fig 4): per-subject head and T1 curves + mean +-1 SD."""
+    _derive_nbdl_frontal(shared, out, NBDL15G_SOURCE)
+
+
+def _nbdl15g_zero_finding(c: dict) -> str:
+    return (("No suspect zeros. " if c["n_suspect"] == 0 else f"{c['n_suspect']} SUSPECT zero runs, see "
+             "zero_flags.csv. ")
+            + "No trailing zeros: every curve is non-zero at 299 ms. The t = 0 sample is 0 in all "
+            "77 curves (the offset reference; the next sample is within 2 % of the peak). "
+            "Leading zero runs (at rest before motion onset; last zero sample, longest over the "
+            "subjects: " + c["longest_lead_text"] + ") end with a step of 1-10 digitising steps "
+            "(0.0155 mm) or smoothly (T1 y_rot: < 0.05 deg); whether a forced 0 or a replaced "
+            "NaN, the error is below 0.2 mm / 0.05 deg. Most embedded zeros are where a "
+            "quantised displacement touches or crosses 0; not clearly genuine: "
+            + ("; ".join(c["not_consistent"]) or "none") + (
+                " - these are exact zeros in the one curve whose own zero level is +-3e-13 "
+                "(probably missing film frames filled with 0), but the neighbours are within 3 "
+                "digitising steps (0.05 mm) of 0, so the error is negligible."
+                if c["not_consistent"] and c["n_suspect"] == 0 else "."))
+
+
+NBDL15G_SOURCE = NBDLFrontalSource(
+    dataset="nbdl15g_frontal", function="derive_nbdl15g_frontal",
+    source_dir="reference_sources/arcgen_nbdl15g_matlab", prefix="NBDL15g",
+    subjects=("PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"),
+    average_header=("pointwise_mean", "mean_minus_1SD", "mean_plus_1SD"), nominal_g=15, noun="subjects",
+    description="NBDL 15 g frontal (-Gx) sled tests of 7 volunteers: head and T1 linear "
+                "accelerations, displacements and rotations, head angular acceleration, per "
+                "subject and the point-wise mean +-1 SD (the seed paper's Fig 4 comparison).",
+    figure_table="seed paper Fig 4 (NBDL 15 g frontal volunteer corridors); ARCGen test case "
+                 "'NBDL 15g Frontal', 11 channels.",
+    testcase="NBDL 15g Frontal",
+    obtained="measured (NBDL volunteer tests); ARCGen .mat files (IMMC-UWaterloo/ARCGen commit "
+             "3c1aa17) converted to csv in shared/ with scipy.io.loadmat (10 significant "
+             "digits); here reformatted into one wide table per body, rounded to 6 "
+             "significant digits, no resampling, no filtering.",
+    source_digits="10 significant digits", mean_tolerance=1e-6, zero_finding=_nbdl15g_zero_finding)
+
+
+def _derive_nbdl_frontal(shared: Path, out: Path, source: NBDLFrontalSource) -> None:
+    """One ARCGen NBDL frontal test case: per-subject (per-run) head and T1 curves + mean +-1 SD.
+
+    Reads the ARCGen csv conversions (one file per channel, one column per subject / run; one
+    point-wise mean / +-1 SD file per channel), checks the common time base, recomputes the mean
+    and SD from the subjects, records every run of exact zeros (the ARCGen script replaced NaN by
+    0), checks the frames of the accelerations against the displacements, and writes one wide
+    table per body.
     """
     from scipy.signal import savgol_filter
 
-    d = out / "nbdl15g_frontal"
-    src_dir = "reference_sources/arcgen_nbdl15g_matlab/csv"
-    subjects = ["PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"]
+    d = out / source.dataset
+    src_dir = f"{source.source_dir}/csv"
+    subjects = list(source.subjects)
+    n_subj = len(subjects)
+    noun = source.noun
     stats = ["mean", "mean_minus_1SD", "mean_plus_1SD"]
     # (body, source channel, output column, quantity, unit)
     channels = [
@@ -1225,14 +1296,19 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
 
     data, avg, sources = {}, {}, []
     for body, chan, *_ in channels:
-        stem = f"{src_dir}/NBDL15g_{'Head' if body == 'head' else 'T1'}_{chan}"
+        stem = f"{src_dir}/{source.prefix}_{'Head' if body == 'head' else 'T1'}_{chan}"
         data[body, chan] = read(stem + ".csv", subjects)
-        avg[body, chan] = read(stem + "_PointWiseAvg.csv",
-                               ["pointwise_mean", "mean_minus_1SD", "mean_plus_1SD"])
+        avg[body, chan] = read(stem + "_PointWiseAvg.csv", list(source.average_header))
         sources += [stem + ".csv", stem + "_PointWiseAvg.csv"]
+    rotation_unit_check = None
+    if source.t1_rotation_in_radians:
+        rotation_unit_check = _t1_rotation_unit_evidence(shared, data)
+        data["t1", "YrotDisp"] = np.degrees(data["t1", "YrotDisp"])
+        avg["t1", "YrotDisp"] = np.degrees(avg["t1", "YrotDisp"])
 
-    # ---- point-wise statistics: recompute from the 7 subjects ---------------------------------
+    # ---- point-wise statistics: recompute from the subjects -----------------------------------
     stat_check = {}
+    sd_is_ddof1 = True
     for key in data:
         v, a = data[key], avg[key]
         mean, sd = v.mean(axis=1), v.std(axis=1, ddof=1)
@@ -1244,8 +1320,10 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
             "max_abs_diff_sd_ddof1": f"{err1:.1e}",
             "max_abs_diff_sd_ddof0": f"{err0:.1e}",
             "channel_peak_abs": f"{np.abs(v).max():.4g}"}
-        if np.abs(mean - a[:, 0]).max() > 1e-6 * max(1.0, np.abs(v).max()):
-            raise ValueError(f"{key}: source mean is not the mean of the 7 subjects")
+        tolerance = source.mean_tolerance * max(1.0, np.abs(v).max())
+        if np.abs(mean - a[:, 0]).max() > tolerance:
+            raise ValueError(f"{key}: source mean is not the mean of the {n_subj} {noun}")
+        sd_is_ddof1 = sd_is_ddof1 and err1 <= 2 * tolerance < err0
 
     # ---- exact zeros (the ARCGen script replaced NaN by 0) -------------------------------------
     zero_rows, zero_summary = [], {}
@@ -1323,7 +1401,7 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
     plateau = (t_ref >= 115) & (t_ref <= 155)
     spread = float(np.sqrt(np.mean(((smooth(data["t1", "XAccel"]) - dd_g(data["t1", "XDisp"]))
                                     - sled[:, None])[win] ** 2)))
-    frame_check = {}
+    frame_check, best_frame = {}, {}
     for body in ["head", "t1"]:
         r = np.radians(data[body, "YrotDisp"])
         ax, az = smooth(data[body, "XAccel"]), smooth(data[body, "ZAccel"])
@@ -1337,7 +1415,11 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
         }.items():
             ex, ez = (gx - ddx - sled[:, None])[win], (gz - ddz)[win]
             res[name] = f"x {np.sqrt(np.mean(ex ** 2)):.2f} g, z {np.sqrt(np.mean(ez ** 2)):.2f} g"
+            best_frame.setdefault(body, {})[name] = float(np.mean(ex ** 2) + np.mean(ez ** 2))
         frame_check[body] = res
+    if any(min(v, key=v.get) != "as_given (sled axes)" for v in best_frame.values()):
+        raise ValueError(f"{source.dataset}: the as-given (sled-axis) frame hypothesis is not the best for "
+                         f"head and T1 ({frame_check}); the sled-axis reading of the accelerations fails")
 
     # ---- units of the head angular acceleration: integrate twice, compare with the rotation ---
     from scipy.integrate import cumulative_trapezoid
@@ -1358,6 +1440,14 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
         tt = t_ref[data[body, chan].argmax(axis=0)]
         return f"{tt.min():g}-{tt.max():g} ms"
 
+    # the film digitising step: the most common smallest step of the displacement curves
+    film_steps = []
+    for body, chan, col, *_ in channels:
+        if col in ("x_disp_mm", "z_disp_mm"):
+            steps = np.abs(np.diff(data[body, chan], axis=0))
+            film_steps += [float(s[s > 1e-6 * np.abs(data[body, chan]).max()].min()) for s in steps.T]
+    film_quantum = float(np.median(film_steps))
+
     # ---- tables ---------------------------------------------------------------------------------
     files = {}
     for body in ["head", "t1"]:
@@ -1366,17 +1456,18 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
         rows = []
         for k, subj in enumerate(subjects + stats):
             for i in range(n_samples):
-                vals = [(data[body, c[1]][i, k] if k < 7 else avg[body, c[1]][i, k - 7]) for c in chans]
+                vals = [(data[body, c[1]][i, k] if k < n_subj else avg[body, c[1]][i, k - n_subj])
+                        for c in chans]
                 rows.append([subj, f"{t_ref[i]:g}"] + [g6(x) for x in vals])
         write_csv(d / f"{body}.csv", header, rows)
         files[f"{body}.csv"] = (
-            f"{','.join(header)}; one row per subject and sample: 7 subjects (NBDL test ids) "
+            f"{','.join(header)}; one row per subject and sample: {n_subj} {noun} (NBDL test ids) "
             "then mean, mean_minus_1SD, mean_plus_1SD (the source's point-wise statistics), "
             "599 samples each, t = 0..299 ms, dt = 0.5 ms; values rounded to 6 significant digits.")
     peak_rows = []
     for body, chan, col, _, unit in channels:
         for k, subj in enumerate(subjects + ["mean"]):
-            x = data[body, chan][:, k] if k < 7 else avg[body, chan][:, 0]
+            x = data[body, chan][:, k] if k < n_subj else avg[body, chan][:, 0]
             peak_rows.append([body, col, unit, subj, g6(x.min()), f"{t_ref[x.argmin()]:g}",
                               g6(x.max()), f"{t_ref[x.argmax()]:g}"])
     write_csv(d / "peaks.csv", ["body", "channel", "unit", "subject", "min", "t_min_ms", "max",
@@ -1391,33 +1482,27 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
         "every run of exact zeros in a subject curve: kind leading (starts at t = 0) / embedded / "
         "trailing (reaches 299 ms); value_before / value_after = the neighbouring non-zero samples; "
         "quantum = the smallest non-zero step of that curve (the digitising resolution, "
-        "0.0155 mm for the film displacements); assessment consistent / suspect.")
+        f"{film_quantum:.3g} mm for the film displacements); assessment consistent / suspect.")
 
     prov = {
-        "dataset": "nbdl15g_frontal",
-        "description": "NBDL 15 g frontal (-Gx) sled tests of 7 volunteers: head and T1 linear "
-                       "accelerations, displacements and rotations, head angular acceleration, per "
-                       "subject and the point-wise mean +-1 SD (the seed paper's Fig 4 comparison).",
+        "dataset": source.dataset,
+        "description": source.description,
         "citation": [
             "Ewing CL, Thomas DJ (1972) Human Head and Neck Response to Impact Acceleration. NAMRL "
             "Monograph 21, Naval Aerospace Medical Research Laboratory, Pensacola.",
             "Data via the NHTSA Biomechanics Test Database, as packaged in ARCGen (test case "
-            "'NBDL 15g Frontal'): Hartlen DC, Cronin DS (2022) Arc-length re-parametrization and "
+            f"'{source.testcase}'): Hartlen DC, Cronin DS (2022) Arc-length re-parametrization and "
             "signal registration to determine a characteristic average and statistical response "
             "corridors of biomechanical data. Front Bioeng Biotechnol."],
-        "citation_note": "As given in shared/" + ARCGEN_README + ".",
-        "figure_table": "seed paper Fig 4 (NBDL 15 g frontal volunteer corridors); ARCGen test case "
-                        "'NBDL 15g Frontal', 11 channels.",
-        "obtained": "measured (NBDL volunteer tests); ARCGen .mat files (IMMC-UWaterloo/ARCGen commit "
-                    "3c1aa17) converted to csv in shared/ with scipy.io.loadmat (10 significant "
-                    "digits); here reformatted into one wide table per body, rounded to 6 "
-                    "significant digits, no resampling, no filtering.",
+        "citation_note": "As given in shared/" + source.readme + ".",
+        "figure_table": source.figure_table,
+        "obtained": source.obtained,
         "units": {
             "time_ms": "ms (0..299, dt 0.5 ms, one common time base for all subjects, checked)",
             "x_accel_g, z_accel_g": (
                 "g (plot labels of the ARCGen scripts). Plausible: T1 x_accel minus the second "
                 f"derivative of T1 x_disp gives a sled pulse of {np.median(sled[plateau]):.1f} g "
-                "(median over 115-155 ms) for the nominal 15 g test."),
+                f"(median over 115-155 ms) for the nominal {source.nominal_g} g test."),
             "y_rot_accel_rad_per_s2": (
                 "rad/s^2. The ARCGen-Python label says rad/s^2, the MATLAB script deg/s^2. "
                 "Decided by the data: integrating y_rot_accel twice as rad/s^2 (trapezoid, from "
@@ -1428,29 +1513,34 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
                 f"{np.abs(data['head', 'YrotDisp'][early]).max():.0f} deg. Peaks "
                 + rng("head", "YrotAccel", "max") + " / " + rng("head", "YrotAccel", "min")
                 + " rad/s^2."),
-            "x_disp_mm, z_disp_mm": "mm (film analysis; quantised in steps of 0.0155 mm)",
-            "y_rot_deg": "deg"},
+            "x_disp_mm, z_disp_mm": f"mm (film analysis; quantised in steps of {film_quantum:.3g} mm)",
+            "y_rot_deg": "deg" if rotation_unit_check is None else (
+                "deg; head as given; T1 converted from the source's radians (ASSUMPTION decided from "
+                "the data, see t1_rotation_unit)")},
         "sign_convention": {
             "axes": "right-handed: x anterior, y left, z superior (NBDL anatomical convention; "
                     "the same as spine_model's frame). Inferred from the data, not stated in the "
                     "source.",
             "rotation": "+y rotation = flexion (chin toward chest).",
             "verified_with_data": (
-                "in all 7 subjects (ranges over the subjects of each subject's extreme) the head "
+                f"in all {n_subj} {noun} (ranges over the {noun} of each {noun[:-1]}'s extreme) the head "
                 f"moves forward (x_disp max {rng('head', 'XDisp', 'max')} mm) and down (z_disp min "
                 f"{rng('head', 'ZDisp', 'min')} mm), flexes (y_rot max {rng('head', 'YrotDisp', 'max')}"
                 f" deg at {t_rng('head', 'YrotDisp')}); the T1 moves forward (x_disp max "
                 f"{rng('t1', 'XDisp', 'max')} mm) and flexes (y_rot max {rng('t1', 'YrotDisp', 'max')}"
                 " deg); x accelerations are negative during the pulse (min over 50-200 ms: head "
                 f"{rng('head', 'XAccel', 'min', 50, 200)} g, T1 {rng('t1', 'XAccel', 'min', 50, 200)} g)."
-                f" The T1 rises (z_disp max {rng('t1', 'ZDisp', 'max')} mm at {t_rng('t1', 'ZDisp')})."),
+                + (f" The T1 rises (z_disp max {rng('t1', 'ZDisp', 'max')} mm at {t_rng('t1', 'ZDisp')})."
+                   if data["t1", "ZDisp"].max(axis=0).min() > 10.0 else
+                   f" The T1 z displacement has no common direction (z_disp max {rng('t1', 'ZDisp', 'max')}"
+                   f" mm, min {rng('t1', 'ZDisp', 'min')} mm).")),
             "frames": (
                 "Not documented in the source. Displacements and rotations: relative to the sled "
                 "(a ground-fixed displacement would be metres at sled speed; confirmed by (1)). "
                 "Accelerations: the data say they are ABSOLUTE (inertial) accelerations with "
                 "components along the SLED axes, not along the head / T1 anatomical axes: "
-                "(1) T1 x_accel minus the second derivative of T1 x_disp is the same curve in all 7 "
-                f"subjects (within {spread:.1f} g of the median over 30-200 ms, rms), below "
+                "(1) T1 x_accel minus the second derivative of T1 x_disp is the same curve in all "
+                f"{n_subj} {noun} (within {spread:.1f} g of the median over 30-200 ms, rms), below "
                 f"{np.abs(sled[t_ref < 30]).max():.1f} g before 30 ms, a plateau of "
                 f"{np.median(sled[plateau]):.1f} g (median over 115-155 ms) and below "
                 f"{np.abs(sled[t_ref > 215]).max():.1f} g after 215 ms, i.e. the sled deceleration; "
@@ -1460,39 +1550,30 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
                 "sled-axis components; "
                 "y_rot_accel is frame independent for planar motion."),
         },
-        "licence": "GPL-3.0 (ARCGen repository; its LICENSE in shared/reference_sources/"
-                   "arcgen_nbdl15g_matlab/); the underlying NBDL data are public US-government data "
-                   "(NHTSA Biomechanics Test Database).",
-        "source_files": [source_entry(shared, p) for p in sources + [ARCGEN_README]],
-        **derivation("derive_nbdl15g_frontal"),
+        "licence": f"GPL-3.0 (ARCGen repository; its LICENSE in shared/{source.source_dir}/); the "
+                   "underlying NBDL data are public US-government data (NHTSA Biomechanics Test "
+                   "Database).",
+        "source_files": [source_entry(shared, p) for p in sources + [source.readme]],
+        **derivation(source.function),
         "files": files,
         "subjects": subjects,
         "pointwise_statistics": {
             "source": "the mean / mean-1SD / mean+1SD files are the source's point-wise statistics "
-                      "over the 7 subjects at each sample (not ARCGen arc-length corridors)",
-            "recomputed": "mean and sample SD (ddof = 1) recomputed from the 7 subject curves; "
-                          "max |difference| per channel below (source values at 10 significant "
-                          "digits). The SD is the sample SD (ddof 1); ddof 0 does not match.",
+                      f"over the {n_subj} {noun} at each sample (not ARCGen arc-length corridors)",
+            "recomputed": f"mean and sample SD (ddof = 1) recomputed from the {n_subj} "
+                          f"{noun[:-1]} curves; max |difference| per channel below (source values at "
+                          f"{source.source_digits}). "
+                          + ("The SD is the sample SD (ddof 1); ddof 0 does not match." if sd_is_ddof1
+                             else "NOT CONFIRMED that the SD is the sample SD (ddof 1)."),
             "per_channel": stat_check},
         "zero_check": {
             "why": "the ARCGen preprocessing script replaced NaN by 0, so exact zeros may be "
                    "artificial",
             "runs": zero_summary,
-            "finding": (
-                ("No suspect zeros. " if n_suspect == 0 else f"{n_suspect} SUSPECT zero runs, see "
-                 "zero_flags.csv. ")
-                + "No trailing zeros: every curve is non-zero at 299 ms. The t = 0 sample is 0 in all "
-                "77 curves (the offset reference; the next sample is within 2 % of the peak). "
-                "Leading zero runs (at rest before motion onset; last zero sample, longest over the "
-                "subjects: " + longest_lead_text + ") end with a step of 1-10 digitising steps "
-                "(0.0155 mm) or smoothly (T1 y_rot: < 0.05 deg); whether a forced 0 or a replaced "
-                "NaN, the error is below 0.2 mm / 0.05 deg. Most embedded zeros are where a "
-                "quantised displacement touches or crosses 0; not clearly genuine: "
-                + ("; ".join(not_consistent) or "none") + (
-                    " - these are exact zeros in the one curve whose own zero level is +-3e-13 "
-                    "(probably missing film frames filled with 0), but the neighbours are within 3 "
-                    "digitising steps (0.05 mm) of 0, so the error is negligible."
-                    if not_consistent and n_suspect == 0 else ".")),
+            "finding": source.zero_finding({
+                "n_suspect": n_suspect, "longest_lead_text": longest_lead_text,
+                "not_consistent": not_consistent, "zero_rows": zero_rows, "n_curves": n_subj * len(channels),
+                "film_quantum": film_quantum}),
             "rows_in_zero_flags_csv": len(zero_rows),
         },
         "frame_check": {
@@ -1505,7 +1586,99 @@ def derive_nbdl15g_frontal(shared: Path, out: Path) -> None:
                           "and T1",
         },
     }
+    if rotation_unit_check is not None:
+        prov["t1_rotation_unit"] = rotation_unit_check
     write_yaml(d / "provenance.yaml", prov)
+
+
+
+# ---- NBDL 8 g frontal (the same volunteer pool, 10 runs) --------------------------------------
+def derive_nbdl8g_frontal(shared: Path, out: Path) -> None:
+    """NBDL 8 g frontal sled runs (the issue's calibration set for the neck-muscle controller):
+    per-run head and T1 curves + the source's point-wise mean +-1 SD, curated like 15 g."""
+    _derive_nbdl_frontal(shared, out, NBDL8G_SOURCE)
+
+
+def _t1_rotation_unit_evidence(shared: Path, data: dict) -> dict:
+    """Why the 8 g T1 y rotation is read as radians (ASSUMPTION; the source gives no unit for it).
+
+    As given, its peaks are 0.15-0.29 while the head's are 58-86 deg in the same runs. Compared: the
+    ratio of the T1 to the head peak rotation per run, under both readings, with the same ratio of
+    the 15 g subjects (both channels in deg there, checked by the 15 g derivation)."""
+    ref = {}
+    for body in ("Head", "T1"):
+        path = shared / NBDL15G_SOURCE.source_dir / "csv" / f"{NBDL15G_SOURCE.prefix}_{body}_YrotDisp.csv"
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))[1:]
+        ref[body] = np.array([[float(v) for v in r[1:]] for r in rows])
+    ratio15 = ref["T1"].max(axis=0) / ref["Head"].max(axis=0)
+    head, t1 = data["head", "YrotDisp"], data["t1", "YrotDisp"]
+    as_deg = t1.max(axis=0) / head.max(axis=0)
+    as_rad = np.degrees(t1.max(axis=0)) / head.max(axis=0)
+    lead = 0.5 * (head.argmax(axis=0) - t1.argmax(axis=0))
+    if not (as_rad.min() > 0.5 * ratio15.min() and as_rad.max() < 2.0 * ratio15.max()):
+        raise ValueError("NBDL 8 g T1 y rotation: read as radians its ratio to the head rotation "
+                         f"({as_rad.min():.2f}..{as_rad.max():.2f}) is not comparable with 15 g "
+                         f"({ratio15.min():.2f}..{ratio15.max():.2f}); the radian reading is not supported")
+    return {
+        "decision": "ASSUMPTION: the source's T1 YrotDisp of the 8 g test case is in radians (converted to "
+                    "deg here); its README and file give no unit for it and the head rotation of the same "
+                    "files is in deg.",
+        "evidence": (
+            f"ratio of T1 to head peak rotation per run: as deg {as_deg.min():.4f}..{as_deg.max():.4f}, "
+            f"as rad {as_rad.min():.2f}..{as_rad.max():.2f}; the 15 g subjects (both in deg, same "
+            f"volunteer pool and restraint): {ratio15.min():.2f}..{ratio15.max():.2f}. As rad the T1 peaks "
+            f"are {np.degrees(t1.max(axis=0)).min():.0f}..{np.degrees(t1.max(axis=0)).max():.0f} deg "
+            f"(15 g: {ref['T1'].max(axis=0).min():.0f}..{ref['T1'].max(axis=0).max():.0f} deg), reached "
+            f"{lead.min():.0f}..{lead.max():.0f} ms before the head's peak; as deg the T1 would turn by "
+            f"less than {t1.max():.2f} deg in an {NBDL8G_SOURCE.nominal_g} g sled test."),
+        "consequence": "the 8 g T1 rotation input of the model depends on this reading; the source's "
+                       "values are recoverable as radians(y_rot_deg).",
+    }
+
+
+def _nbdl8g_zero_finding(c: dict) -> str:
+    rows = c["zero_rows"]
+    leading = [r for r in rows if r[3] == "leading"]
+    t0 = sum(r[4] == "0" for r in leading)
+    after = {"mm": [abs(float(r[8])) for r in leading if r[1].endswith("_mm") and r[5] != "0"],
+             "deg": [abs(float(r[8])) for r in leading if r[1].endswith("_deg") and r[5] != "0"]}
+    steps = [abs(float(r[8])) / float(r[9]) for r in leading if r[5] != "0" and r[1].endswith(("_mm", "_deg"))]
+    n_trailing = sum(r[3] == "trailing" for r in rows)
+    return (("No suspect zeros. " if c["n_suspect"] == 0 else f"{c['n_suspect']} SUSPECT zero runs, see "
+             "zero_flags.csv. ")
+            + ("No trailing zeros: every curve is non-zero at 299 ms. " if n_trailing == 0 else
+               f"{n_trailing} trailing zero runs (see zero_flags.csv). ")
+            + f"The t = 0 sample is 0 in {t0} of {c['n_curves']} curves (the offset reference). Leading "
+            "zero runs (at rest before motion onset; last zero sample, longest over the runs: "
+            + c["longest_lead_text"] + ") end with a first non-zero sample of at most "
+            f"{max(after['mm'], default=0.0):.3g} mm (displacements) / {max(after['deg'], default=0.0):.3g} deg "
+            f"(rotations), at most {max(steps, default=0.0):.0f} digitising steps of its curve; whether a "
+            "forced 0 or a replaced NaN, the error is at most that. Embedded zero runs not clearly genuine: "
+            + ("; ".join(c["not_consistent"]) or "none") + ".")
+
+
+NBDL8G_SOURCE = NBDLFrontalSource(
+    dataset="nbdl8g_frontal", function="derive_nbdl8g_frontal",
+    source_dir="reference_sources/arcgen_nbdl8g_matlab", prefix="NBDL8g",
+    subjects=("test_1587", "test_1588", "test_1590", "test_1592", "test_1593", "test_1594", "test_1595",
+              "test_1596", "test_1597", "test_1649"),
+    average_header=("mean", "mean_minus_SD", "mean_plus_SD"), nominal_g=8, noun="runs",
+    description="NBDL 8 g frontal (-Gx) sled tests, 10 runs (NBDL test numbers; several runs may be the "
+                "same volunteer, the 8 g and 15 g series used the same pool): head and T1 linear "
+                "accelerations, displacements and rotations, head angular acceleration, per run and the "
+                "point-wise mean +-1 SD.",
+    figure_table="ARCGen test case 'NBDL 8g Frontal' (tag R2021d), 11 channels; the seed paper names the "
+                 "8 g NBDL tests beside the 15 g ones (SPEC, Fig 4 row) but shows no 8 g corridors.",
+    testcase="NBDL 8g Frontal",
+    obtained="measured (NBDL volunteer tests); ARCGen .mat files (IMMC-UWaterloo/ARCGen tag R2021d, "
+             "commit 87be9f0) converted to csv in shared/ (about 6 significant digits, equal to the .mat "
+             "within 5e-5 per the source README); here reformatted into one wide table per body, "
+             "rounded to 6 significant digits, T1 y rotation converted from radians (ASSUMPTION, see "
+             "t1_rotation_unit), no resampling, no filtering.",
+    source_digits="about 6 significant digits: each value rounded by <= 5e-6 relative, so the recomputed "
+                  "mean may differ by up to 1e-5 x the channel peak",
+    mean_tolerance=1e-5, zero_finding=_nbdl8g_zero_finding, t1_rotation_in_radians=True)
 
 
 # =============================================================================================
@@ -2090,6 +2263,7 @@ DATASETS = [
     derive_paper_table1,
     derive_paper_findings,
     derive_nbdl15g_frontal,
+    derive_nbdl8g_frontal,
     derive_panjabi1976_thoracic_axial,
     derive_wilke2017_thoracic_axial_rotation,
     derive_yamamoto1989_lumbar_flexibility,

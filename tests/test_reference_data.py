@@ -722,6 +722,163 @@ def test_nbdl_zero_flags_list_every_exact_zero_run(nbdl):
 
 
 # =============================================================================================
+# NBDL 8 g frontal runs: curated like 15 g (same layout, same physics checks, 8 g bands)
+# =============================================================================================
+NBDL8 = RD / "nbdl8g_frontal"
+NBDL8_RUNS = ["test_1587", "test_1588", "test_1590", "test_1592", "test_1593", "test_1594", "test_1595",
+              "test_1596", "test_1597", "test_1649"]
+
+
+@pytest.fixture(scope="module")
+def nbdl8() -> dict:
+    out = {}
+    for body in NBDL_COLUMNS:
+        df = pd.read_csv(NBDL8 / f"{body}.csv")
+        out[body] = {s: g.reset_index(drop=True) for s, g in df.groupby("subject", sort=False)}
+    return out
+
+
+@needs_shared
+def test_nbdl8g_derivation_reproduces_committed_files_within_rounding(derived):
+    """A fresh derivation gives the same tables (numbers within 1e-9 relative: the committed values
+    are the derivation's 6-significant-digit text) and the same provenance record."""
+    new = sorted(p.name for p in (derived / NBDL8.name).iterdir())
+    assert new == sorted(p.name for p in NBDL8.iterdir())
+    assert new == ["head.csv", "peaks.csv", "provenance.yaml", "t1.csv", "zero_flags.csv"]
+    for fname in ("head.csv", "t1.csv", "peaks.csv", "zero_flags.csv"):
+        a, b = pd.read_csv(derived / NBDL8.name / fname), pd.read_csv(NBDL8 / fname)
+        assert list(a.columns) == list(b.columns) and a.shape == b.shape, fname
+        numeric = a.select_dtypes("number").columns
+        np.testing.assert_allclose(a[numeric].to_numpy(float), b[numeric].to_numpy(float), rtol=1e-9, atol=1e-12,
+                                   err_msg=fname)
+        text = [c for c in a.columns if c not in numeric]
+        assert a[text].fillna("").equals(b[text].fillna("")), fname
+    assert _provenance(derived / NBDL8.name) == _provenance(NBDL8)
+    prov = _provenance(NBDL8)
+    assert prov["derivation_function"] == "derive_nbdl8g_frontal"
+    assert not [k for k in REQUIRED_KEYS if not prov.get(k)]
+    src = {}
+    for entry in prov["source_files"]:
+        assert _sha1(SHARED / entry["path"]) == entry["sha1"], entry["path"]
+        src[entry["sha1"]] = entry["path"]
+    assert len(src) == 23  # 11 channels x (runs, point-wise average) + README
+    for p in NBDL8.iterdir():
+        assert _sha1(p) not in src, f"{p.name} is a verbatim copy of {src[_sha1(p)]}"
+
+
+def test_nbdl8g_layout(nbdl8):
+    for body, cols in NBDL_COLUMNS.items():
+        assert list(pd.read_csv(NBDL8 / f"{body}.csv").columns) == ["subject", "time_ms"] + cols
+        assert list(nbdl8[body]) == NBDL8_RUNS + NBDL_STATS
+        for s, g in nbdl8[body].items():
+            assert len(g) == 599, (body, s)
+            np.testing.assert_allclose(g.time_ms.to_numpy(), NBDL_T, atol=0, rtol=0)
+            assert np.isfinite(g[cols].to_numpy()).all() and (g[cols].iloc[0] == 0).all(), (body, s)
+
+
+def test_nbdl8g_signs_and_magnitudes_below_15g(nbdl8, nbdl):
+    """Same directions as 15 g (head forward, down, flexing; T1 forward, flexing), smaller peaks: the
+    mean head flexion and forward excursion at 8 g lie below the 15 g mean, and the head flexion
+    peaks later (the slower 8 g pulse)."""
+    hx, hz, hr = (_nbdl_matrix(nbdl8, "head", c, NBDL8_RUNS) for c in ["x_disp_mm", "z_disp_mm", "y_rot_deg"])
+    assert (hx.max(axis=0) > 150).all() and (hx.min(axis=0) > -1).all()
+    assert (hz.min(axis=0) < -100).all()
+    assert (hr.max(axis=0) > 50).all() and (hr.max(axis=0) < 95).all()
+    for col in ("y_rot_deg", "x_disp_mm"):
+        assert nbdl8["head"]["mean"][col].max() < nbdl["head"]["mean"][col].max(), col
+    assert NBDL_T[nbdl8["head"]["mean"]["y_rot_deg"].argmax()] > NBDL_T[nbdl["head"]["mean"]["y_rot_deg"].argmax()] + 20
+    t1a = _nbdl_matrix(nbdl8, "t1", "x_accel_g", NBDL8_RUNS)
+    assert (t1a.min(axis=0) < -10).all() and (t1a.min(axis=0) > -30).all()  # g
+    ha = _nbdl_matrix(nbdl8, "head", "x_accel_g", NBDL8_RUNS)
+    assert (ha.min(axis=0) < -10).all() and (ha.max(axis=0) < 5).all()
+
+
+def test_nbdl8g_head_angular_acceleration_is_rad_per_s2(nbdl8):
+    from scipy.integrate import cumulative_trapezoid
+    alpha = _nbdl_matrix(nbdl8, "head", "y_rot_accel_rad_per_s2", NBDL8_RUNS)
+    angle = np.degrees(cumulative_trapezoid(cumulative_trapezoid(alpha, dx=0.5e-3, axis=0, initial=0.0),
+                                            dx=0.5e-3, axis=0, initial=0.0))
+    err = np.abs(angle - _nbdl_matrix(nbdl8, "head", "y_rot_deg", NBDL8_RUNS))[NBDL_T <= 150]
+    assert err.max() < 1.5, err.max(axis=0)
+
+
+def test_nbdl8g_sled_pulse_and_sled_axes(nbdl8):
+    """T1 x_accel - (T1 x_disp)'' is one sled pulse for all 10 runs (rms spread < 2 g over 30-200 ms)
+    with a 6-9.5 g deceleration plateau over 115-155 ms (nominal 8 g); the head accelerations are
+    along the sled axes (rotating them by the head angle is >= 1.5x worse), as at 15 g."""
+    a = _nbdl_matrix(nbdl8, "t1", "x_accel_g", NBDL8_RUNS)
+    diff = _smooth(a) - _dd_g(_nbdl_matrix(nbdl8, "t1", "x_disp_mm", NBDL8_RUNS))
+    sled = np.median(diff, axis=1)
+    win = (NBDL_T >= 30) & (NBDL_T <= 200)
+    assert np.all(np.sqrt(np.mean((diff - sled[:, None])[win] ** 2, axis=0)) < 2.0)
+    assert -9.5 < np.median(sled[(NBDL_T >= 115) & (NBDL_T <= 155)]) < -6.0
+    r = np.radians(_nbdl_matrix(nbdl8, "head", "y_rot_deg", NBDL8_RUNS))
+    ax, az = (_smooth(_nbdl_matrix(nbdl8, "head", c, NBDL8_RUNS)) for c in ["x_accel_g", "z_accel_g"])
+    ddx, ddz = (_dd_g(_nbdl_matrix(nbdl8, "head", c, NBDL8_RUNS)) for c in ["x_disp_mm", "z_disp_mm"])
+
+    def rms(gx, gz):
+        return float(np.sqrt(np.mean((gx - ddx - sled[:, None])[win] ** 2) + np.mean((gz - ddz)[win] ** 2)))
+    for s in (+1, -1):
+        assert rms(ax * np.cos(r) + s * az * np.sin(r), -s * ax * np.sin(r) + az * np.cos(r)) > 1.5 * rms(ax, az)
+
+
+def test_nbdl8g_mean_and_sd_are_pointwise_statistics_of_the_runs(nbdl8):
+    """Source values carry about 6 significant digits, the committed ones 6: mean and sample SD
+    (ddof 1) agree within 3e-5 x the channel peak."""
+    for body, cols in NBDL_COLUMNS.items():
+        for col in cols:
+            v = _nbdl_matrix(nbdl8, body, col, NBDL8_RUNS)
+            mean, lo, hi = (nbdl8[body][s][col].to_numpy() for s in NBDL_STATS)
+            tol = 3e-5 * np.abs(v).max() + 1e-9
+            assert np.abs(v.mean(axis=1) - mean).max() < tol, (body, col)
+            sd = v.std(axis=1, ddof=1)
+            assert np.abs(mean - sd - lo).max() < 2 * tol and np.abs(mean + sd - hi).max() < 2 * tol, (body, col)
+
+
+def test_nbdl8g_t1_rotation_read_as_radians_is_comparable_with_15g(nbdl8, nbdl):
+    """The labelled ASSUMPTION of the curation (provenance t1_rotation_unit): the converted T1
+    flexion peaks at 5-25 deg and at 0.1-0.4 of the head's peak, like 15 g (0.18-0.34); read as
+    deg (the committed value / 57.3) it would be below 0.5 deg."""
+    t1 = _nbdl_matrix(nbdl8, "t1", "y_rot_deg", NBDL8_RUNS).max(axis=0)
+    head = _nbdl_matrix(nbdl8, "head", "y_rot_deg", NBDL8_RUNS).max(axis=0)
+    assert ((t1 > 5) & (t1 < 25)).all() and ((t1 / head > 0.1) & (t1 / head < 0.4)).all()
+    assert (np.radians(t1) < 0.5).all()
+    assert "ASSUMPTION" in _provenance(NBDL8)["t1_rotation_unit"]["decision"]
+
+
+@needs_shared
+def test_nbdl8g_committed_values_match_source(nbdl8):
+    src = SHARED / "reference_sources/arcgen_nbdl8g_matlab/csv"
+    for body, name in [("head", "Head"), ("t1", "T1")]:
+        chans = (["XAccel", "ZAccel", "YrotAccel", "XDisp", "ZDisp", "YrotDisp"] if body == "head"
+                 else ["XAccel", "ZAccel", "XDisp", "ZDisp", "YrotDisp"])
+        for col, chan in zip(NBDL_COLUMNS[body], chans):
+            s = pd.read_csv(src / f"NBDL8g_{name}_{chan}.csv")
+            a = pd.read_csv(src / f"NBDL8g_{name}_{chan}_PointWiseAvg.csv")
+            ref = np.column_stack([s[NBDL8_RUNS].to_numpy(), a.iloc[:, 1:].to_numpy()])
+            if (body, chan) == ("t1", "YrotDisp"):
+                ref = np.degrees(ref)
+            got = _nbdl_matrix(nbdl8, body, col, NBDL8_RUNS + NBDL_STATS)
+            np.testing.assert_allclose(got, ref, rtol=5.01e-6, atol=1e-12, err_msg=f"{body} {col}")
+
+
+def test_nbdl8g_zero_flags_list_every_exact_zero_run(nbdl8):
+    flags = pd.read_csv(NBDL8 / "zero_flags.csv")
+    assert not (flags.assessment == "suspect").any(), flags[flags.assessment == "suspect"]
+    n = 0
+    for body, cols in NBDL_COLUMNS.items():
+        for col in cols:
+            for s in NBDL8_RUNS:
+                x = nbdl8[body][s][col].to_numpy()
+                z = np.concatenate([[False], x == 0, [False]])
+                starts = NBDL_T[np.flatnonzero(~z[:-1] & z[1:])]
+                f = flags[(flags.body == body) & (flags.channel == col) & (flags.subject == s)]
+                np.testing.assert_array_equal(np.sort(f.t_start_ms.to_numpy()), starts)
+                n += len(starts)
+    assert n == len(flags) == _provenance(NBDL8)["zero_check"]["rows_in_zero_flags_csv"]
+
+
+# =============================================================================================
 # SAFER catalogue: thoracic (Panjabi 1976, Wilke 2017) and lumbar (Yamamoto 1989,
 # Demetropoulos 1998) segment data
 # =============================================================================================
