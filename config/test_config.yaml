@@ -34,6 +34,8 @@ nbdl:
   gravity: true
   postural_hold: true
   input_cfc: 60.0
+  subjects_8g:
+  - mean
 lateral:
   peak_g: 7.0
   sides:

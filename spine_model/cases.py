@@ -150,20 +150,73 @@ MAX_HELD_DEVIATION_DEG = 3.0
 rest state (found: 0.7 deg, from the axial / shear deflections); beyond it the solve is wrong."""
 
 
+def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: str):
+    """The 72 HYOID muscles under the closed-loop controller, holding the upright posture under
+    gravity (T1 held by the driven-base joint): the tonic activation (static optimisation,
+    :func:`spine_model.musculature.tonic_activation`, with the controller's co-contraction), then
+    the static equilibrium with the muscle loads following the pose
+    (:func:`spine_model.musculature.equilibrate`). Raises if a level of the held posture deviates
+    more than :data:`MAX_HELD_DEVIATION_DEG` from the reference. Returns (musculature, tonic,
+    equilibrium)."""
+    from spine_model.musculature import CONTROLLED, Musculature, equilibrate, tonic_activation
+
+    musculature = Musculature(model, CONTROLLED, controller=controller)
+    tonic = tonic_activation(model, musculature, gravity, controller.co_contraction)
+    musculature.set_tonic_activation(tonic.activation, tonic.extensor_sign, tonic.lateral_sign)
+    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity)
+    rest = equilibrate(model, musculature, options, load_steps=EQUILIBRIUM_LOAD_STEPS, context=f"{case}: muscle equilibrium")
+    head_pitch = float(np.degrees(np.arctan2(rest.rotations["C0"][0, 2], rest.rotations["C0"][0, 0])))
+    if abs(head_pitch) > MAX_HELD_HEAD_PITCH_DEG:
+        raise SimulationError(f"{case}: the head held by the muscles under gravity is pitched {head_pitch:.1f} deg "
+                              f"from the upright reference (> {MAX_HELD_HEAD_PITCH_DEG} deg)")
+    order = list(BODIES)
+    rest.level_rotation_deg = {f"{u}-{l}": float(np.degrees(_rotation_vector(rest.rotations[l].T @ rest.rotations[u])[1]))
+                               for u, l in zip(order[:-1], order[1:])}
+    rest.head_pitch_deg = head_pitch
+    # the controller's activation at this rest state is the starting activation of the dynamic run
+    R = np.array([rest.rotations[b] for b in musculature._free] + [np.eye(3)])
+    musculature.set_tonic_activation(controller.static_activation(musculature, R), tonic.extensor_sign,
+                                     tonic.lateral_sign)
+    return musculature, tonic, rest
+
+
+MAX_HELD_HEAD_PITCH_DEG = 3.0
+"""[deg] largest head pitch of the muscle-held rest posture accepted as the volunteers' upright initial
+posture (the NBDL head angle is measured from t = 0; ASSUMPTION: they sat with the head upright as in
+the HYOID reference geometry)."""
+
+
+def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+    return Rotation.from_matrix(rotation).as_rotvec()
+
+
 def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
-                     case: str = "nbdl", postural_hold: bool = True) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                     case: str = "nbdl", postural_hold: bool = True,
+                     controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """NBDL frontal: T1 driven by the measured T1 motion (:class:`spine_model.nbdl.T1Motion`), gravity
-    on, starting at rest from the static equilibrium under gravity with the postural moments that
-    stand in for the volunteers' tonic neck muscles (:func:`postural_torques`). No muscles.
+    on, starting at rest.
+
+    ``controller`` None: no muscles; the static equilibrium under gravity with the postural moments
+    that stand in for the volunteers' tonic neck muscles (:func:`postural_torques`) unless
+    ``postural_hold`` is False. A :class:`spine_model.musculature.NeckController`: the 72 HYOID
+    muscles hold the head (:func:`muscle_rest_state`, no postural moments) and react under the
+    controller during the impact.
 
     The time series holds the results contract plus sled-frame channels compared with the
     volunteers: head CG and occipital-condyle (C0-C1 joint centre, on the head) displacements,
     head angle, head CG absolute accelerations (sled axes) and head angular acceleration.
     """
-    coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
-    torques = postural_torques(model, gravity) if postural_hold else {}
+    musculature, tonic, rest = None, None, None
+    if controller is None:
+        coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
+        torques = postural_torques(model, gravity) if postural_hold else {}
+    else:
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        coordinates, torques = rest.coordinates, {}
+        equilibrium = {"rotations": {"C0": rest.rotations["C0"][None]}, "positions": {"C0": rest.positions["C0"][None]}}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, base_motion=motion,
-                                      gravity=gravity, body_torques=constant_loads(torques)))
+                                      gravity=gravity, body_torques=constant_loads(torques), musculature=musculature))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run)
     time_s, positions, rotations = run["time_s"], run["positions"], run["rotations"]
@@ -183,6 +236,8 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
     extra["head_angular_accel_y_rad_per_s2"] = angular[:, 1]
     series = pd.concat([series, pd.DataFrame(extra)], axis=1)
     check_finite_and_bounded(series, case)
+    if musculature is not None:
+        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
     equilibrium_angle = np.degrees(np.arctan2(equilibrium["rotations"]["C0"][-1, 0, 2],
                                               equilibrium["rotations"]["C0"][-1, 0, 0]))
     head_drop = (equilibrium["positions"]["C0"][-1] - model.body("C0")["cg"]) * 1e3
@@ -197,20 +252,45 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
         {"metric": "min_head_accel_x_g", "value": float(extra["head_accel_x_g"].min()), "unit": "g"},
     ])
     info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run)}
+            "poses": pose_table(built, run), "tonic": tonic, "rest": rest,
+            "max_force_ratio": max_muscle_force_ratio(musculature, series, case)}
     return series, metrics, info
 
 
+MAX_MUSCLE_FORCE_RATIO = 1.8
+"""[-] physiological bound of the Hill element's tension over its maximum isometric force (eccentric
+force plateau of the Millard force-velocity curve, about 1.8 in lengthening; the issue's bound)."""
+
+
+def max_muscle_force_ratio(musculature, series: pd.DataFrame, case: str) -> float:
+    """Largest tension / max isometric force of any muscle over the run (nan without muscles);
+    raises beyond :data:`MAX_MUSCLE_FORCE_RATIO` (a diverging or non-physical muscle state)."""
+    if musculature is None:
+        return float("nan")
+    force = series[[f"muscle_force_{n}_N" for n in musculature.names]].to_numpy()
+    ratio = float((force / np.array([p.max_isometric_force for p in musculature.parameters])).max())
+    if not ratio <= MAX_MUSCLE_FORCE_RATIO:
+        raise SimulationError(f"{case}: a muscle force reaches {ratio:.2f} x its maximum isometric force "
+                              f"(> {MAX_MUSCLE_FORCE_RATIO})")
+    return ratio
+
+
 def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                case: str = "lateral") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on with the postural
-    moments (:func:`postural_torques`), from the static equilibrium at rest. No muscles. The time
-    series adds the head CG absolute acceleration (global axes) in g."""
-    coordinates, _, _ = gravity_equilibrium(model, gravity, context=case)
-    torques = postural_torques(model, gravity)
+                case: str = "lateral", controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on, from rest: with
+    the postural moments (:func:`postural_torques`) and no muscles (``controller`` None), or with
+    the muscles held and controlled as in :func:`run_nbdl_frontal`. The time series adds the head
+    CG absolute acceleration (global axes) in g."""
+    musculature, tonic, rest = None, None, None
+    if controller is None:
+        coordinates, _, _ = gravity_equilibrium(model, gravity, context=case)
+        torques = postural_torques(model, gravity)
+    else:
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        coordinates, torques = rest.coordinates, {}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True,
                                       base_acceleration=pulse, gravity=gravity,
-                                      body_torques=constant_loads(torques)))
+                                      body_torques=constant_loads(torques), musculature=musculature))
     run = run_dynamic(built, settings, context=case, initial_coordinates=coordinates, acceleration_bodies=("C0",))
     series = timeseries(built, run, base_acceleration=pulse)
     linear, _ = run["accelerations"]["C0"]
@@ -220,6 +300,8 @@ def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gr
     series = pd.concat([series, pd.DataFrame({"head_accel_x_g": absolute[:, 0], "head_accel_y_g": absolute[:, 1],
                                               "head_accel_z_g": absolute[:, 2]})], axis=1)
     check_finite_and_bounded(series, case)
+    if musculature is not None:
+        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
     time_ms = series["time_ms"].to_numpy()
     metrics = pd.DataFrame([
         {"metric": "peak_abs_head_accel_y_g", "value": float(np.abs(absolute[:, 1]).max()), "unit": "g"},
@@ -229,7 +311,8 @@ def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gr
         {"metric": "max_abs_head_rotation_deg", "value": float(series["head_rotation_deg"].abs().max()), "unit": "deg"},
     ])
     info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run)}
+            "poses": pose_table(built, run), "tonic": tonic, "rest": rest,
+            "max_force_ratio": max_muscle_force_ratio(musculature, series, case)}
     return series, metrics, info
 
 
@@ -402,3 +485,8 @@ def flexibility_curve(model: ResolvedModel, level: str, direction: str, moment_N
     if not np.all(np.isfinite(curve["rotation_deg"])) or curve["rotation_deg"].abs().max() > 90:
         raise SimulationError(f"flexibility {level} {direction}: non-physical rotation; the solve diverged")
     return curve
+
+
+EQUILIBRIUM_LOAD_STEPS = 3
+"""Load steps of the static equilibrium with the controlled muscles under gravity (1 step: Newton needs
+about 5x longer from the reference at full load)."""

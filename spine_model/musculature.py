@@ -67,6 +67,10 @@ from spine_model.simulate import SimulationError, static_coordinates, static_set
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 MUSCLE_STATES = ("none", "passive", "active")
+#: 'controlled': the closed-loop neck-muscle controller (:class:`NeckController`) on top of a tonic
+#: activation that holds the head under gravity (:func:`tonic_activation`); an option of the
+#: bench-top cases, the default of the NBDL and lateral volunteer cases.
+CONTROLLED = "controlled"
 
 
 @dataclass(frozen=True)
@@ -243,9 +247,13 @@ class Musculature:
     def __init__(self, model: ResolvedModel, state: str, excitation: ExcitationProfile | None = None,
                  names: list[str] | None = None, muscles: pd.DataFrame | None = None,
                  paths: pd.DataFrame | None = None, exact_curves: bool = False, coupling: str = "semi-implicit",
-                 minimum_activation: float | None = None):
-        if state not in ("passive", "active"):
-            raise ValueError(f"muscle state must be 'passive' or 'active' ('none' = no Musculature), got {state!r}")
+                 minimum_activation: float | None = None, controller: "NeckController | None" = None):
+        if state not in ("passive", "active", CONTROLLED):
+            raise ValueError(f"muscle state must be 'passive', 'active' or '{CONTROLLED}' ('none' = no Musculature), "
+                             f"got {state!r}")
+        if (state == CONTROLLED) != (controller is not None):
+            raise ValueError(f"musculature: state '{CONTROLLED}' needs a controller, and only it takes one")
+        self.controller = controller
         self.model = model
         self.state = state
         self.exact_curves = exact_curves
@@ -305,6 +313,7 @@ class Musculature:
         self._incidence[self._seg_a, np.arange(len(seg_a))] = 1.0
         self._incidence[self._seg_b, np.arange(len(seg_a))] = -1.0
         self.rest_activation = float(np.clip(self.excitation.baseline, self.minimum_activation, 1.0))
+        self.extensor_sign = None  # (M,) +1 extensor / -1 flexor, set by set_tonic_activation
         self._bound = None
         self._reset()
 
@@ -398,6 +407,20 @@ class Musculature:
         return {"tension": tension, "force": {b: forces[i] for i, b in enumerate(self._free)},
                 "torque": {b: torques[i] for i, b in enumerate(self._free)}, "length": length, "rate": rate}
 
+    def set_tonic_activation(self, activation: np.ndarray, extensor_sign: np.ndarray,
+                             lateral_sign: np.ndarray | None = None) -> None:
+        """Rest activation per muscle (the tonic activation of :func:`tonic_activation`) and the
+        role of each muscle used by the controller: sagittal (+1 extensor, -1 flexor) and lateral
+        (+1 left bender, -1 right bender; default 0: no lateral loop)."""
+        activation = np.asarray(activation, dtype=float)
+        if activation.shape != (len(self.names),) or np.any(activation < self.minimum_activation - 1e-12) \
+                or np.any(activation > 1.0):
+            raise ValueError(f"tonic activation: expected {len(self.names)} values in [{self.minimum_activation}, 1]")
+        self.rest_activation = activation
+        self.extensor_sign = np.asarray(extensor_sign, dtype=float)
+        self.lateral_sign = np.zeros(len(self.names)) if lateral_sign is None else np.asarray(lateral_sign, dtype=float)
+        self._activation = np.full(len(self.names), activation)
+
     # ------------------------------------------------------------------ Exudyn coupling
     def _reset(self) -> None:
         self._activation = np.full(len(self.names), self.rest_activation)
@@ -409,6 +432,8 @@ class Musculature:
         self._torques = None
         self._mbs = None
         self._dampers = []
+        if self.controller is not None:
+            self.controller.reset()
 
     def attach(self, mbs, body_index: dict[str, int], cg: dict[str, np.ndarray], keep_alive: list) -> None:
         """Add one force and one torque load (global frame, at the CG) per free body that carries
@@ -491,7 +516,8 @@ class Musculature:
         excitation of the last update) and recompute the loads from the current body states."""
         if self._state_time is not None and state_time > self._state_time:
             dt = state_time - self._state_time
-            u = self.excitation.excitation(self._state_time, self.state)
+            u = (self.controller.excitation(self, self._state_time) if self.controller is not None
+                 else self.excitation.excitation(self._state_time, self.state))
             self._activation = np.clip(self._activation + dt * activation_derivative(
                 self._activation, u, self.tau_activation, self.tau_deactivation, self.minimum_activation),
                 self.minimum_activation, 1.0)
@@ -499,8 +525,10 @@ class Musculature:
             raise SimulationError(f"musculature: time went back from {self._state_time} to {state_time} s "
                                   "(rejected step?); the explicit muscle state cannot be rewound")
         split = self.coupling == "semi-implicit"
-        tension, forces, torques, _, _, damping = self._evaluate(*self._read_states(mbs), self._activation,
-                                                                 split_damping=split)
+        states = self._read_states(mbs)
+        tension, forces, torques, length, _, damping = self._evaluate(*states, self._activation, split_damping=split)
+        if self.controller is not None:
+            self.controller.record(self, float(state_time), states, length)
         if not np.all(np.isfinite(tension)):
             raise SimulationError(f"musculature: non-finite muscle force at t = {state_time} s")
         self._forces, self._torques = forces, torques
@@ -572,7 +600,9 @@ class StaticMuscleLoads:
                     R[i] = np.reshape(mbs_.GetObjectOutputBody(obj, out.RotationMatrix, localPosition=[0.0, 0.0, 0.0],
                                                                configuration=cfg), (3, 3))
                 zero = np.zeros((nb + 1, 3))
-                _, forces, torques, _, _, _ = m._evaluate(r, R, zero, zero, np.full(len(m.names), m.rest_activation))
+                activation = (np.full(len(m.names), m.rest_activation) if m.controller is None
+                              else m.controller.static_activation(m, R))
+                _, forces, torques, _, _, _ = m._evaluate(r, R, zero, zero, activation)
                 if len(self._cache) > 500:
                     self._cache.clear()
                 value = self._cache[key] = (forces, torques)
@@ -666,18 +696,28 @@ def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOp
 
 
 def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, excitation: ExcitationProfile | None = None,
-                         gravity: float = 0.0, case: str = "whiplash", equilibrium: bool = True):
+                         gravity: float = 0.0, case: str = "whiplash", equilibrium: bool = True,
+                         controller: "NeckController | None" = None):
     """The bench-top whiplash case (T1 translates with ``pulse``) with muscle state 'none',
-    'passive' or 'active', started from the static equilibrium with the muscle loads
-    (:func:`equilibrate`; ``equilibrium=False`` starts from the upright reference pose).
-    Returns (timeseries with the muscle columns, metrics, info) like cases.run_whiplash."""
+    'passive' or 'active' (the paper's states), or 'controlled' (an option: ``controller`` on a
+    tonic activation from :func:`tonic_activation` with the case's gravity), started from the
+    static equilibrium with the muscle loads (:func:`equilibrate`; ``equilibrium=False`` starts from
+    the upright reference pose). Returns (timeseries with the muscle columns, metrics, info) like
+    cases.run_whiplash."""
     from spine_model.cases import pose_table, whiplash_metrics  # lazy: cases may import this module
     from spine_model.parameters import BODIES
     from spine_model.simulate import check_finite_and_bounded, run_dynamic, timeseries
 
-    if state not in MUSCLE_STATES:
-        raise ValueError(f"muscle state must be one of {MUSCLE_STATES}, got {state!r}")
-    musculature = None if state == "none" else Musculature(model, state, excitation)
+    if state not in MUSCLE_STATES + (CONTROLLED,):
+        raise ValueError(f"muscle state must be one of {MUSCLE_STATES + (CONTROLLED,)}, got {state!r}")
+    if state == CONTROLLED:
+        if controller is None:
+            raise ValueError(f"muscle state '{CONTROLLED}' needs a controller")
+        musculature = Musculature(model, state, controller=controller)
+        tonic = tonic_activation(model, musculature, gravity, controller.co_contraction)
+        musculature.set_tonic_activation(tonic.activation, tonic.extensor_sign, tonic.lateral_sign)
+    else:
+        musculature = None if state == "none" else Musculature(model, state, excitation)
     options = BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse, gravity=gravity,
                            musculature=musculature)
     rest = None
@@ -692,3 +732,201 @@ def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, exci
     info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
             "poses": pose_table(built, run), "equilibrium": rest, "run": run}
     return series, whiplash_metrics(series), info
+
+
+# ---------------------------------------------------------------------------------------------
+# Tonic activation (static optimisation) and the closed-loop neck-muscle controller
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class TonicActivation:
+    """Result of :func:`tonic_activation`."""
+
+    activation: np.ndarray        # (M,) [-]
+    extensor_sign: np.ndarray     # (M,) +1 extensor (its tension extends the levels it crosses), -1 flexor
+    lateral_sign: np.ndarray      # (M,) +1 if its tension bends the neck to the left (-x moment), else -1
+    residual_Nm: np.ndarray       # (levels, 3) moment left at each level C0-C1 ... C7-T1 [Nm, global]
+    levels: list                  # level names of residual_Nm rows
+
+
+def level_moments(model: ResolvedModel, loads: dict, gravity: float, base: str = "T1") -> np.ndarray:
+    """(levels, 3) [Nm] moment that each level C0-C1 ... (base) would have to carry in the upright
+    reference posture so that every body above it is in equilibrium under ``gravity`` and the
+    CG loads ``loads`` ({body: (force, torque)}): the negative of the postural moment pairs
+    (:func:`spine_model.cases.postural_torques`), accumulated from the head down."""
+    from spine_model.cases import postural_torques  # lazy: cases imports this module's users
+
+    torques = postural_torques(model, gravity, base=base, extra_loads=loads)
+    order = list(torques)
+    # torques[upper] -= M_k and torques[lower] += M_k, so M_k = -sum of the torques above level k
+    return -np.cumsum([torques[b] for b in order[:-1]], axis=0)
+
+
+class _LevelMoments:
+    """:func:`level_moments` as a linear map, for many load sets on the same model: the moment at
+    level k of the loads on the bodies above it, M_k = sum_b (cg_b - c_k) x F_b + T_b. The level
+    centres c_k are recovered from :func:`level_moments` itself (unit forces), so both agree."""
+
+    def __init__(self, model: ResolvedModel, bodies: list[str], base: str):
+        self.above = [b for b in bodies if b != base]
+        self.cg = np.array([np.asarray(model.body(b)["cg"], dtype=float) for b in self.above])
+        self.gravity_unit = level_moments(model, {}, 1.0, base=base)  # [Nm per m/s^2]
+        n = len(self.above)
+        # centre of level k from the moment of a unit z force on the top body: M = (cg - c) x e_z
+        centres = []
+        for k in range(n):
+            body = self.above[k]
+            mx = level_moments(model, {body: (np.array([0.0, 0.0, 1.0]), np.zeros(3))}, 0.0, base=base)[k]
+            my = level_moments(model, {body: (np.array([1.0, 0.0, 0.0]), np.zeros(3))}, 0.0, base=base)[k]
+            # (r x e_z) = (r_y, -r_x, 0), (r x e_x) = (0, r_z, -r_y) with r = cg - c
+            r = np.array([-mx[1], mx[0], my[1]])
+            centres.append(self.cg[k] - r)
+        self.centres = np.array(centres)
+        self.mask = np.tril(np.ones((n, n)))  # mask[k, j] = 1 if body j is at or above level k
+
+    def __call__(self, forces: np.ndarray, torques: np.ndarray, gravity: float = 0.0) -> np.ndarray:
+        """forces, torques (bodies above, 3) -> (levels, 3)."""
+        arms = self.cg[None, :, :] - self.centres[:, None, :]               # (k, j, 3)
+        per_body = np.cross(arms, forces[None, :, :]) + torques[None, :, :]  # (k, j, 3)
+        return np.einsum("kj,kji->ki", self.mask, per_body) + gravity * self.gravity_unit
+
+
+def tonic_activation(model: ResolvedModel, musculature: Musculature, gravity: float, co_contraction: float,
+                     base: str = "T1", free_bodies: list[str] | None = None,
+                     moment_scale_Nm: float = 0.01) -> TonicActivation:
+    """Static optimisation of the tonic activation that holds the upright posture under gravity.
+
+    The muscles are the only active load: at the reference posture (zero velocity) the level
+    moments are linear in the activation, M(a) = M_0 + A a (M_0: gravity and the passive fibre
+    forces, A: one column per muscle, the moment of its active isometric tension). Solved:
+    minimise |M(a)|^2 / s^2 + |a - c|^2 over minimum activation <= a <= 1 (bounded linear least
+    squares), c the pre-impact co-contraction level (every muscle), s = ``moment_scale_Nm``: the
+    moment balance dominates (s = 0.01 Nm: a 0.01 Nm residual weighs as a 1 activation deviation
+    from c), the activation stays closest to the co-contraction level among the balancing ones
+    (the classical minimum-activation criterion, about c instead of 0). Sagittal role of each
+    muscle: the sign of its summed y moment over the levels (extension = -y)."""
+    from scipy.optimize import lsq_linear
+
+    from spine_model.parameters import BODIES
+
+    free = list(free_bodies or BODIES)
+    cg = {b: np.asarray(model.body(b)["cg"], dtype=float) for b in free}
+    musculature.bind(free, cg)
+    rotations = {b: np.eye(3) for b in free}
+    n = len(musculature.names)
+
+    linear = _LevelMoments(model, free, base)
+
+    def moments(activation) -> np.ndarray:
+        loads = musculature.body_loads(cg, rotations, activation=activation)
+        return linear(np.array([loads["force"][b] for b in linear.above]),
+                      np.array([loads["torque"][b] for b in linear.above]))
+
+    passive = moments(np.zeros(n))
+    columns = np.empty((passive.size, n))
+    for m in range(n):
+        unit = np.zeros(n)
+        unit[m] = 1.0
+        columns[:, m] = (moments(unit) - passive).ravel()
+    gravity_only = gravity * linear.gravity_unit
+    constant = (passive + gravity_only).ravel()
+    target = np.full(n, max(co_contraction, musculature.minimum_activation))
+    matrix = np.vstack([columns / moment_scale_Nm, np.eye(n)])
+    rhs = np.concatenate([-constant / moment_scale_Nm, target])
+    result = lsq_linear(matrix, rhs, bounds=(musculature.minimum_activation, 1.0), method="bvls")
+    if not result.success:
+        raise SimulationError(f"tonic activation: the bounded least squares failed ({result.message})")
+    activation = np.clip(result.x, musculature.minimum_activation, 1.0)
+    residual = (constant + columns @ activation).reshape(passive.shape)
+    summed = columns.reshape(passive.shape[0], 3, n).sum(axis=0)  # (3, M) moment per unit activation
+    order = [b for b in free if b != base] + [base]
+    levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
+    return TonicActivation(activation, np.where(summed[1] < 0.0, 1.0, -1.0), np.where(summed[0] < 0.0, 1.0, -1.0),
+                           residual, levels)
+
+
+@dataclass
+class NeckController:
+    """Closed-loop neck-muscle control (the structure of the active human body models: Östh et al.
+    2012 / 2015, Happee et al. 2017; shared/notes/literature.md): per muscle m
+
+        u_m(t) = a_tonic,m + sum over (pitch, roll) of s_m (K_p e(t - tau) + K_d de/dt(t - tau))
+                 + K_l max(0, L_m(t - tau) - L_m,0) / l_opt,m
+
+    clipped to [0, 1]. e = head pitch (flexion +) and roll (right bending +) in space relative to the
+    upright reference (the vestibular / head-angle loop), s_m = +1 for the muscles that oppose it
+    (extensors for pitch, left benders for roll; :func:`tonic_activation`) and -1 for the others,
+    so a flexing head drives the extensors and releases the flexors; the length loop (muscle spindles)
+    drives every muscle stretched beyond its rest length. tau: the neural delay of both loops.
+    a_tonic holds the head against gravity and contains the pre-impact co-contraction.
+
+    No gain, delay or co-contraction level is available from the cited papers (their abstracts,
+    in the literature notes, give none): every value is CALIBRATED on the NBDL 8 g mean input and
+    validated on NBDL 15 g (``spine_model.nbdl.CONTROLLER_CALIBRATION``).
+    """
+
+    head_angle_gain: float   # K_p [1/rad]
+    head_rate_gain: float    # K_d [s/rad]
+    length_gain: float       # K_l [1 / optimal fibre length]
+    delay_s: float           # tau [s]
+    co_contraction: float    # [-] target activation of every muscle in the tonic solve
+
+    def __post_init__(self):
+        for name in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_s"):
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"controller {name} must be >= 0, got {getattr(self, name)}")
+        if not 0.0 <= self.co_contraction <= 1.0:
+            raise ValueError(f"controller co_contraction must lie in [0, 1], got {self.co_contraction}")
+        self.head_body = "C0"
+        self.reference_angle = 0.0  # [rad] head pitch held: the upright reference posture (NBDL t = 0)
+        self.reset()
+
+    def static_activation(self, musculature: Musculature, R: np.ndarray) -> np.ndarray:
+        """The activation at rest in pose R (slot rotation matrices): tonic plus the head-angle loop's
+        steady state (at rest the rate is 0 and the spindles sit at their rest length), so the
+        static equilibrium under gravity is the one the controller holds before the pulse."""
+        slot = musculature._free.index(self.head_body)
+        pitch, roll = _pitch_roll(R[slot])
+        tonic = np.broadcast_to(musculature.rest_activation, (len(musculature.names),))
+        return np.clip(tonic + self.head_angle_gain * (musculature.extensor_sign * (pitch - self.reference_angle)
+                                                       + musculature.lateral_sign * roll),
+                       musculature.minimum_activation, 1.0)
+
+    def reset(self) -> None:
+        self._t: list[float] = []
+        self._angle: list[tuple] = []  # (pitch, roll) [rad]
+        self._rate: list[tuple] = []   # (pitch rate, roll rate) [rad/s]
+        self._length: list[np.ndarray] = []
+        self._cursor = 0
+
+    def record(self, musculature: Musculature, time_s: float, states, length: np.ndarray) -> None:
+        """Store the sensed state of one update (head pitch and rate, muscle lengths)."""
+        _, R, _, w = states
+        slot = musculature._free.index(self.head_body)
+        if self._t and time_s <= self._t[-1]:
+            return
+        self._t.append(time_s)
+        self._angle.append(_pitch_roll(R[slot]))
+        self._rate.append((float(w[slot][1]), float(w[slot][0])))
+        self._length.append(length)
+
+    def excitation(self, musculature: Musculature, time_s: float) -> np.ndarray:
+        """u (M,) at ``time_s`` from the states sensed ``delay_s`` earlier (the start state before)."""
+        tonic = np.broadcast_to(musculature.rest_activation, (len(musculature.names),))
+        if not self._t:
+            return np.asarray(tonic, dtype=float)
+        sensed = time_s - self.delay_s
+        while self._cursor + 1 < len(self._t) and self._t[self._cursor + 1] <= sensed:
+            self._cursor += 1
+        k = self._cursor if self._t[self._cursor] <= sensed else 0
+        (pitch, roll), (pitch_rate, roll_rate) = self._angle[k], self._rate[k]
+        drive_pitch = self.head_angle_gain * (pitch - self.reference_angle) + self.head_rate_gain * pitch_rate
+        drive_roll = self.head_angle_gain * roll + self.head_rate_gain * roll_rate
+        stretch = np.maximum(self._length[k] - self._length[0], 0.0) / musculature._array_parameters.optimal_fibre_length
+        u = (tonic + musculature.extensor_sign * drive_pitch + musculature.lateral_sign * drive_roll
+             + self.length_gain * stretch)
+        return np.clip(u, 0.0, 1.0)
+
+
+def _pitch_roll(R: np.ndarray) -> tuple[float, float]:
+    """(pitch about +y = flexion, roll about +x = right bending) [rad] of a body rotation matrix."""
+    return float(np.arctan2(R[0, 2], R[0, 0])), float(np.arctan2(R[2, 1], R[2, 2]))

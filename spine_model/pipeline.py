@@ -80,8 +80,8 @@ def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path
     ``muscles`` section (``latency_ms`` overrides its latency)."""
     prefix, muscles = case.rsplit("_", 1)
     pulse_label = prefix.removeprefix("whiplash_")
-    if muscles not in MUSCLE_STATES:
-        raise ValueError(f"case '{case}': muscle state '{muscles}' is not one of {MUSCLE_STATES}")
+    if muscles not in MUSCLE_STATES + ("controlled",):
+        raise ValueError(f"case '{case}': muscle state '{muscles}' is not one of {MUSCLE_STATES + ('controlled',)}")
     model = model_for(config, calibrated, articulation_nodes)
     pulse = pulse_for(config, pulse_label)
     settings = solver_settings(config)
@@ -90,7 +90,8 @@ def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path
         series, metrics, info = run_whiplash(model, pulse, settings, gravity=gravity, case=case)
     else:
         series, metrics, info = run_whiplash_muscles(model, pulse, settings, muscles, excitation_for(config),
-                                                     gravity=gravity, case=case)
+                                                     gravity=gravity, case=case,
+                                                     controller=controller_for(config) if muscles == "controlled" else None)
         metrics = pd.concat([metrics, muscle_metrics(series, info)], ignore_index=True)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
@@ -234,6 +235,17 @@ def write_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
 # Validation cases: NBDL 15 g frontal, 7 g lateral, vertical loading (paper Figs 4, 5, text)
 # ---------------------------------------------------------------------------------------------
 NBDL_DIR = REPO / "reference_data" / "nbdl15g_frontal"
+NO_MUSCLES_SUFFIX = "_nomuscles"  # case-name suffix of the no-muscle sensitivity variants
+
+
+def controller_for(config: dict):
+    """The closed-loop neck-muscle controller of the config (``nbdl.controller``; delay in ms there)."""
+    from spine_model.musculature import NeckController
+
+    gains = config["nbdl"]["controller"]
+    return NeckController(head_angle_gain=gains["head_angle_gain"], head_rate_gain=gains["head_rate_gain"],
+                          length_gain=gains["length_gain"], delay_s=gains["delay_ms"] * 1e-3,
+                          co_contraction=gains["co_contraction"])
 
 
 def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
@@ -243,16 +255,23 @@ def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
 
 
 def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path | None = None,
-                    articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR) -> dict:
-    """NBDL 15 g frontal with the T1 motion of one volunteer (or of the mean); writes timeseries,
-    metrics, the T1 input actually applied (input.csv), run info and the model."""
+                    articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR,
+                    muscles: bool = True) -> dict:
+    """NBDL frontal (15 g or 8 g: ``reference_dir``) with the T1 motion of one volunteer run (or of
+    the mean); ``muscles``: the closed-loop controlled muscles (else none, with the postural
+    moments of ``nbdl.postural_hold``). Writes timeseries, metrics, the T1 input actually applied
+    (input.csv), run info and the model."""
     nbdl_config = config["nbdl"]
     model = model_for(config, calibrated, articulation_nodes)
     _, t1 = nbdl.read_nbdl(reference_dir)
     motion = nbdl.t1_motion(nbdl.subject_rows(t1, subject), subject, cfc=nbdl_config["input_cfc"])
     settings = _nbdl_settings(config, nbdl_config["end_time_ms"])
+    controller = controller_for(config) if muscles else None
     series, metrics, info = run_nbdl_frontal(model, motion, settings, gravity=G_STANDARD if nbdl_config["gravity"] else 0.0,
-                                             case=out_dir.name, postural_hold=nbdl_config["postural_hold"])
+                                             case=out_dir.name, postural_hold=nbdl_config["postural_hold"],
+                                             controller=controller)
+    if muscles:
+        metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
     time_s = series["time_ms"].to_numpy() * 1e-3
     applied = np.array([motion(t) for t in time_s])
     inputs = pd.DataFrame({"time_ms": series["time_ms"], "t1_x_inertial_mm": applied[:, 0] * 1e3,
@@ -270,8 +289,22 @@ def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path 
     return info
 
 
+def controlled_rest_metrics(info: dict) -> pd.DataFrame:
+    """The muscle-held rest posture under gravity and its tonic activation."""
+    rest, tonic = info["rest"], info["tonic"]
+    rows = [{"metric": "rest_head_pitch_deg", "value": rest.head_pitch_deg, "unit": "deg"},
+            {"metric": "rest_max_abs_level_rotation_deg", "value": max(abs(v) for v in rest.level_rotation_deg.values()),
+             "unit": "deg"},
+            {"metric": "tonic_mean_activation", "value": float(np.mean(tonic.activation)), "unit": "-"},
+            {"metric": "tonic_max_activation", "value": float(np.max(tonic.activation)), "unit": "-"},
+            {"metric": "tonic_max_residual_moment_Nm", "value": float(np.abs(tonic.residual_Nm).max()), "unit": "Nm"},
+            {"metric": "max_muscle_force_ratio", "value": info["max_force_ratio"], "unit": "-"}]
+    return pd.DataFrame(rows)
+
+
 def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path | None = None,
-                       articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR) -> dict:
+                       articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR,
+                       muscles: bool = True) -> dict:
     """The 7 g lateral case toward one side (pulse shape: a labelled assumption, see
     :func:`spine_model.nbdl.lateral_pulse_shape`); writes timeseries, metrics, pulse, model."""
     lateral = config["lateral"]
@@ -280,7 +313,9 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
     pulse = nbdl.lateral_pulse_shape(nbdl.subject_rows(t1, nbdl.MEAN), lateral["peak_g"], side)
     settings = _nbdl_settings(config, lateral["end_time_ms"])
     series, metrics, info = run_lateral(model, pulse, settings, gravity=G_STANDARD if lateral["gravity"] else 0.0,
-                                        case=out_dir.name)
+                                        case=out_dir.name, controller=controller_for(config) if muscles else None)
+    if muscles:
+        metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")

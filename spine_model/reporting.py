@@ -210,7 +210,7 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
     - ``whiplash``: case starts with ``whiplash``;
     - ``calibration``: case mentions calibration, flexibility or a motion segment;
     - ``segment``: a motion-segment case (``segment_...``) that is not a flexibility case;
-    - ``nbdl``: an NBDL 15 g frontal case (``nbdl15g...``);
+    - ``nbdl``: an NBDL 15 g or 8 g frontal case (``nbdl15g...``, ``nbdl8g...``);
     - ``lateral``: a lateral impact case (case mentions ``lateral``);
     - ``vertical``: a vertical loading case (``vertical...``);
     - ``whole_spine``: the whole-spine cases and the thoracolumbar segment checks;
@@ -229,7 +229,7 @@ def validation_groups(validation_df: pd.DataFrame) -> dict[str, pd.DataFrame]:
         "calibration": case.str.contains(r"calib|flexib|segment", regex=True),
         "segment": case.str.startswith("segment") & ~case.str.contains("flexib|thoracolumbar", regex=True),
         "whole_spine": case.str.contains("whole_spine|thoracolumbar", regex=True),
-        "nbdl": case.str.startswith("nbdl15g"),
+        "nbdl": case.str.startswith("nbdl15g") | case.str.startswith("nbdl8g"),
         "lateral": case.str.contains("lateral", regex=False),
         "vertical": case.str.startswith("vertical"),
         "findings": source.str.contains(r"(?i)paper|finding|stated", regex=True),
@@ -569,3 +569,23 @@ def iso_score_summary(validation_df: pd.DataFrame, mean_case: str = "nbdl15g_fro
                          "best subject": best["case"], "best score": best["overall"]})
         rows.append(item)
     return pd.DataFrame(rows)
+
+
+NBDL_SERIES = (("15 g, muscles", "nbdl15g_frontal_", ""), ("15 g, no muscles", "nbdl15g_frontal_", "_nomuscles"),
+               ("8 g, muscles", "nbdl8g_frontal_", ""), ("8 g, no muscles", "nbdl8g_frontal_", "_nomuscles"))
+
+
+def nbdl_iso_summary(validation_df: pd.DataFrame) -> pd.DataFrame:
+    """:func:`iso_score_summary` of each NBDL series (pulse level x with / without muscles), stacked,
+    with a first column naming the series; series without rows are left out."""
+    table_all = validation_df[validation_df["case"].astype(str).str.startswith("nbdl")]
+    parts = []
+    for label, prefix, suffix in NBDL_SERIES:
+        case = table_all["case"].astype(str)
+        mine = case.str.startswith(prefix) & (case.str.endswith("_nomuscles") == (suffix == "_nomuscles"))
+        if not mine.any():
+            continue
+        summary = iso_score_summary(table_all[mine], mean_case=f"{prefix}mean{suffix}")
+        summary.insert(0, "series", label)
+        parts.append(summary)
+    return pd.concat(parts, ignore_index=True) if parts else iso_score_summary(validation_df.iloc[:0])

@@ -293,6 +293,17 @@ def to_frame(rows: list[dict]) -> pd.DataFrame:
 NBDL_PEAK_SIGN = {"head_x_sled_mm": +1, "head_z_sled_mm": -1, "head_angle_deg": +1, "head_accel_x_g": -1,
                   "head_accel_z_g": -1, "head_angular_accel_y_rad_per_s2": +1}
 NBDL_CITATION = "Ewing & Thomas 1972, NBDL 15 g frontal volunteers (reference_data/nbdl15g_frontal)"
+NBDL_CITATIONS = {"nbdl15g_frontal": NBDL_CITATION,
+                  "nbdl8g_frontal": "Ewing & Thomas 1972, NBDL 8 g frontal volunteer runs (reference_data/nbdl8g_frontal)"}
+
+
+def nbdl_subject_of_case(case: str, dataset: str) -> str:
+    """The reference curve of an NBDL case ``<dataset>_<subject>[_nomuscles]``: the subject (or 'mean')."""
+    from spine_model.pipeline import NO_MUSCLES_SUFFIX  # lazy: pipeline imports the case runners
+
+    if not case.startswith(dataset + "_"):
+        raise ValueError(f"NBDL case {case!r} is not a case of {dataset}")
+    return case.removeprefix(dataset + "_").removesuffix(NO_MUSCLES_SUFFIX)
 
 
 def subject_peak_band(reference: pd.DataFrame, subjects: list[str], column: str, sign: int, k_sd: dict) -> tuple:
@@ -312,12 +323,13 @@ def subject_peak_band(reference: pd.DataFrame, subjects: list[str], column: str,
 
 
 def nbdl_rows(case: str, subject: str, series: pd.DataFrame, head_reference: pd.DataFrame, subjects: list[str],
-              tolerances: dict) -> list[dict]:
+              tolerances: dict, dataset: str = "nbdl15g_frontal") -> list[dict]:
     """ISO 18571 scores of every compared head channel against the volunteer (the mean curve for the
     mean input), and the peak value and peak time against the volunteers' scatter."""
     from spine_model import rating  # lazy: the ISO package loads numba
     from spine_model.nbdl import COMPARED_CHANNELS
 
+    citation = NBDL_CITATIONS[dataset]
     rows = []
     target = head_reference[head_reference["subject"] == subject]
     band_iso = tolerances["iso18571_overall"]
@@ -327,7 +339,7 @@ def nbdl_rows(case: str, subject: str, series: pd.DataFrame, head_reference: pd.
                                         series["time_ms"].to_numpy() * 1e-3, series[channel].to_numpy())
         for component in ("overall", "corridor", "phase", "magnitude", "slope"):
             item = row(case, f"ISO 18571 {component}: {what}", "-", scores[component], "1 (identical)", band_iso,
-                       source=f"{band_iso['source']}; against {subject} of {NBDL_CITATION}")
+                       source=f"{band_iso['source']}; against {subject} of {citation}")
             item["score"] = scores[component]
             rows.append(item)
         peaks = rating.peak_errors(target["time_ms"].to_numpy(), target[column].to_numpy(),
@@ -336,26 +348,27 @@ def nbdl_rows(case: str, subject: str, series: pd.DataFrame, head_reference: pd.
                                                                         tolerances["nbdl_peak_sd"])
         kind = "maximum" if sign > 0 else "minimum"
         item = row(case, f"{kind} {what}", unit, peaks["model_peak"], round(peaks["reference_peak"], 4), value_band,
-                   source=f"{value_band['source']} (7 volunteers' peaks, mean {mean_peak:.4g} {unit}); "
-                          f"reference = {subject}, {NBDL_CITATION}")
+                   source=f"{value_band['source']} ({len(subjects)} volunteer runs' peaks, mean {mean_peak:.4g} {unit}); "
+                          f"reference = {subject}, {citation}")
         item["relative_error"] = peaks["relative_peak_error"]
         rows.append(item)
         item = row(case, f"time of the {kind} {what}", "ms", peaks["model_peak_time"],
                    round(peaks["reference_peak_time"], 1), time_band,
-                   source=f"{time_band['source']} (7 volunteers' peak times, mean {mean_time:.4g} ms); "
-                          f"reference = {subject}, {NBDL_CITATION}")
+                   source=f"{time_band['source']} ({len(subjects)} volunteer runs' peak times, mean {mean_time:.4g} ms); "
+                          f"reference = {subject}, {citation}")
         item["relative_error"] = peaks["peak_time_error"] / peaks["reference_peak_time"] if peaks["reference_peak_time"] else float("nan")
         rows.append(item)
     return rows
 
 
 def lateral_rows(series_by_side: dict[str, pd.DataFrame], metrics_by_side: dict[str, pd.DataFrame],
-                 tolerances: dict) -> list[dict]:
-    """7 g lateral: model-only peaks (no public data) and the mirror symmetry of left and right."""
+                 tolerances: dict, suffix: str = "") -> list[dict]:
+    """7 g lateral: model-only peaks (no public data) and the mirror symmetry of left and right.
+    ``suffix``: the case-name suffix of the variant ('' with muscles, '_nomuscles')."""
     rows = []
     for side, metrics in metrics_by_side.items():
         values = dict(zip(metrics["metric"], metrics["value"]))
-        case = f"nbdl7g_lateral_{side}"
+        case = f"nbdl7g_lateral_{side}{suffix}"
         source = "no public NBDL 7 g lateral data in ../shared: model only (paper Fig 5 overlays experiment)"
         rows.append(row(case, "peak |head CG lateral acceleration|", "g", values["peak_abs_head_accel_y_g"],
                         "no data", None, source=source))
@@ -366,7 +379,7 @@ def lateral_rows(series_by_side: dict[str, pd.DataFrame], metrics_by_side: dict[
         mirror_error = float(max(np.abs(left["head_y_mm"] + right["head_y_mm"]).max(),
                                  np.abs(left["head_x_mm"] - right["head_x_mm"]).max(),
                                  np.abs(left["head_z_mm"] - right["head_z_mm"]).max()))
-        rows.append(row("nbdl7g_lateral", "mirror error: left vs mirrored right head CG path", "mm", mirror_error, 0.0,
+        rows.append(row(f"nbdl7g_lateral{suffix}", "mirror error: left vs mirrored right head CG path", "mm", mirror_error, 0.0,
                         tolerances["lateral_mirror_error_mm"]))
     return rows
 

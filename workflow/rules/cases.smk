@@ -13,7 +13,7 @@ rule whiplash:
         model="results/cases/whiplash_{pulse}_{muscles}/model.yaml",
     wildcard_constraints:
         pulse="[A-Za-z0-9_.]+?",
-        muscles="none|passive|active",
+        muscles="none|passive|active|controlled",
     log:
         "logs/whiplash_{pulse}_{muscles}.log",
     script:

@@ -19,8 +19,11 @@ SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
 SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
 FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
 FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level in FLEXIBILITY_LEVELS]
-NBDL_CASES = [f"nbdl15g_frontal_{subject}" for subject in config["nbdl"]["subjects"]]
-LATERAL_CASES = [f"nbdl7g_lateral_{side}" for side in config["lateral"]["sides"]]
+NBDL_SUBJECTS = sorted(set(config["nbdl"]["subjects"]) | set(config["nbdl"]["subjects_8g"]))
+NBDL_SUFFIXES = ["" if m == "controlled" else "_nomuscles" for m in config["nbdl"]["muscles"]]
+NBDL_CASES = [f"nbdl15g_frontal_{subject}{suffix}" for subject in config["nbdl"]["subjects"] for suffix in NBDL_SUFFIXES]
+NBDL8G_CASES = [f"nbdl8g_frontal_{subject}{suffix}" for subject in config["nbdl"]["subjects_8g"] for suffix in NBDL_SUFFIXES]
+LATERAL_CASES = [f"nbdl7g_lateral_{side}{suffix}" for side in config["lateral"]["sides"] for suffix in NBDL_SUFFIXES]
 VERTICAL_CASES = ["vertical_compression", "vertical_tension"]
 REAR_IMPACT_CASES = [f"rear_impact_whole_spine_{peak_label(p)}" + ("" if state == "none" else f"_{state}")
                      for p in config["whole_spine"]["rear_impact_peaks_g"]
@@ -57,7 +60,7 @@ def measured_pulse_inputs(wildcards):
 def all_targets():
     targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
-    targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES + WHOLE_SPINE_CASES, "metrics.csv")
+    targets += case_files(NBDL_CASES + NBDL8G_CASES + LATERAL_CASES + VERTICAL_CASES + WHOLE_SPINE_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
     targets += MUSCLE_SENSITIVITY

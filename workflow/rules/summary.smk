@@ -39,6 +39,8 @@ rule validation:
         nodes=NODES,
         nbdl=case_files(NBDL_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
+        nbdl8g=case_files(NBDL8G_CASES, "timeseries.csv"),
+        nbdl8g_head="reference_data/nbdl8g_frontal/head.csv",
         lateral_metrics=case_files(LATERAL_CASES, "metrics.csv"),
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "metrics.csv"),

@@ -36,9 +36,9 @@ properties:
         type: boolean
         default: false
       muscles:
-        description: Muscle states to run - none (ligamentous), passive (HYOID muscles, baseline excitation), active (reflex activation after a latency); one case whiplash_<peak>g_<state> per peak and state.
+        description: Muscle states to run - none (ligamentous), passive (HYOID muscles, baseline excitation), active (reflex activation after a latency; the paper's open-loop "active"), controlled (option, not the paper's - the closed-loop controller of nbdl.controller); one case whiplash_<peak>g_<state> per peak and state.
         type: array
-        items: {enum: [none, passive, active]}
+        items: {enum: [none, passive, active, controlled]}
         minItems: 1
         uniqueItems: true
         default: [none, passive, active]
@@ -119,6 +119,52 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 60.0
+      subjects_8g:
+        description: NBDL 8 g frontal inputs to run (reference_data/nbdl8g_frontal; cases nbdl8g_frontal_<input>) - 'mean' and/or NBDL test numbers.
+        type: array
+        items: {enum: [mean, test_1587, test_1588, test_1590, test_1592, test_1593, test_1594, test_1595, test_1596, test_1597, test_1649]}
+        uniqueItems: true
+        default: [mean, test_1587, test_1588, test_1590, test_1592, test_1593, test_1594, test_1595, test_1596, test_1597, test_1649]
+      muscles:
+        description: Muscle variants of every NBDL and lateral case - 'controlled' (the 72 HYOID muscles hold the head under gravity and react under the closed-loop controller; case names without suffix) and/or 'none' (no muscles, postural moments; the sensitivity cases <case>_nomuscles).
+        type: array
+        items: {enum: [controlled, none]}
+        minItems: 1
+        uniqueItems: true
+        default: [controlled, none]
+      controller:
+        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (spine_model.nbdl.CONTROLLER_CALIBRATION).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          head_angle_gain:
+            description: Head-in-space pitch feedback gain K_p [1/rad] (excitation per rad of head flexion; extensors +, flexors -).
+            type: number
+            minimum: 0
+            default: 1.0
+          head_rate_gain:
+            description: Head pitch rate feedback gain K_d [s/rad].
+            type: number
+            minimum: 0
+            default: 0.1
+          length_gain:
+            description: Muscle-length (spindle) feedback gain K_l [excitation per optimal fibre length of stretch beyond rest].
+            type: number
+            minimum: 0
+            default: 1.0
+          delay_ms:
+            description: Neural delay of both feedback loops [ms].
+            type: number
+            minimum: 0
+            maximum: 200
+            default: 20.0
+          co_contraction:
+            description: Pre-impact co-contraction - target activation of every muscle in the tonic static optimisation [-].
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.02
   lateral:
     description: 7 g lateral case (paper Fig 5), toward the left and the right (one case nbdl7g_lateral_<side> each); no public lateral data - the pulse shape is a labelled assumption.
     type: object

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from spine_model import validation
+from spine_model import nbdl, validation
 from spine_model.validation_figures import segment_comparison_rows
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
@@ -28,17 +28,23 @@ with redirect_to_log(snakemake.log[0]):
                           articulation_nodes=Path(snakemake.input.nodes))
     rows += validation.capsule_laxity_rows(model, pd.read_csv(snakemake.input.laxity), tolerances)
     rows += validation.published_peak_rows(peaks, pd.read_csv(snakemake.input.peaks), model, tolerances)
-    head_reference = pd.read_csv(snakemake.input.nbdl_head)
-    subjects = [s for s in dict.fromkeys(head_reference["subject"]) if s.startswith("PID")]
-    for path in snakemake.input.nbdl:
-        case = Path(path).parent.name
-        rows += validation.nbdl_rows(case, case.removeprefix("nbdl15g_frontal_"), pd.read_csv(path), head_reference,
-                                     subjects, tolerances)
+    for paths, head_path, dataset in ((snakemake.input.nbdl, snakemake.input.nbdl_head, "nbdl15g_frontal"),
+                                      (snakemake.input.nbdl8g, snakemake.input.nbdl8g_head, "nbdl8g_frontal")):
+        head_reference = pd.read_csv(head_path)
+        for path in paths:
+            case = Path(path).parent.name
+            rows += validation.nbdl_rows(case, validation.nbdl_subject_of_case(case, dataset), pd.read_csv(path),
+                                         head_reference, nbdl.subject_ids(head_reference), tolerances,
+                                         dataset=dataset)
     def side_of(path):
-        return Path(path).parent.name.removeprefix("nbdl7g_lateral_")
+        return Path(path).parent.name.removeprefix("nbdl7g_lateral_").removesuffix("_nomuscles")
 
-    rows += validation.lateral_rows({side_of(p): pd.read_csv(p) for p in snakemake.input.lateral},
-                                    {side_of(p): pd.read_csv(p) for p in snakemake.input.lateral_metrics}, tolerances)
+    for suffix in ("", "_nomuscles"):
+        def mine(paths, suffix=suffix):
+            return [p for p in paths if Path(p).parent.name.endswith("_nomuscles") == (suffix == "_nomuscles")]
+        rows += validation.lateral_rows({side_of(p): pd.read_csv(p) for p in mine(snakemake.input.lateral)},
+                                        {side_of(p): pd.read_csv(p) for p in mine(snakemake.input.lateral_metrics)},
+                                        tolerances, suffix=suffix)
     rows += validation.vertical_rows({Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p)
                                       for p in snakemake.input.vertical})
     segment_level = config["segment"]["level"]

@@ -73,6 +73,7 @@ FIGURES = (
 )
 CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabulates
     "metrics_nbdl.md": "nbdl15g_frontal_*",
+    "metrics_nbdl8g.md": "nbdl8g_frontal_*",
     "metrics_lateral.md": "nbdl7g_lateral_*",
     "metrics_vertical.md": "vertical_*",
     "metrics_muscles.md": "whiplash_8.5g_*",
@@ -179,7 +180,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
 
         put("iso_scores.md", R.markdown_table(R.iso_score_table(validation), float_format="{:.3f}",
                                               empty_text="*No ISO 18571 scores in this run.*"), True)
-        put("iso_summary.md", R.markdown_table(R.iso_score_summary(validation), float_format="{:.3f}",
+        put("iso_summary.md", R.markdown_table(R.nbdl_iso_summary(validation), float_format="{:.3f}",
                                                empty_text="*No ISO 18571 scores in this run.*"), True)
     if validation is None:
         for name in ("iso_scores.md", "iso_summary.md"):
@@ -205,6 +206,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     put("bony_contacts.md", R.markdown_table(contacts[BONY_CONTACT_TABLE_COLUMNS], float_format="{:.4g}")
         if contacts is not None else R.not_available("The bony contacts (spine_model/data/bony_contacts.csv)"),
         contacts is not None)
+    calibration = read_csv(Path(DATA_DIR).parent / "nbdl_controller_calibration.csv", ["iso_mean", "status"])
+    put("controller_calibration.md", R.markdown_table(calibration, float_format="{:.3g}") if calibration is not None
+        else R.not_available("The controller calibration (spine_model/nbdl_controller_calibration.csv)"),
+        calibration is not None)
     lpath = results_dir / "summary" / "muscle_latency_sensitivity.csv"
     latency = read_csv(lpath, ["latency_ms", "peak_head_extension_deg"])
     put("muscle_sensitivity.md", R.markdown_table(latency, float_format="{:.1f}") if latency is not None

@@ -1,4 +1,4 @@
-"""Snakemake adapter: one NBDL 15 g frontal case (spine_model.pipeline.write_nbdl_case)."""
+"""Snakemake adapter: one NBDL 15 g or 8 g frontal case (with or without muscles) (spine_model.pipeline.write_nbdl_case)."""
 from pathlib import Path
 
 from spine_model.logs import redirect_to_log
@@ -7,5 +7,6 @@ from spine_model.pipeline import write_nbdl_case
 with redirect_to_log(snakemake.log[0]):
     out_dir = Path(snakemake.output.metrics).parent
     info = write_nbdl_case(snakemake.config, snakemake.wildcards.subject, out_dir, Path(snakemake.input.calibrated),
-                           Path(snakemake.input.nodes), reference_dir=Path(snakemake.input.t1).parent)
+                           Path(snakemake.input.nodes), reference_dir=Path(snakemake.input.t1).parent,
+                           muscles=snakemake.params.muscles)
     print(f"{out_dir.name}: {info['steps']} steps, {info['wall_seconds']:.2f} s wall")

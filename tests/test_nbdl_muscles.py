@@ -1,0 +1,191 @@
+"""NBDL / lateral cases with the neck muscles: tonic activation (static optimisation), the held
+posture under gravity, the closed-loop controller (signs, delay, bounds), the muscle-force bound,
+the NBDL 8 g input, and the calibrated controller defaults."""
+from types import SimpleNamespace
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from spine_model import G_STANDARD
+from spine_model.config import REPO, validate_config
+from spine_model.musculature import (CONTROLLED, Musculature, NeckController, _LevelMoments, level_moments,
+                                     tonic_activation)
+from spine_model.nbdl import read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
+from spine_model.parameters import BODIES
+from spine_model.simulate import SimulationError, SolverSettings
+
+NBDL8 = REPO / "reference_data" / "nbdl8g_frontal"
+CALIBRATION = REPO / "spine_model" / "nbdl_controller_calibration.csv"
+
+
+@pytest.fixture(scope="module")
+def controller():
+    return NeckController(head_angle_gain=1.0, head_rate_gain=0.1, length_gain=1.0, delay_s=0.02,
+                          co_contraction=0.02)
+
+
+@pytest.fixture(scope="module")
+def tonic(model, controller):
+    musculature = Musculature(model, CONTROLLED, controller=controller)
+    return musculature, tonic_activation(model, musculature, G_STANDARD, controller.co_contraction)
+
+
+def test_level_moment_map_equals_the_postural_moment_pairs(model):
+    """The linear level-moment map used by the tonic solve reproduces level_moments (built on
+    cases.postural_torques) for arbitrary loads and gravity, to round-off."""
+    linear = _LevelMoments(model, list(BODIES), "T1")
+    rng = np.random.default_rng(1)
+    forces, torques = rng.normal(scale=50.0, size=(8, 3)), rng.normal(scale=2.0, size=(8, 3))
+    reference = level_moments(model, {b: (forces[i], torques[i]) for i, b in enumerate(linear.above)}, G_STANDARD)
+    assert np.abs(linear(forces, torques, G_STANDARD) - reference).max() < 1e-9 * np.abs(reference).max()
+
+
+def test_tonic_activation_balances_gravity_at_every_level(tonic):
+    """Static optimisation: the muscles carry the head's gravity moment at all 8 levels (residual
+    below 0.01 Nm, against a flexing gravity moment of 0.5-1.3 Nm per level), activations within
+    [minimum activation, 1]; both sagittal roles exist."""
+    musculature, result = tonic
+    assert result.levels == ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
+    gravity = G_STANDARD * _LevelMoments(musculature.model, list(BODIES), "T1").gravity_unit
+    assert (gravity[:, 1] > 0.3).all()  # gravity flexes every level: the muscles must extend
+    assert np.abs(result.residual_Nm).max() < 0.01
+    a = result.activation
+    assert a.min() >= musculature.minimum_activation - 1e-12 and a.max() <= 1.0
+    assert (result.extensor_sign > 0).sum() > 10 and (result.extensor_sign < 0).sum() > 10
+
+
+def test_more_co_contraction_raises_every_tonic_activation_on_average(model, tonic):
+    """The co-contraction level is the target of the optimisation: a higher level gives a higher
+    mean activation and still balances gravity."""
+    musculature, low = tonic
+    high = tonic_activation(model, musculature, G_STANDARD, 0.10)
+    assert high.activation.mean() > low.activation.mean()
+    assert np.median(high.activation) > np.median(low.activation)
+    assert np.abs(high.residual_Nm).max() < 0.01
+
+
+def test_tonic_activation_is_left_right_symmetric(tonic):
+    """The HYOID set is bilateral and the load sagittal: each muscle and its mirror get the same
+    tonic activation (0.001) and opposite lateral roles."""
+    musculature, result = tonic
+    muscles = pd.read_csv(REPO / "spine_model" / "data" / "muscles.csv", keep_default_na=False)
+    mirror = dict(zip(muscles["name"], muscles["mirror_of"]))
+    index = {n: i for i, n in enumerate(musculature.names)}
+    pairs = [(index[n], index[mirror[n]]) for n in musculature.names if mirror.get(n) in index]
+    assert len(pairs) >= 60
+    for i, j in pairs:
+        assert result.activation[i] == pytest.approx(result.activation[j], abs=1e-3)
+        assert result.extensor_sign[i] == result.extensor_sign[j]
+
+
+def _fake_musculature(n=4):
+    return SimpleNamespace(names=[f"m{i}" for i in range(n)], rest_activation=np.full(n, 0.05),
+                           extensor_sign=np.array([1.0, 1.0, -1.0, -1.0]), lateral_sign=np.zeros(n),
+                           minimum_activation=0.01, _free=["C0"],
+                           _array_parameters=SimpleNamespace(optimal_fibre_length=np.full(n, 0.1)))
+
+
+def _pitched(angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]])
+
+
+def test_controller_drives_extensors_when_the_head_flexes_after_the_delay():
+    """Head flexed by 0.1 rad from t = 10 ms: nothing changes before 10 ms + delay; then the
+    extensors get +K_p 0.1, the flexors are released (down to 0 at most), and a stretched muscle
+    gets K_l x stretch / l_opt."""
+    ctrl = NeckController(head_angle_gain=2.0, head_rate_gain=0.0, length_gain=1.0, delay_s=0.02, co_contraction=0.05)
+    m = _fake_musculature()
+    zero = np.zeros((1, 3))
+    lengths = np.full(4, 0.2)
+    for step in range(0, 61):
+        t = step * 1e-3
+        stretched = lengths + (np.array([0.0, 0.01, 0.0, 0.0]) if t >= 0.010 else 0.0)
+        ctrl.record(m, t, (zero, _pitched(0.1 if t >= 0.010 else 0.0), zero, zero), stretched)
+    before = ctrl.excitation(m, 0.029)
+    np.testing.assert_allclose(before, 0.05, atol=1e-12)
+    after = ctrl.excitation(m, 0.031)
+    np.testing.assert_allclose(after, [0.05 + 0.2, 0.05 + 0.2 + 0.1, 0.0, 0.0], atol=1e-9)
+    with pytest.raises(ValueError, match="delay_s"):
+        NeckController(1.0, 0.0, 0.0, -0.01, 0.0)
+
+
+def test_controller_static_activation_is_the_feedback_steady_state():
+    ctrl = NeckController(head_angle_gain=2.0, head_rate_gain=0.5, length_gain=1.0, delay_s=0.02, co_contraction=0.05)
+    m = _fake_musculature()
+    np.testing.assert_allclose(ctrl.static_activation(m, _pitched(0.05)), [0.15, 0.15, 0.01, 0.01], atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def rest(model, controller):
+    from spine_model.cases import muscle_rest_state
+    return muscle_rest_state(model, controller, G_STANDARD, "test")
+
+
+def test_muscles_hold_the_head_upright_under_gravity(rest):
+    """Without postural moments the ligamentous head hangs in about 70 deg of flexion
+    (test_validation_cases); with the tonic muscles and the head-angle loop the head stays within
+    3 deg of upright, every level within 15 deg (the soft upper cervical neutral zones)."""
+    _, _, state = rest
+    assert abs(state.head_pitch_deg) < 3.0
+    assert max(abs(v) for v in state.level_rotation_deg.values()) < 15.0
+
+
+def test_muscle_force_bound_fails_loudly(model, monkeypatch):
+    import spine_model.cases as cases
+    musculature = Musculature(model, "passive")
+    series = pd.DataFrame({f"muscle_force_{n}_N": [0.0, 1.5 * p.max_isometric_force]
+                           for n, p in zip(musculature.names, musculature.parameters)})
+    assert cases.max_muscle_force_ratio(musculature, series, "x") == pytest.approx(1.5)
+    monkeypatch.setattr(cases, "MAX_MUSCLE_FORCE_RATIO", 1.2)
+    with pytest.raises(SimulationError, match="maximum isometric force"):
+        cases.max_muscle_force_ratio(musculature, series, "x")
+
+
+def test_nbdl8g_sled_pulse_is_the_nominal_8_g_deceleration():
+    _, t1 = read_nbdl(NBDL8)
+    for subject in subject_ids(t1) + ["mean"]:
+        time_s, sled = sled_pulse(subject_rows(t1, subject))
+        plateau = (time_s > 0.115) & (time_s < 0.155)
+        assert -9.5 < np.median(sled[plateau]) / G_STANDARD < -6.0, subject
+        assert np.abs(sled[time_s < 0.02]).max() / G_STANDARD < 1.0, subject
+
+
+def test_config_controller_defaults_are_the_best_calibration_row():
+    """The calibrated gains (scripts/calibrate_controller.py, NBDL 8 g mean) are the config defaults."""
+    table = pd.read_csv(CALIBRATION)
+    best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
+    gains = validate_config({})["nbdl"]["controller"]
+    for key in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction"):
+        assert gains[key] == pytest.approx(best[key], rel=1e-9), key
+
+
+@pytest.mark.slow
+def test_controlled_nbdl8g_mean_is_at_rest_before_the_pulse_and_flexes_less_than_without(model, controller):
+    """Starts from the muscle equilibrium (no jump in the first 20 ms) and, over 200 ms, the muscles
+    reduce the head flexion of the ligamentous neck with postural moments."""
+    from spine_model.cases import run_nbdl_frontal
+    _, t1 = read_nbdl(NBDL8)
+    motion = t1_motion(subject_rows(t1, "mean"), "mean")
+    settings = SolverSettings(end_time=0.2)
+    with_muscles, _, info = run_nbdl_frontal(model, motion, settings, controller=controller, case="m")
+    without, _, _ = run_nbdl_frontal(model, motion, settings, case="n")
+    early = with_muscles[with_muscles["time_ms"] <= 20.0]
+    assert early["head_angle_deg"].abs().max() < 0.5 and early["head_x_sled_mm"].abs().max() < 1.0
+    assert with_muscles["head_angle_deg"].max() < without["head_angle_deg"].max() - 10.0
+    assert info["max_force_ratio"] < 1.8
+
+
+@pytest.mark.slow
+def test_controlled_lateral_right_mirrors_left(model, controller):
+    from spine_model.cases import run_lateral
+    from spine_model.nbdl import lateral_pulse_shape
+    _, t1 = read_nbdl(REPO / "reference_data" / "nbdl15g_frontal")
+    rows = subject_rows(t1, "mean")
+    settings = SolverSettings(end_time=0.12)
+    left, _, _ = run_lateral(model, lateral_pulse_shape(rows, 7.0, "left"), settings, controller=controller)
+    right, _, _ = run_lateral(model, lateral_pulse_shape(rows, 7.0, "right"), settings, controller=controller)
+    assert left["head_y_mm"].abs().max() > 5.0
+    assert np.abs(left["head_y_mm"] + right["head_y_mm"]).max() < 1e-3
+    assert np.abs(left["head_z_mm"] - right["head_z_mm"]).max() < 1e-3
