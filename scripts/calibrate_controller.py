@@ -33,13 +33,20 @@ if str(REPO) not in sys.path:
 
 from spine_model.io import atomic_write_text  # noqa: E402
 
-#: the grid (all combinations); delay and co-contraction are calibrated too (no published value here)
-GRID = {
-    "head_angle_gain": [0.5, 1.0, 2.0],   # [1/rad]
-    "head_rate_gain": [0.0, 0.1],         # [s/rad]
-    "length_gain": [0.0, 0.5, 1.0],       # [1 / optimal fibre length]
-    "delay_ms": [20.0],                   # [ms]
-    "co_contraction": [0.02],             # [-]
+#: the grids, run in stages (all combinations within a stage); delay and co-contraction are
+#: calibrated too (no published value is available here). Stage 2 refines stage 1's best region: the
+#: rate gain mattered most there, a proportional gain of 2 made every result worse.
+GRIDS = {
+    1: {"head_angle_gain": [0.5, 1.0, 2.0],   # [1/rad]
+        "head_rate_gain": [0.0, 0.1],         # [s/rad]
+        "length_gain": [0.0, 0.5, 1.0],       # [1 / optimal fibre length]
+        "delay_ms": [20.0],                   # [ms]
+        "co_contraction": [0.02]},            # [-]
+    2: {"head_angle_gain": [0.5],
+        "head_rate_gain": [0.2, 0.4],
+        "length_gain": [1.0],
+        "delay_ms": [10.0, 20.0],
+        "co_contraction": [0.02, 0.1]},
 }
 TARGET = "nbdl8g_frontal"
 OUT = REPO / "spine_model" / "nbdl_controller_calibration.csv"
@@ -83,15 +90,33 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--processes", type=int, default=2)
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--stages", type=int, nargs="+", default=sorted(GRIDS), help="grid stages to run")
+    ap.add_argument("--append", type=Path, default=None,
+                    help="a table of earlier stages (this script's output) whose rows are kept")
     args = ap.parse_args(argv)
-    grid = [dict(zip(GRID, values)) for values in itertools.product(*GRID.values())]
+    grid = [{"stage": stage, **dict(zip(GRIDS[stage], values))}
+            for stage in args.stages for values in itertools.product(*GRIDS[stage].values())]
     with Pool(args.processes) as pool:
-        rows = pool.map(evaluate, grid, chunksize=1)
-    table = pd.DataFrame(rows).sort_values("iso_mean", ascending=False, na_position="last")
+        rows = pool.map(_evaluate_staged, grid, chunksize=1)
+    table = pd.DataFrame(rows)
     table.insert(0, "target", f"{TARGET} mean (scripts/calibrate_controller.py)")
+    if args.append is not None:
+        earlier = pd.read_csv(args.append, comment="#")
+        if "target" not in earlier:
+            earlier.insert(0, "target", table["target"].iloc[0])
+        if "stage" not in earlier:
+            earlier.insert(1, "stage", 1)
+        table = pd.concat([earlier[earlier["stage"].isin(set(earlier["stage"]) - set(args.stages))], table],
+                          ignore_index=True)
+    table = table.sort_values("iso_mean", ascending=False, na_position="last")
     atomic_write_text(args.out, table.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
     print(table.head(5).to_string())
     return 0
+
+
+def _evaluate_staged(point: dict) -> dict:
+    gains = {k: v for k, v in point.items() if k != "stage"}
+    return {"stage": point["stage"], **evaluate(gains)}
 
 
 if __name__ == "__main__":

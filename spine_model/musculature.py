@@ -861,7 +861,7 @@ class NeckController:
 
     No gain, delay or co-contraction level is available from the cited papers (their abstracts,
     in the literature notes, give none): every value is CALIBRATED on the NBDL 8 g mean input and
-    validated on NBDL 15 g (``spine_model.nbdl.CONTROLLER_CALIBRATION``).
+    validated on NBDL 15 g (``spine_model/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py).
     """
 
     head_angle_gain: float   # K_p [1/rad]

@@ -133,7 +133,7 @@ properties:
         uniqueItems: true
         default: [controlled, none]
       controller:
-        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (spine_model.nbdl.CONTROLLER_CALIBRATION).
+        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (the best row of spine_model/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py).
         type: object
         additionalProperties: false
         default: {}

@@ -11,7 +11,9 @@ from spine_model.parameters import WHOLE_SPINE_BODIES, resolve_model
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
     reference = pd.read_csv(snakemake.input.nbdl_head)
-    nbdl = {Path(p).parent.name.removeprefix("nbdl15g_frontal_"): pd.read_csv(p) for p in snakemake.input.nbdl}
+    # the figures show the cases with muscles (the _nomuscles sensitivity cases are in the tables)
+    nbdl = {Path(p).parent.name.removeprefix("nbdl15g_frontal_"): pd.read_csv(p) for p in snakemake.input.nbdl
+            if not Path(p).parent.name.endswith("_nomuscles")}
     validation = pd.read_csv(snakemake.input.validation)
     scores = validation[validation["case"] == "nbdl15g_frontal_mean"]
     if "mean" in nbdl:
@@ -20,7 +22,8 @@ with redirect_to_log(snakemake.log[0]):
         figure = experiment_figures.plot_nbdl_subjects({}, reference)
     save_figure(figure, out / "fig04_nbdl15g_frontal")
     save_figure(experiment_figures.plot_nbdl_subjects(nbdl, reference), out / "fig04_nbdl15g_frontal_subjects")
-    lateral = {Path(p).parent.name.removeprefix("nbdl7g_lateral_"): pd.read_csv(p) for p in snakemake.input.lateral}
+    lateral = {Path(p).parent.name.removeprefix("nbdl7g_lateral_"): pd.read_csv(p) for p in snakemake.input.lateral
+               if not Path(p).parent.name.endswith("_nomuscles")}
     save_figure(experiment_figures.plot_lateral(lateral), out / "fig05_nbdl7g_lateral")
     vertical = {Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p) for p in snakemake.input.vertical}
     save_figure(experiment_figures.plot_vertical(vertical), out / "vertical_loading")
