@@ -34,8 +34,8 @@ if str(REPO) not in sys.path:
 from spine_model.io import atomic_write_text  # noqa: E402
 
 #: the grids, run in stages (all combinations within a stage); delay and co-contraction are
-#: calibrated too (no published value is available here). Stage 2 refines stage 1's best region: the
-#: rate gain mattered most there, a proportional gain of 2 made every result worse.
+#: calibrated too (no published value is available here). Each stage refines the best region of the
+#: one before (stage 1: the rate gain mattered most, a proportional gain of 2 made every result worse).
 GRIDS = {
     1: {"head_angle_gain": [0.5, 1.0, 2.0],   # [1/rad]
         "head_rate_gain": [0.0, 0.1],         # [s/rad]
@@ -47,6 +47,12 @@ GRIDS = {
         "length_gain": [1.0],
         "delay_ms": [10.0, 20.0],
         "co_contraction": [0.02, 0.1]},
+    # stage 2: the largest rate gain was best, co-contraction 0.1 worse than 0.02, the delay minor
+    3: {"head_angle_gain": [0.25, 0.5],
+        "head_rate_gain": [0.8, 1.6],
+        "length_gain": [1.0],
+        "delay_ms": [20.0],
+        "co_contraction": [0.02]},
 }
 TARGET = "nbdl8g_frontal"
 OUT = REPO / "spine_model" / "nbdl_controller_calibration.csv"

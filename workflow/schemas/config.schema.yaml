@@ -142,12 +142,12 @@ properties:
             description: Head-in-space pitch feedback gain K_p [1/rad] (excitation per rad of head flexion; extensors +, flexors -).
             type: number
             minimum: 0
-            default: 1.0
+            default: 0.5
           head_rate_gain:
             description: Head pitch rate feedback gain K_d [s/rad].
             type: number
             minimum: 0
-            default: 0.1
+            default: 0.4
           length_gain:
             description: Muscle-length (spindle) feedback gain K_l [excitation per optimal fibre length of stretch beyond rest].
             type: number
