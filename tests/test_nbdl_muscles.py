@@ -189,3 +189,27 @@ def test_controlled_lateral_right_mirrors_left(model, controller):
     assert left["head_y_mm"].abs().max() > 5.0
     assert np.abs(left["head_y_mm"] + right["head_y_mm"]).max() < 1e-3
     assert np.abs(left["head_z_mm"] - right["head_z_mm"]).max() < 1e-3
+
+
+def test_nbdl_case_names_map_to_their_reference_curves():
+    from spine_model.validation import nbdl_subject_of_case
+    assert nbdl_subject_of_case("nbdl8g_frontal_test_1587_nomuscles", "nbdl8g_frontal") == "test_1587"
+    assert nbdl_subject_of_case("nbdl15g_frontal_mean", "nbdl15g_frontal") == "mean"
+    with pytest.raises(ValueError, match="not a case of"):
+        nbdl_subject_of_case("nbdl15g_frontal_mean", "nbdl8g_frontal")
+
+
+def test_nbdl_iso_summary_has_one_block_per_series():
+    """15 g / 8 g x with / without muscles, each with its own mean case and worst / best run."""
+    from spine_model.reporting import nbdl_iso_summary
+    rows = []
+    for case, score in [("nbdl15g_frontal_mean", 0.7), ("nbdl15g_frontal_PID1635", 0.5), ("nbdl15g_frontal_PID1636", 0.6),
+                        ("nbdl15g_frontal_mean_nomuscles", 0.3), ("nbdl8g_frontal_mean", 0.8),
+                        ("nbdl8g_frontal_test_1587", 0.75)]:
+        rows.append({"case": case, "quantity": "ISO 18571 overall: head angle", "model": score})
+    summary = nbdl_iso_summary(pd.DataFrame(rows))
+    assert list(summary["series"]) == ["15 g, muscles", "15 g, no muscles", "8 g, muscles"]
+    first = summary.iloc[0]
+    assert first["mean input"] == pytest.approx(0.7) and first["worst subject"] == "nbdl15g_frontal_PID1635"
+    assert first["best score"] == pytest.approx(0.6)
+    assert summary.iloc[2]["mean input"] == pytest.approx(0.8)
