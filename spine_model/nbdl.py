@@ -1,7 +1,9 @@
-"""NBDL 15 g frontal volunteer tests (Ewing & Thomas 1972; paper Fig 4): T1 input and comparisons.
+"""NBDL 15 g and 8 g frontal volunteer tests (Ewing & Thomas 1972; paper Fig 4): T1 input and comparisons.
 
-Data: ``reference_data/nbdl15g_frontal`` (curated by ``scripts/derive_reference_data.py``; read its
-``provenance.yaml``). Frames and signs, as established there from the data: x anterior, z superior,
+Data: ``reference_data/nbdl15g_frontal`` and ``reference_data/nbdl8g_frontal`` (same layout, both
+curated by ``scripts/derive_reference_data.py``; read their ``provenance.yaml``: the 8 g T1 rotation
+is read as radians there, a labelled assumption). Frames and signs, as established there from the
+data for both series: x anterior, z superior,
 +y rotation = flexion; displacements and rotations are relative to the SLED; linear accelerations
 are ABSOLUTE accelerations with components along the sled axes.
 
@@ -119,7 +121,7 @@ COMPARED_CHANNELS = {
 
 
 def sled_pulse(t1_rows: pd.DataFrame, cfc: float = INPUT_CFC) -> tuple[np.ndarray, np.ndarray]:
-    """The sled acceleration [m/s^2] of one NBDL 15 g frontal run, on the data's time base [s]:
+    """The sled acceleration [m/s^2] of one NBDL frontal run (15 g or 8 g), on the data's time base [s]:
     T1 absolute x acceleration minus the second derivative of the T1 x displacement relative to the
     sled, CFC 60 filtered (the differentiated film displacement is noisy; the filter removes it).
     Negative = deceleration (the sled brakes, the occupant moves forward relative to it)."""
