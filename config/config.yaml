@@ -158,7 +158,7 @@ tolerances:
   nbdl_peak_sd:
     lower: -2.0
     upper: 2.0
-    source: "experimental scatter: within the mean +/- 2 SD of the 7 NBDL volunteers' peaks (values in SD units)"
+    source: "experimental scatter: within the mean +/- 2 SD of the peaks of the NBDL volunteer runs of the same series (values in SD units)"
   lateral_mirror_error_mm:
     lower: 0.0
     upper: 0.001
