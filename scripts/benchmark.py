@@ -2,7 +2,9 @@
 
 Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline]
 Writes rows: case, simulated_s, steps, wall_s, cores, note. The whole-pipeline row runs
-`snakemake --cores 2` in a temporary copy of the repository (so results/ here is untouched).
+`snakemake --cores 2` in a temporary copy of the repository (so results/ here is untouched). The
+jobs of the last pipeline run in this tree are added from their Snakemake benchmark files
+(results/benchmarks/*.tsv), where present.
 """
 from __future__ import annotations
 
@@ -101,15 +103,39 @@ def bench_pipeline() -> dict:
             "steps": float("nan"), "wall_s": round(wall, 1), "cores": 2, "note": "after installation"}
 
 
+BENCHMARK_DIR = REPO / "results" / "benchmarks"
+
+
+def pipeline_job_rows(directory: Path = BENCHMARK_DIR) -> list[dict]:
+    """One row per job of the last pipeline run from Snakemake's ``benchmark:`` files
+    (results/benchmarks/<case>.tsv: wall seconds ``s``, peak resident memory ``max_rss`` [MB]);
+    the job's whole wall time (Python start, model build, static equilibria, solver, writing)."""
+    rows = []
+    for path in sorted(Path(directory).glob("*.tsv")):
+        try:
+            table = pd.read_csv(path, sep="\t")
+            wall, rss = float(table["s"].iloc[-1]), float(table["max_rss"].iloc[-1])
+        except (OSError, KeyError, IndexError, ValueError, pd.errors.ParserError) as error:
+            raise SystemExit(f"{path}: not a Snakemake benchmark file (columns s, max_rss): {error}") from None
+        rows.append({"case": f"pipeline job {path.stem}", "simulated_s": float("nan"), "steps": float("nan"),
+                     "wall_s": round(wall, 2), "cores": 1,
+                     "note": f"whole Snakemake job (benchmark: {path.relative_to(REPO) if path.is_relative_to(REPO) else path}); "
+                             f"max RSS {rss:.0f} MB"})
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default=str(REPO / "results" / "benchmark.csv"))
     parser.add_argument("--skip-pipeline", action="store_true")
+    parser.add_argument("--benchmarks", default=str(BENCHMARK_DIR),
+                        help="folder of the pipeline's benchmark: files (default results/benchmarks; skipped if absent)")
     args = parser.parse_args()
     config = load_config(REPO / "config" / "config.yaml")
     rows = bench_cases(config)
     if not args.skip_pipeline:
         rows.append(bench_pipeline())
+    rows += pipeline_job_rows(Path(args.benchmarks))
     table = pd.DataFrame(rows)
     atomic_write_csv(Path(args.out), table)
     print(table.to_string(index=False))

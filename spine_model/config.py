@@ -78,11 +78,12 @@ def load_config(path: Path) -> dict:
 
 
 def peak_label(peak_g: float) -> str:
-    """Case label of a pulse peak: 8.5 -> '8.5g', 4 -> '4.0g'."""
-    return f"{float(peak_g):.1f}g"
+    """Case label of a pulse peak (:func:`spine_model.case_registry.peak_label`, which owns the case names)."""
+    from spine_model.case_registry import peak_label as label  # lazy: case_registry imports this module
+    return label(peak_g)
 
 
 def whiplash_cases(config: dict) -> list[str]:
-    cases = [f"whiplash_{peak_label(p)}_{m}" for p in config["whiplash"]["peaks_g"] for m in config["whiplash"]["muscles"]]
-    cases += [f"whiplash_{p['name']}_none" for p in config["measured_pulses"]]
-    return cases
+    """The whiplash case names of a validated config (:class:`spine_model.case_registry.CaseRegistry`)."""
+    from spine_model.case_registry import CaseRegistry
+    return CaseRegistry(config).names("whiplash")

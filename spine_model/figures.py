@@ -184,19 +184,21 @@ def plot_head_kinematics(ts: pd.DataFrame, title: str, experiment_note: str | No
 # ---------------------------------------------------------------------------------------------
 def plot_intervertebral_rotations(ts: pd.DataFrame,
                                   title: str = "Intervertebral rotations (flexion +)",
-                                  levels=SAGITTAL_LEVELS) -> Figure:
+                                  levels=SAGITTAL_LEVELS, paper_windows: bool = True) -> Figure:
     """Fig 10: sagittal rotation of every level present in ``ts`` vs time, with the paper's
-    S-shape (55-65 ms) and C-shape transition (75-100 ms) windows shaded."""
+    S-shape (55-65 ms) and C-shape transition (75-100 ms) windows of its 8.5 g case shaded
+    (``paper_windows``; off for the other pulses, where the paper states no timing)."""
     _require_columns(ts, ["time_ms"], "intervertebral rotations")
     present = [lv for lv in levels if f"rotation_{lv}_deg" in ts.columns]
     if not present:
         raise ValueError("intervertebral rotations: no rotation_<level>_deg column found; "
                          f"available: {list(ts.columns)}")
     fig, ax = _new_figure((7.5, 4.5))
-    ax.axvspan(*S_SHAPE_BAND_MS, color=STYLE["colors"]["s_shape"], alpha=STYLE["band_alpha"] * 2,
-               label="S-shape (paper: ~60 ms)", zorder=0)
-    ax.axvspan(*C_SHAPE_BAND_MS, color=STYLE["colors"]["c_shape"], alpha=STYLE["band_alpha"] * 2,
-               label="C-shape transition", zorder=0)
+    if paper_windows:
+        ax.axvspan(*S_SHAPE_BAND_MS, color=STYLE["colors"]["s_shape"], alpha=STYLE["band_alpha"] * 2,
+                   label="S-shape (paper: ~60 ms)", zorder=0)
+        ax.axvspan(*C_SHAPE_BAND_MS, color=STYLE["colors"]["c_shape"], alpha=STYLE["band_alpha"] * 2,
+                   label="C-shape transition", zorder=0)
     for i, lv in enumerate(present):
         ax.plot(ts["time_ms"], ts[f"rotation_{lv}_deg"], color=STYLE["cycle"][i % len(STYLE["cycle"])],
                 linewidth=STYLE["linewidth"], label=lv)
@@ -369,7 +371,7 @@ def save_figure(fig: Figure, path_without_suffix, formats=("png", "svg")) -> lis
 
 
 # ---------------------------------------------------------------------------------------------
-# Musculature: kinematics with and without muscles at 8.5 g
+# Musculature: kinematics with and without muscles at one pulse
 # ---------------------------------------------------------------------------------------------
 MUSCLE_STATE_ORDER = ("none", "passive", "active")
 

@@ -16,11 +16,11 @@ import pandas as pd
 from spine_model import G_STANDARD, calibration, calibration_thoracolumbar, nbdl, whole_spine
 from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
                                segment_response, vertical_loading)
-from spine_model.config import peak_label
+from spine_model.case_registry import PAPER_PEAK_G, Case, CaseRegistry, as_case
 from spine_model.io import atomic_write_csv, atomic_write_text
 from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
 from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
-from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse
+from spine_model.pulses import triangular_pulse
 from spine_model.simulate import SolverSettings
 
 REPO = Path(__file__).resolve().parent.parent
@@ -31,23 +31,19 @@ def model_for(config: dict, calibrated: Path | None = None, articulation_nodes: 
                          articulation_nodes=articulation_nodes)
 
 
-def solver_settings(config: dict) -> SolverSettings:
+def solver_settings(config: dict, end_time_ms: float | None = None) -> SolverSettings:
+    """The config's solver section; the end time is ``end_time_ms`` or else whiplash.end_time_ms."""
     solver = config["solver"]
-    return SolverSettings(end_time=config["whiplash"]["end_time_ms"] * 1e-3, step_size=solver["step_size_ms"] * 1e-3,
+    end_time_ms = config["whiplash"]["end_time_ms"] if end_time_ms is None else end_time_ms
+    return SolverSettings(end_time=end_time_ms * 1e-3, step_size=solver["step_size_ms"] * 1e-3,
                           output_period=solver["output_period_ms"] * 1e-3,
                           spectral_radius=solver["spectral_radius"])
 
 
-def pulse_for(config: dict, pulse_label: str) -> Pulse:
-    """The pulse of a whiplash case label: '<peak>g' (triangular) or a measured pulse name."""
-    whiplash = config["whiplash"]
-    for peak in whiplash["peaks_g"]:
-        if peak_label(peak) == pulse_label:
-            return triangular_pulse(peak, whiplash["duration_ms"], whiplash["peak_time_ms"])
-    for measured in config["measured_pulses"]:
-        if measured["name"] == pulse_label:
-            return read_pulse_csv(REPO / measured["file"], measured.get("scale", 1.0))
-    raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
+def _case(config: dict, case) -> Case:
+    """A case given as :class:`~spine_model.case_registry.Case`, its dict form (Snakemake params)
+    or its name (looked up in the registry of the full ``config``)."""
+    return CaseRegistry(config)[case] if isinstance(case, str) else as_case(case)
 
 
 class _CaseDirectory:
@@ -71,19 +67,21 @@ class _CaseDirectory:
         return False
 
 
-def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path | None = None,
-                        articulation_nodes: Path | None = None) -> dict:
-    """Run ``whiplash_<pulse>_<muscles>`` and write timeseries, metrics, poses, run info, model.
+def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
+                        articulation_nodes: Path | None = None, pulse_file: Path | None = None) -> dict:
+    """Run a whiplash case (a registry case, its dict or its name) and write timeseries, metrics,
+    poses, run info, model. A measured pulse is read from ``pulse_file`` (default: its config path
+    relative to the repository).
 
     Muscle states 'passive' and 'active' start from the static equilibrium with the muscle loads
     (:func:`spine_model.musculature.equilibrate`); the excitation comes from the config's
     ``muscles`` section (``latency_ms`` overrides its latency)."""
-    prefix, muscles = case.rsplit("_", 1)
-    pulse_label = prefix.removeprefix("whiplash_")
+    spec = _case(config, case)
+    case, muscles = spec.name, spec.muscles
     if muscles not in MUSCLE_STATES:
         raise ValueError(f"case '{case}': muscle state '{muscles}' is not one of {MUSCLE_STATES}")
     model = model_for(config, calibrated, articulation_nodes)
-    pulse = pulse_for(config, pulse_label)
+    pulse = pulse_of(spec, pulse_file)
     settings = solver_settings(config)
     gravity = G_STANDARD if config["whiplash"]["gravity"] else 0.0
     if muscles == "none":
@@ -101,6 +99,14 @@ def write_whiplash_case(config: dict, case: str, out_dir: Path, calibrated: Path
             "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
         model.write_yaml(tmp / "model.yaml")
     return info
+
+
+def pulse_of(case: Case, pulse_file: Path | None = None):
+    """The input pulse of a whiplash case (a measured one from ``pulse_file`` when given)."""
+    if case.pulse.kind == "measured" and pulse_file is not None:
+        from spine_model.pulses import read_pulse_csv
+        return read_pulse_csv(Path(pulse_file), case.pulse.scale)
+    return case.pulse.pulse(REPO)
 
 
 def excitation_for(config: dict, latency_ms: float | None = None) -> ExcitationProfile:
@@ -130,9 +136,9 @@ def muscle_metrics(series: pd.DataFrame, info: dict) -> pd.DataFrame:
 
 def write_muscle_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
                              articulation_nodes: Path | None = None) -> pd.DataFrame:
-    """8.5 g with active muscles once per latency of ``muscles.latency_sensitivity_ms``."""
+    """The paper's 8.5 g pulse with active muscles once per latency of ``muscles.latency_sensitivity_ms``."""
     model = model_for(config, calibrated, articulation_nodes)
-    pulse = triangular_pulse(8.5, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
+    pulse = triangular_pulse(PAPER_PEAK_G, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
     settings = solver_settings(config)
     rows = []
     for latency in config["muscles"]["latency_sensitivity_ms"]:
@@ -174,11 +180,13 @@ def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path 
 
 
 def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: Path | None = None,
-                           articulation_nodes: Path | None = None) -> pd.DataFrame:
-    """+/-1 Nm flexibility curves of one level in the three directions, beside Panjabi 2001."""
+                           articulation_nodes: Path | None = None, reference: Path | None = None) -> pd.DataFrame:
+    """+/-1 Nm flexibility curves of one level in the three directions, beside Panjabi 2001
+    (``reference``, default the repository's reference_data file)."""
     model = model_for(config, calibrated, articulation_nodes)
     steps = config["calibration"]["load_steps"]
-    points, errors = calibration.calibration_check(model, REPO / calibration.REFERENCE, steps, levels=[level])
+    reference = Path(reference) if reference is not None else REPO / calibration.REFERENCE
+    points, errors = calibration.calibration_check(model, reference, steps, levels=[level])
     curves = pd.concat([flexibility_curve(model, level, d, 1.0, steps) for d in calibration.DIRECTIONS])
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curves)
@@ -188,13 +196,17 @@ def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: 
     return errors
 
 
-def write_calibration(config: dict, out_dir: Path) -> pd.DataFrame:
-    """Run the calibration; writes calibrated_parameters.csv and articulation_nodes.csv."""
-    nodes = calibration.articulation_nodes(calibration.load_reference(REPO / calibration.REFERENCE))
-    base = resolve_model(config.get("model_overrides", {}), calibrated=DATA_DIR / "calibration_start.csv",
-                         articulation_nodes=nodes)
+def write_calibration(config: dict, out_dir: Path, reference: Path | None = None,
+                      start_table: Path | None = None) -> pd.DataFrame:
+    """Run the calibration from ``start_table`` (default spine_model/data/calibration_start.csv) to
+    ``reference`` (default the repository's Panjabi 2001 file); writes calibrated_parameters.csv and
+    articulation_nodes.csv."""
+    reference = Path(reference) if reference is not None else REPO / calibration.REFERENCE
+    start_table = Path(start_table) if start_table is not None else DATA_DIR / "calibration_start.csv"
+    nodes = calibration.articulation_nodes(calibration.load_reference(reference))
+    base = resolve_model(config.get("model_overrides", {}), calibrated=start_table, articulation_nodes=nodes)
     start = time.perf_counter()
-    table, nodes = calibration.calibrate(REPO / calibration.REFERENCE, config["calibration"]["load_steps"], base)
+    table, nodes = calibration.calibrate(reference, config["calibration"]["load_steps"], base)
     wall = time.perf_counter() - start
     out_dir = Path(out_dir)
     header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}); "
@@ -211,8 +223,8 @@ SENSITIVITY_METRICS = ["peak_head_extension_deg", "time_peak_head_extension_ms",
 
 def write_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
                       articulation_nodes: Path | None = None) -> pd.DataFrame:
-    """8.5 g case once per config ``sensitivity`` entry (plus the baseline); one row per run."""
-    pulse = triangular_pulse(8.5, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
+    """The paper's 8.5 g case once per config ``sensitivity`` entry (plus the baseline); one row per run."""
+    pulse = triangular_pulse(PAPER_PEAK_G, config["whiplash"]["duration_ms"], config["whiplash"]["peak_time_ms"])
     settings = solver_settings(config)
     rows = []
     for entry in [{"label": "baseline", "overrides": {}}] + config["sensitivity"]:
@@ -237,9 +249,7 @@ NBDL_DIR = REPO / "reference_data" / "nbdl15g_frontal"
 
 
 def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
-    settings = solver_settings(config)
-    settings.end_time = end_time_ms * 1e-3
-    return settings
+    return solver_settings(config, end_time_ms)
 
 
 def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path | None = None,
@@ -330,36 +340,31 @@ def _write_axial_case(model, curve: pd.DataFrame, displacement_column: str, out_
 # ---------------------------------------------------------------------------------------------
 # Whole spine: thoracolumbar calibration check, rear impact, T1-driven consistency, vertical loading
 # ---------------------------------------------------------------------------------------------
-def _whole_spine_pulse(config: dict, peak_g: float):
-    whole = config["whole_spine"]
-    return triangular_pulse(peak_g, whole["pulse_duration_ms"], None)
-
-
 def _whole_spine_settings(config: dict) -> SolverSettings:
-    settings = solver_settings(config)
-    settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
-    return settings
+    return solver_settings(config, config["whole_spine"]["end_time_ms"])
 
 
-def write_thoracolumbar_errors(config: dict, out: Path) -> pd.DataFrame:
-    """Model vs the thoracic and lumbar segment data, per level and direction
-    (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
-    table = calibration_thoracolumbar.error_table(model_for(config))
+def write_thoracolumbar_errors(config: dict, out: Path, root: Path = REPO) -> pd.DataFrame:
+    """Model vs the thoracic and lumbar segment data under ``root``/reference_data, per level and
+    direction (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
+    table = calibration_thoracolumbar.error_table(model_for(config), Path(root))
     atomic_write_csv(Path(out), table)
     return table
 
 
-def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path, muscles: str = "none") -> dict:
-    """``rear_impact_whole_spine_<peak>g`` (no muscles) and ``..._passive`` (the thoracolumbar
-    muscles): sacrum driven by a triangular pulse (the bench-top shape), gravity on, from the static
-    seated equilibrium (:func:`spine_model.whole_spine.run_rear_impact`)."""
-    model = model_for(config)
-    peak = float(pulse_label.removesuffix("g"))
-    pulse = _whole_spine_pulse(config, peak)
+def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
+                           articulation_nodes: Path | None = None) -> dict:
+    """A rear-impact case of the registry (``rear_impact_whole_spine_<peak>g`` without muscles,
+    ``..._passive`` with the thoracolumbar muscles): sacrum driven by a triangular pulse (the
+    bench-top shape), gravity on, from the static seated equilibrium
+    (:func:`spine_model.whole_spine.run_rear_impact`); the cervical levels use the run's calibration."""
+    spec = _case(config, case)
+    model = model_for(config, calibrated, articulation_nodes)
+    pulse = spec.pulse.pulse()
     settings = _whole_spine_settings(config)
     series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
                                                         seat_back=config["whole_spine"]["seat_back"],
-                                                        muscles=muscles)
+                                                        muscles=spec.muscles)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
@@ -371,9 +376,10 @@ def write_rear_impact_case(config: dict, pulse_label: str, out_dir: Path, muscle
     return info
 
 
-def write_consistency_case(config: dict, out_dir: Path) -> dict:
+def write_consistency_case(config: dict, out_dir: Path, calibrated: Path | None = None,
+                           articulation_nodes: Path | None = None) -> dict:
     """The whiplash pulse at T1 of the whole-spine model vs the T1-driven cervical model."""
-    model = model_for(config)
+    model = model_for(config, calibrated, articulation_nodes)
     whole = config["whole_spine"]
     pulse = triangular_pulse(whole["consistency_peak_g"], config["whiplash"]["duration_ms"],
                              config["whiplash"]["peak_time_ms"])
@@ -388,10 +394,11 @@ def write_consistency_case(config: dict, out_dir: Path) -> dict:
     return difference
 
 
-def write_whole_spine_vertical_case(config: dict, direction: str, out_dir: Path) -> pd.DataFrame:
+def write_whole_spine_vertical_case(config: dict, direction: str, out_dir: Path, calibrated: Path | None = None,
+                                    articulation_nodes: Path | None = None) -> pd.DataFrame:
     """Axial load at T1 of the thoracolumbar column, sacrum fixed."""
     whole = config["whole_spine"]
-    model = model_for(config)
+    model = model_for(config, calibrated, articulation_nodes)
     curve = whole_spine.whole_spine_vertical_loading(model, whole["vertical_max_force_N"], direction,
                                                      whole["vertical_load_steps"])
     return _write_axial_case(model, curve, "t1_z_mm", out_dir)

@@ -287,20 +287,25 @@ def table1_markdown(table1_df: pd.DataFrame) -> str:
         m = str(m).lower()
         return (MUSCLE_ORDER.index(m) if m in MUSCLE_ORDER else len(MUSCLE_ORDER), m)
 
+    if "peak_g" not in df.columns:  # a table of the paper's pulse only
+        from spine_model.case_registry import PAPER_PEAK_G
+        df["peak_g"] = PAPER_PEAK_G
     rows = []
-    for q in sorted(df["quantity"].astype(str).unique(), key=q_key):
-        dq = df[df["quantity"].astype(str) == q]
-        for m in sorted(dq["muscles"].astype(str).unique(), key=m_key):
-            dm = dq[dq["muscles"].astype(str) == m]
-            row = {"quantity": q.replace("_", " "), "muscles": m}
-            for lv in levels:
-                r = dm[dm["level"].astype(str) == lv]
-                row[lv] = (f"{cell(r['model_N'].iloc[0])} / {cell(r['paper_N'].iloc[0])}"
-                           if len(r) else f"{NA_REP} / {NA_REP}")
-            rows.append(row)
-    intro = ("Maximum disc force (N) at 8.5 g, each cell **this model / the paper's model** "
-             "(Table 1 of the paper is the paper's own model output, not an experiment). "
-             f"{NA_REP} = not computed in this run.\n\n")
+    for peak in sorted(df["peak_g"].astype(float).unique()):
+        dp = df[df["peak_g"].astype(float) == peak]
+        for q in sorted(dp["quantity"].astype(str).unique(), key=q_key):
+            dq = dp[dp["quantity"].astype(str) == q]
+            for m in sorted(dq["muscles"].astype(str).unique(), key=m_key):
+                dm = dq[dq["muscles"].astype(str) == m]
+                row = {"pulse": f"{peak:g} g", "quantity": q.replace("_", " "), "muscles": m}
+                for lv in levels:
+                    r = dm[dm["level"].astype(str) == lv]
+                    row[lv] = (f"{cell(r['model_N'].iloc[0])} / {cell(r['paper_N'].iloc[0])}"
+                               if len(r) else f"{NA_REP} / {NA_REP}")
+                rows.append(row)
+    intro = ("Maximum disc force (N) per pulse, each cell **this model / the paper's model** "
+             "(Table 1 of the paper is the paper's own model output at 8.5 g, not an experiment; it "
+             f"has no values at other pulses). {NA_REP} = not computed in this run or not in the paper.\n\n")
     return intro + markdown_table(pd.DataFrame(rows))
 
 
@@ -569,3 +574,89 @@ def iso_score_summary(validation_df: pd.DataFrame, mean_case: str = "nbdl15g_fro
                          "best subject": best["case"], "best score": best["overall"]})
         rows.append(item)
     return pd.DataFrame(rows)
+
+
+# ---------------------------------------------------------------------------------------------
+# Per-pulse sections of the whiplash and musculature chapters (cases: spine_model.case_registry)
+# ---------------------------------------------------------------------------------------------
+def _figure_block(name: str, label: str, alt: str, width: str, caption: str) -> str:
+    return (f"```{{figure}} _generated/figures/{name}.png\n:name: {label}\n:alt: {alt}\n:width: {width}\n\n"
+            f"{caption}\n```\n")
+
+
+def _paper_figure_text(pulse, kind: str, comment: str = "") -> str:
+    number = pulse.paper_figure(kind)
+    return f" This corresponds to Fig {int(number)} of the paper{comment}." if number else ""
+
+
+def pulse_sections(cases) -> str:
+    """One section per pulse of the run (muscles off): posture, head kinematics and
+    intervertebral rotations, with the paper's figure number where the paper has that figure."""
+    parts = []
+    for case in cases:
+        pulse, key = case.pulse, case.pulse.label
+        heading = (f"## Response at {pulse.text}" if pulse.kind == "triangular"
+                   else f"## Response to the measured pulse `{pulse.label}`")
+        source = f" Source: this model, case `{case.name}`."
+        parts.append(heading + "\n")
+        parts.append(_figure_block(
+            pulse.figure_name("posture"), f"fig-posture-{key}", f"Model posture at 0, 60 and 120 ms, {pulse.text}",
+            "100%", f"Posture of the model at 0, 60 and 120 ms under the {pulse.text} pulse, muscles off (vertebrae "
+            "drawn from their landmarks; the head as a circle of its sagittal radius of gyration around its CG, with "
+            "its occipital landmarks)." + _paper_figure_text(pulse, "posture") + source))
+        experiments = (" The paper compares this case with the experiments of the Panjabi group; those curves are "
+                       "not public and are not shown." if pulse.paper_figure("head_kinematics") == "09" else "")
+        parts.append(_figure_block(
+            pulse.figure_name("head_kinematics"), f"fig-head-{key}", f"Head rotation and translations, {pulse.text}",
+            "85%", f"Head rotation (top) and head x and z translation (bottom) relative to T1 at {pulse.text}."
+            + _paper_figure_text(pulse, "head_kinematics", "" if experiments else ", which shows model results only")
+            + source + experiments))
+        windows = (" The shaded windows mark the paper's S-shape (about 60 ms: upper levels in flexion, lower levels "
+                   "in extension) and the C-shape transition (75-100 ms: upper levels turn to extension)."
+                   if pulse.is_paper_pulse else "")
+        parts.append(_figure_block(
+            pulse.figure_name("intervertebral_rotations"), f"fig-ivr-{key}", f"Intervertebral rotations, {pulse.text}",
+            "95%", f"Intervertebral rotations, C0-C1 to C7-T1, at {pulse.text}, with flexion positive."
+            + _paper_figure_text(pulse, "intervertebral_rotations") + windows + source))
+    return "\n".join(parts) if parts else "*No whiplash pulse in this run.*\n"
+
+
+def max_rotation_section(cases) -> str:
+    """Figs 14-18 (maximum angle per level against the pulse peak) when a triangular pulse was run."""
+    from spine_model.case_registry import MAX_ROTATION_FIGURES
+    triangular = [c for c in cases if c.pulse.kind == "triangular"]
+    if not triangular:
+        return "*No triangular pulse in this run: the maximum angles against the pulse peak are not drawn.*\n"
+    names = ", ".join(f"`{c.name}`" for c in triangular)
+    parts = [f"The maximum flexion and the maximum extension of each level against the pulse peak, both as positive "
+             f"magnitudes. Source: this model, from the `metrics.csv` of {names}. The paper compares these angles "
+             "with the experiments of the Panjabi group; those values are not public and are not shown.\n"]
+    for level, number in MAX_ROTATION_FIGURES.items():
+        parts.append(_figure_block(
+            f"fig{number}_max_rotation_{level}", f"fig-max-{level.replace('-', '').lower()}",
+            f"Maximum intervertebral angles, {level}", "70%",
+            f"Maximum flexion and extension at {level} against the pulse peak. This corresponds to Fig {int(number)} "
+            "of the paper."))
+    return "\n".join(parts)
+
+
+def muscle_figure_sections(cases) -> str:
+    """One muscle-state comparison figure per triangular pulse run with two or more muscle states."""
+    parts = []
+    for pulse in dict.fromkeys(c.pulse for c in cases):
+        states = [c.muscles for c in cases if c.pulse == pulse]
+        if len(states) < 2:
+            continue
+        parts.append(f"## Kinematics with and without muscles, {pulse.text}\n")
+        parts.append(_figure_block(
+            pulse.figure_name("muscles_kinematics"), f"fig-muscles-{pulse.label}",
+            f"Head kinematics and maximum extension per level, muscle states {', '.join(states)}", "100%",
+            "Head rotation (from the rest posture), head x and z translation relative to T1, and the maximum "
+            f"extension per level, for the muscle states {', '.join(states)} at {pulse.text}. Source: this model, "
+            f"cases {', '.join(f'`{c.name}`' for c in cases if c.pulse == pulse)}."))
+    return "\n".join(parts) if parts else "*Fewer than two muscle states in this run (config whiplash.muscles).*\n"
+
+
+def paper_note_markdown(note: str | None) -> str:
+    """An admonition saying which of the paper's 8.5 g comparisons this run skips (empty if none)."""
+    return f"```{{note}}\n{note}\n```\n" if note else "\n"

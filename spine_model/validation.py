@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from spine_model.config import peak_label
+from spine_model.case_registry import PAPER_PEAK_G, peak_label
 from spine_model.parameters import LEVELS
 
 COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status", "score",
@@ -125,16 +125,25 @@ def pulse_level_findings(metrics_by_peak: dict[float, pd.DataFrame], tolerances:
     return rows
 
 
-def table1_findings(table1: pd.DataFrame, tolerances: dict, case: str) -> list[dict]:
-    """F12 on our model: maximum disc tension non-increasing from C2-C3 to C6-C7, per muscle state run."""
+def paper_rows(table1: pd.DataFrame) -> pd.DataFrame:
+    """The rows of Table 1 at the paper's pulse (8.5 g); a table without ``peak_g`` is all 8.5 g."""
+    if "peak_g" not in table1.columns:
+        return table1
+    return table1[np.isclose(table1["peak_g"].astype(float), PAPER_PEAK_G)]
+
+
+def table1_findings(table1: pd.DataFrame, tolerances: dict, cases: dict[str, str]) -> list[dict]:
+    """F12 on our model at 8.5 g: maximum disc tension non-increasing from C2-C3 to C6-C7, per
+    muscle state run (``cases``: muscle state -> case name)."""
     rows = []
-    for state in [s for s in ("none", "passive", "active") if s in set(table1["muscles"])]:
+    table1 = paper_rows(table1)
+    for state in [s for s in ("none", "passive", "active") if s in set(table1["muscles"]) and s in cases]:
         ours = table1[(table1["muscles"] == state) & (table1["quantity"] == "max_tension")].set_index("level")
         values = [ours.loc[level, "model_N"] for level in TABLE1_LEVELS]
         if any(math.isnan(v) for v in values):
             continue  # state not run
         fraction = sum(b <= a for a, b in zip(values[:-1], values[1:])) / (len(values) - 1)
-        rows.append(row(case if state == "none" else f"whiplash_8.5g_{state}",
+        rows.append(row(cases[state],
                         "fraction of level steps C2-C3..C6-C7 with non-increasing max disc tension", "-",
                         fraction, "1", tolerances["tension_trend_fraction"], "F12"))
     return rows
@@ -189,9 +198,9 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
     band_factor = tolerances["published_peak_factor"]
     reference = peaks.set_index("quantity")
     by_peak = {p: dict(zip(m["metric"], m["value"])) for p, m in metrics_by_peak.items()}
-    if 8.5 not in by_peak:
+    if PAPER_PEAK_G not in by_peak:
         return []
-    high = by_peak[8.5]
+    high = by_peak[PAPER_PEAK_G]
     nearest_5g = min(by_peak, key=lambda p: abs(p - 5.0))
     gap_c4c5 = model.value("facet.C4-C5.gap") * 1e3
     comparisons = [
@@ -210,33 +219,44 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
         rows.append(row(f"whiplash_{peak_label(pulse)}_none", label, ref["unit"], value, float(ref["value"]), band,
                         "published peak"))
     ref = reference.loc["extension_moment_peak"]
-    rows.append({"case": "whiplash_8.5g_none", "quantity": "max extension moment at C7-T1", "unit": "Nm",
+    rows.append({"case": f"whiplash_{peak_label(PAPER_PEAK_G)}_none", "quantity": "max extension moment at C7-T1", "unit": "Nm",
                  "model": float("nan"), "reference": float(ref["value"]), "lower": float("nan"),
                  "upper": float("nan"), "source": f"published peak: {ref['source']}; intersegmental moments are "
                  "not an output yet", "status": "no-data"})
     return rows
 
 
-def table1(metrics_by_state: dict[str, pd.DataFrame], paper: pd.DataFrame) -> pd.DataFrame:
-    """Our maximum disc tension / compression at 8.5 g per muscle state beside the paper's Table 1
-    (the paper's model); a state that was not run gives NaN."""
-    values = {state: dict(zip(m["metric"], m["value"])) for state, m in metrics_by_state.items()}
+TABLE1_COLUMNS = ["peak_g", "muscles", "quantity", "level", "model_N", "paper_N"]
+
+
+def table1(metrics: dict[tuple[float, str], pd.DataFrame], paper: pd.DataFrame) -> pd.DataFrame:
+    """Our maximum disc tension / compression per pulse peak [g] and muscle state (``metrics`` keyed
+    by (peak_g, state)), in the layout of the paper's Table 1. The paper's values (its own model)
+    exist at 8.5 g only: ``paper_N`` is NaN at other peaks; at 8.5 g a state that was not run gives
+    a NaN model value beside the paper's."""
+    values = {key: dict(zip(m["metric"], m["value"])) for key, m in metrics.items()}
     rows = []
-    for _, ref in paper.iterrows():
-        level, quantity = ref["level"], ref["quantity"]
-        name = "max_disc_tension" if quantity == "max_tension" else "max_disc_compression"
-        model = values.get(ref["muscles"], {}).get(f"{name}_{level}_N", float("nan"))
-        rows.append({"muscles": ref["muscles"], "quantity": quantity, "level": level,
-                     "model_N": model, "paper_N": ref["force_N"]})
-    return pd.DataFrame(rows)
+    for peak in sorted({peak for peak, _ in values}):
+        at_paper_pulse = math.isclose(peak, PAPER_PEAK_G, rel_tol=0, abs_tol=1e-12)
+        for _, ref in paper.iterrows():
+            if (peak, ref["muscles"]) not in values and not at_paper_pulse:
+                continue
+            level, quantity = ref["level"], ref["quantity"]
+            name = "max_disc_tension" if quantity == "max_tension" else "max_disc_compression"
+            model = values.get((peak, ref["muscles"]), {}).get(f"{name}_{level}_N", float("nan"))
+            rows.append({"peak_g": peak, "muscles": ref["muscles"], "quantity": quantity, "level": level,
+                         "model_N": model, "paper_N": ref["force_N"] if at_paper_pulse else float("nan")})
+    return pd.DataFrame(rows, columns=TABLE1_COLUMNS)
 
 
 def muscle_findings(table: pd.DataFrame, metrics_by_state: dict[str, pd.DataFrame], tolerances: dict) -> list[dict]:
-    """The paper's statements about the muscle states at 8.5 g (F13-F18), on our model."""
+    """The paper's statements about the muscle states at 8.5 g (F13-F18), on our model
+    (``metrics_by_state``: the 8.5 g cases)."""
     rows = []
     if not {"none", "passive", "active"} <= set(metrics_by_state):
         return rows
-    case = "whiplash_8.5g_muscles"
+    case = f"whiplash_{peak_label(PAPER_PEAK_G)}_muscles"
+    table = paper_rows(table)
 
     def forces(state, quantity):
         part = table[(table["muscles"] == state) & (table["quantity"] == quantity)].set_index("level")

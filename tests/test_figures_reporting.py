@@ -127,7 +127,8 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  columns=["level", "direction", "unit", "n_points", "rms_error", "max_load", "load_unit",
                           "model_at_max_load", "reference_at_max_load", "error_at_max_load"]
                  ).to_csv(res / "summary" / "thoracolumbar_calibration_errors.csv", index=False)
-    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression", "whole_spine_whiplash_consistency"):
+    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression", "whole_spine_whiplash_consistency",
+                 "whiplash_8.5g_passive", "whiplash_8.5g_active"):
         (res / "cases" / case).mkdir(parents=True)
         pd.DataFrame({"metric": ["peak_value"], "value": [1.0], "unit": ["-"]}).to_csv(
             res / "cases" / case / "metrics.csv", index=False)
@@ -166,6 +167,12 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_rear_impact_postures",
                  "whole_spine_vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
+    # the other per-pulse figures of the default cases (spine_model.case_registry)
+    from spine_model.case_registry import CaseRegistry
+    from spine_model.config import validate_config
+    for name in CaseRegistry(validate_config({})).case_figures():
+        if not (figs / f"{name}.png").is_file():
+            F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)
     (ref / "provenance.yaml").write_text(
@@ -313,7 +320,7 @@ def test_table1_and_parameters_and_provenance():
                        ("passive", "max_tension", "C2-C3", np.nan, 223.0)],
                       columns=["muscles", "quantity", "level", "model_N", "paper_N"])
     md = R.table1_markdown(t1)
-    assert "| max tension | none | 88 / 95 |" in md and f"{R.NA_REP} / 223" in md
+    assert "| 8.5 g | max tension | none | 88 / 95 |" in md and f"{R.NA_REP} / 223" in md
     p = R.parameters_markdown({"discs": {"C2-C3": {"k": {"value": 2.0, "unit": "Nm/rad", "source": "fit"}}}})
     assert "| C2-C3.k | 2 | Nm/rad | fit |" in p
     prov = R.provenance_markdown({"ds": {"citation": "X (2001)", "licence": "CC-BY",

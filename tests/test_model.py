@@ -67,7 +67,7 @@ def test_diverging_simulation_raises_and_writes_nothing(tmp_path, monkeypatch, s
     import spine_model.pipeline as pipeline
     from spine_model.config import validate_config
     bad = Pulse(np.array([0.0, 0.01, 0.011, 0.012]), np.array([0.0, 0.0, spike, 0.0]), "bad")
-    monkeypatch.setattr(pipeline, "pulse_for", lambda config, label: bad)
+    monkeypatch.setattr(pipeline, "pulse_of", lambda case, pulse_file=None: bad)
     config = validate_config({"whiplash": {"end_time_ms": 150.0}})
     out = tmp_path / "whiplash_8.5g_none"
     with pytest.raises(SimulationError):

@@ -11,16 +11,31 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.slow
-def test_pipeline_end_to_end(tmp_path):
-    """snakemake --cores 2 with config/test_config.yaml builds every target from a clean copy."""
-    copy = tmp_path / "repo"
+TEST_CONFIG = ".test/config/config.yaml"  # merged by Snakemake over config/config.yaml
+
+
+def _env(copy: Path) -> dict:
+    # the copy's own package, not an installed one
+    return {**os.environ, "PYTHONPATH": str(copy),
+            "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+
+
+@pytest.fixture(scope="module")
+def pipeline_copy(tmp_path_factory):
+    """A clean copy of the repository on which snakemake --cores 2 --configfile .test/... ran."""
+    copy = tmp_path_factory.mktemp("pipeline") / "repo"
     shutil.copytree(REPO, copy, ignore=shutil.ignore_patterns(".venv", "results", "logs", ".snakemake", "_build",
                                                                "_generated", ".git", "__pycache__"))
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/test_config.yaml"],
-                         cwd=copy, env=env, capture_output=True, text=True)
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", TEST_CONFIG],
+                         cwd=copy, env=_env(copy), capture_output=True, text=True)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    return copy
+
+
+@pytest.mark.slow
+def test_pipeline_end_to_end(pipeline_copy):
+    """snakemake --cores 2 with the small test config builds every target from a clean copy."""
+    copy = pipeline_copy
     assert (copy / "report/_build/html/index.html").is_file()
     validation = pd.read_csv(copy / "results/summary/validation.csv")
     assert set(validation["status"]) <= {"pass", "fail", "no-data"}
@@ -57,14 +72,48 @@ def test_pipeline_end_to_end(tmp_path):
                    "whole_spine_rear_impact_postures"]:
         assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000
         assert (copy / f"results/figures/{figure}.svg").is_file()
+    # every simulation rule wrote its benchmark file
+    assert (copy / "results/benchmarks/whiplash_8.5g_none.tsv").is_file()
+    assert (copy / "results/benchmarks/rear_impact_whole_spine_4.5g.tsv").is_file()
+
+
+@pytest.mark.slow
+def test_a_single_other_pulse_builds_its_cases_figures_table_rows_and_report_section(pipeline_copy):
+    """peaks_g: [3.0] alone (no 8.5 g): on the built tree Snakemake runs the 3 g cases and the jobs
+    that depend on the pulses, nothing else; figures, Table 1 rows and the report section of 3 g
+    appear, and the report says the paper's 8.5 g comparisons are skipped."""
+    copy = pipeline_copy
+    config = copy / "three_g.yaml"
+    config.write_text((copy / TEST_CONFIG).read_text() + "whiplash:\n  peaks_g: [3.0]\n")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", str(config)],
+                         cwd=copy, env=_env(copy), capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    assert "rule calibrate:" not in run.stdout and "rule nbdl_frontal:" not in run.stdout
+    for state in ("none", "passive", "active"):
+        assert (copy / f"results/cases/whiplash_3.0g_{state}/metrics.csv").is_file()
+    for figure in ["head_kinematics_3.0g", "posture_3.0g", "intervertebral_rotations_3.0g", "muscles_kinematics_3.0g",
+                   "fig07_input_pulses", "fig14_max_rotation_C2-C3"]:
+        assert (copy / f"results/figures/{figure}.png").stat().st_size > 10_000, figure
+    table1 = pd.read_csv(copy / "results/tables/table1_disc_forces.csv")
+    assert set(table1["peak_g"]) == {3.0} and set(table1["muscles"]) == {"none", "passive", "active"}
+    assert table1["model_N"].notna().all() and table1["paper_N"].isna().all()  # the paper has 8.5 g only
+    validation = pd.read_csv(copy / "results/summary/validation.csv")
+    skipped = validation[validation["source"].str.contains("not in this run's whiplash.peaks_g", regex=False)]
+    assert not skipped.empty and (skipped["status"] == "no-data").all()
+    # no 8.5 g comparison is made; the paper's 8.5 g findings stay listed as not checked
+    assert (validation[validation["case"].str.contains("8.5g")]["status"] == "no-data").all()
+    sections = (copy / "report/_generated/whiplash_pulses.md").read_text()
+    assert "## Response at 3 g" in sections and "head_kinematics_3.0g.png" in sections
+    assert "8.5 g" in (copy / "report/_generated/paper_note.md").read_text()
+    html = (copy / "report/_build/html/whiplash.html").read_text()
+    assert "Response at 3 g" in html and "head_kinematics_3.0g.png" in html
 
 
 @pytest.mark.slow
 def test_bad_config_stops_the_pipeline_with_a_message(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("whiplash:\n  duration_ms: -105\n")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
     run = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "-n", "--configfile", str(bad)],
-                         cwd=REPO, env=env, capture_output=True, text=True)
+                         cwd=REPO, env=_env(REPO), capture_output=True, text=True)
     assert run.returncode != 0
     assert "whiplash.duration_ms" in run.stdout + run.stderr

@@ -86,10 +86,17 @@ def test_config_errors_name_the_key(config, key):
 
 
 def test_repository_configs_are_valid():
+    """The default config is valid, and so is the small test config merged over it as Snakemake
+    does (--configfile updates the default mapping recursively; lists are replaced)."""
+    from snakemake.utils import update_config
     from spine_model.config import REPO
-    for name in ["config.yaml", "test_config.yaml"]:
-        config = load_config(REPO / "config" / name)
-        assert config["tolerances"], f"{name} must define the tolerance bands"
+    config = load_config(REPO / "config" / "config.yaml")
+    assert config["tolerances"], "config.yaml must define the tolerance bands"
+    merged = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    update_config(merged, yaml.safe_load((REPO / ".test" / "config" / "config.yaml").read_text()))
+    merged = validate_config(merged, origin=".test/config/config.yaml over config/config.yaml")
+    assert merged["solver"]["step_size_ms"] == 0.2 and merged["nbdl"]["subjects"] == ["mean", "PID1635"]
+    assert merged["tolerances"] == config["tolerances"] and merged["whole_spine"]["seat_back"] is True
 
 
 def test_config_file_errors(tmp_path):

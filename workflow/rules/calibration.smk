@@ -3,11 +3,20 @@
 
 rule calibrate:
     input:
-        reference="reference_data/panjabi2001_cervical_flexibility/flexibility.csv",
+        reference=PANJABI_2001,
         start="spine_model/data/calibration_start.csv",
+        tables=MODEL_TABLES,
     output:
         calibrated=CALIBRATED,
         nodes=NODES,
+    params:
+        config=config_of("calibrate"),
+        code=code_of("calibrate.py"),
+    threads: 1
+    resources:
+        mem_mb=CALIBRATION_MEM_MB,
+    benchmark:
+        "results/benchmarks/calibrate.tsv"
     log:
         "logs/calibrate.log",
     script:
@@ -18,15 +27,23 @@ rule flexibility:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
-        reference="reference_data/panjabi2001_cervical_flexibility/flexibility.csv",
+        reference=PANJABI_2001,
+        tables=MODEL_TABLES,
     output:
-        errors="results/cases/segment_{level}_flexibility/errors.csv",
-        curve="results/cases/segment_{level}_flexibility/curve.csv",
+        errors=case_output("errors.csv"),
+        curve=case_output("curve.csv"),
     params:
-        level=level_of_flexibility_case,
+        case=case_params,
+        config=config_of("flexibility"),
+        code=code_of("run_flexibility.py"),
     wildcard_constraints:
-        level="C[0-7][CT][0-9]",
+        case=CASES.names_regex("flexibility"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/segment_{level}_flexibility.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_flexibility.py"

@@ -1,21 +1,30 @@
-# Whiplash bench-top sled cases and motion-segment load cases.
+# Whiplash bench-top sled cases and motion-segment load cases (case names: spine_model/case_registry.py).
 
 
 rule whiplash:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
         pulse=measured_pulse_inputs,
     output:
-        metrics="results/cases/whiplash_{pulse}_{muscles}/metrics.csv",
-        timeseries="results/cases/whiplash_{pulse}_{muscles}/timeseries.csv",
-        poses="results/cases/whiplash_{pulse}_{muscles}/poses.csv",
-        model="results/cases/whiplash_{pulse}_{muscles}/model.yaml",
+        metrics=case_output("metrics.csv"),
+        timeseries=case_output("timeseries.csv"),
+        poses=case_output("poses.csv"),
+        model=case_output("model.yaml"),
+    params:
+        case=case_params,
+        config=whiplash_config,
+        code=code_of("run_whiplash.py"),
     wildcard_constraints:
-        pulse="[A-Za-z0-9_.]+?",
-        muscles="none|passive|active",
+        case=CASES.names_regex("whiplash"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/whiplash_{pulse}_{muscles}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_whiplash.py"
 
@@ -24,13 +33,22 @@ rule segment:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
     output:
-        metrics="results/cases/segment_{tag}_{load}/metrics.csv",
-        response="results/cases/segment_{tag}_{load}/response.csv",
+        metrics=case_output("metrics.csv"),
+        response=case_output("response.csv"),
+    params:
+        case=case_params,
+        config=config_of("segment"),
+        code=code_of("run_segment.py"),
     wildcard_constraints:
-        tag=SEGMENT_LEVEL_TAG,
-        load="|".join(SEGMENT_LOADS),
+        case=CASES.names_regex("segment"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/segment_{tag}_{load}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_segment.py"

@@ -1,61 +1,79 @@
 # Shared helpers: config validation, case lists and target lists (no logic in rules or lambdas).
 from pathlib import Path
-from spine_model.config import validate_config, whiplash_cases, peak_label
-from spine_model.cases import SEGMENT_LOADS
-from spine_model.parameters import LEVELS
+from spine_model.config import validate_config
+from spine_model.case_registry import CaseRegistry, rule_config, source_fingerprint
 
 validated = validate_config(config, origin="config (config/config.yaml and --config)")
 config.clear()
 config.update(validated)
 
-CALIBRATED = "results/calibration/calibrated_parameters.csv"
+CASES = CaseRegistry(config)  # every case of the run, built once (spine_model/case_registry.py)
+CALIBRATED = "results/calibration/calibrated_parameters.csv"  # the run's own cervical calibration
 NODES = "results/calibration/articulation_nodes.csv"
-WHIPLASH_CASES = whiplash_cases(config)
-TRIANGULAR_CASES = [f"whiplash_{peak_label(p)}_none" for p in config["whiplash"]["peaks_g"]]
-MUSCLE_STATES = config["whiplash"]["muscles"]
-TABLE1_CASES = [f"whiplash_8.5g_{state}" for state in MUSCLE_STATES]  # the paper's Table 1: 8.5 g
+PANJABI_2001 = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
+# the package data tables a model is built from; the packaged cervical calibration is not among
+# them: every case uses the run's calibration (CALIBRATED, NODES)
+MODEL_TABLES = sorted(str(p) for p in Path("spine_model/data").glob("*")
+                      if p.is_file() and p.name not in ("calibrated_parameters.csv", "articulation_nodes.csv"))
+# Memory per job [MB] for the scheduler (snakemake --resources mem_mb=N): the peak resident memory
+# in the benchmark files of a test-config run (results/benchmarks/*.tsv, max_rss 160-195 MB per
+# case job, 830 MB for the calibration; 2026-12-18, this machine), rounded up with a margin.
+CASE_MEM_MB = 300
+CALIBRATION_MEM_MB = 1000
+MUSCLE_STATES = CASES.muscle_states
+PAPER_PULSE = CASES.paper_pulse  # 8.5 g, or None when not configured
+PAPER_CASES = CASES.muscle_cases(PAPER_PULSE) if PAPER_PULSE else []
 MUSCLE_SENSITIVITY = ["results/summary/muscle_latency_sensitivity.csv"] if "active" in MUSCLE_STATES else []
 SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
-SEGMENT_CASES = [f"segment_{SEGMENT_LEVEL_TAG}_{load}" for load in SEGMENT_LOADS]
-FLEXIBILITY_LEVELS = LEVELS[:-1]  # C0-C1 ... C6-C7: the levels with Panjabi 2001 data
-FLEXIBILITY_CASES = [f"segment_{level.replace('-', '')}_flexibility" for level in FLEXIBILITY_LEVELS]
-NBDL_CASES = [f"nbdl15g_frontal_{subject}" for subject in config["nbdl"]["subjects"]]
-LATERAL_CASES = [f"nbdl7g_lateral_{side}" for side in config["lateral"]["sides"]]
-VERTICAL_CASES = ["vertical_compression", "vertical_tension"]
-REAR_IMPACT_CASES = [f"rear_impact_whole_spine_{peak_label(p)}" + ("" if state == "none" else f"_{state}")
-                     for p in config["whole_spine"]["rear_impact_peaks_g"]
-                     for state in config["whole_spine"]["rear_impact_muscles"]]
-WHOLE_SPINE_CASES = REAR_IMPACT_CASES + ["whole_spine_whiplash_consistency", "whole_spine_vertical_compression",
-                                         "whole_spine_vertical_tension"]
+SEGMENT_CASES = CASES.names("segment")
+FLEXIBILITY_CASES = CASES.names("flexibility")
+NBDL_CASES = CASES.names("nbdl_frontal")
+LATERAL_CASES = CASES.names("lateral")
+VERTICAL_CASES = CASES.names("vertical")
+REAR_IMPACT_CASES = CASES.names("rear_impact")
+WHOLE_SPINE_VERTICAL_CASES = CASES.names("whole_spine_vertical")
+WHOLE_SPINE_CASES = REAR_IMPACT_CASES + CASES.names("whole_spine_consistency") + WHOLE_SPINE_VERTICAL_CASES
 REPORT_PAGES = ["report/_config.yml", "report/_toc.yml"] + sorted(str(p) for p in Path("report").glob("*.md"))
-FIGURES = ["fig03_model_views", "fig07_input_pulses", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g",
-           "fig10_intervertebral_rotations_8.5g", "fig11_head_kinematics_6.5g", "fig12_head_kinematics_4.5g",
-           "fig13_head_kinematics_2.5g", "fig14_max_rotation_C2-C3", "fig15_max_rotation_C3-C4",
-           "fig16_max_rotation_C4-C5", "fig17_max_rotation_C5-C6", "fig18_max_rotation_C6-C7",
-           "calibration_flexion_extension", "calibration_lateral_bending", "calibration_axial_rotation"]
-if len(MUSCLE_STATES) > 1:
-    FIGURES.append("muscles_kinematics_8.5g")
-VALIDATION_FIGURES = ["fig04_nbdl15g_frontal", "fig04_nbdl15g_frontal_subjects", "fig05_nbdl7g_lateral",
-                      f"fig06_segment_{SEGMENT_LEVEL_TAG}", "ligament_laws", "vertical_loading",
-                      "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_rear_impact_postures",
-                      "whole_spine_vertical_loading"]
+FIGURES = CASES.case_figures()
+VALIDATION_FIGURES = CASES.validation_figures()
 
 
 def case_files(cases, name):
     return [f"results/cases/{case}/{name}" for case in cases]
 
 
-def level_of_flexibility_case(wildcards):
-    tag = wildcards.level
-    return f"{tag[:2]}-{tag[2:]}"
+def case_output(name):
+    """Output pattern of a file of the case {case} (rules match their family by wildcard_constraints)."""
+    return f"results/cases/{{case}}/{name}"
+
+
+def case_params(wildcards):
+    """The registry entry of the job's case, as plain data (compared by Snakemake's params trigger)."""
+    return CASES[wildcards.case].as_dict()
+
+
+def config_of(rule):
+    """The configuration slice a rule's script reads (spine_model.case_registry.RULE_CONFIG)."""
+    return rule_config(config, rule)
+
+
+def code_of(script):
+    """Fingerprint of the spine_model modules and data tables a rule script imports: a package change
+    reruns the jobs whose code it changes (Snakemake's params trigger)."""
+    return source_fingerprint(Path(workflow.basedir) / "workflow" / "scripts" / script)
+
+
+def whiplash_config(wildcards):
+    return config_of("whiplash" if CASES[wildcards.case].muscles == "none" else "whiplash_muscles")
 
 
 def measured_pulse_inputs(wildcards):
-    return [p["file"] for p in config["measured_pulses"] if p["name"] == wildcards.pulse]
+    pulse = CASES[wildcards.case].pulse
+    return [pulse.file] if pulse.kind == "measured" else []
 
 
 def all_targets():
-    targets = case_files(WHIPLASH_CASES, "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
+    targets = case_files(CASES.names("whiplash"), "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
     targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES + WHOLE_SPINE_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",

@@ -1,19 +1,24 @@
-# Figures named after the paper (results/figures/figNN_<what>.png and .svg).
+# Figures named after the paper (results/figures/figNN_<what>.png and .svg); one set per pulse of the
+# run (spine_model.case_registry: the paper's number where the paper has that figure).
 
 
 rule figures:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
-        metrics=case_files(TRIANGULAR_CASES, "metrics.csv"),
-        timeseries=case_files(TRIANGULAR_CASES, "timeseries.csv"),
-        poses="results/cases/whiplash_8.5g_none/poses.csv",
+        tables=MODEL_TABLES,
+        metrics=CASES.paths(CASES.pulse_cases, "metrics.csv"),
+        timeseries=CASES.paths(CASES.pulse_cases, "timeseries.csv"),
+        poses=CASES.paths(CASES.pulse_cases, "poses.csv"),
         calibration="results/summary/calibration.csv",
-        muscle_series=case_files(TABLE1_CASES, "timeseries.csv"),
+        muscle_series=CASES.paths(CASES.table1_cases, "timeseries.csv"),
     output:
         [f"results/figures/{name}.png" for name in FIGURES],
     params:
-        cases=TRIANGULAR_CASES,
+        pulse_cases=[case.as_dict() for case in CASES.pulse_cases],
+        muscle_cases=[case.as_dict() for case in CASES.table1_cases],
+        config=config_of("figures"),
+        code=code_of("make_figures.py"),
     log:
         "logs/figures.log",
     script:
@@ -24,6 +29,7 @@ rule validation_figures:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
         nbdl=case_files(NBDL_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
@@ -31,12 +37,17 @@ rule validation_figures:
         segment=case_files(SEGMENT_CASES, "response.csv"),
         panjabi="reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv",
         mattucci="reference_data/mattucci2015_ligaments/provenance.yaml",
+        mattucci_data=sorted(str(p) for p in Path("reference_data/mattucci2015_ligaments").glob("*.csv")),
         validation="results/summary/validation.csv",
         rear_impact=case_files(REAR_IMPACT_CASES, "timeseries.csv"),
         rear_impact_poses=case_files(REAR_IMPACT_CASES[:1], "poses.csv"),
-        whole_vertical=case_files(["whole_spine_vertical_compression", "whole_spine_vertical_tension"], "curve.csv"),
+        whole_vertical=case_files(WHOLE_SPINE_VERTICAL_CASES, "curve.csv"),
     output:
         [f"results/figures/{name}.png" for name in VALIDATION_FIGURES],
+    params:
+        cases=[case.as_dict() for case in CASES.cases if case.family != "whiplash"],
+        config=config_of("validation_figures"),
+        code=code_of("make_validation_figures.py"),
     log:
         "logs/validation_figures.log",
     script:

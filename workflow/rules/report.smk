@@ -5,12 +5,23 @@ rule report_inputs:
     input:
         validation="results/summary/validation.csv",
         calibration="results/summary/calibration_errors.csv",
+        thoracolumbar="results/summary/thoracolumbar_calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
         sensitivity="results/summary/sensitivity.csv",
         muscle_sensitivity=MUSCLE_SENSITIVITY,
         figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES],
+        metrics=CASES.paths([c for c in CASES if "metrics.csv" in c.outputs], "metrics.csv"),
+        resolved_model=CASES.paths(CASES.pulse_cases[:1], "model.yaml"),
+        tables=MODEL_TABLES,
+        provenance=sorted(str(p) for p in Path("reference_data").glob("*/provenance.yaml")),
     output:
         done="report/_generated/.complete",
+    params:
+        pulse_cases=[case.as_dict() for case in CASES.pulse_cases],
+        muscle_cases=[case.as_dict() for case in CASES.table1_cases],
+        paper_note=CASES.paper_note,
+        figures=FIGURES + VALIDATION_FIGURES,
+        code=code_of("render_report_inputs.py"),
     log:
         "logs/report_inputs.log",
     script:

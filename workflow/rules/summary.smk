@@ -15,10 +15,13 @@ rule calibration_summary:
 
 rule table1:
     input:
-        metrics=case_files(TABLE1_CASES, "metrics.csv"),
+        metrics=CASES.paths(CASES.table1_cases, "metrics.csv"),
         paper="reference_data/paper_table1/table1_disc_forces.csv",
     output:
         table="results/tables/table1_disc_forces.csv",
+    params:
+        cases=[case.as_dict() for case in CASES.table1_cases],
+        code=code_of("make_table1.py"),
     log:
         "logs/table1.log",
     script:
@@ -27,26 +30,34 @@ rule table1:
 
 rule validation:
     input:
-        metrics=case_files(TRIANGULAR_CASES, "metrics.csv"),
-        timeseries=case_files(TRIANGULAR_CASES, "timeseries.csv"),
+        metrics=CASES.paths(CASES.triangular_cases, "metrics.csv"),
+        timeseries=CASES.paths(CASES.triangular_cases, "timeseries.csv"),
         calibration="results/summary/calibration_errors.csv",
         table1="results/tables/table1_disc_forces.csv",
-        muscle_metrics=case_files(TABLE1_CASES, "metrics.csv"),
+        muscle_metrics=CASES.paths(PAPER_CASES, "metrics.csv"),
         findings="reference_data/paper_findings/findings.csv",
         laxity="reference_data/ivancic2008_capsular_laxity/elongation_at_5N.csv",
         peaks="reference_data/yale_benchtop_peaks/peaks.csv",
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
         nbdl=case_files(NBDL_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
         lateral_metrics=case_files(LATERAL_CASES, "metrics.csv"),
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "metrics.csv"),
         segment_curve=f"results/cases/segment_{SEGMENT_LEVEL_TAG}_flexibility/curve.csv",
+        panjabi_rom="reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv",
         thoracolumbar="results/summary/thoracolumbar_calibration_errors.csv",
         whole_spine=case_files(WHOLE_SPINE_CASES, "metrics.csv"),
     output:
         validation="results/summary/validation.csv",
+    params:
+        config=config_of("validation"),
+        cases=[case.as_dict() for case in CASES.cases],
+        paper_cases=[case.as_dict() for case in PAPER_CASES],
+        paper_note=CASES.paper_note,
+        code=code_of("make_validation.py"),
     log:
         "logs/validation.log",
     script:
@@ -57,8 +68,17 @@ rule sensitivity:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
     output:
         table="results/summary/sensitivity.csv",
+    params:
+        config=config_of("sensitivity"),
+        code=code_of("run_sensitivity.py"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/sensitivity.tsv"
     log:
         "logs/sensitivity.log",
     script:
@@ -69,8 +89,17 @@ rule muscle_sensitivity:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
     output:
         table="results/summary/muscle_latency_sensitivity.csv",
+    params:
+        config=config_of("muscle_sensitivity"),
+        code=code_of("run_muscle_sensitivity.py"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/muscle_latency_sensitivity.tsv"
     log:
         "logs/muscle_sensitivity.log",
     script:

@@ -6,15 +6,25 @@ rule nbdl_frontal:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
         t1="reference_data/nbdl15g_frontal/t1.csv",
     output:
-        metrics="results/cases/nbdl15g_frontal_{subject}/metrics.csv",
-        timeseries="results/cases/nbdl15g_frontal_{subject}/timeseries.csv",
-        model="results/cases/nbdl15g_frontal_{subject}/model.yaml",
+        metrics=case_output("metrics.csv"),
+        timeseries=case_output("timeseries.csv"),
+        model=case_output("model.yaml"),
+    params:
+        case=case_params,
+        config=config_of("nbdl_frontal"),
+        code=code_of("run_nbdl.py"),
     wildcard_constraints:
-        subject="|".join(config["nbdl"]["subjects"]),
+        case=CASES.names_regex("nbdl_frontal"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/nbdl15g_frontal_{subject}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_nbdl.py"
 
@@ -23,15 +33,25 @@ rule lateral:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
         t1="reference_data/nbdl15g_frontal/t1.csv",
     output:
-        metrics="results/cases/nbdl7g_lateral_{side}/metrics.csv",
-        timeseries="results/cases/nbdl7g_lateral_{side}/timeseries.csv",
-        model="results/cases/nbdl7g_lateral_{side}/model.yaml",
+        metrics=case_output("metrics.csv"),
+        timeseries=case_output("timeseries.csv"),
+        model=case_output("model.yaml"),
+    params:
+        case=case_params,
+        config=config_of("lateral"),
+        code=code_of("run_lateral.py"),
     wildcard_constraints:
-        side="left|right",
+        case=CASES.names_regex("lateral"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/nbdl7g_lateral_{side}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_lateral.py"
 
@@ -40,12 +60,22 @@ rule vertical:
     input:
         calibrated=CALIBRATED,
         nodes=NODES,
+        tables=MODEL_TABLES,
     output:
-        metrics="results/cases/vertical_{direction}/metrics.csv",
-        curve="results/cases/vertical_{direction}/curve.csv",
+        metrics=case_output("metrics.csv"),
+        curve=case_output("curve.csv"),
+    params:
+        case=case_params,
+        config=config_of("vertical"),
+        code=code_of("run_vertical.py"),
     wildcard_constraints:
-        direction="compression|tension",
+        case=CASES.names_regex("vertical"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/vertical_{direction}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_vertical.py"

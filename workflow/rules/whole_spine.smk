@@ -1,5 +1,6 @@
 # Whole spine (C0 ... sacrum): thoracolumbar calibration check, rear impact, consistency with the
-# cervical model, vertical loading of the thoracolumbar column.
+# cervical model, vertical loading of the thoracolumbar column. The cervical levels use the run's
+# own calibration (CALIBRATED, NODES), the thoracolumbar ones the packaged fit (MODEL_TABLES).
 
 
 rule thoracolumbar_errors:
@@ -7,8 +8,17 @@ rule thoracolumbar_errors:
         yamamoto="reference_data/yamamoto1989_lumbar_flexibility/flexibility.csv",
         wilke="reference_data/wilke2017_thoracic_axial_rotation/loading_curves.csv",
         panjabi="reference_data/panjabi1976_thoracic_axial/axial_flexibility.csv",
+        tables=MODEL_TABLES,
     output:
         errors="results/summary/thoracolumbar_calibration_errors.csv",
+    params:
+        config=config_of("thoracolumbar_errors"),
+        code=code_of("run_thoracolumbar_errors.py"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/thoracolumbar_errors.tsv"
     log:
         "logs/thoracolumbar_errors.log",
     script:
@@ -16,35 +26,46 @@ rule thoracolumbar_errors:
 
 
 rule rear_impact:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        tables=MODEL_TABLES,
     output:
-        metrics="results/cases/rear_impact_whole_spine_{pulse}/metrics.csv",
-        timeseries="results/cases/rear_impact_whole_spine_{pulse}/timeseries.csv",
-        poses="results/cases/rear_impact_whole_spine_{pulse}/poses.csv",
+        metrics=case_output("metrics.csv"),
+        timeseries=case_output("timeseries.csv"),
+        poses=case_output("poses.csv"),
+    params:
+        case=case_params,
+        config=config_of("rear_impact"),
+        code=code_of("run_rear_impact.py"),
     wildcard_constraints:
-        pulse="[0-9.]+g",
+        case=CASES.names_regex("rear_impact"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/rear_impact_whole_spine_{pulse}.log",
-    script:
-        "../scripts/run_rear_impact.py"
-
-
-rule rear_impact_muscles:
-    output:
-        metrics="results/cases/rear_impact_whole_spine_{pulse}_{state}/metrics.csv",
-        timeseries="results/cases/rear_impact_whole_spine_{pulse}_{state}/timeseries.csv",
-        poses="results/cases/rear_impact_whole_spine_{pulse}_{state}/poses.csv",
-    wildcard_constraints:
-        pulse="[0-9.]+g",
-        state="passive",
-    log:
-        "logs/rear_impact_whole_spine_{pulse}_{state}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_rear_impact.py"
 
 
 rule whole_spine_consistency:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        tables=MODEL_TABLES,
     output:
         metrics="results/cases/whole_spine_whiplash_consistency/metrics.csv",
+    params:
+        config=config_of("whole_spine_consistency"),
+        code=code_of("run_whole_spine_consistency.py"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/whole_spine_whiplash_consistency.tsv"
     log:
         "logs/whole_spine_whiplash_consistency.log",
     script:
@@ -52,12 +73,25 @@ rule whole_spine_consistency:
 
 
 rule whole_spine_vertical:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        tables=MODEL_TABLES,
     output:
-        metrics="results/cases/whole_spine_vertical_{direction}/metrics.csv",
-        curve="results/cases/whole_spine_vertical_{direction}/curve.csv",
+        metrics=case_output("metrics.csv"),
+        curve=case_output("curve.csv"),
+    params:
+        case=case_params,
+        config=config_of("whole_spine_vertical"),
+        code=code_of("run_whole_spine_vertical.py"),
     wildcard_constraints:
-        direction="compression|tension",
+        case=CASES.names_regex("whole_spine_vertical"),
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/{case}.tsv"
     log:
-        "logs/whole_spine_vertical_{direction}.log",
+        "logs/{case}.log",
     script:
         "../scripts/run_whole_spine_vertical.py"

@@ -5,5 +5,6 @@ from spine_model.logs import redirect_to_log
 from spine_model.pipeline import write_calibration
 
 with redirect_to_log(snakemake.log[0]):
-    table = write_calibration(snakemake.config, Path(snakemake.output.calibrated).parent)
+    table = write_calibration(snakemake.params.config, Path(snakemake.output.calibrated).parent,
+                              reference=Path(snakemake.input.reference), start_table=Path(snakemake.input.start))
     print(table.to_string())

@@ -1,44 +1,49 @@
-"""Snakemake adapter: every figure of the paper that the cases allow (results/figures/*.png, .svg)."""
+"""Snakemake adapter: every figure of the paper that the cases allow (results/figures/*.png, .svg), one
+set per pulse of the run; the names come from spine_model.case_registry (the paper's number where the
+paper has the figure)."""
 from pathlib import Path
 
 import pandas as pd
 
 from spine_model import figures, model_views
+from spine_model.case_registry import MAX_ROTATION_FIGURES, Case
 from spine_model.logs import redirect_to_log
 from spine_model.parameters import resolve_model
 
-FIGURE_NUMBER = {8.5: "09", 6.5: "11", 4.5: "12", 2.5: "13"}
-MAX_ROTATION_FIGURES = {"C2-C3": "14", "C3-C4": "15", "C4-C5": "16", "C5-C6": "17", "C6-C7": "18"}
-
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
-    model = resolve_model(snakemake.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
+    model = resolve_model(snakemake.params.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
                           articulation_nodes=Path(snakemake.input.nodes))
-    series = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.timeseries}
-    metrics = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.metrics}
-    peak_of = {name: float(name.split("_")[1][:-1]) for name in series}
-
+    cases = [Case.from_dict(c) for c in snakemake.params.pulse_cases]
+    series = {case.name: pd.read_csv(case.path("timeseries.csv")) for case in cases}
     figures.save_figure(model_views.plot_model_views(model), out / "fig03_model_views")
-    pulses = {f"{peak_of[name]:g} g": frame[["time_ms", "t1_accel_g"]] for name, frame in
-              sorted(series.items(), key=lambda item: peak_of[item[0]])}
-    figures.save_figure(figures.plot_input_pulses(pulses), out / "fig07_input_pulses")
-    figures.save_figure(model_views.plot_postures(model, pd.read_csv(snakemake.input.poses),
-                                                  title="Model posture at 0, 60, 120 ms, 8.5 g, no muscles"),
-                        out / "fig08_posture_8.5g")
-    for name, frame in series.items():
-        peak = peak_of[name]
-        note = figures.EXPERIMENT_NOTE_FIG9 if peak == 8.5 else None
-        figures.save_figure(figures.plot_head_kinematics(frame, f"Head kinematics relative to T1, {peak:g} g",
+    figures.save_figure(figures.plot_input_pulses({case.pulse.text: series[case.name][["time_ms", "t1_accel_g"]]
+                                                   for case in cases}), out / "fig07_input_pulses")
+    for case in cases:
+        pulse, frame = case.pulse, series[case.name]
+        note = figures.EXPERIMENT_NOTE_FIG9 if pulse.paper_figure("head_kinematics") == "09" else None
+        figures.save_figure(figures.plot_head_kinematics(frame, f"Head kinematics relative to T1, {pulse.text}",
                                                          experiment_note=note),
-                            out / f"fig{FIGURE_NUMBER[peak]}_head_kinematics_{peak:g}g")
-    figures.save_figure(figures.plot_intervertebral_rotations(series["whiplash_8.5g_none"]),
-                        out / "fig10_intervertebral_rotations_8.5g")
-    by_peak = {peak_of[name]: frame for name, frame in metrics.items()}
-    for level, number in MAX_ROTATION_FIGURES.items():
-        figures.save_figure(figures.plot_max_rotation_vs_pulse(by_peak, level), out / f"fig{number}_max_rotation_{level}")
-    states = {Path(p).parent.name.rsplit("_", 1)[1]: pd.read_csv(p) for p in snakemake.input.muscle_series}
-    if len(states) > 1:
-        figures.save_figure(figures.plot_muscle_comparison(states), out / "muscles_kinematics_8.5g")
+                            out / pulse.figure_name("head_kinematics"))
+        figures.save_figure(model_views.plot_postures(
+            model, pd.read_csv(case.path("poses.csv")),
+            title=f"Model posture at 0, 60, 120 ms, {pulse.text}, no muscles"), out / pulse.figure_name("posture"))
+        figures.save_figure(figures.plot_intervertebral_rotations(
+            frame, title=f"Intervertebral rotations (flexion +), {pulse.text}", paper_windows=pulse.is_paper_pulse),
+            out / pulse.figure_name("intervertebral_rotations"))
+    by_peak = {case.pulse.peak_g: pd.read_csv(case.path("metrics.csv")) for case in cases
+               if case.pulse.kind == "triangular"}
+    if by_peak:
+        for level, number in MAX_ROTATION_FIGURES.items():
+            figures.save_figure(figures.plot_max_rotation_vs_pulse(by_peak, level),
+                                out / f"fig{number}_max_rotation_{level}")
+    muscle_cases = [Case.from_dict(c) for c in snakemake.params.muscle_cases]
+    for pulse in dict.fromkeys(case.pulse for case in muscle_cases):
+        states = {case.muscles: pd.read_csv(case.path("timeseries.csv")) for case in muscle_cases
+                  if case.pulse == pulse}
+        if len(states) > 1:
+            figures.save_figure(figures.plot_muscle_comparison(states, peak_g=pulse.peak_g),
+                                out / pulse.figure_name("muscles_kinematics"))
     calibration = pd.read_csv(snakemake.input.calibration)
     for direction in ["flexion_extension", "lateral_bending", "axial_rotation"]:
         figures.save_figure(figures.plot_calibration(calibration, direction), out / f"calibration_{direction}")

@@ -4,24 +4,31 @@ from pathlib import Path
 import pandas as pd
 
 from spine_model import validation
+from spine_model.case_registry import Case
 from spine_model.validation_figures import segment_comparison_rows
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
 from spine_model.parameters import resolve_model
 
 with redirect_to_log(snakemake.log[0]):
-    config = snakemake.config
+    config = snakemake.params.config
     tolerances = config["tolerances"]
-    metrics = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.metrics}
-    series = {Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.timeseries}
-    peaks = {float(name.split("_")[1][:-1]): frame for name, frame in metrics.items()}
+    variant = {c["name"]: c["variant"] for c in snakemake.params.cases}
+    # triangular pulses, muscles off: finding F11 and the published peaks, keyed by peak [g]
+    triangular = [Case.from_dict(c) for c in snakemake.params.cases
+                  if c["family"] == "whiplash" and c["muscles"] == "none" and c["pulse"]["kind"] == "triangular"]
+    peaks = {case.pulse.peak_g: pd.read_csv(case.path("metrics.csv")) for case in triangular}
+    paper_cases = {c["muscles"]: Case.from_dict(c) for c in snakemake.params.paper_cases}  # 8.5 g, if configured
+    table1 = pd.read_csv(snakemake.input.table1)
     rows = []
-    if "whiplash_8.5g_none" in series:
-        rows += validation.whiplash_findings(series["whiplash_8.5g_none"], metrics["whiplash_8.5g_none"],
-                                             tolerances, "whiplash_8.5g_none", config["whiplash"]["duration_ms"])
-        rows += validation.table1_findings(pd.read_csv(snakemake.input.table1), tolerances, "whiplash_8.5g_none")
-    muscle_metrics = {Path(p).parent.name.rsplit("_", 1)[1]: pd.read_csv(p) for p in snakemake.input.muscle_metrics}
-    rows += validation.muscle_findings(pd.read_csv(snakemake.input.table1), muscle_metrics, tolerances)
+    if "none" in paper_cases:
+        case = paper_cases["none"]
+        rows += validation.whiplash_findings(pd.read_csv(case.path("timeseries.csv")),
+                                             pd.read_csv(case.path("metrics.csv")), tolerances, case.name,
+                                             config["whiplash"]["duration_ms"])
+        rows += validation.table1_findings(table1, tolerances, {s: c.name for s, c in paper_cases.items()})
+    muscle_metrics = {state: pd.read_csv(case.path("metrics.csv")) for state, case in paper_cases.items()}
+    rows += validation.muscle_findings(table1, muscle_metrics, tolerances)
     rows += validation.pulse_level_findings(peaks, tolerances)
     rows += validation.calibration_rows(pd.read_csv(snakemake.input.calibration), tolerances)
     model = resolve_model(config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
@@ -32,24 +39,23 @@ with redirect_to_log(snakemake.log[0]):
     subjects = [s for s in dict.fromkeys(head_reference["subject"]) if s.startswith("PID")]
     for path in snakemake.input.nbdl:
         case = Path(path).parent.name
-        rows += validation.nbdl_rows(case, case.removeprefix("nbdl15g_frontal_"), pd.read_csv(path), head_reference,
-                                     subjects, tolerances)
-    def side_of(path):
-        return Path(path).parent.name.removeprefix("nbdl7g_lateral_")
-
-    rows += validation.lateral_rows({side_of(p): pd.read_csv(p) for p in snakemake.input.lateral},
-                                    {side_of(p): pd.read_csv(p) for p in snakemake.input.lateral_metrics}, tolerances)
-    rows += validation.vertical_rows({Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p)
-                                      for p in snakemake.input.vertical})
+        rows += validation.nbdl_rows(case, variant[case], pd.read_csv(path), head_reference, subjects, tolerances)
+    rows += validation.lateral_rows({variant[Path(p).parent.name]: pd.read_csv(p) for p in snakemake.input.lateral},
+                                    {variant[Path(p).parent.name]: pd.read_csv(p) for p in snakemake.input.lateral_metrics},
+                                    tolerances)
+    rows += validation.vertical_rows({variant[Path(p).parent.name]: pd.read_csv(p) for p in snakemake.input.vertical})
     segment_level = config["segment"]["level"]
-    comparison = segment_comparison_rows(curve=pd.read_csv(snakemake.input.segment_curve), level=segment_level)
+    comparison = segment_comparison_rows(Path(snakemake.input.panjabi_rom), curve=pd.read_csv(snakemake.input.segment_curve),
+                                         level=segment_level)
     rows += validation.segment_rows(comparison, tolerances)
     rows += validation.thoracolumbar_rows(pd.read_csv(snakemake.input.thoracolumbar), tolerances)
     rows += validation.whole_spine_rows({Path(p).parent.name: pd.read_csv(p) for p in snakemake.input.whole_spine},
                                         tolerances)
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
+    reason = snakemake.params.paper_note or ("needs the muscle states none, passive and active at 8.5 g "
+                                             "(config whiplash.muscles)")
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
-                                            "needs the muscle states none, passive and active at 8.5 g (config whiplash.muscles)")
+                                            reason)
     table = validation.to_frame(rows)
     atomic_write_csv(snakemake.output.validation, table, float_format="%.4g")
     print(table.to_string())

@@ -8,10 +8,19 @@ from spine_model.figures import save_figure
 from spine_model.logs import redirect_to_log
 from spine_model.parameters import WHOLE_SPINE_BODIES, resolve_model
 
+
+def by_variant(paths):
+    """Tables of the given case files keyed by their case's variant (registry: subject, side, load, ...)."""
+    return {VARIANT[Path(p).parent.name]: pd.read_csv(p) for p in paths}
+
+
+VARIANT = {c["name"]: c["variant"] or c["pulse"]["label"] + ("" if c["muscles"] == "none" else f"_{c['muscles']}")
+           for c in snakemake.params.cases if c["variant"] or c["pulse"]}
+
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
     reference = pd.read_csv(snakemake.input.nbdl_head)
-    nbdl = {Path(p).parent.name.removeprefix("nbdl15g_frontal_"): pd.read_csv(p) for p in snakemake.input.nbdl}
+    nbdl = by_variant(snakemake.input.nbdl)
     validation = pd.read_csv(snakemake.input.validation)
     scores = validation[validation["case"] == "nbdl15g_frontal_mean"]
     if "mean" in nbdl:
@@ -20,21 +29,19 @@ with redirect_to_log(snakemake.log[0]):
         figure = experiment_figures.plot_nbdl_subjects({}, reference)
     save_figure(figure, out / "fig04_nbdl15g_frontal")
     save_figure(experiment_figures.plot_nbdl_subjects(nbdl, reference), out / "fig04_nbdl15g_frontal_subjects")
-    lateral = {Path(p).parent.name.removeprefix("nbdl7g_lateral_"): pd.read_csv(p) for p in snakemake.input.lateral}
+    lateral = by_variant(snakemake.input.lateral)
     save_figure(experiment_figures.plot_lateral(lateral), out / "fig05_nbdl7g_lateral")
-    vertical = {Path(p).parent.name.removeprefix("vertical_"): pd.read_csv(p) for p in snakemake.input.vertical}
+    vertical = by_variant(snakemake.input.vertical)
     save_figure(experiment_figures.plot_vertical(vertical), out / "vertical_loading")
-    level = snakemake.config["segment"]["level"]
-    prefix = f"segment_{level.replace('-', '')}_"
-    responses = {Path(p).parent.name.removeprefix(prefix): pd.read_csv(p) for p in snakemake.input.segment}
+    level = snakemake.params.config["segment"]["level"]
+    responses = by_variant(snakemake.input.segment)
     validation_figures.fig06_segment_bars(responses, Path(snakemake.input.panjabi),
                                           out / f"fig06_segment_{level.replace('-', '')}", level=level)
-    model = resolve_model(snakemake.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
+    model = resolve_model(snakemake.params.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
                           articulation_nodes=Path(snakemake.input.nodes))
     validation_figures.ligament_law_figure(model, Path(snakemake.input.mattucci).parent, out / "ligament_laws")
     save_figure(experiment_figures.plot_whole_spine_views(model), out / "fig03_whole_spine_views")
-    rear = {Path(p).parent.name.removeprefix("rear_impact_whole_spine_"): pd.read_csv(p)
-            for p in snakemake.input.rear_impact}
+    rear = by_variant(snakemake.input.rear_impact)
     save_figure(experiment_figures.plot_rear_impact(rear), out / "whole_spine_rear_impact")
     # posture snapshots of the first rear-impact case (no muscles), in the sled (sacrum) frame
     poses_path = Path(snakemake.input.rear_impact_poses[0])
@@ -42,7 +49,6 @@ with redirect_to_log(snakemake.log[0]):
         model, pd.read_csv(poses_path), times_ms=(0.0, 100.0, 200.0, 300.0), bodies=WHOLE_SPINE_BODIES, height=7.0,
         title=f"{poses_path.parent.name}: posture in the sled frame (sacrum held; seat back not drawn)"),
         out / "whole_spine_rear_impact_postures")
-    whole_vertical = {Path(p).parent.name.removeprefix("whole_spine_vertical_"): pd.read_csv(p)
-                      for p in snakemake.input.whole_vertical}
+    whole_vertical = by_variant(snakemake.input.whole_vertical)
     save_figure(experiment_figures.plot_whole_spine_vertical(whole_vertical), out / "whole_spine_vertical_loading")
     print("validation figures written to", out)

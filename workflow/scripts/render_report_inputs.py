@@ -39,43 +39,12 @@ import yaml  # noqa: E402
 
 from spine_model import reporting as R  # noqa: E402
 
-WHIPLASH_PEAKS = ("2.5", "4.5", "6.5", "8.5")
 VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "whole_spine", "findings",
                      "other")
-FIGURES = (
-    "fig03_model_views",
-    "fig07_input_pulses",
-    "fig08_posture_8.5g",
-    "fig09_head_kinematics_8.5g",
-    "fig10_intervertebral_rotations_8.5g",
-    "fig11_head_kinematics_6.5g",
-    "fig12_head_kinematics_4.5g",
-    "fig13_head_kinematics_2.5g",
-    "fig14_max_rotation_C2-C3",
-    "fig15_max_rotation_C3-C4",
-    "fig16_max_rotation_C4-C5",
-    "fig17_max_rotation_C5-C6",
-    "fig18_max_rotation_C6-C7",
-    "calibration_flexion_extension",
-    "calibration_lateral_bending",
-    "calibration_axial_rotation",
-    "muscles_kinematics_8.5g",
-    "fig04_nbdl15g_frontal",
-    "fig04_nbdl15g_frontal_subjects",
-    "fig05_nbdl7g_lateral",
-    "fig06_segment_C3C4",
-    "ligament_laws",
-    "vertical_loading",
-    "fig03_whole_spine_views",
-    "whole_spine_rear_impact",
-    "whole_spine_rear_impact_postures",
-    "whole_spine_vertical_loading",
-)
 CASE_METRICS = {  # fragment name -> case directories whose metrics.csv it tabulates
     "metrics_nbdl.md": "nbdl15g_frontal_*",
     "metrics_lateral.md": "nbdl7g_lateral_*",
     "metrics_vertical.md": "vertical_*",
-    "metrics_muscles.md": "whiplash_8.5g_*",
     "metrics_whole_spine.md": "*whole_spine*",
 }
 MUSCLE_TABLE_COLUMNS = ["name", "group", "side", "max_isometric_force_N", "optimal_fibre_length_m",
@@ -83,7 +52,6 @@ MUSCLE_TABLE_COLUMNS = ["name", "group", "side", "max_isometric_force_N", "optim
                         "passive_force_rest_N", "included", "source"]
 BONY_CONTACT_TABLE_COLUMNS = ["level", "side", "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "gap_m",
                               "mesh_contact_angle_deg", "reference_extension_deg", "engagement_angle_deg"]
-RESOLVED_MODEL = Path("cases") / "whiplash_8.5g_none" / "model.yaml"
 
 
 class InputError(RuntimeError):
@@ -149,8 +117,24 @@ def read_yaml(path: Path):
 # ---------------------------------------------------------------------------------------------
 # Fragments
 # ---------------------------------------------------------------------------------------------
-def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
-    """Write every fragment and figure; returns the manifest (also written as manifest.json)."""
+def render(results_dir, reference_dir, out_dir, figures_dir=None, pulse_cases=None, muscle_cases=None,
+           paper_note=None, figure_names=None) -> dict:
+    """Write every fragment and figure; returns the manifest (also written as manifest.json).
+
+    ``pulse_cases`` / ``muscle_cases`` (spine_model.case_registry dicts: one case per pulse, muscles
+    off / every pulse and muscle state), ``paper_note`` and ``figure_names`` come from the Snakemake
+    rule; without them the cases of config/config.yaml are used."""
+    from spine_model.case_registry import Case
+    if pulse_cases is None or figure_names is None:
+        registry = _default_registry()
+        if pulse_cases is None:
+            pulse_cases = [c.as_dict() for c in registry.pulse_cases]
+            muscle_cases = [c.as_dict() for c in registry.table1_cases]
+            paper_note = registry.paper_note
+        if figure_names is None:
+            figure_names = registry.case_figures() + registry.validation_figures()
+    pulse_cases = [Case.from_dict(c) for c in pulse_cases]
+    muscle_cases = [Case.from_dict(c) for c in (muscle_cases or [])]
     results_dir, reference_dir, out_dir = Path(results_dir), Path(reference_dir), Path(out_dir)
     figures_dir = Path(figures_dir) if figures_dir else results_dir / "figures"
     manifest: dict = {"fragments": {}, "figures": {}}
@@ -259,29 +243,40 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
         R.markdown_table(pd.DataFrame(segment_rows), float_format="{:.3g}") if segment_rows
         else R.not_available("Motion segment cases (results/cases/segment_*)"), bool(segment_rows))
 
-    # metrics per whiplash case --------------------------------------------------------------
+    # metrics and sections per whiplash pulse (the pulses of the run) ---------------------------
     metrics = {}
-    for peak in WHIPLASH_PEAKS:
-        case = f"whiplash_{peak}g_none"
-        df = read_csv(results_dir / "cases" / case / "metrics.csv", ["metric", "value"])
+    for case in pulse_cases:
+        df = read_csv(results_dir / "cases" / case.name / "metrics.csv", ["metric", "value"])
         if df is not None:
-            metrics[f"{peak} g"] = df
-        put(f"metrics_{peak}g.md",
+            metrics[case.pulse.text] = df
+        put(f"metrics_{case.pulse.label}.md",
             R.metrics_table(df) if df is not None
-            else R.not_available(f"Metrics of {case} (results/cases/{case}/metrics.csv)"),
+            else R.not_available(f"Metrics of {case.name} (results/cases/{case.name}/metrics.csv)"),
             df is not None)
     put("metrics_whiplash.md",
         R.metrics_comparison(metrics) if metrics
         else R.not_available("Metrics of the whiplash cases"), bool(metrics))
+    put("whiplash_pulses.md", R.pulse_sections(pulse_cases), bool(pulse_cases))
+    put("whiplash_max_rotation.md", R.max_rotation_section(pulse_cases), True)
+    put("muscles_kinematics.md", R.muscle_figure_sections(muscle_cases), True)
+    put("paper_note.md", R.paper_note_markdown(paper_note), True)
+    muscle_pulse = next((c.pulse for c in muscle_cases if c.pulse.is_paper_pulse),
+                        muscle_cases[0].pulse if muscle_cases else None)
+    muscle_tables = {}
+    for case in muscle_cases:
+        df = read_csv(results_dir / "cases" / case.name / "metrics.csv", ["metric", "value"])
+        if case.pulse == muscle_pulse and df is not None:
+            muscle_tables[case.name] = df
+    put("metrics_muscles.md", R.metrics_comparison(muscle_tables) if muscle_tables
+        else R.not_available("Metrics of the muscle states"), bool(muscle_tables))
 
-    # parameters ----------------------------------------------------------------------------
-    ppath = results_dir / RESOLVED_MODEL
-    if ppath.is_file():
-        put("parameters.md", R.parameters_markdown(read_yaml(ppath), f"results/{RESOLVED_MODEL.as_posix()}"),
-            True)
+    # parameters: the resolved model of the paper's case (8.5 g) or else of the first pulse -------
+    resolved = next((c for c in pulse_cases if c.pulse.is_paper_pulse), pulse_cases[0] if pulse_cases else None)
+    rel = f"cases/{resolved.name}/model.yaml" if resolved else None
+    if rel and (results_dir / rel).is_file():
+        put("parameters.md", R.parameters_markdown(read_yaml(results_dir / rel), f"results/{rel}"), True)
     else:
-        put("parameters.md",
-            R.not_available(f"Resolved model parameters (results/{RESOLVED_MODEL.as_posix()})"), False)
+        put("parameters.md", R.not_available(f"Resolved model parameters (results/{rel})"), False)
 
     # provenance ----------------------------------------------------------------------------
     records = {}
@@ -295,7 +290,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None) -> dict:
     fig_out.mkdir(parents=True, exist_ok=True)
     status = {}
     placeholder_needed = []
-    for name in FIGURES:
+    for name in figure_names:
         src = figures_dir / f"{name}.png"
         if src.is_file():
             copy_atomic(src, fig_out / f"{name}.png")
@@ -326,6 +321,8 @@ def _from_snakemake(sm) -> dict:
     written afterwards with a short summary. Messages go to ``log[0]`` when a log is declared.
     """
     params = sm.params
+    cases = dict(pulse_cases=getattr(params, "pulse_cases", None), muscle_cases=getattr(params, "muscle_cases", None),
+                 paper_note=getattr(params, "paper_note", None), figure_names=getattr(params, "figures", None))
     results_dir = getattr(params, "results_dir", "results")
     reference_dir = getattr(params, "reference_dir", "reference_data")
     figures_dir = getattr(params, "figures_dir", None)
@@ -339,7 +336,7 @@ def _from_snakemake(sm) -> dict:
             out_dir = Path("report") / "_generated"
 
     def run() -> dict:
-        manifest = render(results_dir, reference_dir, out_dir, figures_dir)
+        manifest = render(results_dir, reference_dir, out_dir, figures_dir, **cases)
         summary = _summary(manifest, out_dir)
         print(summary)
         for path in outputs:
@@ -355,6 +352,13 @@ def _from_snakemake(sm) -> dict:
         with redirect_to_log(sm.log[0]):
             return run()
     return run()
+
+
+def _default_registry():
+    """The cases of the default configuration (config/config.yaml), for a run without Snakemake."""
+    from spine_model.case_registry import CaseRegistry
+    from spine_model.config import REPO, load_config
+    return CaseRegistry(load_config(REPO / "config" / "config.yaml"))
 
 
 def _summary(manifest: dict, out_dir) -> str:

@@ -5,6 +5,7 @@ from spine_model.logs import redirect_to_log
 from spine_model.pipeline import write_flexibility_case
 
 with redirect_to_log(snakemake.log[0]):
-    errors = write_flexibility_case(snakemake.config, snakemake.params.level, Path(snakemake.output.errors).parent,
-                                    Path(snakemake.input.calibrated), Path(snakemake.input.nodes))
+    errors = write_flexibility_case(snakemake.params.config, snakemake.params.case["variant"],
+                                    Path(snakemake.output.errors).parent, Path(snakemake.input.calibrated),
+                                    Path(snakemake.input.nodes), reference=Path(snakemake.input.reference))
     print(errors.to_string())

@@ -6,6 +6,7 @@ from spine_model.pipeline import write_nbdl_case
 
 with redirect_to_log(snakemake.log[0]):
     out_dir = Path(snakemake.output.metrics).parent
-    info = write_nbdl_case(snakemake.config, snakemake.wildcards.subject, out_dir, Path(snakemake.input.calibrated),
-                           Path(snakemake.input.nodes), reference_dir=Path(snakemake.input.t1).parent)
+    info = write_nbdl_case(snakemake.params.config, snakemake.params.case["variant"], out_dir,
+                           Path(snakemake.input.calibrated), Path(snakemake.input.nodes),
+                           reference_dir=Path(snakemake.input.t1).parent)
     print(f"{out_dir.name}: {info['steps']} steps, {info['wall_seconds']:.2f} s wall")

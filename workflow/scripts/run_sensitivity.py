@@ -5,6 +5,6 @@ from spine_model.logs import redirect_to_log
 from spine_model.pipeline import write_sensitivity
 
 with redirect_to_log(snakemake.log[0]):
-    table = write_sensitivity(snakemake.config, Path(snakemake.output.table), Path(snakemake.input.calibrated),
+    table = write_sensitivity(snakemake.params.config, Path(snakemake.output.table), Path(snakemake.input.calibrated),
                               Path(snakemake.input.nodes))
     print(table.to_string())

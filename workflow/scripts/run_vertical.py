@@ -6,6 +6,6 @@ from spine_model.pipeline import write_vertical_case
 
 with redirect_to_log(snakemake.log[0]):
     out_dir = Path(snakemake.output.metrics).parent
-    metrics = write_vertical_case(snakemake.config, snakemake.wildcards.direction, out_dir,
+    metrics = write_vertical_case(snakemake.params.config, snakemake.params.case["variant"], out_dir,
                                   Path(snakemake.input.calibrated), Path(snakemake.input.nodes))
     print(metrics.to_string(index=False))

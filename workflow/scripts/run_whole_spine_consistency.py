@@ -5,4 +5,5 @@ from spine_model.logs import redirect_to_log
 from spine_model.pipeline import write_consistency_case
 
 with redirect_to_log(snakemake.log[0]):
-    print(write_consistency_case(snakemake.config, Path(snakemake.output.metrics).parent))
+    print(write_consistency_case(snakemake.params.config, Path(snakemake.output.metrics).parent,
+                                 Path(snakemake.input.calibrated), Path(snakemake.input.nodes)))

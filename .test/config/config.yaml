@@ -1,0 +1,14 @@
+# Small, fast configuration for the end-to-end test (tests/test_pipeline.py), merged by Snakemake
+# over config/config.yaml: only the keys that differ. 0.2 ms time step (the test checks it agrees
+# with the production 0.1 ms: within 3 % on the head translations and with the same pass / fail
+# status on every validation row it shares with the stored production run), one sensitivity run,
+# two NBDL inputs (the mean and one subject) and two reflex latencies.
+# Use: snakemake --cores 2 --configfile .test/config/config.yaml
+solver:
+  step_size_ms: 0.2
+muscles:
+  latency_sensitivity_ms: [40.0, 100.0]
+nbdl:
+  subjects: [mean, PID1635]
+sensitivity:
+  - {label: "disc shear stiffness x10", overrides: {disc.k_shear_x: 1.0e+6, disc.k_shear_y: 1.0e+6}}
