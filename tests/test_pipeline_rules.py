@@ -245,3 +245,39 @@ def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):
     finally:
         laws.write_text(original)
     assert SIMULATION_RULES <= set(changed)
+
+
+def test_benchmark_reads_the_pipeline_benchmark_files(tmp_path):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("benchmark_script", REPO / "scripts" / "benchmark.py")
+    benchmark = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(benchmark)
+    (tmp_path / "whiplash_8.5g_none.tsv").write_text(
+        "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+        "33.89\t0:00:33\t178.62\t339.0\t100.0\t110.0\t0.0\t0.2\t50.0\t16.0\n")
+    rows = benchmark.pipeline_job_rows(tmp_path)
+    assert len(rows) == 1 and rows[0]["case"] == "pipeline job whiplash_8.5g_none"
+    assert rows[0]["wall_s"] == pytest.approx(33.89, abs=0.01) and "max RSS 179 MB" in rows[0]["note"]
+    assert benchmark.pipeline_job_rows(tmp_path / "absent") == []
+    (tmp_path / "broken.tsv").write_text("wall\n1\n")
+    with pytest.raises(SystemExit, match="broken.tsv"):
+        benchmark.pipeline_job_rows(tmp_path)
+
+
+def test_table1_has_rows_per_pulse_and_the_paper_values_at_8_5_g_only():
+    import pandas as pd
+    from spine_model.validation import paper_rows, table1
+    paper = pd.read_csv(REPO / "reference_data" / "paper_table1" / "table1_disc_forces.csv")
+
+    def metrics(value):
+        return pd.DataFrame({"metric": [f"max_disc_{k}_{lv}_N" for k in ("tension", "compression")
+                                        for lv in ("C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7")],
+                             "value": value, "unit": "N"})
+    table = table1({(3.0, "none"): metrics(10.0), (8.5, "none"): metrics(20.0)}, paper)
+    at_3 = table[table["peak_g"] == 3.0]
+    assert set(at_3["muscles"]) == {"none"} and len(at_3) == 10
+    assert (at_3["model_N"] == 10.0).all() and at_3["paper_N"].isna().all()
+    at_8 = paper_rows(table)
+    assert len(at_8) == len(paper) and at_8["paper_N"].notna().all()
+    assert (at_8[at_8["muscles"] == "none"]["model_N"] == 20.0).all()
+    assert at_8[at_8["muscles"] != "none"]["model_N"].isna().all()  # states not run at 8.5 g
