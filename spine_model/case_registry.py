@@ -243,6 +243,14 @@ class CaseRegistry:
     def paths(self, cases, file: str) -> list[str]:
         return [as_case(c).path(file) for c in cases]
 
+    def variant_case(self, family: str, variant: str) -> Case:
+        """The case of a family with the given variant (e.g. the flexibility case of a level)."""
+        for case in self.family(family):
+            if case.variant == variant:
+                return case
+        raise KeyError(f"no {family} case for '{variant}' in this configuration; "
+                       f"known: {[c.variant for c in self.family(family)]}")
+
     def whiplash_case(self, pulse: PulseSpec, muscles: str = "none") -> Case | None:
         name = f"whiplash_{pulse.label}_{muscles}"
         return next((c for c in self.cases if c.name == name), None)

@@ -24,7 +24,6 @@ MUSCLE_STATES = CASES.muscle_states
 PAPER_PULSE = CASES.paper_pulse  # 8.5 g, or None when not configured
 PAPER_CASES = CASES.muscle_cases(PAPER_PULSE) if PAPER_PULSE else []
 MUSCLE_SENSITIVITY = ["results/summary/muscle_latency_sensitivity.csv"] if "active" in MUSCLE_STATES else []
-SEGMENT_LEVEL_TAG = config["segment"]["level"].replace("-", "")
 SEGMENT_CASES = CASES.names("segment")
 FLEXIBILITY_CASES = CASES.names("flexibility")
 NBDL_CASES = CASES.names("nbdl_frontal")

@@ -46,7 +46,7 @@ rule validation:
         lateral_metrics=case_files(LATERAL_CASES, "metrics.csv"),
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "metrics.csv"),
-        segment_curve=f"results/cases/segment_{SEGMENT_LEVEL_TAG}_flexibility/curve.csv",
+        segment_curve=CASES.variant_case("flexibility", config["segment"]["level"]).path("curve.csv"),
         panjabi_rom="reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv",
         thoracolumbar="results/summary/thoracolumbar_calibration_errors.csv",
         whole_spine=case_files(WHOLE_SPINE_CASES, "metrics.csv"),

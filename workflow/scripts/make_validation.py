@@ -54,6 +54,8 @@ with redirect_to_log(snakemake.log[0]):
     checked = {part for r in rows for part in r["source"].split(":")[0].split("/") if part.startswith("F")}
     reason = snakemake.params.paper_note or ("needs the muscle states none, passive and active at 8.5 g "
                                              "(config whiplash.muscles)")
+    if len(peaks) < 2:
+        reason += " The pulse-level finding F11 needs two or more peaks in whiplash.peaks_g."
     rows += validation.findings_not_checked(pd.read_csv(snakemake.input.findings, keep_default_na=False), checked,
                                             reason)
     table = validation.to_frame(rows)
