@@ -6,7 +6,6 @@ files appear only after the whole case succeeded, so a failed case leaves nothin
 from __future__ import annotations
 
 import shutil
-import tempfile
 import time
 from pathlib import Path
 
@@ -16,11 +15,11 @@ import pandas as pd
 from spine_model import G_STANDARD, calibration, calibration_thoracolumbar, nbdl, whole_spine
 from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
                                segment_response, vertical_loading)
-from spine_model.case_registry import PAPER_PEAK_G, Case, CaseRegistry, as_case
-from spine_model.io import atomic_write_csv, atomic_write_text
+from spine_model.case_registry import PAPER_PEAK_G, Case, CaseRegistry, PulseSpec, as_case
+from spine_model.io import atomic_write_csv, atomic_write_text, temporary_directory
 from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
 from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
-from spine_model.pulses import triangular_pulse
+from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse, warn_if_implausible
 from spine_model.simulate import SolverSettings
 
 REPO = Path(__file__).resolve().parent.parent
@@ -46,6 +45,27 @@ def _case(config: dict, case) -> Case:
     return CaseRegistry(config)[case] if isinstance(case, str) else as_case(case)
 
 
+def pulse_for(config: dict, pulse_label: str) -> Pulse:
+    """The pulse of a whiplash pulse label of the config: '<peak>g' (triangular) or a measured
+    pulse name (the registry's pulses, :class:`spine_model.case_registry.CaseRegistry`)."""
+    spec = next((p for p in CaseRegistry(config).pulses if p.label == pulse_label), None)
+    if spec is None:
+        raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
+    return pulse_of(spec, end_time_ms=config["whiplash"]["end_time_ms"])
+
+
+def pulse_of(spec: PulseSpec, pulse_file: Path | None = None, end_time_ms: float | None = None) -> Pulse:
+    """The pulse of a whiplash pulse definition; a measured one is read from ``pulse_file`` (default:
+    its config path under the repository) and flagged when it extends past ``end_time_ms``."""
+    if spec.kind != "measured":
+        return spec.pulse(REPO)
+    pulse = read_pulse_csv(Path(pulse_file) if pulse_file is not None else REPO / spec.file, spec.scale)
+    # read_pulse_csv warned of its implausible duration or peak; here: longer than the run?
+    if end_time_ms is not None:
+        warn_if_implausible(pulse, end_time_ms * 1e-3, context=f"measured pulse '{spec.label}'", intrinsic=False)
+    return pulse
+
+
 class _CaseDirectory:
     """Write into a temporary sibling directory; move it into place only on success."""
 
@@ -54,7 +74,7 @@ class _CaseDirectory:
 
     def __enter__(self) -> Path:
         self.out_dir.parent.mkdir(parents=True, exist_ok=True)
-        self.tmp = Path(tempfile.mkdtemp(dir=self.out_dir.parent, prefix=f".{self.out_dir.name}."))
+        self.tmp = temporary_directory(self.out_dir.parent, self.out_dir.name)
         return self.tmp
 
     def __exit__(self, kind, value, traceback):
@@ -81,7 +101,7 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
     if muscles not in MUSCLE_STATES:
         raise ValueError(f"case '{case}': muscle state '{muscles}' is not one of {MUSCLE_STATES}")
     model = model_for(config, calibrated, articulation_nodes)
-    pulse = pulse_of(spec, pulse_file)
+    pulse = pulse_of(spec.pulse, pulse_file, config["whiplash"]["end_time_ms"])
     settings = solver_settings(config)
     gravity = G_STANDARD if config["whiplash"]["gravity"] else 0.0
     if muscles == "none":
@@ -99,14 +119,6 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
             "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
         model.write_yaml(tmp / "model.yaml")
     return info
-
-
-def pulse_of(case: Case, pulse_file: Path | None = None):
-    """The input pulse of a whiplash case (a measured one from ``pulse_file`` when given)."""
-    if case.pulse.kind == "measured" and pulse_file is not None:
-        from spine_model.pulses import read_pulse_csv
-        return read_pulse_csv(Path(pulse_file), case.pulse.scale)
-    return case.pulse.pulse(REPO)
 
 
 def excitation_for(config: dict, latency_ms: float | None = None) -> ExcitationProfile:

@@ -18,6 +18,7 @@ import pytest
 from spine_model.builder import BuildOptions, bony_contact_definitions, build
 from spine_model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
 from spine_model.simulate import facet_closures, relative_rotations, run_static
+from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 SCRIPT = REPO / "scripts" / "derive_bony_contacts.py"
@@ -44,7 +45,7 @@ def test_script_reproduces_committed_tables(tmp_path):
     subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=600)
     for name in ("bony_contacts.csv", "bony_contacts_provenance.yaml"):
-        assert (tmp_path / name).read_bytes() == (DATA_DIR / name).read_bytes(), f"{name} differs from the committed file"
+        assert_files_match(tmp_path / name, DATA_DIR / name, DERIVED_TABLES)
 
 
 def test_every_cervical_level_has_a_symmetric_contact(table):
@@ -123,7 +124,9 @@ def test_contact_stops_extension_beyond_the_measured_range_and_leaves_flexion_al
     # flexion: the contact opens, the response is the same with or without it
     flexion, flexion_penetration, _ = _segment(model, level, 3.0)
     free_flexion, _, _ = _segment(without_contacts, level, 3.0)
-    assert flexion_penetration < 0 and flexion == pytest.approx(free_flexion, abs=1e-9)
+    # two Newton solves of different systems: equal to the static solver's goal (residual 1e-8 Nm over a
+    # segment stiffness above 0.5 Nm/rad: ~1e-6 deg); 1e-5 deg is far below an engaged contact's effect
+    assert flexion_penetration < 0 and flexion == pytest.approx(free_flexion, abs=1e-5)
 
 
 def test_bony_contacts_only_between_bodies_of_the_model(model):

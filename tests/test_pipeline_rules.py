@@ -196,7 +196,8 @@ SIMULATION_RULES = SOLVER_RULES | {"calibrate", "flexibility", "segment", "verti
 def test_a_solver_change_reruns_the_dynamic_cases_only(built_workflow):
     changed = _params_changed(_summary(built_workflow, "--configfile", _with_config(
         built_workflow, "step", {"solver": {"step_size_ms": 0.25}})))
-    assert set(changed) == SOLVER_RULES
+    # report_inputs has the whole config as a param: the report's prose restates configured inputs
+    assert set(changed) == SOLVER_RULES | {"report_inputs"}
     assert len(changed["whiplash"]) == 12 and len(changed["nbdl_frontal"]) == 2
 
 
@@ -212,7 +213,7 @@ def test_a_model_override_reruns_every_simulation(built_workflow):
 def test_a_muscle_excitation_change_reruns_the_muscle_cases_only(built_workflow):
     changed = _params_changed(_summary(built_workflow, "--configfile", _with_config(
         built_workflow, "muscles", {"muscles": {"level": 0.3}})))
-    assert set(changed) == {"whiplash", "muscle_sensitivity"}
+    assert set(changed) == {"whiplash", "muscle_sensitivity", "report_inputs"}
     assert changed["whiplash"] == {f"whiplash_{p}g_{s}" for p in ("2.5", "4.5", "6.5", "8.5")
                                    for s in ("passive", "active")}
 

@@ -14,9 +14,11 @@ rule report_inputs:
         resolved_model=CASES.paths(CASES.pulse_cases[:1], "model.yaml"),
         tables=MODEL_TABLES,
         provenance=sorted(str(p) for p in Path("reference_data").glob("*/provenance.yaml")),
+        calibrated=CALIBRATED,  # quoted in the prose (spine_model.report_numbers)
     output:
         done="report/_generated/.complete",
     params:
+        config=config,  # the prose quotes configured inputs (reflex latency, pulse peaks): rerun on change
         pulse_cases=[case.as_dict() for case in CASES.pulse_cases],
         muscle_cases=[case.as_dict() for case in CASES.table1_cases],
         paper_note=CASES.paper_note,
@@ -32,6 +34,7 @@ rule report:
     input:
         generated="report/_generated/.complete",
         pages=REPORT_PAGES,
+        extension="report/_ext/generated_numbers.py",
     output:
         index="report/_build/html/index.html",
     log:
