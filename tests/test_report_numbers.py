@@ -43,7 +43,7 @@ ALLOWED_EVERYWHERE = {
     "−3.5 N m": "input: Nightingale et al. 2007 largest pure-moment level",
     "0.5 N m": "input: Nightingale et al. 2007 moment steps",
     "−1 to −3.5 N m": "input: the Nightingale et al. 2007 moment range beyond Panjabi's",
-    "8.5 g": INPUTS, "7 g": INPUTS, "15 g": INPUTS, "8 g": INPUTS, "6.5 g": INPUTS, "4.5 g": INPUTS, "2.5 g": INPUTS,
+    "8.5 g": INPUTS, "7 g": INPUTS, "15 g": INPUTS, "8 g": INPUTS,
     "2.5": INPUTS, "4.5": INPUTS, "6.5": INPUTS,
     "105 ms": "input: the paper's triangular pulse duration",
     "1 g": "definition: 1 g = 9.81 m/s²", "9.81 m/s²": "definition: standard gravity used by the code",
@@ -88,8 +88,7 @@ ALLOWED_IN = {
                       "0.80": "definition: ISO/TS 18571 grade 'good'"},
     "vertical.md": {"250 N": "input: the config default vertical.max_force_N",
                     "223 N": "citation: Ivancic et al. 2006 axial compression at C5"},
-    "whiplash.md": {"120 ms": "input: posture snapshot times of Fig 8",
-                    "277 N": "citation: Ivancic et al. 2006 upper-neck tension",
+    "whiplash.md": {"277 N": "citation: Ivancic et al. 2006 upper-neck tension",
                     "1.8 N m": "citation: the paper's Fig 6 moment"},
     "whole_spine.md": {
         "0.87": "derived data: MyoTorso mesh scale (spine_model/data/thoracolumbar_provenance.yaml)",
