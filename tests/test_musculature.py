@@ -250,7 +250,10 @@ def test_sagittal_symmetry_with_muscles(passive_8g5, active_130ms):
     for series in (passive_8g5[0], active_130ms[1e-4]):
         assert series["head_y_mm"].abs().max() < 1e-3  # < 1e-6 m
         lateral = series.filter(regex="^(lateral_bending|axial_rotation)_").abs().to_numpy().max()
-        assert lateral < 1e-6
+        # a sagittal load gives no lateral motion, to the solver's precision: the relative Newton
+        # tolerance (1e-7, simulate.SolverSettings) times the ~100 deg sagittal response is 1e-5 deg;
+        # a real asymmetry (a mirrored muscle or landmark off) gives degrees
+        assert lateral < 1e-5
 
 
 def test_passive_muscles_reduce_the_peak_head_extension(none_8g5, passive_8g5):

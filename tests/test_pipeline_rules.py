@@ -16,7 +16,7 @@ import yaml
 
 from spine_model.case_registry import (RULE_CONFIG, CaseRegistry, PulseSpec, config_slice, peak_label,
                                        rule_config, source_fingerprint)
-from spine_model.config import ConfigError, validate_config
+from spine_model.config import ConfigError, load_config, validate_config
 
 REPO = Path(__file__).resolve().parent.parent
 WORKFLOW_PARTS = ["Snakefile", "workflow", "config", ".test", "spine_model", "reference_data", "report"]
@@ -95,7 +95,9 @@ def test_triangular_pulse_of_a_case_is_the_configured_one():
 # Config slices and code fingerprints
 # ---------------------------------------------------------------------------------------------
 def test_every_rule_slice_names_existing_config_keys():
-    config = validate_config({})
+    # the run's configuration: the schema defaults merged with config/config.yaml (the tolerances
+    # have no schema defaults)
+    config = load_config(REPO / "config" / "config.yaml")
     for rule in RULE_CONFIG:
         sliced = rule_config(config, rule)
         assert sliced, rule
@@ -198,7 +200,8 @@ def test_a_solver_change_reruns_the_dynamic_cases_only(built_workflow):
         built_workflow, "step", {"solver": {"step_size_ms": 0.25}})))
     # report_inputs has the whole config as a param: the report's prose restates configured inputs
     assert set(changed) == SOLVER_RULES | {"report_inputs"}
-    assert len(changed["whiplash"]) == 12 and len(changed["nbdl_frontal"]) == 2
+    # NBDL: 15 g mean and PID1635, 8 g mean (.test config), each with and without muscles
+    assert len(changed["whiplash"]) == 12 and len(changed["nbdl_frontal"]) == 6
 
 
 def test_a_model_override_reruns_every_simulation(built_workflow):

@@ -24,11 +24,11 @@ def findings(whiplash_8g5):
     return {r["quantity"]: r for r in rows}
 
 
-# Known deficiency (closing note of the foundation issue, report "Findings" page): with the
-# posterior bony contacts the C-shape timing and the time of peak extension are reproduced, but
-# the head still drops more than "about 6 cm" (-86.7 mm against the -75..-45 mm band).
+# Known deficiency (report "Findings" page, issue 11): with the posterior bony contacts the C-shape
+# timing and the time of peak extension are reproduced, but the head drops more than "about 6 cm":
+# -109 mm against the -75..-45 mm band since the calibration beyond the neutral zone (was -86.7 mm).
 # strict=True: the day it passes, the marker must go.
-HEAD_DROP_TOO_LARGE = pytest.mark.xfail(strict=True, reason="8.5 g head drop -86.7 mm, below the -75 mm band")
+HEAD_DROP_TOO_LARGE = pytest.mark.xfail(strict=True, reason="8.5 g head drop -109 mm, below the -75 mm band")
 
 
 @pytest.mark.parametrize("quantity", [
