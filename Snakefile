@@ -14,6 +14,7 @@ include: "workflow/rules/cases.smk"
 include: "workflow/rules/validation_cases.smk"
 include: "workflow/rules/whole_spine.smk"
 include: "workflow/rules/summary.smk"
+include: "workflow/rules/injury.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 

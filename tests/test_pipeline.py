@@ -100,6 +100,12 @@ def test_pipeline_end_to_end(pipeline_copy):
     assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4",
             "whole_spine_whiplash_consistency", "rear_impact_whole_spine_4.5g", "whiplash_8.5g_muscles"} <= set(validation["case"])
     assert validation["score"].notna().sum() >= 2 * 6 * 5  # ISO components of both NBDL cases
+    # injury criteria of every dynamic case (rule injury, spine_model.injury)
+    injury = pd.read_csv(copy / "results/cases/whiplash_8.5g_none/injury.csv").set_index("criterion")
+    assert {"NIC_max", "Nkm_max", "upper_neck_My_min", "IV-NIC_extension_C6-C7"} <= set(injury.index)
+    assert injury.loc["NIC_max", "value"] > 0 and injury.loc["upper_neck_My_min", "value"] < 0  # extension at 8.5 g
+    assert (copy / "results/cases/nbdl15g_frontal_mean/injury.csv").is_file()
+    assert (copy / "results/cases/rear_impact_whole_spine_4.5g/injury.csv").is_file()
     for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7",
                    "fig04_nbdl15g_frontal", "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws",
                    "vertical_loading", "muscles_kinematics_8.5g", "fig03_whole_spine_views", "whole_spine_rear_impact",

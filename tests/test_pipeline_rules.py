@@ -225,10 +225,11 @@ def test_a_new_pulse_adds_its_cases_and_keeps_the_others(built_workflow):
     summary = _summary(built_workflow, "--configfile", _with_config(
         built_workflow, "peaks", {"whiplash": {"peaks_g": [2.5, 4.5, 6.5, 8.5, 3.0]}}))
     pending = {rule for rule, _, plan in summary.values() if plan == "update pending"}
-    assert pending == {"whiplash", "figures", "table1", "validation", "validation_figures", "report_inputs", "report"}
-    planned = {Path(o).parent.name for o, (rule, _, plan) in summary.items()
-               if rule == "whiplash" and plan == "update pending"}
-    assert planned == {"whiplash_3.0g_none", "whiplash_3.0g_passive", "whiplash_3.0g_active"}
+    assert pending == {"whiplash", "injury", "figures", "table1", "validation", "validation_figures", "report_inputs",
+                       "report"}
+    for rule in ("whiplash", "injury"):  # the new cases and their injury criteria, nothing else
+        planned = {Path(o).parent.name for o, (r, _, plan) in summary.items() if r == rule and plan == "update pending"}
+        assert planned == {"whiplash_3.0g_none", "whiplash_3.0g_passive", "whiplash_3.0g_active"}, rule
 
 
 def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):

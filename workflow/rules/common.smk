@@ -28,6 +28,11 @@ MUSCLE_SENSITIVITY = ["results/summary/muscle_latency_sensitivity.csv"] if "acti
 SEGMENT_CASES = CASES.names("segment")
 FLEXIBILITY_CASES = CASES.names("flexibility")
 NBDL_CASES = CASES.names("nbdl_frontal")
+# the dynamic cases whose time series give injury criteria (rule injury, spine_model.injury)
+INJURY_FAMILIES = ("whiplash", "nbdl_frontal", "rear_impact")
+INJURY_CASES = [name for family in INJURY_FAMILIES for name in CASES.names(family)]
+INJURY_CASES_REGEX = "|".join(CASES.names_regex(family) for family in INJURY_FAMILIES)
+PANJABI_ROM = "reference_data/panjabi2001_cervical_flexibility/rom_1Nm.csv"
 NBDL15G_CASES = [case.name for case in CASES.family("nbdl_frontal") if case.series == "15g"]
 NBDL8G_CASES = [case.name for case in CASES.family("nbdl_frontal") if case.series == "8g"]
 LATERAL_CASES = CASES.names("lateral")
@@ -82,6 +87,7 @@ def measured_pulse_inputs(wildcards):
 def all_targets():
     targets = case_files(CASES.names("whiplash"), "metrics.csv") + case_files(SEGMENT_CASES, "metrics.csv")
     targets += case_files(FLEXIBILITY_CASES, "errors.csv")
+    targets += case_files(INJURY_CASES, "injury.csv")
     targets += case_files(NBDL_CASES + LATERAL_CASES + VERTICAL_CASES + WHOLE_SPINE_CASES, "metrics.csv")
     targets += ["results/summary/validation.csv", "results/summary/calibration_errors.csv",
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
