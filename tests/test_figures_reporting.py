@@ -128,7 +128,8 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  columns=["level", "direction", "unit", "n_points", "rms_error", "max_load", "load_unit",
                           "model_at_max_load", "reference_at_max_load", "error_at_max_load"]
                  ).to_csv(res / "summary" / "thoracolumbar_calibration_errors.csv", index=False)
-    for case in ("nbdl15g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression", "whole_spine_whiplash_consistency",
+    for case in ("nbdl15g_frontal_mean", "nbdl8g_frontal_mean", "nbdl7g_lateral_left", "vertical_compression",
+                 "whole_spine_whiplash_consistency",
                  "whiplash_8.5g_passive", "whiplash_8.5g_active"):
         (res / "cases" / case).mkdir(parents=True)
         pd.DataFrame({"metric": ["peak_value"], "value": [1.0], "unit": ["-"]}).to_csv(
