@@ -222,6 +222,7 @@ def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | N
     the row's source says so. Criteria whose channels the series lacks are left out."""
     if "time_ms" not in series.columns:
         raise InjuryInputError(f"{context}: no time_ms column")
+    series, resampled = uniformly_sampled(series, context)
     time_s = series["time_ms"].to_numpy(dtype=float) * 1e-3
     rows = []
 
@@ -273,7 +274,36 @@ def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | N
             add(f"IV-NIC_{sense}_{level}", value, "-", time, IVNIC_SOURCE)
     if not rows:
         raise InjuryInputError(f"{context}: none of the channels of an injury criterion is present")
-    return pd.DataFrame(rows, columns=INJURY_COLUMNS)
+    table = pd.DataFrame(rows, columns=INJURY_COLUMNS)
+    if resampled:
+        table["source"] = table["source"] + f"; {resampled}"
+    return table
+
+
+def uniformly_sampled(series: pd.DataFrame, context: str = "time series") -> tuple[pd.DataFrame, str]:
+    """``series`` on a uniform time base, and a note saying how it was made ('' if it already was).
+
+    A time series whose output period is not a multiple of the solver step has output times on the
+    step grid, so the spacing alternates (e.g. 0.4 / 0.6 ms for 0.5 ms at h = 0.2 ms). The CFC
+    filter and the derivatives need a uniform base: every column is linearly interpolated onto the
+    mean spacing over the same span (well below the CFC 60 band for the sub-millisecond spacing of
+    the cases)."""
+    time_ms = series["time_ms"].to_numpy(dtype=float)
+    steps = np.diff(time_ms)
+    if len(steps) < 2 or np.any(steps <= 0) or not np.all(np.isfinite(time_ms)):
+        raise InjuryInputError(f"{context}: time_ms must be finite and strictly increasing")
+    step = float(np.median(steps))
+    if np.max(np.abs(steps - step)) <= 1e-6 * step:
+        return series, ""
+    count = int(round((time_ms[-1] - time_ms[0]) / np.mean(steps))) + 1
+    uniform = np.linspace(time_ms[0], time_ms[-1], count)
+    columns = {"time_ms": uniform}
+    for name in series.columns:
+        if name != "time_ms" and pd.api.types.is_numeric_dtype(series[name]):
+            columns[name] = np.interp(uniform, time_ms, series[name].to_numpy(dtype=float))
+    note = (f"non-uniform output times ({steps.min():.3g}..{steps.max():.3g} ms) resampled linearly to "
+            f"{uniform[1] - uniform[0]:.3g} ms")
+    return pd.DataFrame(columns), note
 
 
 def write_injury_table(series: pd.DataFrame, path: Path, **options) -> pd.DataFrame:

@@ -208,8 +208,8 @@ def test_injury_table_bad_input():
     with pytest.raises(InjuryInputError, match="non-finite"):
         injury_table(series)
     series = synthetic_series()
-    series.loc[10, "time_ms"] += 0.2
-    with pytest.raises(SignalError, match="not uniform"):
+    series.loc[10, "time_ms"] = series.loc[9, "time_ms"]  # a repeated time
+    with pytest.raises(InjuryInputError, match="strictly increasing"):
         injury_table(series)
 
 
@@ -340,3 +340,19 @@ def test_case_writer_reads_the_time_series_and_picks_the_t1_column(tmp_path):
     assert table.loc["NIC_max", "value"] == pytest.approx(0.2 * 40.0 + (40.0 * 0.3) ** 2, rel=1e-2)
     with pytest.raises(InjuryInputError, match="timeseries.csv: cannot read"):
         write_case_injury(tmp_path / "absent")
+
+
+def test_a_non_uniform_time_base_is_resampled_with_the_same_criteria():
+    """Output times on the solver's step grid (0.4 / 0.6 ms spacing for a 0.5 ms output period at
+    h = 0.2 ms) give the criteria of the uniformly sampled signal, with the resampling named."""
+    uniform_ms = np.arange(0.0, 300.0 + 1e-9, 0.5)
+    jittered_ms = np.round(uniform_ms / 0.2) * 0.2  # the step grid nearest to each output time
+    def head_x(t_ms):  # a retraction and rebound, mm
+        return -50.0 * np.sin(np.pi * np.clip(t_ms, 0, 200) / 200.0) ** 2
+    uniform = injury_table(pd.DataFrame({"time_ms": uniform_ms, "head_x_mm": head_x(uniform_ms)}), ranges={})
+    jittered = injury_table(pd.DataFrame({"time_ms": jittered_ms, "head_x_mm": head_x(jittered_ms)}), ranges={})
+    a, b = uniform.set_index("criterion"), jittered.set_index("criterion")
+    assert b.loc["NIC_max", "value"] == pytest.approx(a.loc["NIC_max", "value"], rel=0.02)
+    assert "resampled" in b.loc["NIC_max", "source"] and "resampled" not in a.loc["NIC_max", "source"]
+    with pytest.raises(InjuryInputError, match="strictly increasing"):
+        injury_table(pd.DataFrame({"time_ms": [0.0, 1.0, 1.0, 2.0], "head_x_mm": [0.0] * 4}), ranges={})
