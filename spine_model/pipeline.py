@@ -263,7 +263,6 @@ def write_sensitivity(config: dict, out: Path, calibrated: Path | None = None,
 # Validation cases: NBDL 15 g frontal, 7 g lateral, vertical loading (paper Figs 4, 5, text)
 # ---------------------------------------------------------------------------------------------
 NBDL_DIR = REPO / "reference_data" / "nbdl15g_frontal"
-NO_MUSCLES_SUFFIX = "_nomuscles"  # case-name suffix of the no-muscle sensitivity variants
 
 
 def controller_for(config: dict):

@@ -339,15 +339,6 @@ NBDL_CITATIONS = {"nbdl15g_frontal": NBDL_CITATION,
                   "nbdl8g_frontal": "Ewing & Thomas 1972, NBDL 8 g frontal volunteer runs (reference_data/nbdl8g_frontal)"}
 
 
-def nbdl_subject_of_case(case: str, dataset: str) -> str:
-    """The reference curve of an NBDL case ``<dataset>_<subject>[_nomuscles]``: the subject (or 'mean')."""
-    from spine_model.pipeline import NO_MUSCLES_SUFFIX  # lazy: pipeline imports the case runners
-
-    if not case.startswith(dataset + "_"):
-        raise ValueError(f"NBDL case {case!r} is not a case of {dataset}")
-    return case.removeprefix(dataset + "_").removesuffix(NO_MUSCLES_SUFFIX)
-
-
 def subject_peak_band(reference: pd.DataFrame, subjects: list[str], column: str, sign: int, k_sd: dict) -> tuple:
     """Mean and the band mean + k SD (k from the config band) of the subjects' peaks and peak times."""
     peaks, times = [], []

@@ -191,12 +191,17 @@ def test_controlled_lateral_right_mirrors_left(model, controller):
     assert np.abs(left["head_z_mm"] - right["head_z_mm"]).max() < 1e-3
 
 
-def test_nbdl_case_names_map_to_their_reference_curves():
-    from spine_model.validation import nbdl_subject_of_case
-    assert nbdl_subject_of_case("nbdl8g_frontal_test_1587_nomuscles", "nbdl8g_frontal") == "test_1587"
-    assert nbdl_subject_of_case("nbdl15g_frontal_mean", "nbdl15g_frontal") == "mean"
-    with pytest.raises(ValueError, match="not a case of"):
-        nbdl_subject_of_case("nbdl15g_frontal_mean", "nbdl8g_frontal")
+def test_nbdl_cases_of_the_registry_carry_series_subject_and_muscle_state():
+    """Each NBDL case is compared with the reference curve of its series and subject, from the
+    registry (spine_model.case_registry), not parsed from its name."""
+    from spine_model.case_registry import CaseRegistry
+    from spine_model.config import REPO, load_config
+    registry = CaseRegistry(load_config(REPO / "config" / "config.yaml"))
+    case = registry["nbdl8g_frontal_test_1587_nomuscles"]
+    assert (case.series, case.variant, case.muscles) == ("8g", "test_1587", "none")
+    case = registry["nbdl15g_frontal_mean"]
+    assert (case.series, case.variant, case.muscles) == ("15g", "mean", "controlled")
+    assert registry["nbdl7g_lateral_left_nomuscles"].muscles == "none"
 
 
 def test_nbdl_iso_summary_has_one_block_per_series():
