@@ -232,24 +232,22 @@ def test_a_new_pulse_adds_its_cases_and_keeps_the_others(built_workflow):
         assert planned == {"whiplash_3.0g_none", "whiplash_3.0g_passive", "whiplash_3.0g_active"}, rule
 
 
-def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):
-    figures_module = built_workflow / "spine_model" / "figures.py"
-    original = figures_module.read_text()
+def _changed_after_editing(workflow: Path, module: str) -> dict:
+    """The rules whose params change when a comment is appended to ``spine_model/<module>`` (restored after)."""
+    path = workflow / "spine_model" / module
+    original = path.read_text()
     try:
-        figures_module.write_text(original + "\n# a changed comment changes the fingerprint\n")
-        changed = _params_changed(_summary(built_workflow, "--configfile", TEST_CONFIG))
+        path.write_text(original + "\n# a changed comment changes the fingerprint\n")
+        return _params_changed(_summary(workflow, "--configfile", TEST_CONFIG))
     finally:
-        figures_module.write_text(original)
+        path.write_text(original)
+
+
+def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):
+    changed = _changed_after_editing(built_workflow, "figures.py")
     assert "figures" in changed and "report_inputs" in changed
     assert not set(changed) & SIMULATION_RULES, "a figure module change must not rerun the simulations"
-    laws = built_workflow / "spine_model" / "laws.py"
-    original = laws.read_text()
-    try:
-        laws.write_text(original + "\n# a changed comment changes the fingerprint\n")
-        changed = _params_changed(_summary(built_workflow, "--configfile", TEST_CONFIG))
-    finally:
-        laws.write_text(original)
-    assert SIMULATION_RULES <= set(changed)
+    assert SIMULATION_RULES <= set(_changed_after_editing(built_workflow, "laws.py"))
 
 
 def test_benchmark_reads_the_pipeline_benchmark_files(tmp_path):
