@@ -400,6 +400,19 @@ def whiplash_metrics(series: pd.DataFrame) -> pd.DataFrame:
         penetration = series.filter(regex=f"^bony_contact_penetration_.*_{level}_mm$").to_numpy()
         if penetration.size:
             add(f"max_bony_contact_penetration_{level}_mm", max(0.0, penetration.max()), "mm")
+    for level in LEVELS:
+        if f"section_force_z_{level}_N" not in series.columns:  # a time series without section loads
+            continue
+        # section load of the level's passive tissues on the upper vertebra (simulate.section_load)
+        axial, shear = series[f"section_force_z_{level}_N"].to_numpy(), series[f"section_force_x_{level}_N"].to_numpy()
+        moment = series[f"section_moment_y_{level}_Nm"].to_numpy()
+        add(f"max_section_tension_{level}_N", max(0.0, -axial.min()), "N")
+        add(f"max_section_compression_{level}_N", max(0.0, axial.max()), "N")
+        add(f"max_section_posterior_shear_{level}_N", max(0.0, shear.max()), "N")
+        add(f"max_section_anterior_shear_{level}_N", max(0.0, -shear.min()), "N")
+        add(f"max_section_extension_moment_{level}_Nm", max(0.0, moment.max()), "Nm")
+        add(f"time_max_section_extension_moment_{level}_ms", time[np.argmax(moment)], "ms")
+        add(f"max_section_flexion_moment_{level}_Nm", max(0.0, -moment.min()), "Nm")
     ratios = [c for c in series.columns if c.startswith("ligament_ratio_")]
     if ratios:
         add("max_ligament_failure_ratio", series[ratios].to_numpy().max(), "-")

@@ -323,6 +323,29 @@ def whiplash_before_after(previous_df: pd.DataFrame, metrics_by_state: dict[str,
     return markdown_table(pd.DataFrame(rows))
 
 
+SECTION_QUANTITIES = (("tension", "N"), ("compression", "N"), ("posterior_shear", "N"), ("extension_moment", "Nm"))
+
+
+def section_load_table(metrics_by_state: Mapping[str, pd.DataFrame]) -> str:
+    """Markdown: the maximum section loads of the 8.5 g cases per level (columns) and quantity x
+    muscle state (rows), from each case's metrics.csv (``max_section_<quantity>_<level>_<unit>``)."""
+    now = {s: dict(zip(m["metric"], m["value"])) for s, m in metrics_by_state.items()}
+    states = [s for s in MUSCLE_ORDER if s in now]
+    levels = sorted({metric.rsplit("_", 2)[-2] for values in now.values() for metric in values
+                     if metric.startswith("max_section_tension_")}, key=_level_key)
+    if not states or not levels:
+        return not_available("Section loads (max_section_* in results/cases/whiplash_8.5g_<state>/metrics.csv)")
+    rows = []
+    for quantity, unit in SECTION_QUANTITIES:
+        for state in states:
+            row = {"quantity": f"max {quantity.replace('_', ' ')} [{unit}]", "muscles": state}
+            for level in levels:
+                value = now[state].get(f"max_section_{quantity}_{level}_{unit}")
+                row[level] = NA_REP if _is_missing(value) else f"{float(value):.0f}"
+            rows.append(row)
+    return markdown_table(pd.DataFrame(rows))
+
+
 def table1_markdown(table1_df: pd.DataFrame) -> str:
     """The paper's Table 1 layout (rows: quantity x muscles, columns: levels); each cell reads
     ``this model / paper's model`` in N."""

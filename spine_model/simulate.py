@@ -15,9 +15,9 @@ import exudyn as exu
 from exudyn.itemInterface import SensorBody, SensorObject
 
 from spine_model import G_STANDARD, laws
-from spine_model.builder import BuiltModel
+from spine_model.builder import BuiltModel, disc_frame
 from spine_model.logs import LoudWarning
-from spine_model.parameters import DISC_LEVELS, THORACOLUMBAR_LEVELS
+from spine_model.parameters import ARTICULATION_LEVELS, DISC_LEVELS, THORACOLUMBAR_LEVELS
 
 
 class SimulationError(RuntimeError):
@@ -122,61 +122,147 @@ MODIFIED_NEWTON_CONTRACTIVITY = 0.1
 
 
 # ---------------------------------------------------------------------------------------------
-# Upper-neck load: the load of the neck on the head at the occipital condyles
+# Section loads: the load that the tissues of a level carry across the cut between its vertebrae
 # ---------------------------------------------------------------------------------------------
 UPPER_NECK_LEVEL = "C0-C1"
+#: levels whose section load is written to the time series (the cervical ones present in a build)
+SECTION_LEVELS = tuple(ARTICULATION_LEVELS) + tuple(DISC_LEVELS)
+
+
+def level_frame(built: BuiltModel, level: str) -> tuple[np.ndarray, np.ndarray]:
+    """Centre (global, t = 0) [m] and joint frame J (columns = axes, fixed in the upper vertebra from
+    t = 0) of a level's section: the HYOID joint centre with the global axes at C0-C1 / C1-C2 (the
+    articulation's own frame; at C0-C1 the centre is the occipital condyles), the disc centre and
+    frame of :func:`spine_model.builder.disc_frame` at the disc levels (z normal to the upper
+    vertebra's inferior end plate)."""
+    upper, lower = level.split("-")
+    if level in ARTICULATION_LEVELS:
+        return built.model.joint_centre(level), np.eye(3)
+    return disc_frame(built.model, upper, lower)
+
+
+def section_elements(built: BuiltModel, level: str) -> tuple[list[tuple[int, np.ndarray, np.ndarray]], list]:
+    """The passive elements joining the two vertebrae of ``level``: (rigid-body spring-dampers as
+    (object index, joint rotation J, marker point [m, global at t = 0]): the disc or articulation
+    first, then the facets and posterior bony contacts; the ligaments). Empty if the level is not
+    in the build. Muscles are not included (they cross several levels; see muscle_load_on_head)."""
+    if level not in built.connectors:
+        return [], []
+    centre, frame = level_frame(built, level)
+    rigid = [(built.connectors[level], frame, centre)]
+    rigid += [(contact.object_index, contact.frame, contact.point)
+              for contact in (*built.facets, *built.bony_contacts) if contact.level == level]
+    return rigid, [ligament for ligament in built.ligaments if ligament.level == level]
 
 
 def upper_neck_elements(built: BuiltModel) -> list[tuple[int, np.ndarray, np.ndarray]]:
     """(object index, joint rotation J, head-marker point [m, global at t = 0]) of every element
     joining the head (C0) to C1: the C0-C1 articulation (J = I, at the joint centre = occipital
-    condyles) and the C0-C1 posterior bony contacts. The muscles' share is added by
-    :func:`muscle_load_on_head` (run_dynamic). Empty if the model has no C0-C1 level."""
-    if UPPER_NECK_LEVEL not in built.connectors:
-        return []
-    elements = [(built.connectors[UPPER_NECK_LEVEL], np.eye(3), built.model.joint_centre(UPPER_NECK_LEVEL))]
-    elements += [(contact.object_index, contact.frame, contact.point) for contact in built.bony_contacts
-                 if contact.level == UPPER_NECK_LEVEL]
-    return elements
+    condyles) and the C0-C1 posterior bony contacts (the model has no C0-C1 ligaments or facets).
+    The muscles' share is added by :func:`muscle_load_on_head` (run_dynamic)."""
+    return section_elements(built, UPPER_NECK_LEVEL)[0]
+
+
+def _force_torque_sensors(built: BuiltModel, index: int) -> tuple[int, int]:
+    return tuple(built.mbs.AddSensor(SensorObject(objectNumber=index, storeInternal=True, outputVariableType=kind))
+                 for kind in (exu.OutputVariableType.ForceLocal, exu.OutputVariableType.TorqueLocal))
 
 
 def add_upper_neck_sensors(built: BuiltModel) -> list[tuple[int, int]]:
     """ForceLocal and TorqueLocal sensors of :func:`upper_neck_elements` (before Assemble)."""
-    return [tuple(built.mbs.AddSensor(SensorObject(objectNumber=index, storeInternal=True, outputVariableType=kind))
-                  for kind in (exu.OutputVariableType.ForceLocal, exu.OutputVariableType.TorqueLocal))
-            for index, _, _ in upper_neck_elements(built)]
+    return [_force_torque_sensors(built, index) for index, _, _ in upper_neck_elements(built)]
+
+
+@dataclass
+class SectionSensors:
+    """Sensors of one level's :func:`section_elements` (added before Assemble)."""
+
+    level: str
+    rigid: list[tuple[int, int]]  # (ForceLocal, TorqueLocal) per rigid-body spring-damper
+    ligaments: list[int]  # Force (global vector) per ligament
+
+
+def add_section_sensors(built: BuiltModel, levels=SECTION_LEVELS) -> dict[str, SectionSensors]:
+    """:class:`SectionSensors` of each of ``levels`` that the build has."""
+    sensors = {}
+    for level in levels:
+        rigid, ligaments = section_elements(built, level)
+        if not rigid:
+            continue
+        sensors[level] = SectionSensors(
+            level, [_force_torque_sensors(built, index) for index, _, _ in rigid],
+            [built.mbs.AddSensor(SensorObject(objectNumber=ligament.object_index, storeInternal=True,
+                                              outputVariableType=exu.OutputVariableType.Force))
+             for ligament in ligaments])
+    return sensors
+
+
+def _on_body(built: BuiltModel, positions, rotations, body: str, point: np.ndarray) -> np.ndarray:
+    """Global trajectory [n, 3] of a point of ``body`` given at t = 0 (reference frame = global)."""
+    return positions[body] + np.einsum("nij,j->ni", rotations[body], point - built.cg[body])
+
+
+def _loads_on_upper(built: BuiltModel, level: str, rigid, rigid_sensors, ligaments, ligament_sensors,
+                    positions, rotations, reference_point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Force [N] and moment about ``reference_point`` (a point of the upper vertebra, global at
+    t = 0) [N m] of the given elements on the upper vertebra of ``level``, [n, 3] each, in the upper
+    vertebra's body frame.
+
+    A rigid-body spring-damper (Exudyn RigidBodySpringDamper, intrinsic formulation): its local
+    force f and torque m are those on the lower body, in the mid frame A = R_lower R_half J (R_half:
+    half of the upper-in-lower relative rotation), and the force acts at the midpoint of its two
+    markers; so the load on the upper body, upper frame, is F = -R_half^T J f and
+    M = -R_half^T J m + r x F, r the lever from the reference point to the marker midpoint.
+    A ligament (SpringDamper): its Force output is the global force vector f u, u the unit vector
+    from the lower to the upper attachment, f > 0 in tension; the load on the upper body is -f u at
+    the upper attachment (tests/test_simulate_sections.py checks both by static equilibrium)."""
+    upper, lower = level.split("-")
+    relative = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])  # upper in lower
+    half = rotation_matrices(0.5 * rotation_vectors(relative))
+    reference = _on_body(built, positions, rotations, upper, reference_point)
+    to_upper_frame = lambda vectors: np.einsum("nji,nj->ni", rotations[upper], vectors)  # noqa: E731
+    force_total = np.zeros((len(reference), 3))
+    moment_total = np.zeros((len(reference), 3))
+    for (_, joint, point), (force_sensor, torque_sensor) in zip(rigid, rigid_sensors):
+        to_upper = -np.einsum("nji,jk->nik", half, joint)  # -R_half^T J
+        force = np.einsum("nij,nj->ni", to_upper, built.mbs.GetSensorStoredData(force_sensor)[:, 1:4])
+        torque = np.einsum("nij,nj->ni", to_upper, built.mbs.GetSensorStoredData(torque_sensor)[:, 1:4])
+        midpoint = 0.5 * (_on_body(built, positions, rotations, upper, point)
+                          + _on_body(built, positions, rotations, lower, point))
+        force_total += force
+        moment_total += torque + np.cross(to_upper_frame(midpoint - reference), force)
+    for ligament, sensor in zip(ligaments, ligament_sensors):
+        force = to_upper_frame(-built.mbs.GetSensorStoredData(sensor)[:, 1:4])
+        top = _on_body(built, positions, rotations, upper, ligament.upper_point)
+        force_total += force
+        moment_total += np.cross(to_upper_frame(top - reference), force)
+    return force_total, moment_total
 
 
 def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions: dict[str, np.ndarray],
                     rotations: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """Force [N] and moment about the occipital condyles [N m] of the neck on the head, [n, 3] each,
-    in the head (C0) frame, model axes (x anterior, y left, z superior), summed over
-    :func:`upper_neck_elements`; the OC is the C0-C1 joint centre as a point of the head.
+    in the head (C0) frame, model axes (x anterior, y left, z superior), summed over the first
+    ``len(sensors)`` of :func:`upper_neck_elements` (see :func:`_loads_on_upper`); the OC is the
+    C0-C1 joint centre as a point of the head (tests/test_injury.py checks static equilibrium)."""
+    elements = upper_neck_elements(built)[:len(sensors)]
+    return _loads_on_upper(built, UPPER_NECK_LEVEL, elements, sensors, [], [], positions, rotations,
+                           built.model.joint_centre(UPPER_NECK_LEVEL))
 
-    Each element is an Exudyn RigidBodySpringDamper with the intrinsic formulation: its local force
-    f and torque m are those on the lower body (C1), in the mid frame A = R_C1 R_half J (R_half:
-    half of the C1-to-C0 relative rotation), and the force acts at the midpoint of its two markers.
-    So the load on the head, head frame, is F = -R_half^T J f and M_OC = -R_half^T J m + r x F, r the
-    lever from the OC to the marker midpoint (tests/test_injury.py checks static equilibrium)."""
-    elements = upper_neck_elements(built)
-    relative = np.einsum("nji,njk->nik", rotations["C1"], rotations["C0"])  # C0 in C1
-    half = np.array([_rotation_matrix(0.5 * rotation_vector(matrix)) for matrix in relative])
-    oc = built.model.joint_centre(UPPER_NECK_LEVEL)
 
-    def on_body(body, point):  # global trajectory of a point given at t = 0 (reference frame = global)
-        return positions[body] + np.einsum("nij,j->ni", rotations[body], point - built.cg[body])
-
-    oc_global = on_body("C0", oc)
-    force_total, moment_total = 0.0, 0.0
-    for (index, joint, point), (force_sensor, torque_sensor) in zip(elements, sensors):
-        to_head = -np.einsum("nji,jk->nik", half, joint)  # -R_half^T J
-        force = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(force_sensor)[:, 1:4])
-        torque = np.einsum("nij,nj->ni", to_head, built.mbs.GetSensorStoredData(torque_sensor)[:, 1:4])
-        midpoint = 0.5 * (on_body("C0", point) + on_body("C1", point))
-        lever = np.einsum("nji,nj->ni", rotations["C0"], midpoint - oc_global)  # in the head frame
-        force_total = force_total + force
-        moment_total = moment_total + torque + np.cross(lever, force)
-    return force_total, moment_total
+def section_load(built: BuiltModel, sensors: SectionSensors, positions: dict[str, np.ndarray],
+                 rotations: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Section load of a level: force [N] and moment about the level centre [N m] that its passive
+    tissues (disc or articulation, ligaments, facets, bony contacts; no muscles) apply to the upper
+    vertebra, [n, 3] each, in the level's joint frame fixed in the upper vertebra (R_upper J of
+    :func:`level_frame`; at C0-C1 the head frame, as the upper-neck load). Signs: +z pushes the
+    upper vertebra up (compression), -z pulls it down (tension); +x pushes it anteriorly (it resists
+    a posterior shear of the upper vertebra); +y moment flexes it (it resists extension)."""
+    rigid, ligaments = section_elements(built, sensors.level)
+    centre, frame = level_frame(built, sensors.level)
+    force, moment = _loads_on_upper(built, sensors.level, rigid, sensors.rigid, ligaments, sensors.ligaments,
+                                    positions, rotations, centre)
+    return force @ frame, moment @ frame  # upper body frame -> joint frame: J^T v, row-wise
 
 
 def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], rotations: dict[str, np.ndarray],
@@ -212,14 +298,17 @@ def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], r
     return to_head(force), to_head(moment)
 
 
-def _rotation_matrix(vector: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a rotation vector (Rodrigues)."""
-    angle = float(np.linalg.norm(vector))
-    if angle < 1e-12:
-        return np.eye(3)
-    axis = vector / angle
-    skew = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * skew + (1.0 - np.cos(angle)) * skew @ skew
+def rotation_matrices(vectors: np.ndarray) -> np.ndarray:
+    """Rotation matrices [n,3,3] of rotation vectors [n,3] (Rodrigues), the inverse of
+    :func:`rotation_vectors`."""
+    angle = np.linalg.norm(vectors, axis=1)
+    safe = np.where(angle < 1e-12, 1.0, angle)
+    axis = vectors / safe[:, None]
+    skew = np.zeros((len(vectors), 3, 3))
+    skew[:, 0, 1], skew[:, 0, 2], skew[:, 1, 2] = -axis[:, 2], axis[:, 1], -axis[:, 0]
+    skew[:, 1, 0], skew[:, 2, 0], skew[:, 2, 1] = axis[:, 2], -axis[:, 1], axis[:, 0]
+    sine, versine = np.sin(angle)[:, None, None], (1.0 - np.cos(angle))[:, None, None]
+    return np.eye(3) + sine * skew + versine * np.einsum("nij,njk->nik", skew, skew)
 
 
 def _dynamic_settings(settings: SolverSettings) -> exu.SimulationSettings:
@@ -321,7 +410,8 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     """
     sensors = _add_body_sensors(built)
     connector_sensors = _add_connector_sensors(built)
-    neck_sensors = add_upper_neck_sensors(built)
+    section_sensors = add_section_sensors(built)
+    neck_sensors = section_sensors[UPPER_NECK_LEVEL].rigid if UPPER_NECK_LEVEL in section_sensors else []
     acceleration_sensors = {
         body: tuple(built.mbs.AddSensor(SensorBody(bodyNumber=built.body_index[body], storeInternal=True,
                                                    outputVariableType=kind))
@@ -351,14 +441,16 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     forces = {level: built.mbs.GetSensorStoredData(sensor)[:, 1:7] for level, sensor in connector_sensors.items()}
     accelerations = {body: tuple(built.mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in pair)
                      for body, pair in acceleration_sensors.items()}
-    upper_neck = upper_neck_load(built, neck_sensors, positions, rotations) if neck_sensors else None
+    sections = {level: section_load(built, sensors, positions, rotations) for level, sensors in section_sensors.items()}
+    # the upper-neck load: the C0-C1 section (articulation + bony contacts) plus the head muscles
+    upper_neck = sections[UPPER_NECK_LEVEL] if neck_sensors else None
     musculature = built.options.musculature
     if upper_neck is not None and musculature is not None and "C0" in getattr(musculature, "point_body", ()):
         muscles = muscle_load_on_head(musculature, time_s, positions, rotations, built.cg,
                                       built.model.joint_centre(UPPER_NECK_LEVEL))
         upper_neck = (upper_neck[0] + muscles[0], upper_neck[1] + muscles[1])
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
-            "accelerations": accelerations, "upper_neck": upper_neck, "wall_seconds": wall,
+            "accelerations": accelerations, "upper_neck": upper_neck, "sections": sections, "wall_seconds": wall,
             "steps": ss.timeIntegration.numberOfSteps,
             "newton_iterations": int(iterations.newtonStepsCount), "jacobians": int(iterations.newtonJacobiCount)}
 
@@ -426,6 +518,11 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
         for name, values, unit in (("force", run["upper_neck"][0], "N"), ("moment", run["upper_neck"][1], "Nm")):
             for axis, component in zip("xyz", values.T):
                 columns[f"upper_neck_{name}_{axis}_{unit}"] = component
+    for level, (force, moment) in run.get("sections", {}).items():
+        # passive tissues of the level on the upper vertebra, its joint frame (section_load); no muscles
+        for name, values, unit in (("force", force, "N"), ("moment", moment, "Nm")):
+            for axis, component in zip("xyz", values.T):
+                columns[f"section_{name}_{axis}_{level}_{unit}"] = component
     for facet, closure in facet_closures(built, positions, rotations):
         columns[f"facet_closure_{facet.side}_{facet.level}_mm"] = closure * 1e3
     for contact, closure in facet_closures(built, positions, rotations, built.bony_contacts):

@@ -215,7 +215,13 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
     """Model peaks beside the Yale bench-top peak loads (different set-up: indicative only).
 
     Ivancic 2006 values (highest over T1 3.5-8 g) are compared with the 8.5 g case; Pearson 2004
-    (5 g) with the case nearest to 5 g. The extension moment is not an output yet (no-data row).
+    (5 g) with the case nearest to 5 g. Ivancic's loads are intervertebral (section) loads, so the
+    model quantity is the section load of the level's passive tissues (disc or articulation,
+    ligaments, facets, bony contacts: simulate.section_load), not the disc bushing's own force, which
+    is one member of an internal couple with the posterior stops (docs/diagnosis_internal_forces.md);
+    the "head" tension is the C0-C1 section (the upper neck without muscles), "C5" the larger of the
+    C4-C5 and C5-C6 sections and "T1" the C7-T1 section (ASSUMPTION: the abstract names a vertebra,
+    not a level).
     """
     band_factor = tolerances["published_peak_factor"]
     reference = peaks.set_index("quantity")
@@ -225,11 +231,17 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
     high = by_peak[PAPER_PEAK_G]
     nearest_5g = min(by_peak, key=lambda p: abs(p - 5.0))
     gap_c4c5 = model.value("facet.C4-C5.gap") * 1e3
+
+    def section(metric: str, *levels: str) -> float:
+        values = [high.get(f"max_section_{metric}_{level}_{'Nm' if 'moment' in metric else 'N'}") for level in levels]
+        return float("nan") if any(v is None for v in values) else max(values)
+
     comparisons = [
-        ("axial_tension_peak", "max upper neck (C0-C1) axial tension", high["max_articulation_tension_C0-C1_N"], 8.5),
-        ("axial_compression_peak", "max disc compression at C5 (max of C4-C5, C5-C6)",
-         max(high["max_disc_compression_C4-C5_N"], high["max_disc_compression_C5-C6_N"]), 8.5),
-        ("posterior_shear_peak", "max posterior shear, C7-T1 disc", high["max_disc_posterior_shear_C7-T1_N"], 8.5),
+        ("axial_tension_peak", "max upper neck (C0-C1 section, passive tissues) tension", section("tension", "C0-C1"), 8.5),
+        ("axial_compression_peak", "max section compression at C5 (max of the C4-C5, C5-C6 sections)",
+         section("compression", "C4-C5", "C5-C6"), 8.5),
+        ("posterior_shear_peak", "max posterior shear, C7-T1 section", section("posterior_shear", "C7-T1"), 8.5),
+        ("extension_moment_peak", "max extension moment, C7-T1 section", section("extension_moment", "C7-T1"), 8.5),
         ("facet_compression_peak", "max facet penetration beyond the gap, C4-C5",
          max(0.0, by_peak[nearest_5g]["max_facet_closure_C4-C5_mm"] - gap_c4c5), nearest_5g),
     ]
@@ -240,11 +252,6 @@ def published_peak_rows(metrics_by_peak: dict[float, pd.DataFrame], peaks: pd.Da
                 "source": f"{ref['source']} ({ref['condition']}); band: {band_factor['source']}"}
         rows.append(row(f"whiplash_{peak_label(pulse)}_none", label, ref["unit"], value, float(ref["value"]), band,
                         "published peak"))
-    ref = reference.loc["extension_moment_peak"]
-    rows.append({"case": f"whiplash_{peak_label(PAPER_PEAK_G)}_none", "quantity": "max extension moment at C7-T1", "unit": "Nm",
-                 "model": float("nan"), "reference": float(ref["value"]), "lower": float("nan"),
-                 "upper": float("nan"), "source": f"published peak: {ref['source']}; intersegmental moments are "
-                 "not an output yet", "status": "no-data"})
     return rows
 
 

@@ -522,3 +522,16 @@ def test_whiplash_before_after_pairs_previous_and_this_run():
     assert "| min\\_head\\_z\\_mm | mm | -80 → -60 |" in text  # markdown-escaped underscores
     assert f"1500 → {R.NA_REP}" in text
     assert "not available" in R.whiplash_before_after(previous, {}).lower()
+
+
+def test_section_load_table_lays_levels_out_as_columns():
+    metrics = {"none": pd.DataFrame({"metric": ["max_section_tension_C0-C1_N", "max_section_tension_C7-T1_N",
+                                                "max_section_extension_moment_C7-T1_Nm"],
+                                     "value": [630.4, 677.0, 71.2]})}
+    text = R.section_load_table(metrics)
+    header = text.splitlines()[0]
+    assert header.index("C0-C1") < header.index("C7-T1")  # anatomical order
+    assert "| max tension \\[N\\] | none | 630 | 677 |" in text  # markdown-escaped brackets
+    assert f"| max compression \\[N\\] | none | {R.NA_REP} | {R.NA_REP} |" in text
+    assert f"| max extension moment \\[Nm\\] | none | {R.NA_REP} | 71 |" in text
+    assert "not available" in R.section_load_table({}).lower()

@@ -250,6 +250,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         if frame is not None:
             whiplash_metrics[state] = frame
     put("whiplash_before_after.md", R.whiplash_before_after(previous_whiplash, whiplash_metrics), bool(whiplash_metrics))
+    put("section_loads.md", R.section_load_table(whiplash_metrics), bool(whiplash_metrics))
 
     # table 1 ------------------------------------------------------------------------------
     tpath = results_dir / "tables" / "table1_disc_forces.csv"
