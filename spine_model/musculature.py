@@ -124,6 +124,10 @@ class _ArrayParameters:
                      "pennation_at_optimal", "max_contraction_velocity", "fibre_damping"):
             setattr(self, name, np.array([getattr(p, name) for p in parameters], dtype=float))
         self.fibre_thickness = self.optimal_fibre_length * np.sin(self.pennation_at_optimal)
+        # products that tabulated_muscle_force needs at every call, formed once (same values)
+        self.fibre_thickness_squared = self.fibre_thickness ** 2                                # [m^2]
+        self.velocity_scale = self.max_contraction_velocity * self.optimal_fibre_length         # [m/s]
+        self.has_fibre_damping = bool(np.any(self.fibre_damping != 0.0))
 
 
 #: Samples per curve of the tabulated Millard curves (uniform over the Bezier domain). Linear
@@ -144,15 +148,19 @@ class _TabulatedCurve:
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         c = self.curve
-        y = np.interp(x, self.x, self.y)
-        y = np.where(x < c.x_min, c.y_left + c.slope_left * (x - c.x_min), y)
-        return np.where(x > c.x_max, c.y_right + c.slope_right * (x - c.x_max), y)
+        # np.interp returns left / right beyond the table: the extrapolation itself where the end
+        # slope is 0 (all three Millard curves on the left, two of them on the right)
+        y = np.interp(x, self.x, self.y, left=c.y_left if c.slope_left == 0.0 else None,
+                      right=c.y_right if c.slope_right == 0.0 else None)
+        if c.slope_left != 0.0:
+            y = np.where(x < c.x_min, c.y_left + c.slope_left * (x - c.x_min), y)
+        if c.slope_right != 0.0:
+            y = np.where(x > c.x_max, c.y_right + c.slope_right * (x - c.x_max), y)
+        return y
 
     def slope(self, x: np.ndarray) -> np.ndarray:
         c = self.curve
-        s = np.interp(x, self.x, self.dydx)
-        s = np.where(x < c.x_min, c.slope_left, s)
-        return np.where(x > c.x_max, c.slope_right, s)
+        return np.interp(x, self.x, self.dydx, left=c.slope_left, right=c.slope_right)
 
 
 _TABLES: dict = {}
@@ -175,23 +183,111 @@ def tabulated_muscle_force(mtu_length, mtu_velocity, activation, params: _ArrayP
     tables = _tables()
     length = np.asarray(mtu_length, dtype=float)
     along = length - params.tendon_slack_length
-    lm = np.sqrt(along * along + params.fibre_thickness ** 2)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cos_a = np.where(lm > 0.0, along / np.where(lm > 0.0, lm, 1.0), 0.0)
-    cos_a = np.clip(cos_a, -1.0, 1.0)
+    lm = np.sqrt(along * along + params.fibre_thickness_squared)
+    cos_a = np.divide(along, lm, out=np.zeros(np.shape(lm)), where=lm > 0.0)
+    cos_a = np.minimum(np.maximum(cos_a, -1.0), 1.0)
     l_norm = lm / params.optimal_fibre_length
-    v_norm = np.asarray(mtu_velocity, dtype=float) * cos_a / (params.max_contraction_velocity * params.optimal_fibre_length)
-    a = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
-    fibre = a * tables["active"](l_norm) * tables["velocity"](v_norm) + tables["passive"](l_norm) + params.fibre_damping * v_norm
+    v_norm = np.asarray(mtu_velocity, dtype=float) * cos_a / params.velocity_scale
+    a = np.minimum(np.maximum(np.asarray(activation, dtype=float), 0.0), 1.0)
+    active_length = tables["active"](l_norm)
+    fibre = a * active_length * tables["velocity"](v_norm) + tables["passive"](l_norm)
+    if params.has_fibre_damping:
+        fibre = fibre + params.fibre_damping * v_norm
     force = params.max_isometric_force * fibre * cos_a
     taut = length > params.tendon_slack_length
     force_out = np.where(taut, np.maximum(force, 0.0), 0.0)
     if not with_damping:
         return force_out
-    dv = cos_a / (params.max_contraction_velocity * params.optimal_fibre_length)  # d v_norm / d v_MTU
-    damping = params.max_isometric_force * cos_a * dv * (a * tables["active"](l_norm) * tables["velocity"].slope(v_norm)
+    dv = cos_a / params.velocity_scale  # d v_norm / d v_MTU
+    damping = params.max_isometric_force * cos_a * dv * (a * active_length * tables["velocity"].slope(v_norm)
                                                          + params.fibre_damping)
     return force_out, np.where(taut & (force > 0.0), np.maximum(damping, 0.0), 0.0)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (n, 3) arrays: the products and differences of np.cross (the same
+    numbers), without its axis handling, which costs more than the arithmetic at this size."""
+    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
+    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
+    out = np.empty(a.shape)
+    out[:, 0] = a1 * b2 - a2 * b1
+    out[:, 1] = a2 * b0 - a0 * b2
+    out[:, 2] = a0 * b1 - a1 * b0
+    return out
+
+
+def _product_terms(terms: list[list[tuple[float, int, int]]]) -> tuple[np.ndarray, ...]:
+    """Index and sign arrays of sums of signed products x_i y_j, one sum per output component:
+    (first, second, ... column of flat (i * 4 + j) indices, signs) for :class:`_RigidBodyStates`."""
+    count = len(terms[0])
+    columns = [np.array([row[k][1] * 4 + row[k][2] for row in terms]) for k in range(count)]
+    signs = [np.array([row[k][0] for row in terms]) for k in range(count)]
+    return tuple(columns), tuple(signs)
+
+
+# R = I + 2 (sum of two signed products e_i e_j) per entry (row-major), Euler parameters e0..e3:
+# R00 = 1 - 2 (e3^2 + e2^2), R01 = 2 (e2 e1 - e3 e0), ... (the entries of Exudyn's EP2RotationMatrix)
+_ROTATION_TERMS = _product_terms([
+    [(-1.0, 3, 3), (-1.0, 2, 2)], [(-1.0, 3, 0), (1.0, 2, 1)], [(1.0, 3, 1), (1.0, 2, 0)],
+    [(1.0, 3, 0), (1.0, 2, 1)], [(-1.0, 3, 3), (-1.0, 1, 1)], [(-1.0, 1, 0), (1.0, 3, 2)],
+    [(-1.0, 2, 0), (1.0, 3, 1)], [(1.0, 1, 0), (1.0, 3, 2)], [(-1.0, 2, 2), (-1.0, 1, 1)]])
+# omega = G(e) de/dt, G = 2 [[-e1, e0, -e3, e2], [-e2, e3, e0, -e1], [-e3, -e2, e1, e0]]: products e_i de_j/dt
+_OMEGA_TERMS = _product_terms([
+    [(-1.0, 1, 0), (1.0, 0, 1), (-1.0, 3, 2), (1.0, 2, 3)],
+    [(-1.0, 2, 0), (1.0, 3, 1), (1.0, 0, 2), (-1.0, 1, 3)],
+    [(-1.0, 3, 0), (-1.0, 2, 1), (1.0, 1, 2), (1.0, 0, 3)]])
+
+
+def _signed_sum(products: np.ndarray, terms) -> np.ndarray:
+    """sum_k sign_k products[:, column_k], added left to right (products (n, 16))."""
+    columns, signs = terms
+    total = products[:, columns[0]] * signs[0]
+    for column, sign in zip(columns[1:], signs[1:]):
+        total = total + products[:, column] * sign
+    return total
+
+
+class _RigidBodyStates:
+    """Position, rotation matrix (body -> global), velocity and angular velocity (global) of the CG
+    of Exudyn rigid bodies with Euler-parameter nodes at their CGs (``CreateRigidBody``), for all
+    bodies from the coordinate vectors: the numbers of Exudyn's own outputs (``GetObjectOutputBody``;
+    the same products and sums, checked bit for bit in tests/test_musculature.py) without four
+    output calls per body. Arrays with one row more than bodies (the ground last: r = 0, R = I,
+    v = w = 0). Call after ``mbs.Assemble()``."""
+
+    def __init__(self, mbs, objects: list[int]):
+        nodes = [mbs.GetObjectParameter(o, "nodeNumber") for o in objects]
+        kinds = {mbs.GetNode(n)["nodeType"] for n in nodes}
+        if kinds != {"RigidBodyEP"}:
+            raise ModelParameterError(f"musculature: rigid bodies with Euler-parameter nodes expected, got {kinds}")
+        first = np.array([mbs.GetNodeODE2Index(n) for n in nodes])
+        self._index = first[:, None] + np.arange(7)  # (nb, 7): position (3), Euler parameters (4)
+        self._reference = np.array([mbs.GetNodeParameter(n, "referenceCoordinates") for n in nodes], dtype=float)
+        self._identity = np.eye(3).ravel()
+
+    def pose(self, coordinates: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(r, R) from the system's ODE2 coordinates."""
+        q = self._reference + np.asarray(coordinates)[self._index]
+        nb = len(q)
+        r = np.zeros((nb + 1, 3))
+        r[:nb] = q[:, :3]
+        e = q[:, 3:]
+        R = np.empty((nb + 1, 9))
+        R[:nb] = 2.0 * _signed_sum((e[:, :, None] * e[:, None, :]).reshape(nb, 16), _ROTATION_TERMS) + self._identity
+        R[nb] = self._identity
+        return r, R.reshape(nb + 1, 3, 3)
+
+    def __call__(self, mbs, configuration=exu.ConfigurationType.Current):
+        """(r, R, v, w) of the bodies in ``configuration``."""
+        coordinates = np.asarray(mbs.systemData.GetODE2Coordinates(configuration=configuration))
+        r, R = self.pose(coordinates)
+        e = self._reference[:, 3:] + coordinates[self._index[:, 3:]]
+        q_t = np.asarray(mbs.systemData.GetODE2Coordinates_t(configuration=configuration))[self._index]
+        nb = len(q_t)
+        v, w = np.zeros((nb + 1, 3)), np.zeros((nb + 1, 3))
+        v[:nb] = q_t[:, :3]
+        w[:nb] = 2.0 * _signed_sum((e[:, :, None] * q_t[:, None, 3:]).reshape(nb, 16), _OMEGA_TERMS)
+        return r, R, v, w
 
 
 def load_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -308,10 +404,6 @@ class Musculature:
         self.point_global0 = np.array(point_global)
         self._seg_a, self._seg_b = np.array(seg_a), np.array(seg_b)
         self._seg_muscle = np.array(seg_muscle)
-        # segment -> point incidence: point forces = D @ (T e) per segment
-        self._incidence = np.zeros((len(point_body), len(seg_a)))
-        self._incidence[self._seg_a, np.arange(len(seg_a))] = 1.0
-        self._incidence[self._seg_b, np.arange(len(seg_a))] = -1.0
         self.rest_activation = float(np.clip(self.excitation.baseline, self.minimum_activation, 1.0))
         self.extensor_sign = None  # (M,) +1 extensor / -1 flexor, set by set_tonic_activation
         self._bound = None
@@ -353,9 +445,9 @@ class Musculature:
         slot = self._point_slot
         arm = np.einsum("pij,pj->pi", R[slot], self._point_local)
         points = r[slot] + arm
-        velocities = v[slot] + np.cross(w[slot], arm)
+        velocities = v[slot] + _cross(w[slot], arm)
         d = points[self._seg_b] - points[self._seg_a]
-        seg_length = np.linalg.norm(d, axis=1)
+        seg_length = np.sqrt(np.add.reduce(d * d, axis=1))  # np.linalg.norm(d, axis=1), without its checks
         e = d / seg_length[:, None]
         n = len(self.names)
         length = np.bincount(self._seg_muscle, seg_length, minlength=n)
@@ -373,9 +465,14 @@ class Musculature:
             else:
                 tension = tabulated_muscle_force(length, rate, activation, self._array_parameters)
             seg_tension = tension[self._seg_muscle]
-        point_forces = self._incidence @ (seg_tension[:, None] * e)
+        # point forces: +T e at the start of each segment, -T e at its end (each point starts and
+        # ends at most one segment of its path, so the fancy-index updates do not collide)
+        segment_forces = seg_tension[:, None] * e
+        point_forces = np.zeros((len(self.point_body), 3))
+        point_forces[self._seg_a] = segment_forces
+        point_forces[self._seg_b] -= segment_forces
         forces = self._body_incidence @ point_forces
-        torques = self._body_incidence @ np.cross(arm, point_forces)
+        torques = self._body_incidence @ _cross(arm, point_forces)
         return tension, forces, torques, length, rate, damping
 
     def _slot_arrays(self, positions, rotations, velocities=None, angular_velocities=None):
@@ -432,6 +529,9 @@ class Musculature:
         self._torques = None
         self._mbs = None
         self._dampers = []
+        self._loads = []
+        self._load_vectors = False  # True once the pre-step sets the muscle loads as load vectors
+        self._state_reader = None
         if self.controller is not None:
             self.controller.reset()
 
@@ -447,27 +547,29 @@ class Musculature:
         self._object = [body_index[b] for b in self._free]
         slots = {b: i for i, b in enumerate(self._free)}
 
-        def ensure(mbs_, t):
-            # the first load evaluation (initial accelerations at t = 0) precedes the first pre-step
+        def initial_load(mbs_, t, load_vector, i, kind):
+            # only the first load evaluation (initial accelerations at t = 0, before the first
+            # pre-step) calls this: the first pre-step replaces these user functions by load vectors
             if self._state_time is None:
                 self._update(mbs_, 0.0)
+            return (self._forces if kind == "force" else self._torques)[i].tolist()
 
+        self._loads = []  # (force load, torque load, slot) per loaded body
         for body in self.loaded_bodies:
             i = slots[body]
 
             def force(mbs_, t, load_vector, i=i):
-                ensure(mbs_, t)
-                return self._forces[i].tolist()
+                return initial_load(mbs_, t, load_vector, i, "force")
 
             def torque(mbs_, t, load_vector, i=i):
-                ensure(mbs_, t)
-                return self._torques[i].tolist()
+                return initial_load(mbs_, t, load_vector, i, "torque")
 
             keep_alive.extend([force, torque])
-            mbs.CreateForce(name=f"muscles_force_{body}", itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
-                            bodyFixed=False, loadVectorUserFunction=force)
-            mbs.CreateTorque(name=f"muscles_torque_{body}", itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
-                             bodyFixed=False, loadVectorUserFunction=torque)
+            force_load = mbs.CreateForce(name=f"muscles_force_{body}", itemNumber=body_index[body],
+                                         loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=force)
+            torque_load = mbs.CreateTorque(name=f"muscles_torque_{body}", itemNumber=body_index[body],
+                                           loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=torque)
+            self._loads.append((int(force_load), int(torque_load), i))
 
         self._dampers = []  # (SpringDamper object, muscle index)
         if self.coupling == "semi-implicit":
@@ -488,9 +590,18 @@ class Musculature:
                     localPosition1=list(self._point_local[self._seg_b[s]]),
                     referenceLength=length0, stiffness=0.0, damping=0.0, show=False)
                 self._dampers.append((int(damper), int(self._seg_muscle[s])))
+        self._damper_muscle = np.array([m for _, m in self._dampers], dtype=int)
+        self._damping_set = np.zeros(len(self._dampers))  # the value each damper holds (created with 0)
 
         def pre_step(mbs_, t):
             # called with t = end of the step to come; the state is still the start of the step
+            if not self._load_vectors:
+                # from now on the loads are constant vectors per step, set by _update: a Python call
+                # per load and residual evaluation cost more than the muscle law itself
+                for force_load, torque_load, _ in self._loads:
+                    mbs_.SetLoadParameter(force_load, "loadVectorUserFunction", 0)
+                    mbs_.SetLoadParameter(torque_load, "loadVectorUserFunction", 0)
+                self._load_vectors = True
             self._update(mbs_, mbs_.systemData.GetTime(exu.ConfigurationType.StartOfStep))
             return True
 
@@ -498,18 +609,9 @@ class Musculature:
         mbs.SetPreStepUserFunction(pre_step)
 
     def _read_states(self, mbs):
-        nb = len(self._free)
-        r, R = np.zeros((nb + 1, 3)), np.tile(np.eye(3), (nb + 1, 1, 1))
-        v, w = np.zeros((nb + 1, 3)), np.zeros((nb + 1, 3))
-        out = exu.OutputVariableType
-        cfg = exu.ConfigurationType.Current
-        for i, obj in enumerate(self._object):
-            r[i] = mbs.GetObjectOutputBody(obj, out.Position, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
-            R[i] = np.reshape(mbs.GetObjectOutputBody(obj, out.RotationMatrix, localPosition=[0.0, 0.0, 0.0],
-                                                      configuration=cfg), (3, 3))
-            v[i] = mbs.GetObjectOutputBody(obj, out.Velocity, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
-            w[i] = mbs.GetObjectOutputBody(obj, out.AngularVelocity, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
-        return r, R, v, w
+        if self._state_reader is None:  # the coordinate indices exist once the system is assembled
+            self._state_reader = _RigidBodyStates(mbs, self._object)
+        return self._state_reader(mbs)
 
     def _update(self, mbs, state_time: float) -> None:
         """Advance the activation to ``state_time`` (explicit Euler from the last update, with the
@@ -532,9 +634,15 @@ class Musculature:
         if not np.all(np.isfinite(tension)):
             raise SimulationError(f"musculature: non-finite muscle force at t = {state_time} s")
         self._forces, self._torques = forces, torques
-        if split:
-            for damper, m in self._dampers:
-                mbs.SetObjectParameter(damper, "damping", float(damping[m]))
+        if self._load_vectors:
+            for force_load, torque_load, i in self._loads:
+                mbs.SetLoadParameter(force_load, "loadVector", forces[i].tolist())
+                mbs.SetLoadParameter(torque_load, "loadVector", torques[i].tolist())
+        if split and self._dampers:
+            values = damping[self._damper_muscle]
+            for k in np.flatnonzero(values != self._damping_set):  # a slack muscle keeps its 0
+                mbs.SetObjectParameter(self._dampers[k][0], "damping", float(values[k]))
+            self._damping_set = values
         if self._records_t and state_time <= self._records_t[-1]:  # same state again: replace
             self._records_tension[-1], self._records_activation[-1] = tension, self._activation.copy()
         else:
@@ -581,6 +689,8 @@ class StaticMuscleLoads:
         self.musculature = musculature
         self.load_numbers: list[int] = []
         self._cache: dict[bytes, tuple] = {}
+        self._last_key, self._last_value = None, None
+        self._reader = None
 
     def attach(self, mbs, body_index, cg, keep_alive) -> None:
         m = self.musculature
@@ -589,23 +699,23 @@ class StaticMuscleLoads:
         slots = {b: i for i, b in enumerate(m._free)}
 
         def loads(mbs_):
-            key = np.asarray(mbs_.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current)).tobytes()
+            coordinates = np.asarray(mbs_.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
+            key = coordinates.tobytes()
+            if key == self._last_key:  # the loads of one configuration are asked for one after another
+                return self._last_value
             value = self._cache.get(key)
             if value is None:
-                nb = len(self._objects)
-                r, R = np.zeros((nb + 1, 3)), np.tile(np.eye(3), (nb + 1, 1, 1))
-                out, cfg = exu.OutputVariableType, exu.ConfigurationType.Current
-                for i, obj in enumerate(self._objects):
-                    r[i] = mbs_.GetObjectOutputBody(obj, out.Position, localPosition=[0.0, 0.0, 0.0], configuration=cfg)
-                    R[i] = np.reshape(mbs_.GetObjectOutputBody(obj, out.RotationMatrix, localPosition=[0.0, 0.0, 0.0],
-                                                               configuration=cfg), (3, 3))
-                zero = np.zeros((nb + 1, 3))
+                if self._reader is None:  # the coordinate indices exist once the system is assembled
+                    self._reader = _RigidBodyStates(mbs_, self._objects)
+                r, R = self._reader.pose(coordinates)
+                zero = np.zeros((len(self._objects) + 1, 3))
                 activation = (np.full(len(m.names), m.rest_activation) if m.controller is None
                               else m.controller.static_activation(m, R))
                 _, forces, torques, _, _, _ = m._evaluate(r, R, zero, zero, activation)
                 if len(self._cache) > 500:
                     self._cache.clear()
                 value = self._cache[key] = (forces, torques)
+            self._last_key, self._last_value = key, value
             return value
 
         for body in m.loaded_bodies:
