@@ -271,11 +271,26 @@ def _bezier_derivative(ctrl: np.ndarray, u: np.ndarray) -> np.ndarray:
     return 5.0 * np.sum(basis * np.diff(ctrl, axis=1), axis=1)
 
 
+#: Parameters per segment at which x(u) is sampled for the first Newton guess of evaluate_curve.
+_GUESS_SAMPLES = 129
+
+
+def _segment_parameters(x_ctrl: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """First guess and bracket (u, lo, hi) of the Bezier parameter with x(u) = xi, for points xi
+    inside one segment with control x values ``x_ctrl`` (6,): x(u) is sampled at
+    :data:`_GUESS_SAMPLES` parameters (monotone: the control x values are) and interpolated."""
+    grid = np.linspace(0.0, 1.0, _GUESS_SAMPLES)
+    sampled = _bezier(np.broadcast_to(x_ctrl, (_GUESS_SAMPLES, 6)), grid)
+    upper = np.clip(np.searchsorted(sampled, xi, side="right"), 1, _GUESS_SAMPLES - 1)
+    return np.interp(xi, sampled, grid), grid[upper - 1], grid[upper]
+
+
 def evaluate_curve(curve: BezierCurve, x):
     """y(x) of a piecewise quintic Bezier curve (scalar or array), linear outside its domain.
 
     Within a segment x(u) is monotone (its control x are), so u is found by Newton iteration
-    safeguarded by bisection to |x(u) - x| < 1e-13, then y = y(u).
+    safeguarded by bisection to |x(u) - x| < 1e-13, then y = y(u). Array path: Newton starts from
+    x(u) sampled per segment and stops for each point once it meets the tolerance.
     """
     if isinstance(x, (float, int)):
         return _evaluate_scalar(curve, float(x))
@@ -292,19 +307,25 @@ def evaluate_curve(curve: BezierCurve, x):
         starts = curve.x_ctrl[:, 0]
         seg = np.clip(np.searchsorted(starts, xi, side="right") - 1, 0, len(starts) - 1)
         xc, yc = curve.x_ctrl[seg], curve.y_ctrl[seg]
-        lo, hi = np.zeros_like(xi), np.ones_like(xi)
-        u = np.clip((xi - xc[:, 0]) / (xc[:, 5] - xc[:, 0]), 0.0, 1.0)
+        u, lo, hi = np.empty_like(xi), np.empty_like(xi), np.empty_like(xi)
+        for k in np.unique(seg):
+            mask = seg == k
+            u[mask], lo[mask], hi[mask] = _segment_parameters(curve.x_ctrl[k], xi[mask])
+        active = np.arange(len(xi))  # points still above the tolerance
         for _ in range(60):
-            f = _bezier(xc, u) - xi
-            if np.all(np.abs(f) < 1e-13):
+            ua, xca = u[active], xc[active]
+            f = _bezier(xca, ua) - xi[active]
+            open_ = np.abs(f) >= 1e-13
+            if not np.any(open_):
                 break
-            lo = np.where(f < 0.0, u, lo)
-            hi = np.where(f > 0.0, u, hi)
-            df = _bezier_derivative(xc, u)
+            active, ua, xca, f = active[open_], ua[open_], xca[open_], f[open_]
+            lo[active] = np.where(f < 0.0, ua, lo[active])
+            hi[active] = np.where(f > 0.0, ua, hi[active])
+            df = _bezier_derivative(xca, ua)
             with np.errstate(divide="ignore", invalid="ignore"):
-                step = u - f / df
-            bad = ~np.isfinite(step) | (step <= lo) | (step >= hi)
-            u = np.where(bad, 0.5 * (lo + hi), step)
+                step = ua - f / df
+            bad = ~np.isfinite(step) | (step <= lo[active]) | (step >= hi[active])
+            u[active] = np.where(bad, 0.5 * (lo[active] + hi[active]), step)
         y[inside] = _bezier(yc, u)
     if xa.ndim == 0:
         return float(y[0])

@@ -205,14 +205,14 @@ def tabulated_muscle_force(mtu_length, mtu_velocity, activation, params: _ArrayP
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise a x b of (n, 3) arrays: the products and differences of np.cross (the same
+    """Row-wise a x b of (..., 3) arrays: the products and differences of np.cross (the same
     numbers), without its axis handling, which costs more than the arithmetic at this size."""
-    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
-    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
-    out = np.empty(a.shape)
-    out[:, 0] = a1 * b2 - a2 * b1
-    out[:, 1] = a2 * b0 - a0 * b2
-    out[:, 2] = a0 * b1 - a1 * b0
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a1 * b2 - a2 * b1
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
     return out
 
 
@@ -239,11 +239,11 @@ _OMEGA_TERMS = _product_terms([
 
 
 def _signed_sum(products: np.ndarray, terms) -> np.ndarray:
-    """sum_k sign_k products[:, column_k], added left to right (products (n, 16))."""
+    """sum_k sign_k products[..., column_k], added left to right (products (..., 16))."""
     columns, signs = terms
-    total = products[:, columns[0]] * signs[0]
+    total = products[..., columns[0]] * signs[0]
     for column, sign in zip(columns[1:], signs[1:]):
-        total = total + products[:, column] * sign
+        total = total + products[..., column] * sign
     return total
 
 
@@ -266,16 +266,17 @@ class _RigidBodyStates:
         self._identity = np.eye(3).ravel()
 
     def pose(self, coordinates: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(r, R) from the system's ODE2 coordinates."""
-        q = self._reference + np.asarray(coordinates)[self._index]
-        nb = len(q)
-        r = np.zeros((nb + 1, 3))
-        r[:nb] = q[:, :3]
-        e = q[:, 3:]
-        R = np.empty((nb + 1, 9))
-        R[:nb] = 2.0 * _signed_sum((e[:, :, None] * e[:, None, :]).reshape(nb, 16), _ROTATION_TERMS) + self._identity
-        R[nb] = self._identity
-        return r, R.reshape(nb + 1, 3, 3)
+        """(r, R) from the system's ODE2 coordinates (..., n): (..., nb + 1, 3), (..., nb + 1, 3, 3)."""
+        q = self._reference + np.asarray(coordinates)[..., self._index]
+        batch, nb = q.shape[:-2], q.shape[-2]
+        r = np.zeros(batch + (nb + 1, 3))
+        r[..., :nb, :] = q[..., :3]
+        e = q[..., 3:]
+        R = np.empty(batch + (nb + 1, 9))
+        R[..., :nb, :] = 2.0 * _signed_sum((e[..., :, None] * e[..., None, :]).reshape(batch + (nb, 16)),
+                                           _ROTATION_TERMS) + self._identity
+        R[..., nb, :] = self._identity
+        return r, R.reshape(batch + (nb + 1, 3, 3))
 
     def __call__(self, mbs, configuration=exu.ConfigurationType.Current):
         """(r, R, v, w) of the bodies in ``configuration``."""
@@ -404,6 +405,7 @@ class Musculature:
         self.point_global0 = np.array(point_global)
         self._seg_a, self._seg_b = np.array(seg_a), np.array(seg_b)
         self._seg_muscle = np.array(seg_muscle)
+        self._first_segment = np.searchsorted(self._seg_muscle, np.arange(len(self.names)))  # segments per muscle are contiguous
         self.rest_activation = float(np.clip(self.excitation.baseline, self.minimum_activation, 1.0))
         self.extensor_sign = None  # (M,) +1 extensor / -1 flexor, set by set_tonic_activation
         self._bound = None
@@ -474,6 +476,30 @@ class Musculature:
         forces = self._body_incidence @ point_forces
         torques = self._body_incidence @ _cross(arm, point_forces)
         return tension, forces, torques, length, rate, damping
+
+    def _static_loads(self, r, R, activation) -> tuple[np.ndarray, np.ndarray]:
+        """Per-free-body force and torque (K, nb, 3) at rest (zero velocities) in K poses (r (K, nb + 1,
+        3), R (K, nb + 1, 3, 3), the ground last) with activations (K, M) or (M,): :meth:`_evaluate`
+        without velocities, for many poses at once (the finite-difference Jacobian of the static
+        solve, :class:`StaticMuscleLoads`). The arithmetic of a pose does not depend on K, so a
+        pose alone and among others gives the same numbers (the differences are consistent)."""
+        slot, local = self._point_slot, self._point_local
+        Rs = R[:, slot]  # (K, P, 3, 3)
+        arm = Rs[..., 0] * local[:, None, 0] + Rs[..., 1] * local[:, None, 1] + Rs[..., 2] * local[:, None, 2]
+        points = r[:, slot] + arm
+        d = points[:, self._seg_b] - points[:, self._seg_a]
+        seg_length = np.sqrt(np.add.reduce(d * d, axis=2))
+        e = d / seg_length[..., None]
+        length = np.add.reduceat(seg_length, self._first_segment, axis=1)  # (K, M)
+        if self.exact_curves:
+            tension = np.asarray(muscle_force(length, 0.0, activation, self._array_parameters), dtype=float)
+        else:
+            tension = tabulated_muscle_force(length, 0.0, activation, self._array_parameters)
+        segment_forces = tension[:, self._seg_muscle, None] * e
+        point_forces = np.zeros(points.shape)
+        point_forces[:, self._seg_a] = segment_forces
+        point_forces[:, self._seg_b] -= segment_forces
+        return self._body_incidence @ point_forces, self._body_incidence @ _cross(arm, point_forces)
 
     def _slot_arrays(self, positions, rotations, velocities=None, angular_velocities=None):
         nb = len(self._free)
@@ -683,7 +709,14 @@ class StaticMuscleLoads:
     current configuration (rest activation, zero velocity), evaluated in the load user functions
     and cached per configuration. :func:`solve_static_with_muscles` registers their dependence on
     the coordinates so that the static Newton Jacobian contains the muscle stiffness
-    (``staticSolver.computeLoadsJacobian``; numerical differentiation by Exudyn)."""
+    (``staticSolver.computeLoadsJacobian``; numerical differentiation by Exudyn).
+
+    Exudyn differentiates each load by forward differences, one coordinate at a time
+    (q_i + relativeEpsilon max(minimumCoordinateSize, |q_i|), the settings of
+    :data:`DIFFERENTIATION`). The first configuration asked for that differs from the last
+    unperturbed one in one coordinate starts a Jacobian: the loads of all its perturbed
+    configurations are then evaluated in one batch (:meth:`Musculature._static_loads`) and served
+    from the cache; a configuration outside the batch is evaluated alone (``single_evaluations``)."""
 
     def __init__(self, musculature: Musculature):
         self.musculature = musculature
@@ -691,6 +724,51 @@ class StaticMuscleLoads:
         self._cache: dict[bytes, tuple] = {}
         self._last_key, self._last_value = None, None
         self._reader = None
+        self._base = None  # the last configuration that was not a predicted perturbation
+        self.single_evaluations = 0
+        self.batched_evaluations = 0
+
+    def _evaluate(self, coordinates: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(forces, torques) per free body for configurations (K, n) of the ODE2 coordinates."""
+        m = self.musculature
+        r, R = self._reader.pose(coordinates)
+        if m.controller is None:
+            activation = np.broadcast_to(np.asarray(m.rest_activation, dtype=float), (len(m.names),))
+        else:
+            activation = np.array([m.controller.static_activation(m, pose) for pose in R])
+        forces, torques = m._static_loads(r, R, activation)
+        return list(zip(forces, torques))
+
+    def _evaluate_perturbations(self, base: np.ndarray) -> None:
+        """Cache the loads of every configuration Exudyn's forward differences perturb ``base`` to."""
+        eps = DIFFERENTIATION.relativeEpsilon * np.maximum(DIFFERENTIATION.minimumCoordinateSize, np.abs(base))
+        perturbed = np.tile(base, (len(base), 1))
+        index = np.arange(len(base))
+        perturbed[index, index] = base + eps
+        for row, value in zip(perturbed, self._evaluate(perturbed)):
+            self._cache[row.tobytes()] = value
+        self.batched_evaluations += len(base)
+
+    def loads(self, mbs) -> tuple[np.ndarray, np.ndarray]:
+        """(forces, torques) per free body in the current configuration of ``mbs``."""
+        coordinates = np.asarray(mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
+        key = coordinates.tobytes()
+        if key == self._last_key:  # the loads of one configuration are asked for one after another
+            return self._last_value
+        value = self._cache.get(key)
+        if value is None:
+            if self._reader is None:  # the coordinate indices exist once the system is assembled
+                self._reader = _RigidBodyStates(mbs, self._objects)
+            if self._base is not None and np.count_nonzero(coordinates != self._base) == 1:
+                self._evaluate_perturbations(self._base)
+                value = self._cache.get(key)
+            if value is None:  # a new unperturbed configuration (or an unforeseen perturbation)
+                value = self._evaluate(coordinates[None])[0]
+                self.single_evaluations += 1
+                self._base = coordinates
+                self._cache = {key: value}  # the perturbations of the previous one are done with
+        self._last_key, self._last_value = key, value
+        return value
 
     def attach(self, mbs, body_index, cg, keep_alive) -> None:
         m = self.musculature
@@ -698,40 +776,33 @@ class StaticMuscleLoads:
         self._objects = [body_index[b] for b in m._free]
         slots = {b: i for i, b in enumerate(m._free)}
 
-        def loads(mbs_):
-            coordinates = np.asarray(mbs_.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
-            key = coordinates.tobytes()
-            if key == self._last_key:  # the loads of one configuration are asked for one after another
-                return self._last_value
-            value = self._cache.get(key)
-            if value is None:
-                if self._reader is None:  # the coordinate indices exist once the system is assembled
-                    self._reader = _RigidBodyStates(mbs_, self._objects)
-                r, R = self._reader.pose(coordinates)
-                zero = np.zeros((len(self._objects) + 1, 3))
-                activation = (np.full(len(m.names), m.rest_activation) if m.controller is None
-                              else m.controller.static_activation(m, R))
-                _, forces, torques, _, _, _ = m._evaluate(r, R, zero, zero, activation)
-                if len(self._cache) > 500:
-                    self._cache.clear()
-                value = self._cache[key] = (forces, torques)
-            self._last_key, self._last_value = key, value
-            return value
-
         for body in m.loaded_bodies:
             i = slots[body]
 
             def force(mbs_, factor, load_vector, i=i):
-                return (factor * loads(mbs_)[0][i]).tolist()
+                return (factor * self.loads(mbs_)[0][i]).tolist()
 
             def torque(mbs_, factor, load_vector, i=i):
-                return (factor * loads(mbs_)[1][i]).tolist()
+                return (factor * self.loads(mbs_)[1][i]).tolist()
 
             keep_alive.extend([force, torque])
             self.load_numbers.append(int(mbs.CreateForce(itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
                                                          bodyFixed=False, loadVectorUserFunction=force)))
             self.load_numbers.append(int(mbs.CreateTorque(itemNumber=body_index[body], loadVector=[0.0, 0.0, 0.0],
                                                           bodyFixed=False, loadVectorUserFunction=torque)))
+
+
+@dataclass(frozen=True)
+class _Differentiation:
+    relativeEpsilon: float
+    minimumCoordinateSize: float
+
+
+#: Exudyn's numerical differentiation settings of the static Newton solver (its defaults, [-] and
+#: [m or -]), set by :func:`solve_static_with_muscles` and predicted by :class:`StaticMuscleLoads`.
+DIFFERENTIATION = _Differentiation(
+    exu.SimulationSettings().staticSolver.newton.numericalDifferentiation.relativeEpsilon,
+    exu.SimulationSettings().staticSolver.newton.numericalDifferentiation.minimumCoordinateSize)
 
 
 def solve_static_with_muscles(built, static_loads: StaticMuscleLoads, load_steps: int = 10,
@@ -752,6 +823,10 @@ def solve_static_with_muscles(built, static_loads: StaticMuscleLoads, load_steps
     for attempt in range(retries + 1):
         ss = static_settings(load_steps * 4 ** attempt)
         ss.staticSolver.computeLoadsJacobian = 1
+        differentiation = ss.staticSolver.newton.numericalDifferentiation
+        differentiation.relativeEpsilon = DIFFERENTIATION.relativeEpsilon
+        differentiation.minimumCoordinateSize = DIFFERENTIATION.minimumCoordinateSize
+        differentiation.addReferenceCoordinatesToEpsilon = False
         mbs.systemData.SetODE2Coordinates(initial, configuration=exu.ConfigurationType.Initial)
         try:
             if mbs.SolveStatic(ss) is not False:
