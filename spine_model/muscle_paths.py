@@ -57,17 +57,18 @@ def path_point_velocities(points_local, body_rotations, body_velocities, body_an
 
 
 def _segments(points) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Segment vectors d_i = p_{i+1} - p_i (n-1, 3), lengths (n-1,), unit vectors (n-1, 3)."""
+    """Segment vectors d_i = p_{i+1} - p_i (..., n-1, 3), lengths (..., n-1), unit vectors (..., n-1, 3)
+    of paths (..., n, 3) (leading dimensions: several poses of one path)."""
     p = np.asarray(points, dtype=float)
-    if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] < 2:
+    if p.ndim < 2 or p.shape[-1] != 3 or p.shape[-2] < 2:
         raise ValueError(f"a path needs an (n, 3) array with n >= 2 points, got shape {p.shape}")
-    d = np.diff(p, axis=0)
-    lengths = np.linalg.norm(d, axis=1)
+    d = p[..., 1:, :] - p[..., :-1, :]
+    lengths = np.sqrt(np.add.reduce(d * d, axis=-1))  # np.linalg.norm(d, axis=-1)
     if np.any(lengths < MIN_SEGMENT_LENGTH):
-        k = int(np.argmin(lengths))
-        raise ValueError(f"path segment {k} (points {k} and {k + 1}) has length {lengths[k]:.3e} m: "
+        k = int(np.argmin(lengths.min(axis=tuple(range(lengths.ndim - 1)))))
+        raise ValueError(f"path segment {k} (points {k} and {k + 1}) has length {lengths.min():.3e} m: "
                          "its direction is undefined")
-    return d, lengths, d / lengths[:, None]
+    return d, lengths, d / lengths[..., None]
 
 
 def path_length(points) -> float:
@@ -88,17 +89,17 @@ def path_length_and_velocity(points, point_velocities) -> tuple[float, float]:
     return float(np.sum(lengths)), float(np.sum(e * np.diff(v, axis=0)))
 
 
-def path_point_forces(points, tension: float) -> np.ndarray:
+def path_point_forces(points, tension) -> np.ndarray:
     """Force [N] on each path point for a path tension ``tension`` [N] (>= 0 for a muscle).
 
     F_0 = T e_0, F_i = T (e_i - e_{i-1}) for via points, F_{n-1} = -T e_{n-2}, with e_i the unit vector
     from point i to point i + 1: every point is pulled along the path towards its neighbours.
     Returns (n, 3) in global axes; the rows sum to zero. Consecutive points on the same body give
     forces whose sum on that body is what the body feels (their segment is internal to it).
+    Several poses at once: points (..., n, 3) and tension (...) give (..., n, 3).
     """
     _, _, e = _segments(points)
-    n = e.shape[0] + 1
-    forces = np.zeros((n, 3))
-    forces[:-1] += e
-    forces[1:] -= e
-    return float(tension) * forces
+    forces = np.zeros(e.shape[:-2] + (e.shape[-2] + 1, 3))
+    forces[..., :-1, :] += e
+    forces[..., 1:, :] -= e
+    return np.asarray(tension, dtype=float)[..., None, None] * forces

@@ -184,7 +184,8 @@ def tabulated_muscle_force(mtu_length, mtu_velocity, activation, params: _ArrayP
     length = np.asarray(mtu_length, dtype=float)
     along = length - params.tendon_slack_length
     lm = np.sqrt(along * along + params.fibre_thickness_squared)
-    cos_a = np.divide(along, lm, out=np.zeros(np.shape(lm)), where=lm > 0.0)
+    with np.errstate(invalid="ignore"):  # a non-finite state gives non-finite forces, reported by the caller
+        cos_a = np.divide(along, lm, out=np.zeros(np.shape(lm)), where=lm > 0.0)
     cos_a = np.minimum(np.maximum(cos_a, -1.0), 1.0)
     l_norm = lm / params.optimal_fibre_length
     v_norm = np.asarray(mtu_velocity, dtype=float) * cos_a / params.velocity_scale
