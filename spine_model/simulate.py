@@ -203,11 +203,10 @@ def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], r
             continue
         points = np.stack([on_body(bodies[i], musculature.point_global0[i]) for i in index], axis=1)  # [n, p, 3]
         tension = tensions[f"muscle_force_{name}_N"].to_numpy()
-        for k in range(len(time_s)):
-            point_forces = path_point_forces(points[k], tension[k])
-            on_head = bodies[index] == "C0"
-            force[k] += point_forces[on_head].sum(axis=0)
-            moment[k] += np.cross(points[k][on_head] - oc_global[k], point_forces[on_head]).sum(axis=0)
+        point_forces = path_point_forces(points, tension)  # [n, p, 3]: every output time at once
+        on_head = bodies[index] == "C0"
+        force += point_forces[:, on_head].sum(axis=1)
+        moment += np.cross(points[:, on_head] - oc_global[:, None], point_forces[:, on_head]).sum(axis=1)
     to_head = lambda vectors: np.einsum("nji,nj->ni", rotations["C0"], vectors)  # noqa: E731
     return to_head(force), to_head(moment)
 
