@@ -452,3 +452,120 @@ def plot_muscle_comparison(series_by_state: Mapping[str, pd.DataFrame], peak_g: 
     fig.suptitle(f"Musculature at {peak_g:g} g: kinematics relative to T1 (from the rest posture)",
                  fontsize=STYLE["title_size"])
     return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Injury criteria over time (spine_model.injury.injury_curves), whiplash pulse series
+# ---------------------------------------------------------------------------------------------
+INJURY_FIGURES = ("injury_nic_whiplash", "injury_nkm_whiplash", "injury_upper_neck_whiplash")
+"""The figures of the "Injury criteria" chapter (rule injury_summary)."""
+
+
+def _injury_panels(curves: Mapping[str, Mapping[str, pd.DataFrame]], nrows: int, height: float):
+    states = [s for s in MUSCLE_STATE_ORDER if s in curves] + [s for s in curves if s not in MUSCLE_STATE_ORDER]
+    if not states:
+        raise ValueError("injury figure: no curves given")
+    fig, axes = _new_figure(figsize=(3.0 * len(states) + 0.8, height), nrows=nrows, ncols=len(states),
+                            squeeze=False)
+    return fig, axes, states
+
+
+def _reference_lines(ax, references, axis: str = "y") -> None:
+    """Draw each (label, value, lower, upper) as a dashed line (and a band for a range)."""
+    styles = ["--", ":", "-.", (0, (5, 2, 1, 2))]
+    index = -1
+    for label, value, lower, upper in references:
+        index += 0 if label.startswith("_") else 1  # a "_..." line continues the previous one (its other sign)
+        ax.axhline(value, color=STYLE["colors"]["reference"], linestyle=styles[max(index, 0) % len(styles)],
+                   linewidth=1.0, label=label, zorder=1)
+        if lower is not None and upper is not None and lower != upper:
+            ax.axhspan(lower, upper, color=STYLE["colors"]["reference"], alpha=STYLE["band_alpha"], zorder=0,
+                       label="_band")
+
+
+def plot_injury_nic(curves: Mapping[str, Mapping[str, pd.DataFrame]], references=()) -> Figure:
+    """NIC(t) per muscle state (one panel each) and pulse (one colour each): at the occipital
+    condyles (solid) and at the head CG (thin dashed). ``curves``: state -> pulse text ->
+    :func:`spine_model.injury.injury_curves` frame; ``references``: (label, value, lower, upper)
+    lines [m^2/s^2], each label naming its source."""
+    fig, axes, states = _injury_panels(curves, 1, 4.2)
+    for column, state in enumerate(states):
+        ax = axes[0, column]
+        for index, (pulse, frame) in enumerate(curves[state].items()):
+            _require_columns(frame, ["time_ms", "NIC_OC_m2_per_s2", "NIC_CG_m2_per_s2"], f"{state} {pulse} curves")
+            color = STYLE["cycle"][index % len(STYLE["cycle"])]
+            ax.plot(frame["time_ms"], frame["NIC_OC_m2_per_s2"], color=color, linewidth=STYLE["linewidth"],
+                    label=f"{pulse}, OC")
+            ax.plot(frame["time_ms"], frame["NIC_CG_m2_per_s2"], color=color, linewidth=0.8, linestyle="--",
+                    label=f"{pulse}, head CG")
+        _reference_lines(ax, references)
+        _zero_line(ax)
+        _style_axes(ax, "time [ms]", "NIC [m²/s²]" if column == 0 else "")
+        ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
+    fig.suptitle("NIC(t): T1 relative to the head at the occipital condyles (solid) and at the head CG (dashed)",
+                 fontsize=STYLE["title_size"])
+    return fig
+
+
+def plot_injury_nkm(curves: Mapping[str, Mapping[str, pd.DataFrame]], references=()) -> Figure:
+    """Nkm(t) (the combination the load signs select at each sample) per muscle state and pulse;
+    ``references``: (label, value, lower, upper) lines."""
+    fig, axes, states = _injury_panels(curves, 1, 3.9)
+    for column, state in enumerate(states):
+        ax = axes[0, column]
+        for index, (pulse, frame) in enumerate(curves[state].items()):
+            _require_columns(frame, ["time_ms", "Nkm"], f"{state} {pulse} curves")
+            ax.plot(frame["time_ms"], frame["Nkm"], color=STYLE["cycle"][index % len(STYLE["cycle"])],
+                    linewidth=STYLE["linewidth"], label=pulse)
+        _reference_lines(ax, references)
+        _style_axes(ax, "time [ms]", "Nkm [-]" if column == 0 else "")
+        ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
+    fig.suptitle("Nkm(t) at the occipital condyles (Nfa / Nfp / Nea / Nep, whichever the signs select)",
+                 fontsize=STYLE["title_size"])
+    return fig
+
+
+def plot_injury_upper_neck(curves: Mapping[str, Mapping[str, pd.DataFrame]], references=None) -> Figure:
+    """Upper-neck Fx, Fz [N] and My [N m] (SAE J211 signs) per muscle state (columns) and pulse;
+    ``references``: {"Fx_N" | "Fz_N" | "My_Nm": [(label, value, lower, upper), ...]} lines."""
+    references = references or {}
+    rows = (("Fx_N", "Fx [N] (+ head pushed forward)"), ("Fz_N", "Fz [N] (+ tension)"),
+            ("My_Nm", "My [N m] (+ flexion)"))
+    fig, axes, states = _injury_panels(curves, 3, 8.2)
+    for column, state in enumerate(states):
+        for row, (name, ylabel) in enumerate(rows):
+            ax = axes[row, column]
+            for index, (pulse, frame) in enumerate(curves[state].items()):
+                _require_columns(frame, ["time_ms", name], f"{state} {pulse} curves")
+                ax.plot(frame["time_ms"], frame[name], color=STYLE["cycle"][index % len(STYLE["cycle"])],
+                        linewidth=STYLE["linewidth"] * 0.8, label=pulse)
+            _reference_lines(ax, references.get(name, ()))
+            _zero_line(ax)
+            _style_axes(ax, "time [ms]" if row == len(rows) - 1 else "", ylabel if column == 0 else "")
+            if row == 0:
+                ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
+    handles, labels = [], []
+    for row in range(len(rows)):  # the pulses once, then every reference line
+        for handle, label in zip(*axes[row, 0].get_legend_handles_labels()):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
+    fig.suptitle("Upper-neck loads at the occipital condyles, head frame, SAE J211 signs",
+                 fontsize=STYLE["title_size"])
+    return fig
+
+
+def injury_figures(curves: Mapping[str, Mapping[str, pd.DataFrame]], references: Mapping[str, list]) -> dict:
+    """{name: Figure} of :data:`INJURY_FIGURES` from the curves (state -> pulse text -> frame) and the
+    reference lines of :func:`spine_model.injury.figure_references`; placeholders without curves."""
+    if not curves:
+        return {name: placeholder_figure(name, "no triangular whiplash pulse in this run") for name in INJURY_FIGURES}
+    return {"injury_nic_whiplash": plot_injury_nic(curves, references.get("NIC", ())),
+            "injury_nkm_whiplash": plot_injury_nkm(curves, references.get("Nkm", ())),
+            "injury_upper_neck_whiplash": plot_injury_upper_neck(curves, {k: references.get(k, ()) for k in
+                                                                          ("Fx_N", "Fz_N", "My_Nm")})}

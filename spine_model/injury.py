@@ -89,6 +89,91 @@ def nic(time_s, relative_acceleration, cfc: float = NIC_CFC) -> tuple[np.ndarray
     return 0.2 * acceleration + velocity ** 2, acceleration, velocity
 
 
+def rigid_body_point_acceleration(acceleration_cg, angular_velocity, angular_acceleration, offset) -> np.ndarray:
+    """Acceleration [m/s^2] of a point of a rigid body, [n, 3]: a_P = a_CG + alpha x r + omega x (omega x r).
+
+    ``acceleration_cg`` [m/s^2], ``angular_velocity`` [rad/s], ``angular_acceleration`` [rad/s^2] and
+    ``offset`` r = P - CG [m], each [n, 3] (or [3], broadcast) in one and the same frame, the
+    angular rates being those of the body relative to an inertial frame."""
+    arrays = [np.atleast_2d(np.asarray(v, dtype=float)) for v in
+              (acceleration_cg, angular_velocity, angular_acceleration, offset)]
+    for array, what in zip(arrays, ("acceleration", "angular velocity", "angular acceleration", "offset")):
+        if array.shape[-1] != 3 or not np.all(np.isfinite(array)):
+            raise InjuryInputError(f"rigid_body_point_acceleration: {what} must be finite 3-vectors, "
+                                   f"got shape {array.shape}")
+    a, omega, alpha, r = np.broadcast_arrays(*arrays)
+    return a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+
+
+def head_oc_offset(data_dir: Path | None = None) -> np.ndarray:
+    """r = OC - head CG [m] in the reference posture, model axes: the C0-C1 joint centre (the
+    occipital condyles, ``joints.csv``) minus the C0 centre of mass (``bodies.csv``), the points the
+    model's upper-neck load and head CG refer to (spine_model/data, HYOID 1.2 geometry)."""
+    from spine_model.parameters import DATA_DIR
+    data_dir = Path(DATA_DIR if data_dir is None else data_dir)
+    try:
+        joints = pd.read_csv(data_dir / "joints.csv")
+        bodies = pd.read_csv(data_dir / "bodies.csv")
+    except (OSError, pd.errors.ParserError) as error:
+        raise InjuryInputError(f"{data_dir}: cannot read joints.csv / bodies.csv: {error}") from error
+    joint, head = joints[joints["level"] == "C0-C1"], bodies[bodies["body"] == "C0"]
+    if len(joint) != 1 or len(head) != 1:
+        raise InjuryInputError(f"{data_dir}: expected one C0-C1 row in joints.csv and one C0 row in bodies.csv")
+    return (joint[["x_m", "y_m", "z_m"]].to_numpy(float)[0] - head[["cg_x_m", "cg_y_m", "cg_z_m"]].to_numpy(float)[0])
+
+
+def sagittal_rotation_matrices(pitch_rad) -> np.ndarray:
+    """[n, 3, 3] rotations by ``pitch_rad`` about the model's +y axis (left): flexion positive, as
+    ``head_rotation_deg`` (the x axis tips down, -z, for a positive angle)."""
+    pitch = np.asarray(pitch_rad, dtype=float)
+    c, s, zero, one = np.cos(pitch), np.sin(pitch), np.zeros_like(pitch), np.ones_like(pitch)
+    return np.stack([np.stack([c, zero, s], -1), np.stack([zero, one, zero], -1), np.stack([-s, zero, c], -1)], -2)
+
+
+def oc_relative_acceleration(time_s, relative_x_m, head_pitch_rad, offset_m) -> np.ndarray:
+    """a_rel at the occipital condyles, a_T1,x - a_OC,x [m/s^2], from the head CG motion relative to T1.
+
+    The head CG relative acceleration (:func:`relative_acceleration_from_displacement`) is moved to
+    the OC by the rigid-body transfer (:func:`rigid_body_point_acceleration`) with the head's angular
+    velocity and acceleration, the first and second time derivatives of its sagittal angle
+    ``head_pitch_rad`` (relative to the reference posture, about +y; planar motion), and the OC
+    offset r = R_y(pitch) ``offset_m`` (reference-posture OC - CG). Valid where the relative x axis
+    is inertial (T1, or the base the head angle is measured from, does not rotate)."""
+    time_s = np.asarray(time_s, dtype=float)
+    step = uniform_step(time_s)
+    pitch = _finite_1d(head_pitch_rad, "head pitch", len(time_s))
+    omega_y = np.gradient(pitch, step, edge_order=2)
+    alpha_y = np.gradient(omega_y, step, edge_order=2)
+    zeros = np.zeros_like(pitch)
+    omega, alpha = np.stack([zeros, omega_y, zeros], -1), np.stack([zeros, alpha_y, zeros], -1)
+    offset = np.einsum("nij,j->ni", sagittal_rotation_matrices(pitch), np.asarray(offset_m, dtype=float))
+    transfer = rigid_body_point_acceleration(np.zeros((len(time_s), 3)), omega, alpha, offset)[:, 0]
+    return relative_acceleration_from_displacement(time_s, relative_x_m) - transfer
+
+
+def t1_pulse_end_s(series: pd.DataFrame) -> float | None:
+    """End of the T1 pulse [s]: the time of the last sample with nonzero ``t1_accel_g`` (the input
+    acceleration), or None without that column or without a nonzero sample."""
+    if "t1_accel_g" not in series.columns:
+        return None
+    acceleration = series["t1_accel_g"].to_numpy(dtype=float)
+    nonzero = np.flatnonzero(np.abs(acceleration) > 0.0)
+    return float(series["time_ms"].to_numpy(dtype=float)[nonzero[-1]] * 1e-3) if len(nonzero) else None
+
+
+def head_pitch_deg(series: pd.DataFrame) -> np.ndarray | None:
+    """The head's sagittal angle relative to the reference posture [deg] (flexion +) from a case
+    series, or None: ``head_rotation_deg`` is the head relative to the case's fixed body (T1 in the
+    cervical cases, the sacrum in the whole spine: both only translate, so it is the absolute
+    angle), plus ``t1_angle_deg`` where T1 itself rotates (NBDL: driven T1, the head on T1)."""
+    if "head_rotation_deg" not in series.columns:
+        return None
+    pitch = series["head_rotation_deg"].to_numpy(dtype=float)
+    if "t1_angle_deg" in series.columns:
+        pitch = pitch + series["t1_angle_deg"].to_numpy(dtype=float)
+    return pitch
+
+
 # ---------------------------------------------------------------------------------------------
 # Nkm (Schmitt et al. 2001/2002)
 # ---------------------------------------------------------------------------------------------
@@ -211,7 +296,7 @@ INJURY_COLUMNS = ["criterion", "value", "unit", "time_ms", "source"]
 
 def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | None = None,
                  relative_x_column: str = "head_x_mm", nic_end_time_s: float | None = None,
-                 context: str = "time series") -> pd.DataFrame:
+                 context: str = "time series", oc_offset_m=None) -> pd.DataFrame:
     """Rows of ``injury.csv`` from a case time series (report/contract.md columns).
 
     ``relative_x_column``: head CG x displacement relative to T1 [mm] along T1's initial x axis
@@ -219,7 +304,10 @@ def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | N
     CG: the x axis of the T1 frame, valid while T1 does not rotate (ASSUMPTION where it does).
     ``nic_end_time_s``: end of the NIC window. Bostrom et al. 1996 take the maximum before head
     restraint contact; the model has no head restraint, so by default the whole record is used and
-    the row's source says so. Criteria whose channels the series lacks are left out."""
+    the row's source says so. ``NIC_max`` takes the head acceleration at the
+    head CG, ``NIC_OC_max`` at the occipital condyles (:func:`oc_relative_acceleration`, offset
+    ``oc_offset_m``, default :func:`head_oc_offset`; needs the head angle, :func:`head_pitch_deg`).
+    Criteria whose channels the series lacks are left out."""
     if "time_ms" not in series.columns:
         raise InjuryInputError(f"{context}: no time_ms column")
     series, resampled = uniformly_sampled(series, context)
@@ -238,6 +326,27 @@ def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | N
                   else f"t <= {nic_end_time_s * 1e3:g} ms")
         add("NIC_max", value, "m^2/s^2", time, f"{NIC_SOURCE}; head CG relative to T1 ({relative_x_column}), "
                                                f"CFC {NIC_CFC}; maximum over {window}")
+        pitch = head_pitch_deg(series)
+        oc_values = None
+        if pitch is not None:
+            offset = head_oc_offset() if oc_offset_m is None else np.asarray(oc_offset_m, dtype=float)
+            oc_values, _, _ = nic(time_s, oc_relative_acceleration(time_s, relative_x, np.radians(pitch), offset))
+            value, time = peak(time_s, oc_values, nic_end_time_s)
+            add("NIC_OC_max", value, "m^2/s^2", time,
+                f"{NIC_SOURCE}; head acceleration at the occipital condyles (C0-C1 joint centre), rigid-body "
+                f"transfer from the head CG ({relative_x_column}) with the head angle's rates; CFC {NIC_CFC}; "
+                f"maximum over {window}")
+        pulse_end = t1_pulse_end_s(series)
+        if pulse_end is not None and nic_end_time_s is None:
+            phase = (f"maximum over the T1 pulse, t <= {pulse_end * 1e3:g} ms (last sample of nonzero T1 "
+                     "acceleration; ASSUMPTION: a stand-in for the phase a head restraint would act in, not part "
+                     "of the definition)")
+            value, time = peak(time_s, nic_values, pulse_end)
+            add("NIC_pulse_max", value, "m^2/s^2", time, f"{NIC_SOURCE}; head CG; CFC {NIC_CFC}; {phase}")
+            if oc_values is not None:
+                value, time = peak(time_s, oc_values, pulse_end)
+                add("NIC_OC_pulse_max", value, "m^2/s^2", time,
+                    f"{NIC_SOURCE}; occipital condyles; CFC {NIC_CFC}; {phase}")
         rebound, time = head_rebound_velocity(time_s, relative_x)
         add("head_rebound_velocity", rebound, "m/s", time,
             f"model: largest forward head CG velocity relative to T1 after its largest rearward displacement "
@@ -278,6 +387,43 @@ def injury_table(series: pd.DataFrame, ranges: dict[str, PhysiologicalRange] | N
     if resampled:
         table["source"] = table["source"] + f"; {resampled}"
     return table
+
+
+CURVE_COLUMNS = ["time_ms", "NIC_CG_m2_per_s2", "NIC_OC_m2_per_s2", "Nkm", "Nkm_combination",
+                 "Fx_N", "Fz_N", "My_Nm"]
+
+
+def injury_curves(series: pd.DataFrame, relative_x_column: str | None = None, oc_offset_m=None,
+                  context: str = "time series") -> pd.DataFrame:
+    """The criteria over time of a case series (the curves behind the maxima of :func:`injury_table`):
+    NIC(t) at the head CG and at the OC [m^2/s^2], Nkm(t) (the combination the signs select at each
+    sample, named in ``Nkm_combination``) and the upper-neck Fx, Fz [N], My [N m] in SAE J211 signs.
+    Columns the series cannot give are NaN."""
+    if "time_ms" not in series.columns:
+        raise InjuryInputError(f"{context}: no time_ms column")
+    series, _ = uniformly_sampled(series, context)
+    time_s = series["time_ms"].to_numpy(dtype=float) * 1e-3
+    out = pd.DataFrame({name: np.full(len(time_s), np.nan) for name in CURVE_COLUMNS})
+    out["time_ms"] = time_s * 1e3
+    out["Nkm_combination"] = ""
+    column = relative_x_column or case_relative_x_column(series)
+    if column in series.columns:
+        relative_x = series[column].to_numpy(dtype=float) * 1e-3
+        out["NIC_CG_m2_per_s2"] = nic(time_s, relative_acceleration_from_displacement(time_s, relative_x))[0]
+        pitch = head_pitch_deg(series)
+        if pitch is not None:
+            offset = head_oc_offset() if oc_offset_m is None else oc_offset_m
+            out["NIC_OC_m2_per_s2"] = nic(time_s, oc_relative_acceleration(time_s, relative_x, np.radians(pitch),
+                                                                           offset))[0]
+    if all(c in series.columns for c in UPPER_NECK_COLUMNS["force"] + UPPER_NECK_COLUMNS["moment"]):
+        force = project_to_sae_j211(series[UPPER_NECK_COLUMNS["force"]].to_numpy(dtype=float))
+        moment = project_to_sae_j211(series[UPPER_NECK_COLUMNS["moment"]].to_numpy(dtype=float))
+        out["Fx_N"], out["Fz_N"], out["My_Nm"] = force[:, 0], force[:, 2], moment[:, 1]
+        combinations = nkm(force[:, 0], moment[:, 1])
+        stacked = np.stack([combinations[name] for name in NKM_COMBINATIONS], -1)
+        out["Nkm"] = stacked.max(axis=1)
+        out["Nkm_combination"] = np.array(NKM_COMBINATIONS)[np.argmax(stacked, axis=1)]
+    return out
 
 
 def uniformly_sampled(series: pd.DataFrame, context: str = "time series") -> tuple[pd.DataFrame, str]:
@@ -341,3 +487,111 @@ def _finite_1d(values, what: str, length: int | None = None) -> np.ndarray:
     if not np.all(np.isfinite(values)):
         raise InjuryInputError(f"{what}: non-finite samples")
     return values
+
+
+# ---------------------------------------------------------------------------------------------
+# Published reference values (only as shared/notes/literature.md states them) and the run summary
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ReferenceValue:
+    """A published value a criterion is set beside: ``value`` [unit], an optional range
+    (``lower``, ``upper``) and the source; ``kind`` says what the number is."""
+
+    criterion: str
+    label: str
+    value: float
+    unit: str
+    source: str
+    kind: str
+    lower: float | None = None
+    upper: float | None = None
+
+
+PANJABI_2005 = "Panjabi et al. 2005, J Biomech 38(8):1694-1701 (abstract)"
+EURO_NCAP = "Euro NCAP / ANCAP rear impact protocol (secondary)"
+SCHMITT_2002 = "Schmitt et al. 2002 (as coded from Euro NCAP, secondary)"
+REFERENCE_VALUES = (
+    ReferenceValue("NIC", "NIC threshold, proposed", 15.0, "m^2/s^2", PANJABI_2005, "proposed injury threshold"),
+    ReferenceValue("NIC", "NIC threshold, rear impact on the bench-top model", 8.7, "m^2/s^2", PANJABI_2005,
+                   "threshold found, with its range", 7.7, 9.7),
+    ReferenceValue("NIC", "Euro NCAP medium pulse, higher to lower limit", 11.0, "m^2/s^2", EURO_NCAP,
+                   "rating limits of a sled test with seat and head restraint", 11.0, 24.0),
+    ReferenceValue("NIC", "Euro NCAP high pulse, higher to lower limit", 13.0, "m^2/s^2", EURO_NCAP,
+                   "rating limits of a sled test with seat and head restraint", 13.0, 23.0),
+    ReferenceValue("Nkm", "Nkm intercept, shear", NKM_SHEAR_INTERCEPT_N, "N", SCHMITT_2002,
+                   "intercept: |Fx| alone at this value gives Nkm = 1"),
+    ReferenceValue("Nkm", "Nkm intercept, flexion", NKM_FLEXION_INTERCEPT_NM, "N m", SCHMITT_2002,
+                   "intercept: My alone at this value gives Nkm = 1"),
+    ReferenceValue("Nkm", "Nkm intercept, extension", NKM_EXTENSION_INTERCEPT_NM, "N m", SCHMITT_2002,
+                   "intercept: My alone at minus this value gives Nkm = 1"),
+    ReferenceValue("IV-NIC", "IV-NIC rear-impact threshold, C5-C6", 1.5, "-", PANJABI_2005,
+                   "threshold (the sources give the span 1.5 at C5-C6 to 3.4 at C7-T1 only)"),
+    ReferenceValue("IV-NIC", "IV-NIC rear-impact threshold, C7-T1", 3.4, "-", PANJABI_2005,
+                   "threshold; the model has no C7-T1 IV-NIC: not compared"),
+)
+"""The published values the report sets beside the criteria, as shared/notes/literature.md states
+them (its sources named in ``source``). Nkm = 1 is where a load reaches an
+intercept, by the definition of the intercepts, not a published injury threshold."""
+
+
+def reference_value(label: str) -> ReferenceValue:
+    for reference in REFERENCE_VALUES:
+        if reference.label == label:
+            return reference
+    raise KeyError(f"no reference value '{label}'; known: {[r.label for r in REFERENCE_VALUES]}")
+
+
+SUMMARY_COLUMNS = ["case", "family", "group", "pulse", "muscles", "criterion", "value", "unit", "time_ms"]
+
+
+def case_group(case: dict) -> str:
+    """The report group of an injury case (registry dict): whiplash, nbdl15g, nbdl8g, rear_impact."""
+    family = case["family"]
+    if family == "nbdl_frontal":
+        return f"nbdl{case.get('series') or ''}"
+    return family
+
+
+def summary_table(tables: dict) -> pd.DataFrame:
+    """``results/tables/injury_summary.csv``: the rows of every case's ``injury.csv`` with the case,
+    its family, report group, pulse and muscle state. ``tables``: case name -> (registry dict of the
+    case, its injury table)."""
+    frames = []
+    for name, (case, table) in tables.items():
+        missing = [c for c in INJURY_COLUMNS if c not in table.columns]
+        if missing:
+            raise InjuryInputError(f"results/cases/{name}/injury.csv: missing columns {missing}")
+        pulse = case.get("pulse") or {}
+        text = (f"{pulse['peak_g']:g} g" if pulse.get("kind") == "triangular" and pulse.get("peak_g") is not None
+                else pulse.get("label") or case.get("variant") or "")
+        frame = table[["criterion", "value", "unit", "time_ms"]].copy()
+        frame.insert(0, "muscles", case.get("muscles", "none"))
+        frame.insert(0, "pulse", text)
+        frame.insert(0, "group", case_group(case))
+        frame.insert(0, "family", case["family"])
+        frame.insert(0, "case", name)
+        frames.append(frame)
+    if not frames:
+        return pd.DataFrame(columns=SUMMARY_COLUMNS)
+    return pd.concat(frames, ignore_index=True)[SUMMARY_COLUMNS]
+
+
+def figure_references() -> dict[str, list[tuple]]:
+    """The reference lines of the injury figures, (label with value and source, value, lower, upper)
+    per plotted quantity: NIC [m^2/s^2], Nkm [-], upper-neck Fx [N] and My [N m] (the Nkm intercepts;
+    no published limit of Fz is in shared/). The Euro NCAP limits belong to a sled protocol with a
+    seat and a head restraint, unlike these cases: listed in the tables only."""
+    proposed = reference_value("NIC threshold, proposed")
+    found = reference_value("NIC threshold, rear impact on the bench-top model")
+    shear = reference_value("Nkm intercept, shear")
+    flexion, extension = reference_value("Nkm intercept, flexion"), reference_value("Nkm intercept, extension")
+    return {
+        "NIC": [(f"{proposed.value:g} m²/s², proposed threshold (Panjabi et al. 2005)", proposed.value, None, None),
+                (f"{found.value:g} ({found.lower:g}–{found.upper:g}) m²/s², rear impact, bench-top model "
+                 "(Panjabi et al. 2005)", found.value, found.lower, found.upper)],
+        "Nkm": [("Nkm = 1: a load at an intercept (Schmitt et al. 2002)", 1.0, None, None)],
+        "Fx_N": [(f"±{shear.value:g} N, Nkm shear intercept (Schmitt et al. 2002)", shear.value, None, None),
+                 ("_minus", -shear.value, None, None)],
+        "My_Nm": [(f"{flexion.value:g} N m flexion / −{extension.value:g} N m extension, Nkm intercepts "
+                   "(Schmitt et al. 2002)", flexion.value, None, None), ("_minus", -extension.value, None, None)],
+    }

@@ -604,6 +604,65 @@ def _rear_t1_shift(tree):
     return f"{with_unit(abs(shift), 'mm', 1)} {'further back' if shift < 0 else 'further forward'}"
 
 
+# --- injury criteria (injury.md) ---------------------------------------------------------------
+_INJURY = "results/tables/injury_summary.csv"
+
+
+def _injury_row(tree, case: str, criterion: str) -> pd.Series:
+    frame = tree.result_csv("tables", "injury_summary.csv", required=("case", "criterion", "value", "time_ms"))
+    rows = frame[(frame["case"] == case) & (frame["criterion"] == criterion)]
+    if rows.empty:
+        raise Unavailable(f"{_INJURY} has no row {case!r} / {criterion!r}")
+    return rows.iloc[0]
+
+
+def _injury_value(case: str, criterion: str, unit: str, decimals: int) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        row = _injury_row(tree, case, criterion)
+        return f"{with_unit(float(row['value']), unit, decimals)} at {with_unit(float(row['time_ms']), 'ms', 1)}"
+    return text
+
+
+for _key, _criterion in (("inj_w85_nic_cg", "NIC_max"), ("inj_w85_nic_oc", "NIC_OC_max"),
+                         ("inj_w85_nic_oc_pulse", "NIC_OC_pulse_max")):
+    quoted(_key, f"{_INJURY}: {_W85} {_criterion}")(_injury_value(_W85, _criterion, "m²/s²", 1))
+
+
+@quoted("inj_w85_nkm", f"{_INJURY}: {_W85} Nkm_max and the largest of Nfa, Nfp, Nea, Nep")
+def _inj_w85_nkm(tree):
+    row = _injury_row(tree, _W85, "Nkm_max")
+    combination = max(("Nfa", "Nfp", "Nea", "Nep"), key=lambda c: float(_injury_row(tree, _W85, c)["value"]))
+    return f"{number_text(float(row['value']), 2)} ({combination}) at {with_unit(float(row['time_ms']), 'ms', 1)}"
+
+
+@quoted("inj_w85_my_min", f"{_INJURY}: {_W85} upper_neck_My_min")
+def _inj_w85_my(tree):
+    return _injury_value(_W85, "upper_neck_My_min", "N m", 1)(tree)
+
+
+@quoted("inj_late_oc_cases", f"{_INJURY}: whiplash cases whose NIC_OC_max lies after the T1 pulse (NIC_OC_pulse_max lower)")
+def _inj_late_oc(tree):
+    frame = tree.result_csv("tables", "injury_summary.csv", required=("case", "group", "criterion", "value"))
+    rows = frame[frame["group"] == "whiplash"].pivot_table(index="case", columns="criterion", values="value")
+    if rows.empty or not {"NIC_OC_max", "NIC_OC_pulse_max"} <= set(rows.columns):
+        raise NoSuchRun(f"{_INJURY} has no whiplash NIC_OC_max / NIC_OC_pulse_max rows")
+    late = int((rows["NIC_OC_max"] > rows["NIC_OC_pulse_max"] * (1 + 1e-9)).sum())
+    return f"{late} of {len(rows)}"
+
+
+@quoted("inj_oc_offset", "spine_model/data/joints.csv (C0-C1) minus spine_model/data/bodies.csv (C0 CG)")
+def _inj_oc_offset(tree):
+    joints = tree.data_csv("joints.csv", required=("level", "x_m", "z_m"))
+    bodies = tree.data_csv("bodies.csv", required=("body", "cg_x_m", "cg_z_m"))
+    joint, head = joints[joints["level"] == "C0-C1"], bodies[bodies["body"] == "C0"]
+    if len(joint) != 1 or len(head) != 1:
+        raise Unavailable("no single C0-C1 joint / C0 body row in the data tables")
+    dx = (float(joint["x_m"].iloc[0]) - float(head["cg_x_m"].iloc[0])) * 1e3
+    dz = (float(joint["z_m"].iloc[0]) - float(head["cg_z_m"].iloc[0])) * 1e3
+    return (f"{with_unit(abs(dx), 'mm', 1)} {'behind' if dx < 0 else 'in front of'} and "
+            f"{with_unit(abs(dz), 'mm', 1)} {'below' if dz < 0 else 'above'}")
+
+
 # ---------------------------------------------------------------------------------------------
 # Entry points
 # ---------------------------------------------------------------------------------------------

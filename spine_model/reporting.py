@@ -737,3 +737,128 @@ def muscle_figure_sections(cases) -> str:
 def paper_note_markdown(note: str | None) -> str:
     """An admonition saying which of the paper's 8.5 g comparisons this run skips (empty if none)."""
     return f"```{{note}}\n{note}\n```\n" if note else "\n"
+
+
+# ---------------------------------------------------------------------------------------------
+# Injury criteria chapter (results/tables/injury_summary.csv, spine_model.injury)
+# ---------------------------------------------------------------------------------------------
+INJURY_GROUPS = {"whiplash": "whiplash sled (T1 pulse)", "nbdl15g": "NBDL 15 g frontal", "nbdl8g": "NBDL 8 g frontal",
+                 "rear_impact": "whole-spine rear impact"}
+"""Report groups of the injury cases (spine_model.injury.case_group) and their names."""
+INJURY_TABLES = ("nic", "nkm", "loads", "ivnic", "kinematics", "references")
+INJURY_SUMMARY_COLUMNS = ["case", "family", "group", "pulse", "muscles", "criterion", "value", "unit", "time_ms"]
+REAR_IMPACT_GROUPS = ("whiplash", "rear_impact")  # the groups the rear-impact NIC / IV-NIC values apply to
+
+
+def injury_fragment_names() -> list[str]:
+    """Every fragment :func:`injury_fragments` writes (placeholders use the same names)."""
+    return ["injury_references.md"] + [f"injury_{g}_{t}.md" for g in INJURY_GROUPS for t in INJURY_TABLES]
+
+
+def _injury_wide(summary: pd.DataFrame, group: str) -> pd.DataFrame:
+    """One row per case of ``group`` (case order of the summary), columns ``<criterion>`` (value)
+    and ``<criterion>@t`` (time of the maximum, ms)."""
+    rows = summary[summary["group"] == group]
+    cases = list(dict.fromkeys(rows["case"]))
+    values = rows.pivot_table(index="case", columns="criterion", values="value", aggfunc="first")
+    times = rows.pivot_table(index="case", columns="criterion", values="time_ms", aggfunc="first")
+    wide = values.join(times.add_suffix("@t"))
+    info = rows.drop_duplicates("case").set_index("case")[["pulse", "muscles"]]
+    return info.join(wide).loc[cases].reset_index()
+
+
+def _pick(wide: pd.DataFrame, columns: Mapping[str, str]) -> pd.DataFrame:
+    """``wide`` with the renamed ``columns`` (source -> header), missing ones as NaN."""
+    return pd.DataFrame({header: wide[name] if name in wide.columns else np.nan for name, header in columns.items()})
+
+
+def _versus(value, reference: float, lower=None, upper=None) -> str:
+    if _is_missing(value):
+        return NA_REP
+    if lower is not None and upper is not None:
+        return "above" if value > upper else ("below" if value < lower else "within")
+    return "above" if value > reference else "below"
+
+
+def injury_reference_values_table(references) -> str:
+    """The published values of :data:`spine_model.injury.REFERENCE_VALUES` as a table."""
+    units = {"m^2/s^2": "m²/s²"}
+    rows = [{"reference": r.label,
+             "value": f"{r.lower:g}–{r.upper:g}" if r.lower is not None and r.lower == r.value
+             else f"{r.value:g}" + (f" ({r.lower:g}–{r.upper:g})" if r.lower is not None else ""),
+             "unit": units.get(r.unit, r.unit), "what it is": r.kind, "source": r.source} for r in references]
+    return markdown_table(pd.DataFrame(rows))
+
+
+def injury_fragments(summary: pd.DataFrame | None, references=()) -> dict[str, str]:
+    """{fragment name: markdown} of the injury chapter: per group of :data:`INJURY_GROUPS` the NIC,
+    Nkm, upper-neck load, IV-NIC and reference-comparison tables, and the table of reference values.
+    ``summary`` None (not in this run): every fragment says so."""
+    out = {"injury_references.md": injury_reference_values_table(references) if references
+           else not_available("Reference values")}
+    if summary is None:
+        for name in injury_fragment_names()[1:]:
+            out[name] = not_available("Injury criteria (results/tables/injury_summary.csv)")
+        return out
+    missing = [c for c in INJURY_SUMMARY_COLUMNS if c not in summary.columns]
+    if missing:
+        raise ValueError(f"results/tables/injury_summary.csv: missing column(s) {missing}")
+    by_label = {r.label: r for r in references}
+    for group, title in INJURY_GROUPS.items():
+        if not (summary["group"] == group).any():
+            for table in INJURY_TABLES:
+                out[f"injury_{group}_{table}.md"] = f"*No {title} case in this run.*\n"
+            continue
+        wide = _injury_wide(summary, group)
+        # the whiplash cases are named by pulse and muscle state, the others by their case name
+        head = {"pulse": "pulse", "muscles": "muscles"} if group == "whiplash" else {"case": "case"}
+        nic = _pick(wide, {**head, "NIC_max": "NIC, head CG [m²/s²]", "NIC_max@t": "CG, at [ms]",
+                           "NIC_OC_max": "NIC, OC [m²/s²]", "NIC_OC_max@t": "OC, at [ms]",
+                           "NIC_pulse_max": "NIC, head CG, T1 pulse [m²/s²]",
+                           "NIC_OC_pulse_max": "NIC, OC, T1 pulse [m²/s²]", "NIC_OC_pulse_max@t": "OC pulse, at [ms]"})
+        out[f"injury_{group}_nic.md"] = markdown_table(nic.dropna(axis=1, how="all"), float_format="{:.3g}")
+        kinematics = _pick(wide, {**head, "T1_accel_x_peak": "T1 x-acceleration peak [g]",
+                                  "T1_accel_x_peak@t": "at [ms]", "head_rebound_velocity": "head rebound [m/s]",
+                                  "head_rebound_velocity@t": "at [ms] "})
+        out[f"injury_{group}_kinematics.md"] = markdown_table(kinematics.dropna(axis=1, how="all"),
+                                                               float_format="{:.3g}")
+        nkm = _pick(wide, {**head, "Nfa": "Nfa", "Nfp": "Nfp", "Nea": "Nea", "Nep": "Nep", "Nkm_max": "Nkm max",
+                           "Nkm_max@t": "at [ms]"})
+        combination = [min(("Nfa", "Nfp", "Nea", "Nep"), key=lambda c: -row.get(c, -np.inf)) for _, row in
+                       wide.iterrows()]
+        nkm.insert(len(nkm.columns) - 1, "largest", combination)
+        out[f"injury_{group}_nkm.md"] = markdown_table(nkm, float_format={"at [ms]": "{:g}", **{
+            c: "{:.3f}" for c in ("Nfa", "Nfp", "Nea", "Nep", "Nkm max")}})
+        loads = _pick(wide, {**head, "upper_neck_Fx_min": "Fx min [N]", "upper_neck_Fx_max": "Fx max [N]",
+                             "upper_neck_Fz_min": "Fz min [N]", "upper_neck_Fz_max": "Fz max [N]",
+                             "upper_neck_My_min": "My min [N m]", "upper_neck_My_max": "My max [N m]"})
+        out[f"injury_{group}_loads.md"] = markdown_table(loads, float_format="{:.0f}")
+        levels = [lv for lv in LEVEL_ORDER if f"IV-NIC_extension_{lv}" in wide.columns]
+        ivnic = wide[list(head)].copy()
+        for level in levels:
+            ivnic[f"{level} ext / flex"] = [
+                f"{format_value(e, '{:.2f}')}/{format_value(f, '{:.2f}')}"
+                for e, f in zip(wide[f"IV-NIC_extension_{level}"], wide.get(f"IV-NIC_flexion_{level}", np.nan))]
+        out[f"injury_{group}_ivnic.md"] = markdown_table(ivnic)
+        if group in REAR_IMPACT_GROUPS and by_label:
+            proposed = by_label["NIC threshold, proposed"]
+            found = by_label["NIC threshold, rear impact on the bench-top model"]
+            c5c6 = by_label["IV-NIC rear-impact threshold, C5-C6"]
+            compare = wide[list(head)].copy()
+            for column, label in (("NIC_max", "head CG"), ("NIC_OC_max", "OC"), ("NIC_OC_pulse_max", "OC, T1 pulse")):
+                if column not in wide.columns:
+                    continue
+                values = wide[column]
+                compare[f"NIC {label} vs {proposed.value:g}"] = [_versus(v, proposed.value) for v in values]
+                compare[f"NIC {label} vs {found.value:g} ({found.lower:g}–{found.upper:g})"] = [
+                    _versus(v, found.value, found.lower, found.upper) for v in values]
+            compare["Nkm max vs 1"] = [_versus(v, 1.0) for v in wide.get("Nkm_max", np.nan)]
+            column = "IV-NIC_extension_C5-C6"
+            compare[f"IV-NIC C5-C6 ext. vs {c5c6.value:g}"] = [
+                _versus(v, c5c6.value) for v in (wide[column] if column in wide.columns else [np.nan] * len(wide))]
+            out[f"injury_{group}_references.md"] = markdown_table(compare)
+        else:
+            out[f"injury_{group}_references.md"] = (
+                "*The published NIC and IV-NIC thresholds are for rear impact; this frontal case is not compared "
+                "with them. Nkm above 1 means a load beyond an intercept (Schmitt et al. 2002).*\n")
+    return out

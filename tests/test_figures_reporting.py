@@ -522,3 +522,63 @@ def test_whiplash_before_after_pairs_previous_and_this_run():
     assert "| min\\_head\\_z\\_mm | mm | -80 → -60 |" in text  # markdown-escaped underscores
     assert f"1500 → {R.NA_REP}" in text
     assert "not available" in R.whiplash_before_after(previous, {}).lower()
+
+
+# ---------------------------------------------------------------------------------------------
+# Injury criteria chapter
+# ---------------------------------------------------------------------------------------------
+def _injury_summary(nic_oc_values):
+    """A synthetic summary: one whiplash case per NIC_OC_max value (other criteria fixed)."""
+    from spine_model.injury import SUMMARY_COLUMNS
+    rows = []
+    for index, value in enumerate(nic_oc_values):
+        case = f"whiplash_{index}.0g_none"
+        for criterion, v in (("NIC_max", value / 2), ("NIC_OC_max", value), ("Nkm_max", 1.5), ("Nea", 1.5),
+                             ("Nep", 0.2), ("Nfa", 0.1), ("Nfp", 0.0), ("IV-NIC_extension_C5-C6", 1.0),
+                             ("IV-NIC_flexion_C5-C6", 0.5), ("upper_neck_Fx_min", -100.0)):
+            rows.append({"case": case, "family": "whiplash", "group": "whiplash", "pulse": f"{index} g",
+                         "muscles": "none", "criterion": criterion, "value": v, "unit": "-", "time_ms": 50.0})
+    return pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
+
+
+def test_injury_fragments_set_the_values_beside_the_published_ones():
+    from spine_model.injury import REFERENCE_VALUES
+    fragments = R.injury_fragments(_injury_summary([20.0, 9.0, 5.0]), REFERENCE_VALUES)
+    assert set(fragments) == set(R.injury_fragment_names())
+    table = [line for line in fragments["injury_whiplash_references.md"].splitlines() if line.startswith("| ")]
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    cells = [[c.strip() for c in line.strip("|").split("|")] for line in table[2:]]  # after the separator
+    oc_15 = header.index("NIC OC vs 15")
+    oc_87 = header.index("NIC OC vs 8.7 (7.7–9.7)")
+    assert [row[oc_15] for row in cells] == ["above", "below", "below"]
+    assert [row[oc_87] for row in cells] == ["above", "within", "below"]  # 9.0 lies in 7.7-9.7
+    assert all(row[header.index("Nkm max vs 1")] == "above" for row in cells)
+    assert all(row[header.index("IV-NIC C5-C6 ext. vs 1.5")] == "below" for row in cells)
+    assert "1.00/0.50" in fragments["injury_whiplash_ivnic.md"]
+    assert "Nea" in fragments["injury_whiplash_nkm.md"]  # the largest combination is named
+    assert "No NBDL 15 g frontal case" in fragments["injury_nbdl15g_nic.md"]
+    missing = R.injury_fragments(None, REFERENCE_VALUES)
+    assert "not available" in missing["injury_whiplash_nic.md"] and "Panjabi" in missing["injury_references.md"]
+    with pytest.raises(ValueError, match="injury_summary.csv: missing"):
+        R.injury_fragments(_injury_summary([1.0]).drop(columns="group"), REFERENCE_VALUES)
+
+
+def test_injury_figures_draw_the_published_values_with_their_sources():
+    from spine_model.injury import figure_references
+    time = np.linspace(0.0, 300.0, 61)
+    frame = pd.DataFrame({"time_ms": time, "NIC_OC_m2_per_s2": np.sin(time / 50), "NIC_CG_m2_per_s2": time / 30,
+                          "Nkm": time / 300, "Fx_N": -time, "Fz_N": time, "My_Nm": -time / 10})
+    curves = {"none": {"8.5 g": frame}, "active": {"8.5 g": frame}}
+    made = F.injury_figures(curves, figure_references())
+    assert set(made) == set(F.INJURY_FIGURES)
+    nic = made["injury_nic_whiplash"]
+    lines = {line.get_label(): line for line in nic.axes[0].get_lines()}
+    proposed = [label for label in lines if "proposed threshold (Panjabi et al. 2005)" in label]
+    assert len(proposed) == 1 and lines[proposed[0]].get_ydata()[0] == pytest.approx(15.0)
+    assert [a.get_title() for a in nic.axes[:2]] == ["muscles: none", "muscles: active"]  # state order
+    loads = made["injury_upper_neck_whiplash"]
+    fx_levels = sorted(line.get_ydata()[0] for line in loads.axes[0].get_lines() if "Schmitt" in line.get_label()
+                       or line.get_label() == "_minus")
+    assert fx_levels == pytest.approx([-845.0, 845.0])
+    placeholders = F.injury_figures({}, figure_references())
+    assert set(placeholders) == set(F.INJURY_FIGURES)

@@ -356,3 +356,119 @@ def test_a_non_uniform_time_base_is_resampled_with_the_same_criteria():
     assert "resampled" in b.loc["NIC_max", "source"] and "resampled" not in a.loc["NIC_max", "source"]
     with pytest.raises(InjuryInputError, match="strictly increasing"):
         injury_table(pd.DataFrame({"time_ms": [0.0, 1.0, 1.0, 2.0], "head_x_mm": [0.0] * 4}), ranges={})
+
+
+# --- NIC at the occipital condyles: rigid-body transfer -------------------------------------------
+def _planar_motion(time_s):
+    """An analytic planar head motion: CG x(t) = X sin(w t), pitch(t) = P sin(v t) (flexion +)."""
+    amplitude, w, pitch_amplitude, v = 0.04, 2 * np.pi / 0.3, 0.6, 2 * np.pi / 0.2
+    x = amplitude * np.sin(w * time_s)
+    ddx = -amplitude * w ** 2 * np.sin(w * time_s)
+    pitch = pitch_amplitude * np.sin(v * time_s)
+    dpitch = pitch_amplitude * v * np.cos(v * time_s)
+    ddpitch = -pitch_amplitude * v ** 2 * np.sin(v * time_s)
+    return x, ddx, pitch, dpitch, ddpitch
+
+
+def _analytic_point_x_acceleration(ddx, pitch, dpitch, ddpitch, offset):
+    """d^2/dt^2 of x_P = x_CG + cos(p) r_x + sin(p) r_z (R_y(p) applied to r, first row)."""
+    rx, rz = offset[0], offset[2]
+    return (ddx + (-np.sin(pitch) * ddpitch - np.cos(pitch) * dpitch ** 2) * rx
+            + (np.cos(pitch) * ddpitch - np.sin(pitch) * dpitch ** 2) * rz)
+
+
+def test_rigid_body_transfer_equals_the_second_derivative_of_the_point_path():
+    from spine_model.injury import rigid_body_point_acceleration, sagittal_rotation_matrices
+    x, ddx, pitch, dpitch, ddpitch = _planar_motion(TIME)
+    offset = np.array([-0.0173, 0.0, -0.063])
+    zeros = np.zeros_like(TIME)
+    acceleration = rigid_body_point_acceleration(np.stack([ddx, zeros, zeros], -1),
+                                                 np.stack([zeros, dpitch, zeros], -1),
+                                                 np.stack([zeros, ddpitch, zeros], -1),
+                                                 np.einsum("nij,j->ni", sagittal_rotation_matrices(pitch), offset))
+    expected = _analytic_point_x_acceleration(ddx, pitch, dpitch, ddpitch, offset)
+    assert np.allclose(acceleration[:, 0], expected, rtol=0, atol=1e-9 * np.abs(expected).max())
+
+
+def test_rigid_body_transfer_in_three_dimensions_is_centripetal_for_a_steady_spin():
+    from spine_model.injury import rigid_body_point_acceleration
+    axis = np.array([1.0, 2.0, 2.0]) / 3.0
+    omega = 12.0 * axis  # [rad/s], steady: alpha = 0
+    offset = np.array([0.05, -0.02, 0.03])
+    perpendicular = offset - axis * (axis @ offset)  # from the spin axis to the point
+    acceleration = rigid_body_point_acceleration(np.zeros(3), omega, np.zeros(3), offset)[0]
+    assert np.allclose(acceleration, -144.0 * perpendicular, atol=1e-12)  # |omega|^2 d, towards the axis
+    # a pure angular acceleration from rest: tangential, alpha x r
+    tangential = rigid_body_point_acceleration(np.zeros(3), np.zeros(3), 50.0 * axis, offset)[0]
+    assert np.allclose(tangential, np.cross(50.0 * axis, offset), atol=1e-12)
+    assert abs(tangential @ offset) < 1e-12
+    with pytest.raises(InjuryInputError, match="offset"):
+        rigid_body_point_acceleration(np.zeros(3), omega, np.zeros(3), [0.0, np.nan, 0.0])
+
+
+def test_oc_relative_acceleration_from_sampled_head_motion():
+    from spine_model.injury import oc_relative_acceleration
+    x, ddx, pitch, dpitch, ddpitch = _planar_motion(TIME)
+    offset = np.array([-0.0173, 0.0, -0.063])
+    computed = oc_relative_acceleration(TIME, x, pitch, offset)
+    expected = -_analytic_point_x_acceleration(ddx, pitch, dpitch, ddpitch, offset)  # T1 at rest
+    inner = slice(2, -2)  # one-sided differences at the ends
+    # two central differences at 0.5 ms of signals with periods of 200-300 ms: O(h^2) error, found 3e-4
+    assert np.allclose(computed[inner], expected[inner], rtol=0, atol=2e-3 * np.abs(expected).max())
+
+
+def test_nic_at_the_oc_equals_the_cg_value_without_head_rotation_and_differs_with_it():
+    series = synthetic_series()
+    series["head_rotation_deg"] = 0.0
+    table = injury_table(series).set_index("criterion")
+    assert table.loc["NIC_OC_max", "value"] == pytest.approx(table.loc["NIC_max", "value"], rel=1e-12)
+    assert "occipital condyles" in table.loc["NIC_OC_max", "source"]
+    # constant head angular acceleration alpha from rest: the OC (63 mm below the CG, r_z < 0) gains
+    # a_x = alpha r_z - omega^2 r_x at small angles; alpha = 100 rad/s^2 is 6.3 m/s^2 at t = 0
+    alpha = 100.0
+    series["head_rotation_deg"] = np.degrees(0.5 * alpha * TIME ** 2)
+    offset = np.array([0.0, 0.0, -0.063])
+    rotating = injury_table(series, oc_offset_m=offset).set_index("criterion")
+    assert rotating.loc["NIC_OC_max", "value"] != pytest.approx(table.loc["NIC_max", "value"], rel=1e-3)
+    from spine_model.injury import oc_relative_acceleration
+    relative = oc_relative_acceleration(TIME, series["head_x_mm"].to_numpy() * 1e-3,
+                                        np.radians(series["head_rotation_deg"].to_numpy()), offset)
+    # at t = 0 (pitch 0, omega 0): a_OC,x = a_CG,x + alpha r_z = a_CG,x - 6.3, so a_rel = 40 + 6.3 m/s^2
+    assert relative[0] == pytest.approx(40.0 + alpha * 0.063, rel=1e-6)
+
+
+def test_head_oc_offset_is_the_model_geometry():
+    from spine_model.injury import head_oc_offset
+    from spine_model.parameters import resolve_model
+    model = resolve_model()
+    expected = model.joint_centre("C0-C1") - model.body("C0")["cg"]
+    assert np.allclose(head_oc_offset(), expected, atol=1e-12)
+    assert expected[2] < 0  # the condyles lie below the head CG
+
+
+def test_injury_curves_match_the_table_maxima():
+    from spine_model.injury import injury_curves
+    series = synthetic_series()
+    series["head_rotation_deg"] = np.degrees(0.5 * 100.0 * TIME ** 2)
+    table = injury_table(series).set_index("criterion")
+    curves = injury_curves(series)
+    assert curves["NIC_CG_m2_per_s2"].max() == pytest.approx(table.loc["NIC_max", "value"], rel=1e-12)
+    assert curves["NIC_OC_m2_per_s2"].max() == pytest.approx(table.loc["NIC_OC_max", "value"], rel=1e-12)
+    assert curves["Nkm"].max() == pytest.approx(table.loc["Nkm_max", "value"], rel=1e-12)
+    assert set(curves["Nkm_combination"]) == {"Nea"}
+    assert curves["My_Nm"].iloc[0] == pytest.approx(-9.5, abs=1e-12)
+
+
+def test_nic_over_the_t1_pulse_ends_with_the_last_nonzero_input_sample():
+    series = synthetic_series()
+    series.loc[series["time_ms"] > 100.0 + 1e-9, "t1_accel_g"] = 0.0  # the input ends at 100 ms
+    series["head_rotation_deg"] = 0.0
+    table = injury_table(series).set_index("criterion")
+    # NIC(t) = 0.2 a0 + (a0 t)^2 rises to the end: over the pulse its maximum is at 100 ms
+    assert table.loc["NIC_pulse_max", "value"] == pytest.approx(0.2 * 40.0 + (40.0 * 0.1) ** 2, rel=1e-6)
+    assert table.loc["NIC_pulse_max", "time_ms"] == pytest.approx(100.0, abs=1e-9)
+    assert table.loc["NIC_OC_pulse_max", "value"] == pytest.approx(table.loc["NIC_pulse_max", "value"], rel=1e-12)
+    assert table.loc["NIC_max", "value"] == pytest.approx(0.2 * 40.0 + (40.0 * 0.3) ** 2, rel=1e-6)
+    assert "t <= 100 ms" in table.loc["NIC_pulse_max", "source"]
+    # no input column (NBDL: driven T1 motion): no pulse-window rows
+    assert "NIC_pulse_max" not in injury_table(series.drop(columns="t1_accel_g")).set_index("criterion").index

@@ -225,8 +225,8 @@ def test_a_new_pulse_adds_its_cases_and_keeps_the_others(built_workflow):
     summary = _summary(built_workflow, "--configfile", _with_config(
         built_workflow, "peaks", {"whiplash": {"peaks_g": [2.5, 4.5, 6.5, 8.5, 3.0]}}))
     pending = {rule for rule, _, plan in summary.values() if plan == "update pending"}
-    assert pending == {"whiplash", "injury", "figures", "table1", "validation", "validation_figures", "report_inputs",
-                       "report"}
+    assert pending == {"whiplash", "injury", "injury_summary", "figures", "table1", "validation", "validation_figures",
+                       "report_inputs", "report"}
     for rule in ("whiplash", "injury"):  # the new cases and their injury criteria, nothing else
         planned = {Path(o).parent.name for o, (r, _, plan) in summary.items() if r == rule and plan == "update pending"}
         assert planned == {"whiplash_3.0g_none", "whiplash_3.0g_passive", "whiplash_3.0g_active"}, rule

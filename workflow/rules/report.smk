@@ -9,7 +9,8 @@ rule report_inputs:
         table1="results/tables/table1_disc_forces.csv",
         sensitivity="results/summary/sensitivity.csv",
         muscle_sensitivity=MUSCLE_SENSITIVITY,
-        figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES],
+        figures=[f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES + list(INJURY_FIGURES)],
+        injury="results/tables/injury_summary.csv",  # the injury chapter (rule injury_summary)
         metrics=CASES.paths([c for c in CASES if "metrics.csv" in c.outputs], "metrics.csv"),
         resolved_model=CASES.paths(CASES.pulse_cases[:1], "model.yaml"),
         tables=MODEL_TABLES,
@@ -22,7 +23,7 @@ rule report_inputs:
         pulse_cases=[case.as_dict() for case in CASES.pulse_cases],
         muscle_cases=[case.as_dict() for case in CASES.table1_cases],
         paper_note=CASES.paper_note,
-        figures=FIGURES + VALIDATION_FIGURES,
+        figures=FIGURES + VALIDATION_FIGURES + list(INJURY_FIGURES),
         code=code_of("render_report_inputs.py"),
     log:
         "logs/report_inputs.log",

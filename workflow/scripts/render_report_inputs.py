@@ -135,7 +135,8 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
             muscle_cases = [c.as_dict() for c in registry.table1_cases]
             paper_note = registry.paper_note
         if figure_names is None:
-            figure_names = registry.case_figures() + registry.validation_figures()
+            from spine_model.figures import INJURY_FIGURES
+            figure_names = registry.case_figures() + registry.validation_figures() + list(INJURY_FIGURES)
     pulse_cases = [Case.from_dict(c) for c in pulse_cases]
     muscle_cases = [Case.from_dict(c) for c in (muscle_cases or [])]
     results_dir, reference_dir, out_dir = Path(results_dir), Path(reference_dir), Path(out_dir)
@@ -307,6 +308,12 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
             muscle_tables[case.name] = df
     put("metrics_muscles.md", R.metrics_comparison(muscle_tables) if muscle_tables
         else R.not_available("Metrics of the muscle states"), bool(muscle_tables))
+
+    # injury criteria of every dynamic case (results/tables/injury_summary.csv) ----------------
+    from spine_model.injury import REFERENCE_VALUES
+    injury_summary = read_csv(results_dir / "tables" / "injury_summary.csv", R.INJURY_SUMMARY_COLUMNS)
+    for name, text in R.injury_fragments(injury_summary, REFERENCE_VALUES).items():
+        put(name, text, injury_summary is not None or name == "injury_references.md")
 
     # parameters: the resolved model of the paper's case (8.5 g) or else of the first pulse -------
     resolved = next((c for c in pulse_cases if c.pulse.is_paper_pulse), pulse_cases[0] if pulse_cases else None)
