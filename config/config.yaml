@@ -9,6 +9,11 @@ whiplash:
   gravity: false                  # paper: "No gravitational effect is taken into consideration"
   muscles: [none, passive, active]
 measured_pulses: []               # e.g. [{name: sled_run1, file: my_pulse.csv, scale: 1.0}]
+# Pulses generated from a velocity change (examples, not from a source): both have the velocity change
+# of the paper's 8.5 g, 105 ms triangle, 0.5 x 8.5 x 9.81 m/s^2 x 0.105 s = 4.378 m/s = 15.76 km/h
+generated_pulses:
+  - {name: halfsine_15kmh, shape: half_sine, delta_v_kmh: 15.76, duration_ms: 105.0}
+  - {name: trapezoid_15kmh, shape: trapezoid, delta_v_kmh: 15.76, peak_g: 6.0, rise_ms: 20.0, fall_ms: 20.0}
 muscles:                          # excitation of the HYOID muscle set: every value a labelled ASSUMPTION
   baseline: 0.0                   # passive: no neural drive (activation at the .osim minimum 0.01)
   latency_ms: 70.0                # reflex latency after pulse onset ("initially unaware occupant")

@@ -42,7 +42,7 @@ PULSE_FIGURE_KINDS = ("head_kinematics", "posture", "intervertebral_rotations")
 """Figures drawn for every pulse of the run, muscles off (paper Figs 8-13 at its pulses)."""
 
 FAMILY_OUTPUTS = {
-    "whiplash": ("metrics.csv", "timeseries.csv", "poses.csv", "model.yaml"),
+    "whiplash": ("metrics.csv", "timeseries.csv", "poses.csv", "model.yaml", "input.csv"),
     "segment": ("metrics.csv", "response.csv"),
     "flexibility": ("errors.csv", "curve.csv"),
     "nbdl_frontal": ("metrics.csv", "timeseries.csv", "model.yaml"),
@@ -76,28 +76,47 @@ def peak_label(peak_g: float) -> str:
     return f"{text}g"
 
 
+GENERATED_SHAPES = ("half_sine", "trapezoid")
+"""Pulse shapes generated from a velocity change (config ``generated_pulses``, spine_model.pulses)."""
+
+
 @dataclass(frozen=True)
 class PulseSpec:
-    """A whiplash input pulse: triangular (``peak_g``, ``duration_ms``, ``peak_time_ms``) or measured
-    (``file`` [CSV, relative to the repository], ``scale``)."""
+    """A whiplash input pulse: triangular (``peak_g``, ``duration_ms``, ``peak_time_ms``), measured
+    (``file`` [CSV, relative to the repository], ``scale``) or generated from a velocity change
+    (kind ``half_sine`` or ``trapezoid``: ``delta_v_kmh`` with ``peak_g`` or ``duration_ms``, and the
+    trapezoid's ``rise_ms``, ``fall_ms``)."""
 
     label: str
-    kind: str  # 'triangular' | 'measured'
+    kind: str  # 'triangular' | 'measured' | 'half_sine' | 'trapezoid'
     peak_g: float | None = None
     duration_ms: float | None = None
     peak_time_ms: float | None = None
     file: str | None = None
     scale: float = 1.0
+    delta_v_kmh: float | None = None
+    rise_ms: float | None = None
+    fall_ms: float | None = None
 
     def pulse(self, root: Path = REPO):
-        from spine_model.pulses import read_pulse_csv, triangular_pulse
+        from spine_model.pulses import KMH, half_sine_pulse, read_pulse_csv, trapezoidal_pulse, triangular_pulse
         if self.kind == "triangular":
             return triangular_pulse(self.peak_g, self.duration_ms, self.peak_time_ms)
+        context = f"generated pulse '{self.label}'"
+        if self.kind == "half_sine":
+            return half_sine_pulse(self.delta_v_kmh * KMH, self.peak_g, self.duration_ms, context=context)
+        if self.kind == "trapezoid":
+            return trapezoidal_pulse(self.delta_v_kmh * KMH, self.rise_ms, self.fall_ms, self.peak_g,
+                                     self.duration_ms, context=context)
         return read_pulse_csv(Path(root) / self.file, self.scale)
 
     @property
+    def is_generated(self) -> bool:
+        return self.kind in GENERATED_SHAPES
+
+    @property
     def text(self) -> str:
-        """Human-readable name: '8.5 g' or the measured pulse's name."""
+        """Human-readable name: '8.5 g' or the measured / generated pulse's name."""
         return f"{self.peak_g:g} g" if self.kind == "triangular" else self.label
 
     @property
@@ -116,7 +135,8 @@ class PulseSpec:
 
     def as_dict(self) -> dict:
         return {"label": self.label, "kind": self.kind, "peak_g": self.peak_g, "duration_ms": self.duration_ms,
-                "peak_time_ms": self.peak_time_ms, "file": self.file, "scale": self.scale}
+                "peak_time_ms": self.peak_time_ms, "file": self.file, "scale": self.scale,
+                "delta_v_kmh": self.delta_v_kmh, "rise_ms": self.rise_ms, "fall_ms": self.fall_ms}
 
 
 @dataclass(frozen=True)
@@ -228,7 +248,39 @@ class CaseRegistry:
                                   "label of a triangular pulse of whiplash.peaks_g; choose another name")
             pulses.append(PulseSpec(measured["name"], "measured", file=measured["file"],
                                     scale=float(measured.get("scale", 1.0))))
+        for index, generated in enumerate(config.get("generated_pulses", [])):
+            pulses.append(self._generated_pulse(generated, f"generated_pulses.{index}",
+                                                {p.label for p in pulses}))
         return pulses
+
+    @staticmethod
+    def _generated_pulse(entry: dict, key: str, taken: set[str]) -> PulseSpec:
+        """The pulse of a ``generated_pulses`` entry, checked by building it once (spine_model.pulses):
+        a bad entry stops the run with a message naming its config key."""
+        from spine_model.pulses import PulseError
+        name, shape = entry.get("name"), entry.get("shape")
+        if name in taken:
+            raise ConfigError(f"config key '{key}.name': '{name}' is also the label of another whiplash pulse "
+                              "(whiplash.peaks_g, measured_pulses or generated_pulses); choose another name")
+        if shape not in GENERATED_SHAPES:
+            raise ConfigError(f"config key '{key}.shape': expected one of {list(GENERATED_SHAPES)}, got {shape!r}")
+        delta_v = entry.get("delta_v_kmh")
+        if isinstance(delta_v, bool) or not isinstance(delta_v, (int, float)) or not (math.isfinite(delta_v)
+                                                                                     and delta_v > 0):
+            raise ConfigError(f"config key '{key}.delta_v_kmh': expected the velocity change as a finite number "
+                              f"> 0 [km/h], got {delta_v!r}")
+        ramps = {k: entry.get(k) for k in ("rise_ms", "fall_ms")}
+        if shape == "half_sine" and any(v is not None for v in ramps.values()):
+            raise ConfigError(f"config key '{key}': rise_ms / fall_ms belong to shape 'trapezoid', not '{shape}'")
+        if shape == "trapezoid" and any(v is None for v in ramps.values()):
+            raise ConfigError(f"config key '{key}': shape 'trapezoid' needs rise_ms and fall_ms [ms] (0 for a step)")
+        spec = PulseSpec(name, shape, peak_g=entry.get("peak_g"), duration_ms=entry.get("duration_ms"),
+                         delta_v_kmh=entry.get("delta_v_kmh"), **ramps)
+        try:
+            spec.pulse()
+        except PulseError as error:
+            raise ConfigError(f"config key '{key}': {error}") from None
+        return spec
 
     def _add(self, case: Case) -> None:
         if any(c.name == case.name for c in self.cases):

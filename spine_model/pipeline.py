@@ -19,7 +19,7 @@ from spine_model.case_registry import PAPER_PEAK_G, Case, CaseRegistry, PulseSpe
 from spine_model.io import atomic_write_csv, atomic_write_text, temporary_directory
 from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
 from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
-from spine_model.pulses import Pulse, read_pulse_csv, triangular_pulse, warn_if_implausible
+from spine_model.pulses import Pulse, pulse_table, read_pulse_csv, triangular_pulse, warn_if_implausible
 from spine_model.simulate import SolverSettings
 
 REPO = Path(__file__).resolve().parent.parent
@@ -57,6 +57,11 @@ def pulse_for(config: dict, pulse_label: str) -> Pulse:
 def pulse_of(spec: PulseSpec, pulse_file: Path | None = None, end_time_ms: float | None = None) -> Pulse:
     """The pulse of a whiplash pulse definition; a measured one is read from ``pulse_file`` (default:
     its config path under the repository) and flagged when it extends past ``end_time_ms``."""
+    if spec.is_generated:  # checked when the registry was built; here: plausible for a sled, and not too long?
+        pulse = spec.pulse(REPO)
+        warn_if_implausible(pulse, None if end_time_ms is None else end_time_ms * 1e-3,
+                            context=f"generated pulse '{spec.label}'")
+        return pulse
     if spec.kind != "measured":
         return spec.pulse(REPO)
     pulse = read_pulse_csv(Path(pulse_file) if pulse_file is not None else REPO / spec.file, spec.scale)
@@ -90,7 +95,8 @@ class _CaseDirectory:
 def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
                         articulation_nodes: Path | None = None, pulse_file: Path | None = None) -> dict:
     """Run a whiplash case (a registry case, its dict or its name) and write timeseries, metrics,
-    poses, run info, model. A measured pulse is read from ``pulse_file`` (default: its config path
+    poses, run info, model and its input pulse (``input.csv``: time_ms, accel_g, velocity_m_per_s at
+    the pulse's samples, readable as a measured pulse, :func:`spine_model.pulses.pulse_table`). A measured pulse is read from ``pulse_file`` (default: its config path
     relative to the repository).
 
     Muscle states 'passive' and 'active' start from the static equilibrium with the muscle loads
@@ -115,6 +121,7 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "poses.csv", info["poses"])
+        atomic_write_csv(tmp / "input.csv", pulse_table(pulse), float_format="%.17g")  # exact: reread = same pulse
         atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
             "case": case, "pulse": pulse.label, "simulated_s": info["simulated_seconds"], "steps": info["steps"],
             "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))

@@ -1,4 +1,5 @@
-"""T1 acceleration pulses: the paper's triangular bench-top pulse and measured pulses from CSV.
+"""T1 acceleration pulses: the paper's triangular bench-top pulse, half-sine and trapezoidal pulses
+given by their velocity change, and measured pulses from CSV.
 
 A pulse is a function a(t) [m/s^2] -> 3-vector in the global frame (x anterior), zero after its
 last sample. CSV pulses: a header naming the time column with its unit (``time_ms`` or ``time_s``)
@@ -111,6 +112,109 @@ def triangular_pulse(peak_g: float, duration_ms: float, peak_time_ms: float | No
     time_s = np.array([0.0, peak_time_ms, duration_ms]) * 1e-3
     acceleration = np.array([0.0, peak_g * G_STANDARD, 0.0])
     return Pulse(time_s, acceleration, f"triangular {peak_g:g} g, {duration_ms:g} ms")
+
+
+KMH = 1.0 / 3.6  # [m/s] per km/h
+HALF_SINE_SAMPLES = 2001
+"""Samples of a half-sine pulse: the tabulated pulse is interpolated linearly, so its velocity change
+falls short of the exact sine's by about (pi / (n - 1))^2 / 12 of it (2e-7 for 2001 samples)."""
+
+
+def _positive(value, name: str, context: str) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise PulseError(f"{context}: {name} must be a number, got {value!r}") from None
+    if not (math.isfinite(number) and number > 0):
+        raise PulseError(f"{context}: {name} must be a finite number > 0, got {value!r}")
+    return number
+
+
+def _peak_or_duration(peak_g, duration_ms, context: str) -> None:
+    if (peak_g is None) == (duration_ms is None):
+        raise PulseError(f"{context}: give exactly one of peak_g and duration_ms (the velocity change fixes the "
+                         f"other), got peak_g={peak_g!r}, duration_ms={duration_ms!r}")
+
+
+def half_sine_pulse(delta_v_m_per_s: float, peak_g: float | None = None, duration_ms: float | None = None,
+                    context: str = "half-sine pulse") -> Pulse:
+    """a(t) = A sin(pi t / T) for 0 <= t <= T, 0 after: a half sine of velocity change
+    delta_v = 2 A T / pi [m/s], given with its peak A (``peak_g``) or its duration T (``duration_ms``).
+    Tabulated at :data:`HALF_SINE_SAMPLES` points (the peak is a sample, exactly ``peak_g``)."""
+    delta_v = _positive(delta_v_m_per_s, "delta_v", context)
+    _peak_or_duration(peak_g, duration_ms, context)
+    if peak_g is not None:
+        peak = _positive(peak_g, "peak_g", context) * G_STANDARD
+        duration = math.pi * delta_v / (2.0 * peak)
+    else:
+        duration = _positive(duration_ms, "duration_ms", context) * 1e-3
+        peak = math.pi * delta_v / (2.0 * duration)
+    time_s = np.linspace(0.0, duration, HALF_SINE_SAMPLES)
+    acceleration = peak * np.sin(np.pi * time_s / duration)
+    acceleration[[0, -1]] = 0.0
+    return Pulse(time_s, acceleration, f"half-sine {delta_v / KMH:g} km/h, {peak / G_STANDARD:.3g} g, "
+                                       f"{duration * 1e3:.4g} ms")
+
+
+def trapezoidal_pulse(delta_v_m_per_s: float, rise_ms: float, fall_ms: float, peak_g: float | None = None,
+                      duration_ms: float | None = None, context: str = "trapezoidal pulse") -> Pulse:
+    """A trapezoid: linear rise from 0 to the plateau A over ``rise_ms``, plateau, linear fall to 0
+    over ``fall_ms``; duration T = rise + plateau + fall and velocity change
+    delta_v = A (T - (rise + fall) / 2) [m/s]. Given with A (``peak_g``: then T follows) or T
+    (``duration_ms``: then A follows); rise or fall may be 0 (a step)."""
+    delta_v = _positive(delta_v_m_per_s, "delta_v", context)
+    _peak_or_duration(peak_g, duration_ms, context)
+    ramps = []
+    for value, name in ((rise_ms, "rise_ms"), (fall_ms, "fall_ms")):
+        try:
+            ramp = float(value)
+        except (TypeError, ValueError):
+            raise PulseError(f"{context}: {name} must be a number >= 0, got {value!r}") from None
+        if not (math.isfinite(ramp) and ramp >= 0):
+            raise PulseError(f"{context}: {name} must be a finite number >= 0, got {value!r}")
+        ramps.append(ramp * 1e-3)
+    rise, fall = ramps
+    if peak_g is not None:
+        peak = _positive(peak_g, "peak_g", context) * G_STANDARD
+        plateau = delta_v / peak - 0.5 * (rise + fall)
+        if plateau < 0:
+            raise PulseError(f"{context}: with peak_g {peak_g:g} the ramps alone ({rise_ms:g} + {fall_ms:g} ms) "
+                             f"change the velocity by {0.5 * peak * (rise + fall) / KMH:.4g} km/h, more than "
+                             f"delta_v {delta_v / KMH:.4g} km/h; expected shorter ramps, a lower peak or a larger delta_v")
+    else:
+        duration = _positive(duration_ms, "duration_ms", context) * 1e-3
+        plateau = duration - rise - fall
+        if plateau < 0:
+            raise PulseError(f"{context}: rise_ms + fall_ms ({rise_ms:g} + {fall_ms:g} ms) exceed duration_ms "
+                             f"{duration_ms:g}; expected rise + fall <= duration")
+        peak = delta_v / (duration - 0.5 * (rise + fall))
+    corners = np.array([0.0, rise, rise + plateau, rise + plateau + fall])
+    values = np.array([0.0, peak, peak, 0.0])
+    keep = np.concatenate([[True], np.diff(corners) > 0])  # a zero ramp or plateau: one sample less
+    time_s, acceleration = corners[keep], values[keep]
+    if rise == 0:  # a step at t = 0: the sample at t = 0 holds the plateau
+        acceleration[0] = peak
+    if fall == 0:  # a step down at the end: the plateau lasts to the last sample
+        acceleration[-1] = peak
+    return Pulse(time_s, acceleration, f"trapezoid {delta_v / KMH:g} km/h, {peak / G_STANDARD:.3g} g, "
+                                       f"{corners[-1] * 1e3:.4g} ms (rise {rise_ms:g}, fall {fall_ms:g} ms)")
+
+
+def velocity_change(pulse: Pulse) -> np.ndarray:
+    """v(t) [m/s] at the pulse's samples: the exact integral of the linearly interpolated acceleration."""
+    steps = np.diff(pulse.time_s)
+    return np.concatenate([[0.0], np.cumsum(0.5 * (pulse.acceleration[1:] + pulse.acceleration[:-1]) * steps)])
+
+
+INPUT_COLUMNS = ["time_ms", "accel_g", "velocity_m_per_s"]
+
+
+def pulse_table(pulse: Pulse):
+    """The pulse as written to ``results/cases/<case>/input.csv``: time [ms], acceleration [g] and
+    velocity change [m/s] at its samples; :func:`read_pulse_csv` reads it back as the same pulse."""
+    import pandas as pd
+    return pd.DataFrame({"time_ms": pulse.time_s * 1e3, "accel_g": pulse.acceleration / G_STANDARD,
+                         "velocity_m_per_s": velocity_change(pulse)}, columns=INPUT_COLUMNS)
 
 
 def read_pulse_csv(path: Path, scale: float = 1.0) -> Pulse:

@@ -672,8 +672,12 @@ def pulse_sections(cases) -> str:
     parts = []
     for case in cases:
         pulse, key = case.pulse, case.pulse.label
-        heading = (f"## Response at {pulse.text}" if pulse.kind == "triangular"
-                   else f"## Response to the measured pulse `{pulse.label}`")
+        if pulse.kind == "triangular":
+            heading = f"## Response at {pulse.text}"
+        elif pulse.is_generated:
+            heading = f"## Response to the generated pulse `{pulse.label}` ({escape_markdown(pulse.pulse().label)})"
+        else:
+            heading = f"## Response to the measured pulse `{pulse.label}`"
         source = f" Source: this model, case `{case.name}`."
         parts.append(heading + "\n")
         parts.append(_figure_block(

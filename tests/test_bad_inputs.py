@@ -76,6 +76,8 @@ def _numeric_keys(schema: dict, path: tuple = ()):
 def _config_with(path: tuple, value) -> dict:
     """A valid configuration (one entry in every list and mapping of the schema) with ``value`` at ``path``."""
     config = validate_config({"measured_pulses": [{"name": "a", "file": "a.csv"}],
+                              "generated_pulses": [{"name": "g", "shape": "trapezoid", "delta_v_kmh": 10.0,
+                                                    "peak_g": 5.0, "rise_ms": 10.0, "fall_ms": 10.0}],
                               "sensitivity": [{"label": "s", "overrides": {"x": 1.0}}],
                               "model_overrides": {"x": 1.0},
                               "tolerances": {"x": {"lower": 0.0, "upper": 1.0, "source": "s"}},

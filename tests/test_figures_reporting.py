@@ -169,12 +169,19 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  "fig03_whole_spine_views", "whole_spine_rear_impact", "whole_spine_rear_impact_postures",
                  "whole_spine_vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
-    # the other per-pulse figures of the default cases (spine_model.case_registry)
+    # the other per-pulse figures of the default cases (config/config.yaml, which the render script reads;
+    # spine_model.case_registry) and the injury chapter's figures and table
     from spine_model.case_registry import CaseRegistry
-    from spine_model.config import validate_config
-    for name in CaseRegistry(validate_config({})).case_figures():
+    from spine_model.config import load_config
+    registry = CaseRegistry(load_config(REPO / "config" / "config.yaml"))
+    for name in registry.case_figures() + list(F.INJURY_FIGURES):
         if not (figs / f"{name}.png").is_file():
             F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
+    for case in registry.pulse_cases:  # the configured pulses beyond the triangles (generated pulses)
+        if not (res / "cases" / case.name / "metrics.csv").is_file():
+            (res / "cases" / case.name).mkdir(parents=True, exist_ok=True)
+            synthetic_metrics(8.5).to_csv(res / "cases" / case.name / "metrics.csv", index=False)
+    _injury_summary([20.0, 5.0]).to_csv(res / "tables" / "injury_summary.csv", index=False)
     ref = root / "reference_data" / "panjabi2001_cervical"
     ref.mkdir(parents=True)
     (ref / "provenance.yaml").write_text(

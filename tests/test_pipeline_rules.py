@@ -200,8 +200,9 @@ def test_a_solver_change_reruns_the_dynamic_cases_only(built_workflow):
         built_workflow, "step", {"solver": {"step_size_ms": 0.25}})))
     # report_inputs has the whole config as a param: the report's prose restates configured inputs
     assert set(changed) == SOLVER_RULES | {"report_inputs"}
+    # whiplash: 4 triangles x 3 muscle states and the 2 generated pulses of config/config.yaml (muscles off);
     # NBDL: 15 g mean and PID1635, 8 g mean (.test config), each with and without muscles
-    assert len(changed["whiplash"]) == 12 and len(changed["nbdl_frontal"]) == 6
+    assert len(changed["whiplash"]) == 14 and len(changed["nbdl_frontal"]) == 6
 
 
 def test_a_model_override_reruns_every_simulation(built_workflow):

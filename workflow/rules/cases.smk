@@ -12,6 +12,7 @@ rule whiplash:
         timeseries=case_output("timeseries.csv"),
         poses=case_output("poses.csv"),
         model=case_output("model.yaml"),
+        input=case_output("input.csv"),  # the T1 pulse of the case (spine_model.pulses.pulse_table)
     params:
         case=case_params,
         config=whiplash_config,

@@ -54,6 +54,22 @@ properties:
         name: {description: "Case label (letters, digits, underscore)", type: string, pattern: "^[A-Za-z0-9_]+$"}
         file: {description: "Path of the CSV file (relative to the repository root)", type: string}
         scale: {description: "Factor applied to the acceleration", type: number, default: 1.0}
+  generated_pulses:
+    description: "T1 pulses generated from a velocity change (spine_model.pulses): a half sine or a trapezoid, given by delta_v_kmh with peak_g or duration_ms (exactly one; the other follows from the velocity change), the trapezoid also by rise_ms and fall_ms; one case whiplash_<name>_none each, its pulse written to results/cases/<case>/input.csv."
+    type: array
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, shape, delta_v_kmh]
+      properties:
+        name: {description: "Case label (letters, digits, underscore); unique among the whiplash pulses", type: string, pattern: "^[A-Za-z0-9_]+$"}
+        shape: {description: "half_sine - a(t) = A sin(pi t / T); trapezoid - linear rise, plateau, linear fall", enum: [half_sine, trapezoid]}
+        delta_v_kmh: {description: "Velocity change of the pulse [km/h] (the integral of the acceleration)", type: number, exclusiveMinimum: 0}
+        peak_g: {description: "Peak acceleration [g] (1 g = 9.81 m/s^2); give this or duration_ms", type: number, exclusiveMinimum: 0, maximum: 50}
+        duration_ms: {description: "Duration of the pulse [ms]; give this or peak_g", type: number, exclusiveMinimum: 0, maximum: 2000}
+        rise_ms: {description: "Trapezoid only - linear rise from 0 to the plateau [ms] (0 for a step)", type: number, minimum: 0}
+        fall_ms: {description: "Trapezoid only - linear fall from the plateau to 0 [ms] (0 for a step)", type: number, minimum: 0}
   muscles:
     description: Excitation of the HYOID muscle set (spine_model.musculature.ExcitationProfile); every value is a labelled assumption (no reflex data in the sources).
     type: object
