@@ -498,14 +498,29 @@ def plot_injury_nic(curves: Mapping[str, Mapping[str, pd.DataFrame]], references
                     label=f"{pulse}, OC")
             ax.plot(frame["time_ms"], frame["NIC_CG_m2_per_s2"], color=color, linewidth=0.8, linestyle="--",
                     label=f"{pulse}, head CG")
-        _reference_lines(ax, references)
-        _zero_line(ax)
-        _style_axes(ax, "time [ms]", "NIC [m²/s²]" if column == 0 else "")
+        _finish_injury_panel(ax, references, "NIC [m²/s²]" if column == 0 else "", state)
+    return _injury_legend(fig, axes, "NIC(t): T1 relative to the head at the occipital condyles (solid) and at the "
+                                     "head CG (dashed)")
+
+
+def _finish_injury_panel(ax, references, ylabel: str, state: str | None, xlabel: str = "time [ms]") -> None:
+    _reference_lines(ax, references)
+    _zero_line(ax)
+    _style_axes(ax, xlabel, ylabel)
+    if state:
         ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
+
+
+def _injury_legend(fig, axes, title: str, rows: int = 1) -> Figure:
+    """One legend below the panels (the labels of the first column, each once) and the title."""
+    handles, labels = [], []
+    for row in range(rows):
+        for handle, label in zip(*axes[row, 0].get_legend_handles_labels()):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
-    fig.suptitle("NIC(t): T1 relative to the head at the occipital condyles (solid) and at the head CG (dashed)",
-                 fontsize=STYLE["title_size"])
+    fig.suptitle(title, fontsize=STYLE["title_size"])
     return fig
 
 
@@ -519,14 +534,9 @@ def plot_injury_nkm(curves: Mapping[str, Mapping[str, pd.DataFrame]], references
             _require_columns(frame, ["time_ms", "Nkm"], f"{state} {pulse} curves")
             ax.plot(frame["time_ms"], frame["Nkm"], color=STYLE["cycle"][index % len(STYLE["cycle"])],
                     linewidth=STYLE["linewidth"], label=pulse)
-        _reference_lines(ax, references)
-        _style_axes(ax, "time [ms]", "Nkm [-]" if column == 0 else "")
-        ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
-    fig.suptitle("Nkm(t) at the occipital condyles (Nfa / Nfp / Nea / Nep, whichever the signs select)",
-                 fontsize=STYLE["title_size"])
-    return fig
+        _finish_injury_panel(ax, references, "Nkm [-]" if column == 0 else "", state)
+    return _injury_legend(fig, axes, "Nkm(t) at the occipital condyles (Nfa / Nfp / Nea / Nep, whichever the signs "
+                                     "select)")
 
 
 def plot_injury_upper_neck(curves: Mapping[str, Mapping[str, pd.DataFrame]], references=None) -> Figure:
@@ -543,21 +553,10 @@ def plot_injury_upper_neck(curves: Mapping[str, Mapping[str, pd.DataFrame]], ref
                 _require_columns(frame, ["time_ms", name], f"{state} {pulse} curves")
                 ax.plot(frame["time_ms"], frame[name], color=STYLE["cycle"][index % len(STYLE["cycle"])],
                         linewidth=STYLE["linewidth"] * 0.8, label=pulse)
-            _reference_lines(ax, references.get(name, ()))
-            _zero_line(ax)
-            _style_axes(ax, "time [ms]" if row == len(rows) - 1 else "", ylabel if column == 0 else "")
-            if row == 0:
-                ax.set_title(f"muscles: {state}", fontsize=STYLE["font_size"] + 1)
-    handles, labels = [], []
-    for row in range(len(rows)):  # the pulses once, then every reference line
-        for handle, label in zip(*axes[row, 0].get_legend_handles_labels()):
-            if label not in labels:
-                handles.append(handle)
-                labels.append(label)
-    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=STYLE["font_size"] - 1)
-    fig.suptitle("Upper-neck loads at the occipital condyles, head frame, SAE J211 signs",
-                 fontsize=STYLE["title_size"])
-    return fig
+            _finish_injury_panel(ax, references.get(name, ()), ylabel if column == 0 else "",
+                                 state if row == 0 else None, "time [ms]" if row == len(rows) - 1 else "")
+    return _injury_legend(fig, axes, "Upper-neck loads at the occipital condyles, head frame, SAE J211 signs",
+                          rows=len(rows))
 
 
 def injury_figures(curves: Mapping[str, Mapping[str, pd.DataFrame]], references: Mapping[str, list]) -> dict:

@@ -821,11 +821,15 @@ def injury_fragments(summary: pd.DataFrame | None, references=()) -> dict[str, s
                            "NIC_pulse_max": "NIC, head CG, T1 pulse [m²/s²]",
                            "NIC_OC_pulse_max": "NIC, OC, T1 pulse [m²/s²]", "NIC_OC_pulse_max@t": "OC pulse, at [ms]"})
         out[f"injury_{group}_nic.md"] = markdown_table(nic.dropna(axis=1, how="all"), float_format="{:.3g}")
+        # the rebound (forward head velocity after its largest rearward displacement) is a rear-impact quantity
+        rebound = ({"head_rebound_velocity": "head rebound [m/s]", "head_rebound_velocity@t": "at [ms] "}
+                   if group in REAR_IMPACT_GROUPS else {})
         kinematics = _pick(wide, {**head, "T1_accel_x_peak": "T1 x-acceleration peak [g]",
-                                  "T1_accel_x_peak@t": "at [ms]", "head_rebound_velocity": "head rebound [m/s]",
-                                  "head_rebound_velocity@t": "at [ms] "})
-        out[f"injury_{group}_kinematics.md"] = markdown_table(kinematics.dropna(axis=1, how="all"),
-                                                               float_format="{:.3g}")
+                                  "T1_accel_x_peak@t": "at [ms]", **rebound}).dropna(axis=1, how="all")
+        out[f"injury_{group}_kinematics.md"] = (
+            markdown_table(kinematics, float_format="{:.3g}") if len(kinematics.columns) > len(head) else
+            "*No T1 input pulse (T1 follows a measured motion) and no rear-impact rebound in a frontal case: "
+            "nothing to tabulate.*\n")
         nkm = _pick(wide, {**head, "Nfa": "Nfa", "Nfp": "Nfp", "Nea": "Nea", "Nep": "Nep", "Nkm_max": "Nkm max",
                            "Nkm_max@t": "at [ms]"})
         combination = [min(("Nfa", "Nfp", "Nea", "Nep"), key=lambda c: -row.get(c, -np.inf)) for _, row in

@@ -472,3 +472,12 @@ def test_nic_over_the_t1_pulse_ends_with_the_last_nonzero_input_sample():
     assert "t <= 100 ms" in table.loc["NIC_pulse_max", "source"]
     # no input column (NBDL: driven T1 motion): no pulse-window rows
     assert "NIC_pulse_max" not in injury_table(series.drop(columns="t1_accel_g")).set_index("criterion").index
+
+
+def test_head_pitch_adds_the_t1_angle_where_t1_rotates():
+    from spine_model.injury import head_pitch_deg
+    series = pd.DataFrame({"time_ms": [0.0, 1.0, 2.0], "head_rotation_deg": [1.0, 2.0, 3.0]})
+    assert np.allclose(head_pitch_deg(series), [1.0, 2.0, 3.0])  # T1 translates only: the head angle itself
+    series["t1_angle_deg"] = [0.0, -0.5, -1.0]  # NBDL: the head on a turning T1
+    assert np.allclose(head_pitch_deg(series), [1.0, 1.5, 2.0])
+    assert head_pitch_deg(series.drop(columns="head_rotation_deg")) is None

@@ -106,6 +106,12 @@ def test_pipeline_end_to_end(pipeline_copy):
     assert injury.loc["NIC_max", "value"] > 0 and injury.loc["upper_neck_My_min", "value"] < 0  # extension at 8.5 g
     assert (copy / "results/cases/nbdl15g_frontal_mean/injury.csv").is_file()
     assert (copy / "results/cases/rear_impact_whole_spine_4.5g/injury.csv").is_file()
+    summary = pd.read_csv(copy / "results/tables/injury_summary.csv")  # rule injury_summary (the report's chapter)
+    assert {"NIC_OC_max", "NIC_OC_pulse_max", "Nkm_max"} <= set(summary["criterion"])
+    assert set(summary["group"]) == {"whiplash", "nbdl15g", "nbdl8g", "rear_impact"}
+    # a generated pulse of config/config.yaml: its input.csv holds the configured velocity change
+    generated = pd.read_csv(copy / "results/cases/whiplash_halfsine_15kmh_none/input.csv")
+    assert generated["velocity_m_per_s"].iloc[-1] == pytest.approx(15.76 / 3.6, rel=1e-6)
     for figure in ["fig03_model_views", "fig08_posture_8.5g", "fig09_head_kinematics_8.5g", "fig18_max_rotation_C6-C7",
                    "fig04_nbdl15g_frontal", "fig05_nbdl7g_lateral", "fig06_segment_C3C4", "ligament_laws",
                    "vertical_loading", "muscles_kinematics_8.5g", "fig03_whole_spine_views", "whole_spine_rear_impact",
