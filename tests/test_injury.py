@@ -413,7 +413,7 @@ def test_oc_relative_acceleration_from_sampled_head_motion():
     computed = oc_relative_acceleration(TIME, x, pitch, offset)
     expected = -_analytic_point_x_acceleration(ddx, pitch, dpitch, ddpitch, offset)  # T1 at rest
     inner = slice(2, -2)  # one-sided differences at the ends
-    # two central differences at 0.5 ms of signals with periods of 200-300 ms: O(h^2) error, found 3e-4
+    # two central differences at 0.5 ms of signals with periods of 200-300 ms: O(h^2) error, found 6.7e-5
     assert np.allclose(computed[inner], expected[inner], rtol=0, atol=2e-3 * np.abs(expected).max())
 
 

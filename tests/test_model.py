@@ -86,8 +86,10 @@ def test_measured_pulse_case_runs_from_csv(tmp_path):
                               "measured_pulses": [{"name": "sled", "file": str(pulse)}]})
     out = tmp_path / "whiplash_sled_none"
     write_whiplash_case(config, out.name, out)
-    assert sorted(p.name for p in out.iterdir()) == ["metrics.csv", "model.yaml", "poses.csv", "run.csv",
+    assert sorted(p.name for p in out.iterdir()) == ["input.csv", "metrics.csv", "model.yaml", "poses.csv", "run.csv",
                                                       "timeseries.csv"]
+    assert pd.read_csv(out / "input.csv")["velocity_m_per_s"].iloc[-1] == pytest.approx(0.5 * 2.0 * 9.81 * 0.04,
+                                                                                          rel=1e-12)  # the triangle
     series = pd.read_csv(out / "timeseries.csv")
     assert np.interp(20.0, series["time_ms"], series["t1_accel_g"]) == pytest.approx(2.0, rel=1e-6)
     assert series["head_x_mm"].min() < -1.0  # the head lags behind T1
