@@ -200,8 +200,9 @@ def test_a_solver_change_reruns_the_dynamic_cases_only(built_workflow):
         built_workflow, "step", {"solver": {"step_size_ms": 0.25}})))
     # report_inputs has the whole config as a param: the report's prose restates configured inputs
     assert set(changed) == SOLVER_RULES | {"report_inputs"}
+    # whiplash: 4 triangles x 3 muscle states and the 2 generated pulses of config/config.yaml (muscles off);
     # NBDL: 15 g mean and PID1635, 8 g mean (.test config), each with and without muscles
-    assert len(changed["whiplash"]) == 12 and len(changed["nbdl_frontal"]) == 6
+    assert len(changed["whiplash"]) == 14 and len(changed["nbdl_frontal"]) == 6
 
 
 def test_a_model_override_reruns_every_simulation(built_workflow):
@@ -225,8 +226,8 @@ def test_a_new_pulse_adds_its_cases_and_keeps_the_others(built_workflow):
     summary = _summary(built_workflow, "--configfile", _with_config(
         built_workflow, "peaks", {"whiplash": {"peaks_g": [2.5, 4.5, 6.5, 8.5, 3.0]}}))
     pending = {rule for rule, _, plan in summary.values() if plan == "update pending"}
-    assert pending == {"whiplash", "injury", "figures", "table1", "validation", "validation_figures", "report_inputs",
-                       "report"}
+    assert pending == {"whiplash", "injury", "injury_summary", "figures", "table1", "validation", "validation_figures",
+                       "report_inputs", "report"}
     for rule in ("whiplash", "injury"):  # the new cases and their injury criteria, nothing else
         planned = {Path(o).parent.name for o, (r, _, plan) in summary.items() if r == rule and plan == "update pending"}
         assert planned == {"whiplash_3.0g_none", "whiplash_3.0g_passive", "whiplash_3.0g_active"}, rule
