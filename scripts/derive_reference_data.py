@@ -1988,6 +1988,169 @@ def derive_wilke2017_thoracic_axial_rotation(shared: Path, out: Path) -> None:
 
 
 # ---------------------------------------------------------------------------------------------
+# Wilke 2017 abstract: thoracic range of motion at +-7.5 Nm, all three planes (notes/literature.md)
+# ---------------------------------------------------------------------------------------------
+WILKE_ROM_HEADING = "## Thoracic segment range of motion at"
+WILKE_ROUNDING_DEG = 0.5  # half the last digit of a value stated in whole degrees ("14°")
+# (direction, pattern in the literature.md paragraph); the groups are read below
+WILKE_ROM_PATTERNS = {
+    "flexion_extension": r"flexion / extension (T\d+-T\d+) (\d+)\u00b0, every other level (T\d+-T\d+) "
+                         r"\u2026 (T\d+-T\d+) between (\d+)\u00b0 and (\d+)\u00b0 on average",
+    "lateral_bending": r"lateral bending (T\d+)-(T\d+) (\d+)\u2013(\d+)\u00b0, (T\d+)-(T\d+) (\d+)\u2013(\d+)\u00b0",
+    "axial_rotation": r"axial rotation (T\d+)-(T\d+) (\d+)\u2013(\d+)\u00b0, (T\d+)-(T\d+) (\d+)\u2013(\d+)\u00b0",
+}
+
+
+def read_wilke_rom_paragraph(shared: Path) -> tuple[str, str]:
+    """(heading, paragraph joined into one line) of notes/literature.md for the Wilke 2017 range of motion."""
+    lines = (shared / LITERATURE).read_text(encoding="utf-8").splitlines()
+    starts = [i for i, ln in enumerate(lines) if ln.startswith(WILKE_ROM_HEADING) and "Wilke" in ln]
+    if len(starts) != 1:
+        raise ValueError(f"{LITERATURE}: expected one heading '{WILKE_ROM_HEADING} ... (Wilke ...)', found {len(starts)}")
+    body = []
+    for ln in lines[starts[0] + 1:]:
+        if not ln.strip() or ln.startswith("#"):
+            break
+        body.append(ln)
+    return lines[starts[0]], _norm_ws(" ".join(body))
+
+
+def _levels_between(upper: str, lower: str) -> list[str]:
+    """T1, T7 -> T1-T2 ... T6-T7 (the segments of a span of vertebrae)."""
+    first, last = int(upper[1:]), int(lower[1:])
+    if not 1 <= first < last <= 12:
+        raise ValueError(f"{LITERATURE}: Wilke 2017 span {upper}-{lower} is not a thoracic span")
+    return [f"T{i}-T{i + 1}" for i in range(first, last)]
+
+
+def wilke_rom_rows(shared: Path) -> tuple[float, list[dict], str, str]:
+    """(test moment [Nm], one row per level and direction with the stated full range as value or band,
+    heading, paragraph)."""
+    heading, text = read_wilke_rom_paragraph(shared)
+    moment = re.search(r"pure moments \u00b1(\d+(?:\.\d+)?) N m", text)
+    if not moment or "Full range of motion (both directions together)" not in text:
+        raise ValueError(f"{LITERATURE}: the Wilke 2017 paragraph no longer states the moment and "
+                         f"'Full range of motion (both directions together)': {text}")
+    rows = []
+
+    def add(levels, direction, low, high, span, phrase):
+        for level in levels:
+            rows.append({"level": level, "direction": direction, "stated_as": "value" if low == high else "band",
+                         "stated_low": float(low), "stated_high": float(high), "span": span, "as_listed": phrase})
+
+    for direction, pattern in WILKE_ROM_PATTERNS.items():
+        m = re.search(pattern, text)
+        if not m:
+            raise ValueError(f"{LITERATURE}: no Wilke 2017 {direction} statement matching '{pattern}' in: {text}")
+        g = m.groups()
+        if direction == "flexion_extension":
+            add([g[0]], direction, g[1], g[1], g[0], m.group(0))
+            first, last = int(g[2].split("-")[0][1:]), int(g[3].split("-")[1][1:])
+            add(_levels_between(f"T{first}", f"T{last}"), direction, g[4], g[5], f"{g[2]} \u2026 {g[3]}", m.group(0))
+        else:
+            add(_levels_between(g[0], g[1]), direction, g[2], g[3], f"{g[0]}-{g[1]}", m.group(0))
+            add(_levels_between(g[4], g[5]), direction, g[6], g[7], f"{g[4]}-{g[5]}", m.group(0))
+    for direction in WILKE_ROM_PATTERNS:
+        got = [r["level"] for r in rows if r["direction"] == direction]
+        if got != LEVELS_THORACIC:
+            raise ValueError(f"{LITERATURE}: Wilke 2017 {direction} covers {got}, expected each of {LEVELS_THORACIC} once")
+    return float(moment.group(1)), rows, heading, text
+
+
+def derive_wilke2017_thoracic_rom_abstract(shared: Path, out: Path) -> None:
+    """Wilke et al. 2017 abstract (as listed in notes/literature.md): full range of motion at
+    +-7.5 Nm per thoracic level and direction, as a stated value or a band over levels."""
+    d = out / "wilke2017_thoracic_rom_abstract"
+    moment, rows, heading, text = wilke_rom_rows(shared)
+    table = []
+    for r in rows:
+        pad = WILKE_ROUNDING_DEG if r["stated_as"] == "value" else 0.0
+        low, high = r["stated_low"] - pad, r["stated_high"] + pad
+        table.append([r["level"], r["direction"], fmt(moment, 1), r["stated_as"], fmt(r["stated_low"], 1),
+                      fmt(r["stated_high"], 1), fmt(low, 1), fmt(high, 1), fmt(low / 2, 2), fmt(high / 2, 2),
+                      r["span"], r["as_listed"]])
+    write_csv(d / "ranges.csv",
+              ["level", "direction", "moment_Nm", "stated_as", "stated_low_deg", "stated_high_deg",
+               "band_low_deg", "band_high_deg", "one_direction_low_deg", "one_direction_high_deg", "span",
+               "as_listed"], table)
+    # cross-check: the axial-rotation loading curves of the same paper (one direction, to ~7.5 Nm)
+    summary = {}
+    for level in LEVELS_THORACIC:
+        fm, fg = _wilke_files(level)
+        m, g = np.loadtxt(shared / fm, delimiter=","), np.loadtxt(shared / fg, delimiter=",")
+        summary[level] = (float(m[-1, 1]), float(g[-1, 1]))
+    axial = {r["level"]: r for r in rows if r["direction"] == "axial_rotation"}
+    inside = [lv for lv in LEVELS_THORACIC
+              if axial[lv]["stated_low"] <= 2 * summary[lv][1] <= axial[lv]["stated_high"]]
+    cross = [f"{lv}: curve end {summary[lv][1]:.2f} deg at {summary[lv][0]:.2f} Nm, x 2 = {2 * summary[lv][1]:.2f} deg "
+             f"against the abstract's axial range {axial[lv]['stated_low']:g}-{axial[lv]['stated_high']:g} deg"
+             for lv in LEVELS_THORACIC]
+    cross.append(f"{len(inside)} of {len(LEVELS_THORACIC)} levels fall inside the abstract band when the one-direction "
+                 "curve end is doubled (symmetric split): the catalogue's curves ('apparently one processed / "
+                 "representative curve') are mostly below the abstract's average ranges. The axial fit stays on the "
+                 "curves (reference_data/wilke2017_thoracic_axial_rotation); the abstract's axial bands are kept "
+                 "here for comparison only.")
+    prov = {
+        "dataset": "wilke2017_thoracic_rom_abstract",
+        "description": "Full range of motion (both directions together) of the thoracic segments T1-T2 ... "
+                       "T11-T12 at pure moments of +-7.5 Nm, with the costovertebral joints, as stated in "
+                       "the abstract of Wilke et al. 2017: flexion / extension and lateral bending (the "
+                       "fit targets of the thoracic levels in these planes) and axial rotation (comparison "
+                       "only). One row per level and direction.",
+        "citation": WILKE_CITATION + " Abstract, as listed in shared/notes/literature.md.",
+        "citation_note": "Journal, volume and article number as in shared/notes/literature.md; author list "
+                         "as in shared/" + SAFER_README + ".",
+        "figure_table": "abstract (no figure or table: the per-level flexion / extension and lateral-bending "
+                        "curves are in the paper's supplement S2, which is not in shared/)",
+        "obtained": "stated in the abstract, read from the project's literature notes (shared/notes/"
+                    "literature.md, section below); the abstract itself is not in shared/, so the wording is "
+                    "that of the notes. Values as stated, not measured or digitised here.",
+        "as_listed": {"heading": heading, "text": text},
+        "representation": {
+            "stated_as": "'value' where one number is stated for a level (flexion / extension T1-T2 14 deg); "
+                         "'band' where the notes give a range for a group of levels ('T2-T3 ... T11-T12 "
+                         "between 6 and 8 deg on average'; lateral bending 'T1-T7 10-12 deg, T7-T12 8-9 deg'; "
+                         "axial rotation 'T1-T10 10-12 deg, T10-T12 7-8 deg'). A band is NOT a per-level "
+                         "value: it is read as the interval in which the averages of the group's levels lie; every level of "
+                         "the group gets the same band (stated_low_deg, stated_high_deg). A span of "
+                         "vertebrae 'Ta-Tb' covers the segments Ta-T(a+1) ... T(b-1)-Tb, so T1-T7 is T1-T2 ... "
+                         "T6-T7 and T7-T12 is T7-T8 ... T11-T12 (no level in two groups).",
+            "band_low_deg, band_high_deg": f"the comparison band: the stated band; for a stated value, value "
+                                           f"+-{WILKE_ROUNDING_DEG:g} deg (ASSUMPTION: the value is rounded to whole "
+                                           "degrees, as all values of the statement are; no spread is stated).",
+            "one_direction_low_deg, one_direction_high_deg": "band / 2. ASSUMPTION (symmetric split): the abstract "
+                "gives the full range only; no source in shared/ gives how it divides into flexion and "
+                "extension (or left and right), so the project takes half in each direction. For lateral bending "
+                "and axial rotation the two sides are mirror images (symmetric by anatomy); for flexion / extension the "
+                "split is unknown (stated range of the flexion share: 0.3-0.7 of the full range, an engineering "
+                "range without a source). Used for the linear segment law and the per-direction plausibility "
+                "reference, never as data.",
+        },
+        "cross_check_with_axial_curves": cross,
+        "units": {"moment_Nm": "Nm (pure moment, each direction)", "*_deg": "degree (full range of motion, "
+                  "both directions together; one_direction_*: half of it)"},
+        "sign_convention": {"source": "full ranges (magnitudes, both directions together); no signs.",
+                            "project_frame": PROJECT_FRAME + " A full range compares with the model's "
+                            "rotation at +7.5 Nm minus that at -7.5 Nm about the same disc-frame axis."},
+        "licence": "facts stated in a published abstract (no licence needed for the numbers); "
+                   "shared/notes/literature.md is project notes; the axial curves of the cross-check: "
+                   + SAFER_LICENCE.format("Wilke et al. 2017 (PLoS ONE, CC-BY)"),
+        "source_files": [source_entry(shared, LITERATURE)]
+                        + [source_entry(shared, p) for lv in LEVELS_THORACIC for p in _wilke_files(lv)]
+                        + [source_entry(shared, SAFER_README)],
+        "source_files_note": "ranges.csv is read from notes/literature.md only; the axial-rotation curve files "
+                             "are read for cross_check_with_axial_curves.",
+        **derivation("derive_wilke2017_thoracic_rom_abstract"),
+        "files": {"ranges.csv": "level,direction,moment_Nm,stated_as,stated_low_deg,stated_high_deg,band_low_deg,"
+                                "band_high_deg,one_direction_low_deg,one_direction_high_deg,span,as_listed; "
+                                "levels T1-T2 ... T11-T12 x flexion_extension, lateral_bending, axial_rotation; "
+                                "span = the group of the statement; as_listed = the phrase of the notes "
+                                "the numbers were read from."},
+    }
+    write_yaml(d / "provenance.yaml", prov)
+
+
+# ---------------------------------------------------------------------------------------------
 # Yamamoto 1989: lumbar segment moment-rotation, L1-L2..L5-S1, 2.5-10 Nm
 # ---------------------------------------------------------------------------------------------
 YAMAMOTO_DIR = f"{SAFER_DIR}/Yamamoto-1990-lumbar-spine/experiment_data"
@@ -2420,6 +2583,7 @@ DATASETS = [
     derive_nbdl8g_frontal,
     derive_panjabi1976_thoracic_axial,
     derive_wilke2017_thoracic_axial_rotation,
+    derive_wilke2017_thoracic_rom_abstract,
     derive_yamamoto1989_lumbar_flexibility,
     derive_demetropoulos1998_lumbar,
     derive_nightingale2007_cervical_flexibility,

@@ -21,18 +21,23 @@ Data per level and direction (reference_data/, see each provenance.yaml):
   Yamamoto 1989, pure moments 2.5 ... 10 Nm (the curves stiffen);
 - T1-T2 ... T11-T12 axial rotation: Wilke 2017 loading curves to about 7.5 Nm (points with
   M >= 0.05 Nm; the neutral zone near 0 Nm excluded as in the cervical calibration);
+- T1-T2 ... T11-T12 flexion/extension and lateral bending: the full range of motion at +-7.5 Nm of
+  the Wilke 2017 abstract (reference_data/wilke2017_thoracic_rom_abstract: a value at T1-T2
+  flexion/extension, bands over groups of levels elsewhere). The disc is fitted so that the model's
+  full range (rotation at +7.5 Nm minus that at -7.5 Nm) equals the band midpoint (:func:`rom_targets`);
+  how the range divides into the two directions is left to the model's ligaments and facets. The
+  linear segment law of these directions takes half the range each way (symmetric split, ASSUMPTION
+  stated in the dataset's provenance);
 - T1-T2 ... T11-T12 axial stiffness: Panjabi 1976 displacement at 160 N in tension and in
   compression; the disc k_axial minimises the squared errors of both (the ligaments act in tension).
-ASSUMPTIONS (no data): thoracic flexion/extension and lateral bending *segment* stiffness = the
-level's axial-rotation segment fit, and the disc is fitted so that disc + ligaments follow that
-linear law at the moments of the level's axial-rotation data (both signs in flexion/extension);
-T12-L1 (in no data set): segment = geometric mean of T11-T12 and L1-L2, disc fitted to it as above;
+ASSUMPTIONS (no data): T12-L1 (in no data set): segment = geometric mean of T11-T12 and L1-L2, disc fitted to it as above;
 lumbar axial stiffness (T12-L1 ... L5-S1) = 5 x the median secant compression stiffness of the
 Demetropoulos 1998 whole lumbar spines T12-L5 (5 equal levels in series; L5-S1 not in the
 specimens, same value), taken as the disc's (the ligaments are slack in compression).
 Lumbar / thoracic shear: parameter disc.thoracolumbar.shear_fraction (parameters.csv).
-The fitted thoracic stiffnesses are those of isolated segments; the rib cage is added in the
-whole-spine model by thoracic.rib_cage_factor (builder, RIB_CAGE_LEVELS).
+The fitted thoracic stiffnesses are those of single segments with their costovertebral joints
+(Wilke 2017) but without the closed rib cage (sternum, costal cartilages); that is added in the
+whole-spine model by thoracic.rib_cage_factor (builder, RIB_CAGE_LEVELS; ASSUMPTION, parameters.csv).
 """
 from __future__ import annotations
 
@@ -52,6 +57,8 @@ from spine_model.simulate import SimulationError, relative_rotations, run_static
 REPO = Path(__file__).resolve().parent.parent
 YAMAMOTO = "reference_data/yamamoto1989_lumbar_flexibility/flexibility.csv"
 WILKE = "reference_data/wilke2017_thoracic_axial_rotation/loading_curves.csv"
+WILKE_ROM = "reference_data/wilke2017_thoracic_rom_abstract/ranges.csv"
+WILKE_ROM_DIRECTIONS = ("flexion_extension", "lateral_bending")  # fitted to the abstract's ranges
 PANJABI = "reference_data/panjabi1976_thoracic_axial/axial_flexibility.csv"
 DEMETROPOULOS = "reference_data/demetropoulos1998_lumbar/force_displacement.csv"
 LUMBAR_LEVELS = ["L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1"]
@@ -79,6 +86,37 @@ def rotation_data(repo: Path = REPO) -> pd.DataFrame:
     rows.append(wilke.assign(direction="axial_rotation", source=WILKE)[
         ["level", "direction", "moment_Nm", "rotation_deg", "source"]])
     return pd.concat(rows, ignore_index=True)
+
+
+def rom_targets(repo: Path = REPO) -> pd.DataFrame:
+    """Thoracic full ranges of motion the flexion/extension and lateral-bending fits aim at: level,
+    direction, moment_Nm, band_low_deg, band_high_deg, target_deg (band midpoint: a band covers a
+    group of levels, so its middle is the one value it gives a level), stated_as, source."""
+    path = repo / WILKE_ROM
+    table = pd.read_csv(path)
+    needed = {"level", "direction", "moment_Nm", "stated_as", "band_low_deg", "band_high_deg"}
+    missing = needed - set(table.columns)
+    if missing:
+        raise ValueError(f"{path}: missing columns {sorted(missing)} (expected {sorted(needed)})")
+    table = table[table["direction"].isin(WILKE_ROM_DIRECTIONS)].copy()
+    got = set(zip(table["level"], table["direction"]))
+    wanted = {(level, d) for level in THORACIC_LEVELS for d in WILKE_ROM_DIRECTIONS}
+    if got != wanted or len(table) != len(wanted):
+        raise ValueError(f"{path}: expected one row per level {THORACIC_LEVELS} and direction "
+                         f"{list(WILKE_ROM_DIRECTIONS)}; missing {sorted(wanted - got)}")
+    bad = table[~(table["band_low_deg"] <= table["band_high_deg"]) | ~(table["band_low_deg"] > 0)
+                | ~(table["moment_Nm"] > 0)]
+    if len(bad):
+        raise ValueError(f"{path}: band_low_deg must be > 0 and <= band_high_deg and moment_Nm > 0; "
+                         f"rows {bad[['level', 'direction']].values.tolist()}")
+    table["target_deg"] = 0.5 * (table["band_low_deg"] + table["band_high_deg"])
+    table["source"] = WILKE_ROM
+    return table[["level", "direction", "moment_Nm", "band_low_deg", "band_high_deg", "target_deg",
+                  "stated_as", "source"]].reset_index(drop=True)
+
+
+def _rom_target(targets: pd.DataFrame, level: str, direction: str) -> pd.Series:
+    return targets[(targets["level"] == level) & (targets["direction"] == direction)].iloc[0]
 
 
 def fit_compliance(moments: np.ndarray, rotations_deg: np.ndarray) -> float:
@@ -114,12 +152,17 @@ def segment_fit(repo: Path = REPO) -> tuple[dict[tuple[str, str], float], dict[t
             f"({len(group)} points, |M| {np.abs(group['moment_Nm']).min():.2f}-{np.abs(group['moment_Nm']).max():.2f} Nm); "
             f"RMS error of this linear law {np.sqrt(np.mean(residual ** 2)):.2f} deg, at the largest moment "
             f"{residual[largest]:+.2f} deg")
+    targets = rom_targets(repo)
     for level in THORACIC_LEVELS:
-        for direction in ("flexion_extension", "lateral_bending"):
-            fitted[(level, direction)] = fitted[(level, "axial_rotation")]
+        for direction in WILKE_ROM_DIRECTIONS:
+            target = _rom_target(targets, level, direction)
+            # the linear law that gives the target range with half of it in each direction
+            fitted[(level, direction)] = 2.0 * target["moment_Nm"] / math.radians(target["target_deg"])
             sources[(level, direction)] = (
-                f"ASSUMPTION: no {direction} data for {level} in shared/ (Wilke 2017 text files hold axial "
-                f"rotation only): equal to the {level} axial-rotation segment fit to {WILKE}")
+                f"calibrated: linear segment law through the full range of motion at +-{target['moment_Nm']:g} Nm of "
+                f"{WILKE_ROM} {level} {direction} (band midpoint {target['target_deg']:g} deg of the band "
+                f"{target['band_low_deg']:g}-{target['band_high_deg']:g} deg; exact by construction, fit error 0 deg), "
+                "with half the range in each direction (ASSUMPTION: symmetric split, see the dataset's provenance)")
     for direction in ROTATION_PARAMETER:
         fitted[("T12-L1", direction)] = math.sqrt(fitted[("T11-T12", direction)] * fitted[("L1-L2", direction)])
         sources[("T12-L1", direction)] = ("ASSUMPTION: T12-L1 is in no data set in shared/: geometric mean of the "
@@ -220,11 +263,47 @@ def _fit_flexion_with_slack(base: ResolvedModel, current: dict, level: str, data
     return rows
 
 
+def rotation_range(model: ResolvedModel, level: str, direction: str, moment_Nm: float) -> tuple[float, float, float]:
+    """(rotation at +moment, rotation at -moment, full range = their difference) [deg] of the 2-body
+    static model about the disc-frame axis of ``direction``."""
+    positive = float(segment_rotations(model, level, direction, abs(moment_Nm))[1][-1])
+    negative = float(segment_rotations(model, level, direction, -abs(moment_Nm))[1][-1])
+    return positive, negative, positive - negative
+
+
+def _fit_range(base: ResolvedModel, current: dict, level: str, direction: str, target: pd.Series) -> dict:
+    """Thoracic flexion/extension or lateral bending: the disc stiffness whose segment (disc +
+    ligaments + facets, 2-body static) has the target full range at +-moment (bounded 1-D least
+    squares on log k). ``current`` is updated in place; returns the table row."""
+    name = f"disc.{level}.{ROTATION_PARAMETER[direction]}"
+
+    def objective(log_k):
+        trial = _model_with(base, {**current, name: (math.exp(log_k), "Nm/rad", K_ROTATION_RANGE)})
+        return (rotation_range(trial, level, direction, target["moment_Nm"])[2] - target["target_deg"]) ** 2
+
+    k = float(f"{_fit_log_stiffness(objective, K_ROTATION_RANGE):.6g}")
+    current[name] = (k, "Nm/rad", K_ROTATION_RANGE)
+    positive, negative, full = rotation_range(_model_with(base, current), level, direction, target["moment_Nm"])
+    bound = ""
+    if k <= 1.001 * K_ROTATION_RANGE[0]:
+        bound = " The disc is at its lower bound: the ligaments and facets alone are stiffer than the target."
+    elif k >= 0.999 * K_ROTATION_RANGE[1]:
+        bound = " The disc is at its upper bound."
+    return {"name": name, "value": k, "unit": "Nm/rad", "min": K_ROTATION_RANGE[0], "max": K_ROTATION_RANGE[1],
+            "source": (f"calibrated: disc stiffness with the level's ligaments and facets (if any) in place (bounded 1-D "
+                       f"least squares on the 2-body static model, lower fixed, rib cage off) to the full range of motion "
+                       f"at +-{target['moment_Nm']:g} Nm of {WILKE_ROM} {level} {direction}: target = band midpoint "
+                       f"{target['target_deg']:g} deg (band {target['band_low_deg']:g}-{target['band_high_deg']:g} deg); "
+                       f"model range {full:.2f} deg ({positive:+.2f} / {negative:+.2f} deg at +/-{target['moment_Nm']:g} Nm), "
+                       f"RMS error {abs(full - target['target_deg']):.2f} deg.{bound}")}
+
+
 def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> pd.DataFrame:
     """The calibrated parameter rows (name, value, unit, min, max, source) of every thoracolumbar level:
     segment.<level>.k_* (linear segment laws) and disc.<level>.k_* (fitted with the ligaments and facets)."""
     from spine_model.parameters import resolve_model
     data = rotation_data(repo)
+    rom = rom_targets(repo)
     segment, segment_sources = segment_fit(repo)
     base = model if model is not None else resolve_model()
     panjabi = pd.read_csv(repo / PANJABI)
@@ -267,6 +346,9 @@ def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> 
             name = f"disc.{level}.{parameter}"
             if name in {row["name"] for row in rows}:
                 continue
+            if level in THORACIC_LEVELS and direction in WILKE_ROM_DIRECTIONS:
+                rows.append(_fit_range(base, current, level, direction, _rom_target(rom, level, direction)))
+                continue
             moments, rotations, kind = fit_targets(level, direction, data, segment)
 
             def objective(log_k, name=name, direction=direction, moments=moments, rotations=rotations):
@@ -289,6 +371,50 @@ def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> 
         rows.append({"name": f"disc.{level}.k_axial", "value": k_axial, "unit": "N/m",
                      "min": K_AXIAL_RANGE[0], "max": K_AXIAL_RANGE[1], "source": axial_source})
     return pd.DataFrame(rows)
+
+
+SAGITTAL_LIMIT_LUMBAR_MOMENT = 10.0  # [Nm] Yamamoto 1989's largest moment (the issue's +-10 Nm range)
+
+
+def sagittal_range_of_motion(repo: Path = REPO) -> pd.DataFrame:
+    """The measured one-direction sagittal range of motion of every thoracolumbar level, the yardstick
+    of the rear-impact plausibility check: level, direction ('flexion' / 'extension'), moment_Nm,
+    rotation_deg (> 0), full_range_deg (both directions), source.
+
+    T1-T2 ... T11-T12: half the Wilke 2017 full range at +-7.5 Nm (band midpoint, :func:`rom_targets`;
+    ASSUMPTION symmetric split, stated in the dataset's provenance); L1-L2 ... L5-S1: Yamamoto 1989
+    at +10 / -10 Nm; T12-L1 (in no data set): ASSUMPTION the smaller of the T11-T12 and L1-L2 values
+    per direction (the stricter yardstick)."""
+    rows = []
+    for target in rom_targets(repo).itertuples():
+        if target.direction != "flexion_extension":
+            continue
+        for direction in ("flexion", "extension"):
+            rows.append({"level": target.level, "direction": direction, "moment_Nm": target.moment_Nm,
+                         "rotation_deg": target.target_deg / 2, "full_range_deg": target.target_deg,
+                         "source": f"{WILKE_ROM}: half the full range (band midpoint {target.target_deg:g} deg); "
+                                   "ASSUMPTION symmetric split"})
+    yamamoto = pd.read_csv(repo / YAMAMOTO)
+    sagittal = yamamoto[(yamamoto["direction"] == "flexion_extension")
+                        & (yamamoto["moment_Nm"].abs() == SAGITTAL_LIMIT_LUMBAR_MOMENT)]
+    for level in LUMBAR_LEVELS:
+        values = sagittal[sagittal["level"] == level].set_index("branch")["rotation_deg"].abs()
+        if set(values.index) != {"flexion", "extension"}:
+            raise ValueError(f"{repo / YAMAMOTO}: {level} lacks a flexion or extension point at "
+                             f"+-{SAGITTAL_LIMIT_LUMBAR_MOMENT:g} Nm")
+        for direction in ("flexion", "extension"):
+            rows.append({"level": level, "direction": direction, "moment_Nm": SAGITTAL_LIMIT_LUMBAR_MOMENT,
+                         "rotation_deg": float(values[direction]), "full_range_deg": float(values.sum()),
+                         "source": f"{YAMAMOTO}: {level} {direction} at {SAGITTAL_LIMIT_LUMBAR_MOMENT:g} Nm"})
+    table = pd.DataFrame(rows)
+    for direction in ("flexion", "extension"):
+        neighbours = table[table["level"].isin(["T11-T12", "L1-L2"]) & (table["direction"] == direction)]
+        smaller = neighbours.loc[neighbours["rotation_deg"].idxmin()]
+        rows.append({**smaller.to_dict(), "level": "T12-L1",
+                     "source": f"ASSUMPTION: T12-L1 is in no data set: the smaller of T11-T12 and L1-L2 ({smaller['level']}: "
+                               f"{smaller['source']})"})
+    order = {level: i for i, level in enumerate(THORACOLUMBAR_LEVELS)}
+    return pd.DataFrame(rows).sort_values("level", key=lambda c: c.map(order), kind="stable").reset_index(drop=True)
 
 
 def write_calibrated_table(path: Path = DATA_DIR / THORACOLUMBAR_CALIBRATED, repo: Path = REPO) -> pd.DataFrame:
@@ -337,9 +463,13 @@ def segment_axial_displacement(model: ResolvedModel, level: str, force_N: float)
 
 
 def error_table(model: ResolvedModel, repo: Path = REPO) -> pd.DataFrame:
-    """Model vs data per level and direction: level, direction, unit, n_points, rms_error,
+    """Model vs data per level and direction: level, direction, quantity, unit, n_points, rms_error,
     max_load, error_at_max_load, model_at_max_load, reference_at_max_load, source. Rotations in
-    deg (rms_error_deg = rms_error there), axial displacements in mm."""
+    deg (rms_error_deg = rms_error there), axial displacements in mm. quantity 'rotation' /
+    'displacement': at the data points (error and values at the largest load); 'range_of_motion':
+    thoracic flexion/extension and lateral bending, the model's full range at +-max_load (its
+    rotations there in model_at_positive_load / model_at_negative_load) against the Wilke 2017 band
+    reference_lower ... reference_upper (reference_at_max_load = the band midpoint, the fit target)."""
     data = rotation_data(repo)
     rows = []
     for (level, direction), group in data.groupby(["level", "direction"], sort=False):
@@ -364,6 +494,15 @@ def error_table(model: ResolvedModel, repo: Path = REPO) -> pd.DataFrame:
                      "load_unit": "Nm", "error_at_max_load": float(error[largest]),
                      "model_at_max_load": float(model_values[largest]),
                      "reference_at_max_load": float(measured[largest]), "source": group["source"].iloc[0]})
+    for target in rom_targets(repo).itertuples():
+        positive, negative, full = rotation_range(model, target.level, target.direction, target.moment_Nm)
+        rows.append({"level": target.level, "direction": target.direction, "quantity": "range_of_motion",
+                     "unit": "deg", "n_points": 1, "rms_error": abs(full - target.target_deg),
+                     "max_load": target.moment_Nm, "load_unit": "Nm", "error_at_max_load": full - target.target_deg,
+                     "model_at_max_load": full, "reference_at_max_load": target.target_deg,
+                     "reference_lower": target.band_low_deg, "reference_upper": target.band_high_deg,
+                     "model_at_positive_load": positive, "model_at_negative_load": negative,
+                     "source": target.source})
     panjabi = pd.read_csv(repo / PANJABI)
     for level in THORACIC_LEVELS:
         values = panjabi[panjabi["level"] == level].set_index("load")["displacement_at_160N_mm"]
@@ -376,5 +515,8 @@ def error_table(model: ResolvedModel, repo: Path = REPO) -> pd.DataFrame:
                          "error_at_max_load": error, "model_at_max_load": model_value,
                          "reference_at_max_load": float(values[load]), "source": PANJABI})
     table = pd.DataFrame(rows)
+    # rotation / displacement at the largest measured load, unless the row is a full range of motion
+    table["quantity"] = table["quantity"].where(table["quantity"].notna(),
+                                                np.where(table["unit"] == "deg", "rotation", "displacement"))
     table["rms_error_deg"] = np.where(table["unit"] == "deg", table["rms_error"], np.nan)
     return table

@@ -471,9 +471,21 @@ def with_errors(table: pd.DataFrame) -> pd.DataFrame:
 # ---------------------------------------------------------------------------------------------
 def thoracolumbar_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Thoracic / lumbar segment model vs data at the largest measured load, per level and direction
-    (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
+    (:func:`spine_model.calibration_thoracolumbar.error_table`); a full range of motion (thoracic
+    flexion/extension, lateral bending) against the band its source states (Wilke 2017)."""
     rows = []
     for _, item in errors.iterrows():
+        if item.get("quantity") == "range_of_motion":
+            rows.append(row(f"segment_{item['level'].replace('-', '')}_thoracolumbar",
+                            f"range of motion at +/-{item['max_load']:g} {item['load_unit']}, {item['direction']}",
+                            item["unit"], item["model_at_max_load"], round(float(item["reference_at_max_load"]), 4),
+                            {"lower": float(item["reference_lower"]), "upper": float(item["reference_upper"]),
+                             "source": "the range or value stated by the source (see its provenance.yaml)"},
+                            source=(f"{item['source']}; model {item['model_at_positive_load']:+.2f} / "
+                                    f"{item['model_at_negative_load']:+.2f} {item['unit']} at +/-{item['max_load']:g} "
+                                    f"{item['load_unit']}; reference = band midpoint (the fit target); band: the "
+                                    "full range stated in the Wilke 2017 abstract (a value +-0.5 deg rounding)")))
+            continue
         band = tolerances["thoracolumbar_rotation_error_deg" if item["unit"] == "deg" else "thoracolumbar_axial_error_mm"]
         reference = float(item["reference_at_max_load"])
         quantity = ("rotation" if item["unit"] == "deg" else "displacement") + \
@@ -485,6 +497,25 @@ def thoracolumbar_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
                            f"{item['unit']}; band: {band['source']}")
         rows.append(entry)
     return rows
+
+
+def rotation_multiples(metrics: pd.DataFrame, ranges: pd.DataFrame) -> pd.DataFrame:
+    """Peak sagittal rotation of every thoracolumbar level of a rear impact (metrics
+    max_<flexion|extension>_<level>_deg) as a multiple of the level's measured one-direction range of
+    motion (``ranges``: :func:`spine_model.calibration_thoracolumbar.sagittal_range_of_motion`) and
+    of its full range: level, direction, peak_deg, range_deg, multiple, full_range_deg,
+    full_range_multiple, moment_Nm, source. Missing metrics raise, naming them."""
+    values = dict(zip(metrics["metric"], metrics["value"]))
+    names = [f"max_{item.direction}_{item.level}_deg" for item in ranges.itertuples()]
+    missing = [name for name in names if name not in values]
+    if missing:
+        raise KeyError(f"rear-impact metrics lack {missing}")
+    table = ranges.rename(columns={"rotation_deg": "range_deg"}).copy()
+    table["peak_deg"] = [float(values[name]) for name in names]
+    table["multiple"] = table["peak_deg"] / table["range_deg"]
+    table["full_range_multiple"] = table["peak_deg"] / table["full_range_deg"]
+    return table[["level", "direction", "peak_deg", "range_deg", "multiple", "full_range_deg",
+                  "full_range_multiple", "moment_Nm", "source"]]
 
 
 def whole_spine_rows(metrics_by_case: dict[str, pd.DataFrame], tolerances: dict) -> list[dict]:

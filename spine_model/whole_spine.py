@@ -130,7 +130,13 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     the head CG absolute acceleration (head_accel_x_g, head_accel_z_g)."""
     if muscles not in REAR_IMPACT_MUSCLE_STATES:
         raise ValueError(f"rear impact muscles must be one of {REAR_IMPACT_MUSCLE_STATES}, got {muscles!r}")
-    attachments = (SeatBack(model),) if seat_back else ()
+    # the rest posture without the seat back places the seat: Newton from the reference pose with the
+    # seat-back contacts in place (zero stiffness at their toe, the trunk pressing on them) can
+    # converge on a forward-folded branch (it does with the three-plane thoracic laws); with the
+    # plane touching the most posterior spinous tip AT REST, that rest posture is the equilibrium
+    # with the seat too (every contact just touching, no force)
+    rest_coordinates, rest, _ = whole_spine_equilibrium(model, gravity, context=case)
+    attachments = (SeatBack(model, rest_tips=rest_spinous_tips(model, rest)),) if seat_back else ()
     musculature = thoracolumbar_musculature(model, coupling=muscle_coupling) if muscles == "passive" else None
     # with muscles the postural moments also balance their resting moment across each level in the
     # reference posture (the tonic hold stands for whatever keeps the seated posture; without it the
@@ -144,7 +150,7 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
                                 level_rotational_stiffness=postural_stiffness(model, gravity),
                                 attachments=attachments)
     if musculature is None:
-        coordinates, equilibrium, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
+        coordinates, equilibrium = rest_coordinates, rest
     else:
         from spine_model.musculature import equilibrate
         # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck),
@@ -152,7 +158,7 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
         # muscles' resting moments, so the two postures are close, and Newton from the reference
         # pose can overshoot into a diverging iterate (the soft thoracolumbar discs, slack-free
         # ligaments at their toe)
-        start, _, _ = whole_spine_equilibrium(model, gravity, context=case, attachments=attachments)
+        start = rest_coordinates
         equilibrium = equilibrate(model, musculature, rest_options, load_steps=1, context=f"{case}: muscle equilibrium",
                                   initial_coordinates=start)
         coordinates = equilibrium.coordinates
@@ -294,6 +300,14 @@ def whole_spine_vertical_loading(model: ResolvedModel, force_N: float, direction
 SEAT_BACK_BODIES = ("T2", "T3", "T4", "T5", "T6", "T7", "T8", "T9", "T10", "T11", "T12", "L1", "L2", "L3", "L4", "L5")
 
 
+def rest_spinous_tips(model: ResolvedModel, result: dict, bodies=None) -> dict[str, np.ndarray]:
+    """{body: spinous-tip position [m, global]} at the last step of a static ``result`` (positions /
+    rotations of the body CGs, :func:`spine_model.simulate.run_static`)."""
+    bodies = SEAT_BACK_BODIES if bodies is None else bodies
+    return {body: result["positions"][body][-1] + result["rotations"][body][-1]
+            @ (model.landmark(body, "spinous_tip") - model.body(body)["cg"]) for body in bodies}
+
+
 class SeatBack:
     """A rigid, vertical seat back fixed to the sled (the sacrum's frame), touching the back.
 
@@ -301,17 +315,21 @@ class SeatBack:
     compression-only contact (:func:`spine_model.laws.facet_contact_force`: quadratic toe, then
     linear, with Kelvin-Voigt damping) that stands for the back's soft tissue and the seat
     padding. The plane is the vertical x = min(spinous-tip x) at t = 0 (it touches the most
-    posterior tip; the others start at their distance from it). Parameters ``seat.*`` in
+    posterior tip; the others start at their distance from it): ``rest_tips`` {body: tip position
+    [m, global]} in the rest posture (:func:`rest_spinous_tips`), else the reference posture. Parameters ``seat.*`` in
     parameters.csv: every value an ASSUMPTION (no seat or back-tissue data in ../shared).
     Used through ``BuildOptions.musculature``-style attachment (``attach``).
     """
 
-    def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES, symbolic: bool = True):
+    def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES, symbolic: bool = True,
+                 rest_tips: dict[str, np.ndarray] | None = None):
         # symbolic: the contact law as an Exudyn symbolic user function (C++, builder.symbolic_contact_function);
         # False: a Python user function calling spine_model.laws (the reference it is tested against)
         self.symbolic = symbolic
         self.points = {body: model.landmark(body, "spinous_tip") for body in bodies}
-        self.plane_x = min(point[0] for point in self.points.values())
+        # gaps are measured in the reference posture (the contact law sees the displacement from it)
+        tips = self.points if rest_tips is None else {body: rest_tips[body] for body in bodies}
+        self.plane_x = min(point[0] for point in tips.values())
         self.stiffness = model.value("seat.back_stiffness")
         self.toe_closure = model.value("seat.back_toe_closure")
         self.damping_time = model.value("seat.back_damping_time")

@@ -39,6 +39,7 @@ DERIVED_DATASETS = [
     "paper_findings",
     "panjabi1976_thoracic_axial",
     "wilke2017_thoracic_axial_rotation",
+    "wilke2017_thoracic_rom_abstract",
     "yamamoto1989_lumbar_flexibility",
     "demetropoulos1998_lumbar",
 ]
@@ -988,6 +989,63 @@ def test_wilke_rotation_at_end_of_loading_plausible(wilke_summary):
     rotation (one side): positive and of the size of thoracic axial ROM, not radians or both sides."""
     assert wilke_summary.moment_end_Nm.between(7.3, 7.6).all()
     assert wilke_summary.rotation_end_deg.between(2.0, 8.0).all()
+
+
+# ---- Wilke 2017 abstract: thoracic range of motion at +-7.5 Nm, three planes -------------------
+WILKE_ROM = RD / "wilke2017_thoracic_rom_abstract"
+
+
+@pytest.fixture(scope="module")
+def wilke_rom() -> pd.DataFrame:
+    return pd.read_csv(WILKE_ROM / "ranges.csv")
+
+
+def test_wilke_rom_layout_one_row_per_level_and_direction(wilke_rom):
+    _documented_files_match(WILKE_ROM.name)
+    assert list(wilke_rom.columns) == ["level", "direction", "moment_Nm", "stated_as", "stated_low_deg",
+                                       "stated_high_deg", "band_low_deg", "band_high_deg", "one_direction_low_deg",
+                                       "one_direction_high_deg", "span", "as_listed"]
+    for direction in DIRECTIONS:
+        assert list(wilke_rom[wilke_rom.direction == direction].level) == THORACIC, direction
+    assert (wilke_rom.moment_Nm == 7.5).all()
+
+
+def test_wilke_rom_values_and_bands_as_the_notes_state_them(wilke_rom):
+    """notes/literature.md: flexion / extension T1-T2 14 deg (a value: band = rounding +-0.5 deg),
+    T2-T3 ... T11-T12 a band 6-8 deg; lateral bending T1-T7 (T1-T2 ... T6-T7) 10-12 deg, T7-T12
+    (T7-T8 ... T11-T12) 8-9 deg; axial rotation T1-T10 10-12 deg, T10-T12 7-8 deg. A band is the
+    same for every level of its group; the one-direction columns are half the band (symmetric split)."""
+    rows = wilke_rom.set_index(["level", "direction"])
+    t1t2 = rows.loc[("T1-T2", "flexion_extension")]
+    assert (t1t2.stated_as, t1t2.stated_low_deg, t1t2.stated_high_deg) == ("value", 14.0, 14.0)
+    assert (t1t2.band_low_deg, t1t2.band_high_deg) == (13.5, 14.5)
+    expected = {"flexion_extension": {lv: (6.0, 8.0) for lv in THORACIC[1:]},
+                "lateral_bending": {**{lv: (10.0, 12.0) for lv in THORACIC[:6]}, **{lv: (8.0, 9.0) for lv in THORACIC[6:]}},
+                "axial_rotation": {**{lv: (10.0, 12.0) for lv in THORACIC[:9]}, **{lv: (7.0, 8.0) for lv in THORACIC[9:]}}}
+    for direction, bands in expected.items():
+        for level, (low, high) in bands.items():
+            r = rows.loc[(level, direction)]
+            assert r.stated_as == "band" and (r.stated_low_deg, r.stated_high_deg) == (low, high), (level, direction)
+            assert (r.band_low_deg, r.band_high_deg) == (low, high), (level, direction)
+    assert np.allclose(wilke_rom.one_direction_low_deg, wilke_rom.band_low_deg / 2)
+    assert np.allclose(wilke_rom.one_direction_high_deg, wilke_rom.band_high_deg / 2)
+
+
+@needs_shared
+def test_wilke_rom_phrases_are_verbatim_in_the_notes(wilke_rom):
+    text = " ".join((SHARED / "notes" / "literature.md").read_text(encoding="utf-8").split())
+    for phrase in wilke_rom.as_listed.unique():
+        assert phrase in text, phrase
+    assert _provenance(WILKE_ROM)["as_listed"]["text"] in text
+
+
+def test_wilke_rom_axial_band_cross_check_with_the_curves(wilke_rom, wilke_summary):
+    """The provenance's cross-check: the one-direction axial curves doubled against the abstract's
+    axial band; the provenance states how many levels fall inside."""
+    axial = wilke_rom[wilke_rom.direction == "axial_rotation"].set_index("level")
+    doubled = 2 * wilke_summary.rotation_end_deg
+    inside = ((doubled >= axial.stated_low_deg) & (doubled <= axial.stated_high_deg)).sum()
+    assert f"{inside} of 11 levels fall inside" in _provenance(WILKE_ROM)["cross_check_with_axial_curves"][-1]
 
 
 @needs_shared

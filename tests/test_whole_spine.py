@@ -6,7 +6,9 @@ import pandas as pd
 import pytest
 
 from spine_model.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
-from spine_model.calibration_thoracolumbar import (error_table, fit_thoracolumbar, segment_rotations)
+from spine_model.calibration_thoracolumbar import (WILKE_ROM, error_table, fit_thoracolumbar, rom_targets,
+                                                   rotation_range, sagittal_range_of_motion, segment_rotations)
+from spine_model.validation import rotation_multiples, thoracolumbar_rows
 from spine_model.cases import postural_torques
 from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
                                     WHOLE_SPINE_BODIES, WHOLE_SPINE_LEVELS, ModelParameterError,
@@ -149,8 +151,13 @@ def test_calibrated_table_is_the_fit_and_loaded(model):
     # the lumbar slacks are calibrated, the thoracic ones assumed
     assert committed["ligament.L3-L4.slack"].source.startswith("calibrated")
     assert "ligament.T5-T6.slack" not in committed
-    # directions without data are labelled
-    assert committed["disc.T5-T6.k_flexion"].source.startswith("ASSUMPTION")
+    # directions without data are labelled; thoracic flexion/extension and lateral bending are fitted
+    # to the Wilke 2017 ranges (the target and the fit error named)
+    for name in ("disc.T5-T6.k_flexion", "disc.T1-T2.k_flexion", "disc.T9-T10.k_lateral_bending"):
+        assert committed[name].source.startswith("calibrated") and WILKE_ROM in committed[name].source
+        assert "band midpoint" in committed[name].source and RMS_ERROR.search(committed[name].source)
+    assert "ASSUMPTION: symmetric split" in committed["segment.T5-T6.k_flexion"].source
+    assert committed["disc.T12-L1.k_flexion"].source.startswith("ASSUMPTION")
     assert committed["disc.T12-L1.k_axial_rotation"].source.startswith("ASSUMPTION")
     assert committed["disc.L3-L4.k_axial"].source.startswith("ASSUMPTION")
     assert committed["disc.L3-L4.k_flexion"].source.startswith("calibrated")
@@ -189,8 +196,11 @@ def test_error_table_covers_every_data_set(errors):
     lumbar = errors[errors["level"].isin(["L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1"])]
     assert len(lumbar) == 15 and set(lumbar["direction"]) == {"flexion_extension", "lateral_bending", "axial_rotation"}
     thoracic = errors[errors["level"].str.startswith("T")]
-    assert set(thoracic["direction"]) == {"axial_rotation", "axial_tension", "axial_compression"}
-    assert len(thoracic) == 33
+    assert set(thoracic["direction"]) == {"axial_rotation", "axial_tension", "axial_compression",
+                                          "flexion_extension", "lateral_bending"}
+    assert len(thoracic) == 55
+    ranges = thoracic[thoracic["quantity"] == "range_of_motion"]
+    assert len(ranges) == 22 and set(ranges["direction"]) == {"flexion_extension", "lateral_bending"}
     assert np.all(np.isfinite(errors["rms_error"]))
 
 
@@ -208,6 +218,110 @@ def test_calibration_errors_within_what_a_linear_bushing_allows(errors):
     # a linear least-squares fit errs on both sides of the data, not all on one
     lumbar_fe = rotation[(rotation["direction"] == "flexion_extension")]
     assert (lumbar_fe["error_at_max_load"].abs() < 4.0).all()
+
+
+def test_thoracic_ranges_of_motion_meet_the_wilke_bands(errors):
+    """Every thoracic level's full range at +-7.5 Nm (2-body static model, disc + ligaments + facets)
+    lies in the Wilke 2017 band and within 0.05 deg of its midpoint, the fit target (the 1-D fit is
+    exact; the later axial-rotation disc fit of the same level moves the range by < 0.02 deg
+    through the coupling of the ligaments and facets); the range is the rotation at +7.5 Nm minus
+    that at -7.5 Nm, and both have the sign of the moment."""
+    ranges = errors[errors["quantity"] == "range_of_motion"]
+    for row in ranges.itertuples():
+        assert row.reference_lower <= row.model_at_max_load <= row.reference_upper, (row.level, row.direction)
+        assert abs(row.model_at_max_load - row.reference_at_max_load) < 0.05, (row.level, row.direction)
+        assert row.model_at_positive_load > 0 > row.model_at_negative_load, (row.level, row.direction)
+        assert row.model_at_max_load == pytest.approx(row.model_at_positive_load - row.model_at_negative_load)
+    # T1-T2 is the most mobile level in flexion/extension (14 deg against 6-8 deg)
+    fe = ranges[ranges["direction"] == "flexion_extension"].set_index("level")["model_at_max_load"]
+    assert fe.idxmax() == "T1-T2" and fe["T1-T2"] > 1.5 * fe.drop("T1-T2").max()
+
+
+def test_thoracic_lateral_bending_is_mirror_symmetric(errors):
+    """Left and right lateral bending of the symmetric segment give the same magnitude (1e-3 deg)."""
+    lateral = errors[(errors["quantity"] == "range_of_motion") & (errors["direction"] == "lateral_bending")]
+    assert (lateral["model_at_positive_load"] + lateral["model_at_negative_load"]).abs().max() < 1e-3
+
+
+def test_thoracic_segment_law_takes_half_the_range_each_way(model):
+    """segment.<level>.k_* of the fitted thoracic directions = 2 M / range (symmetric split)."""
+    for target in rom_targets().itertuples():
+        key = "k_flexion" if target.direction == "flexion_extension" else "k_lateral_bending"
+        k = model.value(f"segment.{target.level}.{key}")
+        assert np.degrees(target.moment_Nm / k) == pytest.approx(target.target_deg / 2, rel=1e-5)
+
+
+def test_rotation_range_grows_as_the_disc_softens(model):
+    """Monotonicity of the fitted quantity: halving the T5-T6 disc flexion stiffness widens the range."""
+    import copy
+    from spine_model.parameters import Parameter
+    base = rotation_range(model, "T5-T6", "flexion_extension", 7.5)[2]
+    softer = copy.copy(model)
+    softer.parameters = dict(model.parameters)
+    old = model.parameters["disc.T5-T6.k_flexion"]
+    softer.parameters[old.name] = Parameter(old.name, old.value / 2, old.unit, old.min, old.max, "test")
+    assert rotation_range(softer, "T5-T6", "flexion_extension", 7.5)[2] > base + 0.1
+
+
+def test_wilke_range_table_errors_name_the_file_and_what_is_missing(tmp_path):
+    from pathlib import Path
+    repo = Path(__file__).resolve().parent.parent
+    target = tmp_path / WILKE_ROM
+    target.parent.mkdir(parents=True)
+    table = pd.read_csv(repo / WILKE_ROM)
+    table.drop(columns=["band_high_deg"]).to_csv(target, index=False)
+    with pytest.raises(ValueError, match=r"ranges\.csv: missing columns \['band_high_deg'\]"):
+        rom_targets(tmp_path)
+    table[table["level"] != "T5-T6"].to_csv(target, index=False)
+    with pytest.raises(ValueError, match=r"ranges\.csv: expected one row per level.*T5-T6"):
+        rom_targets(tmp_path)
+    bad = table.copy()
+    bad.loc[0, "band_low_deg"] = 20.0
+    bad.to_csv(target, index=False)
+    with pytest.raises(ValueError, match="band_low_deg must be"):
+        rom_targets(tmp_path)
+
+
+def test_range_of_motion_validation_rows_use_the_source_band():
+    """A range row passes inside the Wilke band and fails outside it (the band, not the +-1.5 deg
+    calibration band of the data-point rows)."""
+    item = {"level": "T5-T6", "direction": "flexion_extension", "quantity": "range_of_motion", "unit": "deg",
+            "n_points": 1, "rms_error": 0.0, "max_load": 7.5, "load_unit": "Nm", "error_at_max_load": 0.0,
+            "model_at_max_load": 7.0, "reference_at_max_load": 7.0, "reference_lower": 6.0, "reference_upper": 8.0,
+            "model_at_positive_load": 3.6, "model_at_negative_load": -3.4, "source": WILKE_ROM}
+    tolerances = {"thoracolumbar_rotation_error_deg": {"lower": -1.5, "upper": 1.5, "source": "x"},
+                  "thoracolumbar_axial_error_mm": {"lower": -0.1, "upper": 0.1, "source": "x"}}
+    inside, = thoracolumbar_rows(pd.DataFrame([item]), tolerances)
+    assert inside["status"] == "pass" and (inside["lower"], inside["upper"]) == (6.0, 8.0)
+    assert inside["quantity"] == "range of motion at +/-7.5 Nm, flexion_extension"
+    outside, = thoracolumbar_rows(pd.DataFrame([{**item, "model_at_max_load": 8.4}]), tolerances)
+    assert outside["status"] == "fail"
+
+
+def test_sagittal_range_of_motion_yardstick():
+    """One-direction sagittal ranges: thoracic half the Wilke full range, lumbar Yamamoto at 10 Nm,
+    T12-L1 the smaller neighbour; every level T1-T2 ... L5-S1 in both directions, positive."""
+    ranges = sagittal_range_of_motion().set_index(["level", "direction"])
+    assert len(ranges) == 2 * len(THORACOLUMBAR_LEVELS) and (ranges["rotation_deg"] > 0).all()
+    assert ranges.loc[("T1-T2", "extension"), "rotation_deg"] == pytest.approx(7.0)
+    assert ranges.loc[("T5-T6", "flexion"), "rotation_deg"] == pytest.approx(3.5)
+    assert ranges.loc[("L1-L2", "extension"), "rotation_deg"] == pytest.approx(4.3)  # Yamamoto 1989, -10 Nm
+    assert ranges.loc[("L1-L2", "flexion"), "full_range_deg"] == pytest.approx(5.8 + 4.3)
+    for direction in ("flexion", "extension"):
+        assert ranges.loc[("T12-L1", direction), "rotation_deg"] == min(
+            ranges.loc[("T11-T12", direction), "rotation_deg"], ranges.loc[("L1-L2", direction), "rotation_deg"])
+
+
+def test_rotation_multiples_scale_with_the_peak_and_name_missing_metrics():
+    ranges = sagittal_range_of_motion()
+    metrics = pd.DataFrame([{"metric": f"max_{r.direction}_{r.level}_deg", "value": r.rotation_deg, "unit": "deg"}
+                            for r in ranges.itertuples()])
+    table = rotation_multiples(metrics, ranges)
+    assert np.allclose(table["multiple"], 1.0)
+    doubled = rotation_multiples(metrics.assign(value=2 * metrics["value"]), ranges)
+    assert np.allclose(doubled["multiple"], 2.0) and (doubled["full_range_multiple"] < doubled["multiple"]).all()
+    with pytest.raises(KeyError, match="max_extension_T5-T6_deg"):
+        rotation_multiples(metrics[metrics["metric"] != "max_extension_T5-T6_deg"], ranges)
 
 
 # --- stage 3: cases ---------------------------------------------------------------------------------
@@ -272,6 +386,28 @@ def test_rear_impact_at_8g5_runs_to_300ms_and_stays_bounded(model):
     assert series["time_ms"].iloc[-1] == pytest.approx(300.0)
     assert np.isfinite(series.to_numpy(dtype=float)).all()
     assert series["t1_x_mm"].min() < -10.0
+
+
+PLAUSIBLE_MULTIPLE = 1.5  # issue 17 section 4: no level beyond 1.5x its range of motion (engineering limit)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 17 section 4, measured on this version at 4.5 g: T1-T2 extends 24.1 deg, 3.4x its one-direction "
+    "range of 7.0 deg (half the Wilke 2017 14 deg at +-7.5 Nm), and 8 thoracic levels exceed 1.5x (before the "
+    "three-plane thoracic fit: 3.1x at T3-T4). The thorax bends back over the assumed spinous-tip seat back: "
+    "the seat of section 2 (pan, seat back across the trunk, head restraint) is missing"))
+def test_rear_impact_no_thoracolumbar_level_beyond_1_5x_its_range(model):
+    """Plausibility: at 4.5 g (production step) every thoracolumbar level's peak flexion and extension
+    stays within 1.5x its measured one-direction sagittal range of motion (thoracic: half the Wilke
+    2017 full range at +-7.5 Nm; lumbar: Yamamoto 1989 at +-10 Nm; sagittal_range_of_motion)."""
+    _, metrics, _ = whole_spine.run_rear_impact(model, triangular_pulse(4.5, 105.0),
+                                                SolverSettings(end_time=0.3, step_size=1e-4, output_period=5e-4))
+    multiples = rotation_multiples(metrics, sagittal_range_of_motion())
+    worst = multiples.loc[multiples["multiple"].idxmax()]
+    assert worst["multiple"] <= PLAUSIBLE_MULTIPLE, (
+        f"{worst['level']} {worst['direction']}: {worst['peak_deg']:.1f} deg = {worst['multiple']:.2f}x its range "
+        f"{worst['range_deg']:.2f} deg\n" + multiples.drop(columns="source").round(2).to_string())
 
 
 def test_seat_back_touches_at_rest_and_supports_the_trunk(model):

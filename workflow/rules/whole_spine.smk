@@ -7,6 +7,7 @@ rule thoracolumbar_errors:
     input:
         yamamoto="reference_data/yamamoto1989_lumbar_flexibility/flexibility.csv",
         wilke="reference_data/wilke2017_thoracic_axial_rotation/loading_curves.csv",
+        wilke_rom="reference_data/wilke2017_thoracic_rom_abstract/ranges.csv",
         panjabi="reference_data/panjabi1976_thoracic_axial/axial_flexibility.csv",
         tables=MODEL_TABLES,
     output:

@@ -206,8 +206,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     tpath_tl = results_dir / "summary" / "thoracolumbar_calibration_errors.csv"
     tl_errors = read_csv(tpath_tl, ["level", "direction", "unit", "rms_error", "error_at_max_load"])
     put("thoracolumbar_errors.md",
-        R.markdown_table(tl_errors[["level", "direction", "unit", "n_points", "rms_error", "max_load", "load_unit",
-                                    "model_at_max_load", "reference_at_max_load", "error_at_max_load"]],
+        R.markdown_table(tl_errors[[c for c in ("level", "direction", "quantity", "unit", "n_points", "rms_error",
+                                                "max_load", "load_unit", "model_at_max_load", "reference_at_max_load",
+                                                "reference_lower", "reference_upper", "error_at_max_load")
+                                    if c in tl_errors]],
                          float_format="{:.3g}") if tl_errors is not None
         else R.not_available("Thoracolumbar errors (results/summary/thoracolumbar_calibration_errors.csv)"),
         tl_errors is not None)
