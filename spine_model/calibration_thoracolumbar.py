@@ -182,8 +182,9 @@ def _model_with(model: ResolvedModel, values: dict[str, tuple[float, str, tuple[
 def fit_targets(level: str, direction: str, data: pd.DataFrame,
                 segment: dict[tuple[str, str], float]) -> tuple[np.ndarray, np.ndarray, str]:
     """(moments [Nm], rotations [deg], kind) the disc fit must reproduce: the data points, or, for a
-    direction without data, the assumed linear segment law at the moments of the level's
-    axial-rotation data (thoracic; both signs for flexion/extension) or of L1-L2 (T12-L1)."""
+    direction without data (T12-L1), the assumed linear segment law at the moments of the level's
+    axial-rotation data if any, else of L1-L2 (both signs for flexion/extension). The thoracic
+    flexion/extension and lateral bending are fitted to their range instead (:func:`_fit_range`)."""
     rows = data[(data["level"] == level) & (data["direction"] == direction)]
     if len(rows):
         return rows["moment_Nm"].to_numpy(float), rows["rotation_deg"].to_numpy(float), "data"
