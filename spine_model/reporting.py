@@ -773,7 +773,12 @@ def _injury_wide(summary: pd.DataFrame, group: str) -> pd.DataFrame:
 
 def _pick(wide: pd.DataFrame, columns: Mapping[str, str]) -> pd.DataFrame:
     """``wide`` with the renamed ``columns`` (source -> header), missing ones as NaN."""
-    return pd.DataFrame({header: wide[name] if name in wide.columns else np.nan for name, header in columns.items()})
+    return pd.DataFrame({header: _column(wide, name) for name, header in columns.items()})
+
+
+def _column(wide: pd.DataFrame, name: str) -> pd.Series:
+    """Column ``name`` of ``wide``, or NaN rows where the run lacks that criterion."""
+    return wide[name] if name in wide.columns else pd.Series(np.nan, index=wide.index)
 
 
 def _versus(value, reference: float, lower=None, upper=None) -> str:
@@ -796,7 +801,8 @@ def injury_reference_values_table(references) -> str:
 
 def injury_fragments(summary: pd.DataFrame | None, references=()) -> dict[str, str]:
     """{fragment name: markdown} of the injury chapter: per group of :data:`INJURY_GROUPS` the NIC,
-    Nkm, upper-neck load, IV-NIC and reference-comparison tables, and the table of reference values.
+    Nkm, upper-neck load, IV-NIC, T1 peak / rebound and reference-comparison tables, and the table of
+    reference values.
     ``summary`` None (not in this run): every fragment says so."""
     out = {"injury_references.md": injury_reference_values_table(references) if references
            else not_available("Reference values")}
@@ -846,7 +852,7 @@ def injury_fragments(summary: pd.DataFrame | None, references=()) -> dict[str, s
         for level in levels:
             ivnic[f"{level} ext / flex"] = [
                 f"{format_value(e, '{:.2f}')}/{format_value(f, '{:.2f}')}"
-                for e, f in zip(wide[f"IV-NIC_extension_{level}"], wide.get(f"IV-NIC_flexion_{level}", np.nan))]
+                for e, f in zip(wide[f"IV-NIC_extension_{level}"], _column(wide, f"IV-NIC_flexion_{level}"))]
         out[f"injury_{group}_ivnic.md"] = markdown_table(ivnic)
         if group in REAR_IMPACT_GROUPS and by_label:
             proposed = by_label["NIC threshold, proposed"]
@@ -860,10 +866,9 @@ def injury_fragments(summary: pd.DataFrame | None, references=()) -> dict[str, s
                 compare[f"NIC {label} vs {proposed.value:g}"] = [_versus(v, proposed.value) for v in values]
                 compare[f"NIC {label} vs {found.value:g} ({found.lower:g}–{found.upper:g})"] = [
                     _versus(v, found.value, found.lower, found.upper) for v in values]
-            compare["Nkm max vs 1"] = [_versus(v, 1.0) for v in wide.get("Nkm_max", np.nan)]
-            column = "IV-NIC_extension_C5-C6"
+            compare["Nkm max vs 1"] = [_versus(v, 1.0) for v in _column(wide, "Nkm_max")]
             compare[f"IV-NIC C5-C6 ext. vs {c5c6.value:g}"] = [
-                _versus(v, c5c6.value) for v in (wide[column] if column in wide.columns else [np.nan] * len(wide))]
+                _versus(v, c5c6.value) for v in _column(wide, "IV-NIC_extension_C5-C6")]
             out[f"injury_{group}_references.md"] = markdown_table(compare)
         else:
             out[f"injury_{group}_references.md"] = (
