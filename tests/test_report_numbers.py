@@ -106,7 +106,7 @@ ALLOWED_IN = {
         "14 mm": "derived data: T1-T2 facet distance (thoracolumbar_provenance.yaml)",
         "5–7°": "reference data: Yamamoto et al. 1989 lumbar neutral zone",
         "2.5 N m": "reference data: Yamamoto et al. 1989 moment", "10 N m": "input: Yamamoto et al. 1989 moment",
-        "7.5 N m": "input: Wilke et al. 2017 moment", "160 N": "input: Panjabi et al. 1976 load",
+        "7.5 N m": "input: Wilke et al. 2017 moment", "−7.5 N m": "input: Wilke et al. 2017 moment (negative side)", "160 N": "input: Panjabi et al. 1976 load",
         "14°": "reference data: Wilke et al. 2017 abstract, T1-T2 flexion/extension range (wilke2017_thoracic_rom_abstract)",
         "6°": "reference data: Wilke et al. 2017 abstract, 'between 6° and 8° on average' (wilke2017_thoracic_rom_abstract)",
         "8°": "reference data: Wilke et al. 2017 abstract, 'between 6° and 8° on average' (wilke2017_thoracic_rom_abstract)",
