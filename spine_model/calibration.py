@@ -9,7 +9,16 @@
   jointly to Panjabi's C0-C1 and C1-C2 loading points and Nightingale's O-C2 steps (0.5 ... 3.5
   Nm), each residual divided by its acceptance band (Panjabi: the validation band; Nightingale:
   the SD at that step): the O-C2 rotation increment from the outermost Panjabi node to a node
-  added at 3.5 Nm (within +-1 Nm the law stays Panjabi's, as identified). A scale on the Panjabi
+  added at 3.5 Nm (within +-1 Nm the law stays Panjabi's, as identified). Where the two data
+  sets conflict at 1 Nm (:func:`nightingale_conflicts`: Panjabi's C0-C1 + C1-C2 rotation lies
+  outside Nightingale's O-C2 +-1 SD there; in extension, -31.9 deg against -18.8 +- 6.1 deg) no
+  law can meet both in absolute terms, and fitting the absolute values drove the increment to its
+  lower bound (0.1 deg from 1 to 3.5 Nm, a wall of about 1400 Nm/rad that the head hits at 8.5 g
+  with a 1.9 kN upper-neck shear spike). On such a side nothing is fitted: the law is identified
+  from both data sets, as within +-1 Nm, with one node per Nightingale step beyond 1 Nm (1.5 ...
+  3.5 Nm) at the outermost Panjabi angle plus the level's share of Nightingale's mean O-C2
+  increment from 1 Nm to that step (:func:`nightingale_increments`). The rotation at 1 Nm is
+  Panjabi's (its neutral zone), the stiffness beyond it Nightingale's. A scale on the Panjabi
   node angles as a second fitted value (it brings O-C2 extension nearer Nightingale's near zero
   load) was tried and dropped: any scale below 1 made the whole-spine muscle equilibrium
   (spine_model.whole_spine, one-load-step Newton) fail. ASSUMPTION (no per-level
@@ -128,7 +137,8 @@ def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, float] | No
 
     ``upper_fit`` {side: O-C2 increment [rad]} (:func:`fit_upper_flexion_extension`): on that side
     of the flexion / extension law a node at ``nightingale_moment`` [Nm] is added, beyond the
-    outermost Panjabi node by the level's share of the increment. Without it the law is Panjabi's loading branch, extrapolated linearly."""
+    outermost Panjabi node by the level's share of the increment; {side: [(moment, increment)]}
+    (:func:`nightingale_increments`) adds one such node per pair. Without it the law is Panjabi's loading branch, extrapolated linearly."""
     upper_fit = upper_fit or {}
     shares = upper_cervical_shares(reference) if upper_fit else {}
     rows = []
@@ -146,10 +156,20 @@ def articulation_nodes(reference: pd.DataFrame, upper_fit: dict[str, float] | No
                     sign = NIGHTINGALE_SIDES[side]
                     on_side = np.sign(moments) == sign
                     outermost = angles[on_side][np.argmax(np.abs(moments[on_side]))]
-                    angles = np.append(angles, outermost + sign * shares[side][level] * increment)
-                    moments = np.append(moments, sign * nightingale_moment)
-                    notes.append(f"{side}: node at {sign * nightingale_moment:g} Nm "
-                                 f"{shares[side][level]:.3f} x {np.degrees(increment):.3g} deg beyond the outermost")
+                    share = shares[side][level]
+                    if np.ndim(increment) == 0:  # fitted: one node at the largest Nightingale moment
+                        steps = [(nightingale_moment, float(increment))]
+                        notes.append(f"{side}: node at {sign * nightingale_moment:g} Nm "
+                                     f"{share:.3f} x {np.degrees(increment):.3g} deg beyond the outermost")
+                    else:  # identified: a node per Nightingale step beyond 1 Nm
+                        steps = [(float(m), float(a)) for m, a in increment]
+                        notes.append(f"{side}: nodes at {sign * steps[0][0]:g} ... {sign * steps[-1][0]:g} Nm, "
+                                     f"{share:.3f} x Nightingale's O-C2 mean increments from 1 Nm "
+                                     f"({np.degrees(steps[0][1]):.3g} ... {np.degrees(steps[-1][1]):.3g} deg) "
+                                     "beyond the outermost (the data sets conflict at 1 Nm)")
+                    for moment, step_increment in steps:
+                        angles = np.append(angles, outermost + sign * share * step_increment)
+                        moments = np.append(moments, sign * moment)
                 source = (f"Panjabi 2001 {direction} loading branch ({REFERENCE}), origin added; joint fit with "
                           f"Nightingale 2007 O-C2 ({NIGHTINGALE}): " + "; ".join(notes))
             if direction in SYMMETRIC_DIRECTIONS:
@@ -199,14 +219,62 @@ def nightingale_targets(nightingale: pd.DataFrame, segment: str, side: str) -> p
     return data
 
 
+CONFLICT_MOMENT = 1.0  # [Nm] the moment at which Panjabi 2001 and Nightingale 2007 are compared for O-C2
+
+
+def panjabi_oc2_rotation(reference: pd.DataFrame, side: str) -> float:
+    """Panjabi 2001 C0-C1 + C1-C2 flexion / extension rotation [deg] at its outermost loading point
+    of ``side`` (about 1 Nm): the O-C2 rotation the joint law keeps at 1 Nm."""
+    sign = NIGHTINGALE_SIDES[side]
+    total = 0.0
+    for level in ARTICULATION_LEVELS:
+        data = reference[(reference["level"] == level) & (reference["direction"] == "flexion_extension")
+                         & (np.sign(reference["moment_Nm"]) == sign)]
+        total += float(data.loc[data["moment_Nm"].abs().idxmax(), "rotation_deg"])
+    return total
+
+
+def nightingale_conflicts(reference: pd.DataFrame, nightingale: pd.DataFrame) -> dict[str, bool]:
+    """{side: True where Panjabi's O-C2 rotation at 1 Nm lies outside Nightingale's O-C2 mean +- 1 SD
+    at 1 Nm}: there no law through Panjabi's points can meet Nightingale's absolute rotations."""
+    conflicts = {}
+    for side, sign in NIGHTINGALE_SIDES.items():
+        targets = nightingale_targets(nightingale, "O-C2", side)
+        at_1Nm = targets.loc[(targets["moment_Nm"] - sign * CONFLICT_MOMENT).abs().idxmin()]
+        panjabi = panjabi_oc2_rotation(reference, side)
+        conflicts[side] = not (at_1Nm["lower_rotation_deg"] <= panjabi <= at_1Nm["upper_rotation_deg"])
+    return conflicts
+
+
+def nightingale_increments(nightingale: pd.DataFrame, side: str) -> list[tuple[float, float]]:
+    """[(|moment| [Nm], O-C2 rotation increment [rad])] of Nightingale 2007's mean O-C2 curve from
+    its 1 Nm step to each step beyond it (1.5 ... 3.5 Nm), as magnitudes."""
+    sign = NIGHTINGALE_SIDES[side]
+    targets = nightingale_targets(nightingale, "O-C2", side)
+    origin = targets.loc[(targets["moment_Nm"] - sign * CONFLICT_MOMENT).abs().idxmin()]
+    beyond = targets[targets["moment_Nm"].abs() > CONFLICT_MOMENT + 1e-9]
+    increments = [(float(abs(row["moment_Nm"])), float(np.radians(abs(row["mean_rotation_deg"] - origin["mean_rotation_deg"]))))
+                  for _, row in beyond.iterrows()]
+    if any(b[1] <= a[1] for a, b in zip(increments[:-1], increments[1:])) or increments[0][1] <= 0.0:
+        raise ValueError(f"{NIGHTINGALE}: the O-C2 {side} mean rotation must grow with the moment beyond 1 Nm")
+    return increments
+
+
 def fit_upper_flexion_extension(model: ResolvedModel, reference: pd.DataFrame, nightingale: pd.DataFrame,
                                 load_steps: int, panjabi_band_deg: float) -> dict[str, float]:
     """Joint least-squares fit of the C0-C1 / C1-C2 flexion-extension laws to Panjabi 2001 (+-1 Nm,
     per level) and Nightingale 2007 (O-C2 to 3.5 Nm); see the module text. Residuals are in units of
     each dataset's acceptance band (Panjabi: ``panjabi_band_deg``; Nightingale: the SD of the step),
-    so neither dataset wins by its number of points or its unit. Returns {side: increment [rad]}."""
+    so neither dataset wins by its number of points or its unit. On a side where the two conflict
+    at 1 Nm (:func:`nightingale_conflicts`) nothing is fitted: Nightingale's increments beyond 1 Nm
+    are taken as they are (:func:`nightingale_increments`). Returns {side: increment [rad]} (a fitted
+    side) or {side: [(moment [Nm], increment [rad]), ...]} (an identified side)."""
     fitted: dict[str, float] = {}
+    conflicts = nightingale_conflicts(reference, nightingale)
     for side, sign in NIGHTINGALE_SIDES.items():
+        if conflicts[side]:
+            fitted[side] = nightingale_increments(nightingale, side)
+            continue
         targets = nightingale_targets(nightingale, "O-C2", side)
         peak = float(targets["moment_Nm"].abs().max())
         panjabi = {level: reference[(reference["level"] == level) & (reference["direction"] == "flexion_extension")

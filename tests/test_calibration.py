@@ -62,25 +62,35 @@ def test_range_of_motion_within_the_band_where_the_model_can_follow(errors):
 
 
 def test_articulation_nodes_are_the_panjabi_loading_branches():
-    """The (symmetrised) Panjabi branches, plus per side of flexion-extension a node at 3.5 Nm whose
+    """The (symmetrised) Panjabi branches, plus beyond 1 Nm of flexion-extension: in flexion one
+    fitted node at 3.5 Nm, in extension (the side where the data sets conflict at 1 Nm) one node per
+    Nightingale step 1.5 ... 3.5 Nm at Nightingale's mean O-C2 increment from 1 Nm; either way the
     distance beyond the outermost Panjabi node is split between the levels by upper_cervical_shares."""
+    from spine_model.calibration import nightingale_conflicts, nightingale_increments
     reference = load_reference(REPO / REFERENCE)
+    nightingale = load_nightingale(REPO / NIGHTINGALE)
+    assert nightingale_conflicts(reference, nightingale) == {"flexion": False, "extension": True}
     committed = pd.read_csv(DATA_DIR / "articulation_nodes.csv", comment="#")
     derived = articulation_nodes(reference)
-    beyond = (committed["axis"] == "y") & (committed["moment_Nm"].abs() == 3.5)
-    assert beyond.sum() == 4  # two levels x two sides
+    beyond = (committed["axis"] == "y") & (committed["moment_Nm"].abs() >= 1.5 - 1e-9)
+    assert beyond.sum() == 2 * (1 + 5)  # two levels x (one flexion node + five extension nodes)
     columns = ["level", "axis", "angle_rad", "moment_Nm"]
     pd.testing.assert_frame_equal(committed.loc[~beyond, columns].reset_index(drop=True),
                                   derived[columns].reset_index(drop=True), check_dtype=False, rtol=1e-7)
     shares = upper_cervical_shares(reference)
+    extension_increments = np.array([increment for _, increment in nightingale_increments(nightingale, "extension")])
     for side, sign in (("flexion", 1.0), ("extension", -1.0)):
         increments = []
         for level in ("C0-C1", "C1-C2"):
-            fitted = committed[(committed["level"] == level) & (committed["axis"] == "y")
-                               & (np.sign(committed["moment_Nm"]) == sign)].sort_values("moment_Nm", key=np.abs)
-            increments.append(sign * (fitted["angle_rad"].iloc[-1] - fitted["angle_rad"].iloc[-2]) / shares[side][level])
-        # one O-C2 increment per side, split by the shares (rounding of the node table: 1e-8 rad)
-        assert increments[0] == pytest.approx(increments[1], rel=1e-4) and increments[0] > 0
+            nodes = committed[(committed["level"] == level) & (committed["axis"] == "y")
+                              & (np.sign(committed["moment_Nm"]) == sign)].sort_values("moment_Nm", key=np.abs)
+            outermost_panjabi = nodes[nodes["moment_Nm"].abs() < 1.5 - 1e-9]["angle_rad"].iloc[-1]
+            added = nodes[nodes["moment_Nm"].abs() >= 1.5 - 1e-9]["angle_rad"].to_numpy()
+            increments.append(sign * (added - outermost_panjabi) / shares[side][level])
+        # one O-C2 increment per node, split by the shares (rounding of the node table: 1e-8 rad)
+        assert increments[0] == pytest.approx(increments[1], rel=1e-4) and np.all(increments[0] > 0)
+        if side == "extension":
+            assert increments[0] == pytest.approx(extension_increments, rel=1e-5)
     for (level, axis), group in committed.groupby(["level", "axis"]):
         group = group.sort_values("angle_rad")
         check_articulation_nodes(group["angle_rad"], group["moment_Nm"], f"{level} {axis}")
@@ -100,30 +110,56 @@ def nightingale_errors(model):
     return table.set_index(["segment", "direction"])
 
 
-O_C2_EXTENSION = ("O-C2", "extension")  # the data conflict (see the test below): known miss
+O_C2_EXTENSION = ("O-C2", "extension")  # the data conflict (see the tests below): known miss
+
+
+def _conflict_offset_deg() -> float:
+    """Panjabi's O-C2 extension at -1 Nm minus Nightingale's mean at -1 Nm [deg] (about -13)."""
+    from spine_model.calibration import CONFLICT_MOMENT, panjabi_oc2_rotation
+    nightingale = load_nightingale(REPO / NIGHTINGALE)
+    at_1Nm = nightingale[(nightingale["segment"] == "O-C2") & (nightingale["moment_Nm"] == -CONFLICT_MOMENT)].iloc[0]
+    return panjabi_oc2_rotation(load_reference(REPO / REFERENCE), "extension") - at_1Nm["mean_rotation_deg"]
 
 
 def test_nightingale_rotation_at_3p5Nm_within_one_sd(nightingale_errors):
     """Calibration target (issue 11): every Nightingale 2007 mean rotation at 3.5 Nm within +-1 SD,
-    except O-C2 extension: Panjabi's O-C2 extension at 1 Nm already lies beyond Nightingale's -1 SD
-    at 3.5 Nm, and the law cannot give rotation back; there the fit stops the joint at 1 Nm, so the
-    miss is at most the Panjabi band."""
+    except O-C2 extension: Panjabi's O-C2 extension at 1 Nm already lies beyond Nightingale's -1 SD,
+    and the law keeps Panjabi's rotation there and Nightingale's increments beyond it; so the model
+    misses Nightingale's mean at 3.5 Nm by the offset of the two data sets at 1 Nm (within the
+    Panjabi band), not by a fit error."""
     assert len(nightingale_errors) == 6
     for key, row in nightingale_errors.iterrows():
         if key == O_C2_EXTENSION:
-            assert row["lower_rotation_deg"] - BAND["upper"] <= row["model_rotation_deg"] < row["lower_rotation_deg"]
+            assert row["model_rotation_deg"] < row["lower_rotation_deg"]
+            assert row["model_rotation_deg"] - row["mean_rotation_deg"] == pytest.approx(
+                _conflict_offset_deg(), abs=BAND["upper"])
         else:
             assert row["lower_rotation_deg"] <= row["model_rotation_deg"] <= row["upper_rotation_deg"], key
 
 
 def test_nightingale_rms_within_one_sd_except_the_o_c2_extension_conflict(nightingale_errors):
     """RMS error over the 0.5 Nm steps within the mean SD, except O-C2 extension (see above), where it
-    stays below twice the mean SD."""
+    is the conflict offset of the two data sets at 1 Nm, within 2 deg."""
     for key, row in nightingale_errors.iterrows():
         if key == O_C2_EXTENSION:
-            assert row["rms_error_deg"] < 2.0 * row["mean_sd_deg"], key
+            assert row["rms_error_deg"] == pytest.approx(abs(_conflict_offset_deg()), abs=2.0), key
         else:
             assert row["rms_error_deg"] <= row["mean_sd_deg"], key
+
+
+def test_o_c2_extension_beyond_1Nm_has_nightingales_stiffness(model):
+    """On the conflict side the law takes Nightingale's increments from 1 Nm (identified, not fitted):
+    the model's O-C2 rotation from -1 Nm to each step to -3.5 Nm equals Nightingale's mean increment
+    (measured within 0.01 deg; the tolerance allows for the load-step interpolation). Before, the fit to
+    the absolute values ran to its 0.1 deg bound: a wall that the head hit at 8.5 g."""
+    from spine_model.calibration import model_rotations, nightingale_targets
+    targets = nightingale_targets(load_nightingale(REPO / NIGHTINGALE), "O-C2", "extension")
+    moments = targets["moment_Nm"].to_numpy()
+    rotation = model_rotations(model, "C0-C2", "flexion_extension", moments, 36)
+    at_1Nm = int(np.argmin(np.abs(moments + 1.0)))
+    beyond = np.abs(moments) > 1.0 + 1e-9
+    measured = targets["mean_rotation_deg"].to_numpy()
+    assert rotation[beyond] - rotation[at_1Nm] == pytest.approx(measured[beyond] - measured[at_1Nm], abs=0.25)
 
 
 def test_panjabi_and_nightingale_disagree_on_o_c2_extension_at_1Nm():
