@@ -16,10 +16,11 @@ include: "workflow/rules/whole_spine.smk"
 include: "workflow/rules/summary.smk"
 include: "workflow/rules/injury.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/uncertainty.smk"
 include: "workflow/rules/report.smk"
 
 
 rule all:
     input:
-        all_targets(),
+        all_targets() + uncertainty_targets(),
     default_target: True

@@ -163,5 +163,14 @@ tolerances:
     lower: 0.0
     upper: 0.001
     source: "bilateral symmetry: a pulse to the right mirrors a pulse to the left; 1 micrometre allows round-off only"
+# Uncertainty bands and global sensitivity (spine_model.uncertainty; ranges and sources in
+# spine_model/data/uncertainty_ranges.csv). lhs: N runs per case; sobol: N (D + 2) runs (D = 18 variables).
+uncertainty:
+  samples: 64
+  method: lhs
+  cases: [whiplash_8.5g_none, nbdl15g_frontal_mean_nomuscles]  # no-muscle cases: about 3-5 s per sample each
+  batch_size: 16
+  seed: 1
+  ranges: spine_model/data/uncertainty_ranges.csv
 report:
   build: true

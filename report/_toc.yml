@@ -9,6 +9,7 @@ parts:
       - file: whiplash
       - file: findings
       - file: musculature
+      - file: uncertainty
   - caption: Validation against experiments
     chapters:
       - file: validation

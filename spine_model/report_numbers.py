@@ -604,6 +604,151 @@ def _rear_t1_shift(tree):
     return f"{with_unit(abs(shift), 'mm', 1)} {'further back' if shift < 0 else 'further forward'}"
 
 
+# --- uncertainty bands (uncertainty.md): results/uncertainty/<case>/ ----------------------------
+_UNC_CASES = {"w85": paper_case(), "nbdl": "nbdl15g_frontal_mean_nomuscles"}
+_UNC_CORES = 2  # the cores of the machine the sweep time is extrapolated to (the development machine)
+_UNC_WIDEST_GROUPS = ("kinematics", "level rotation", "disc force (Table 1)", "section load", "injury")
+
+
+def _unc_design(tree) -> dict:
+    path = tree.root / "uncertainty" / "design.yaml"
+    if not path.is_file():
+        raise Unavailable("results/uncertainty/design.yaml not in this run")
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise NumberInputError(f"{path}: invalid YAML ({exc})") from exc
+
+
+def _unc_table(tree, which: str, name: str, required=()) -> pd.DataFrame:
+    return tree.result_csv("uncertainty", _UNC_CASES[which], f"{name}.csv", required=required)
+
+
+@quoted("unc_band", "spine_model.uncertainty.PERCENTILES: the percentiles of the bands")
+def _unc_band(tree):
+    from spine_model.uncertainty import PERCENTILES
+    return f"{number_text(PERCENTILES[0])}{EN_DASH}{number_text(PERCENTILES[-1])} %"
+
+
+@quoted("unc_design", "results/uncertainty/design.yaml: method, samples, runs, variables")
+def _unc_design_text(tree):
+    design = _unc_design(tree)
+    method = {"lhs": "a Latin hypercube", "sobol": "Saltelli's Sobol scheme"}.get(design["method"], design["method"])
+    return (f"{method} of {design['runs']} runs per case (base sample size {design['samples']}, "
+            f"seed {design['seed']}) over {len(design['variables'])} variables")
+
+
+def _unc_failures(which: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        row = _unc_table(tree, which, "summary", ("failed", "runs", "failure_fraction")).iloc[0]
+        return f"{int(row['failed'])} of {int(row['runs'])} ({with_unit(100.0 * row['failure_fraction'], '%', 1)})"
+    return text
+
+
+def _unc_top(which: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        ranking = _unc_table(tree, which, "ranking", ("parameter", "mean_index", "index"))
+        ranking = ranking[ranking["mean_index"].notna()]
+        if ranking.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/ranking.csv: no indices (too few samples)")
+        top = ranking.head(3)
+        return list_text([f"`{r.parameter}` (mean {r.index} {number_text(r.mean_index, 2)})"
+                          for r in top.itertuples()])
+    return text
+
+
+def _unc_widest(which: str) -> Callable[[ResultsTree], str]:
+    """The three outputs with the widest band relative to their median (non-zero outputs of the report groups)."""
+    def text(tree):
+        bands = _unc_table(tree, which, "bands", ("output", "unit", "group", "p05", "p50", "p95", "relative_width"))
+        bands = bands[bands["group"].isin(_UNC_WIDEST_GROUPS) & bands["relative_width"].notna()
+                      & (bands["p50"].abs() > 0) & ~bands["output"].str.startswith("time_")]
+        if bands.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv: no bands")
+        top = bands.sort_values("relative_width", ascending=False).head(3)
+        return list_text([f"`{r.output}` ({number_text(r.p05, 3 if abs(r.p95) < 10 else 0)}{EN_DASH}"
+                          f"{number_text(r.p95, 3 if abs(r.p95) < 10 else 0)} {r.unit}, "
+                          f"{with_unit(100.0 * r.relative_width, '%', 0)} of the median)" for r in top.itertuples()])
+    return text
+
+
+def _unc_band_of(which: str, output: str, decimals: int = 0) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        bands = _unc_table(tree, which, "bands", ("output", "unit", "nominal", "p05", "p95"))
+        rows = bands[bands["output"] == output]
+        if rows.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv has no output {output}")
+        r = rows.iloc[0]
+        unit = {"deg": "°"}.get(r["unit"], r["unit"])
+        span = f"{number_text(r['p05'], decimals)}{EN_DASH}{number_text(r['p95'], decimals)}"
+        return f"{span}{unit if unit in ('°', '%') else ' ' + unit} (nominal {with_unit(r['nominal'], unit, decimals)})"
+    return text
+
+
+@quoted("unc_w85_seconds", f"results/uncertainty/{_UNC_CASES['w85']}/summary.csv: seconds_per_sample")
+def _unc_w85_seconds(tree):
+    return with_unit(_unc_table(tree, "w85", "summary", ("seconds_per_sample",)).iloc[0]["seconds_per_sample"], "s", 1)
+
+
+def _unc_cpu_seconds(tree, which: str) -> float:
+    """CPU seconds per sample of a case's sweep: the cpu_time of its batch jobs (Snakemake's
+    benchmark files results/benchmarks/uncertainty_<case>_<batch>.tsv) over the runs, nominal included."""
+    case = _UNC_CASES[which]
+    files = sorted((tree.root / "benchmarks").glob(f"uncertainty_{case}_[0-9]*.tsv"))
+    if not files:
+        raise Unavailable(f"results/benchmarks/uncertainty_{case}_*.tsv not in this run")
+    cpu = 0.0
+    for path in files:
+        try:
+            cpu += float(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0])
+        except Exception as exc:  # noqa: BLE001 - re-raised with the file name
+            raise NumberInputError(f"{path}: cannot read cpu_time ({exc})") from exc
+    runs = len(_unc_table(tree, which, "outputs", ("sample",)))
+    return cpu / runs
+
+
+@quoted("unc_w85_cpu_seconds", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv: cpu_time / runs")
+def _unc_w85_cpu_seconds(tree):
+    return with_unit(_unc_cpu_seconds(tree, "w85"), "s", 1)
+
+
+@quoted("unc_w85_1000", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv: cpu_time / runs x 1000 / "
+                        f"{_UNC_CORES} cores")
+def _unc_w85_1000(tree):
+    return with_unit(_unc_1000_minutes(tree), "min", 0)
+
+
+def _unc_1000_minutes(tree) -> float:
+    return 1000.0 * _unc_cpu_seconds(tree, "w85") / _UNC_CORES / 60.0
+
+
+_UNC_TARGET_MIN = 10.0  # issue 16: a 1000-sample cervical sweep in at most 10 min on the 2-core machine
+
+
+@quoted("unc_w85_speed_target", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv against the "
+                                f"{_UNC_TARGET_MIN:g} min target of issue 16")
+def _unc_w85_speed_target(tree):
+    within = _unc_1000_minutes(tree) <= _UNC_TARGET_MIN
+    return ("within the speed target of ten minutes" if within
+            else "longer than the speed target of ten minutes: this model version does not meet it")
+
+
+for _which in _UNC_CASES:
+    _case_csv = f"results/uncertainty/{_UNC_CASES[_which]}"
+    quoted(f"unc_{_which}_failures", f"{_case_csv}/summary.csv: failed, runs")(_unc_failures(_which))
+    quoted(f"unc_{_which}_top3", f"{_case_csv}/ranking.csv: the three highest mean indices")(_unc_top(_which))
+    quoted(f"unc_{_which}_widest", f"{_case_csv}/bands.csv: the three largest (p95 - p05) / |p50|")(
+        _unc_widest(_which))
+quoted("unc_w85_head_extension", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: peak_head_extension_deg")(
+    _unc_band_of("w85", "peak_head_extension_deg"))
+quoted("unc_w85_nic", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: NIC_max")(
+    _unc_band_of("w85", "NIC_max", 1))
+quoted("unc_w85_nkm", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: Nkm_max")(
+    _unc_band_of("w85", "Nkm_max", 2))
+quoted("unc_nbdl_head_flexion", f"results/uncertainty/{_UNC_CASES['nbdl']}/bands.csv: peak_head_flexion_deg")(
+    _unc_band_of("nbdl", "peak_head_flexion_deg"))
+
+
 # ---------------------------------------------------------------------------------------------
 # Entry points
 # ---------------------------------------------------------------------------------------------

@@ -190,7 +190,7 @@ def _with_config(root: Path, name: str, changes: dict) -> str:
 
 
 SOLVER_RULES = {"whiplash", "sensitivity", "muscle_sensitivity", "nbdl_frontal", "lateral", "rear_impact",
-                "whole_spine_consistency"}
+                "whole_spine_consistency", "uncertainty_batch"}
 SIMULATION_RULES = SOLVER_RULES | {"calibrate", "flexibility", "segment", "vertical", "whole_spine_vertical",
                                    "thoracolumbar_errors"}
 

@@ -13,3 +13,7 @@ nbdl:
   subjects_8g: [mean]
 sensitivity:
   - {label: "disc shear stiffness x10", overrides: {disc.k_shear_x: 1.0e+6, disc.k_shear_y: 1.0e+6}}
+uncertainty:                      # a tiny sweep: 4 Latin-hypercube samples + the nominal run, 8.5 g only
+  samples: 4
+  cases: [whiplash_8.5g_none]
+  batch_size: 3

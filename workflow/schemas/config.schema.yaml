@@ -314,6 +314,42 @@ properties:
         lower: {type: number}
         upper: {type: number}
         source: {type: string, minLength: 1}
+  uncertainty:
+    description: "Uncertainty bands and global sensitivity (spine_model.uncertainty, report chapter 'Uncertainty bands'): every variable of the range table is sampled (SALib), each listed case is run once per sample with the sampled model overrides (over model_overrides), in batches of samples per Snakemake job; results under results/uncertainty/<case>/."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      samples:
+        description: "Base sample size N of the design. lhs - N Latin-hypercube runs per case; sobol - Saltelli's scheme, N (D + 2) runs per case for D variables (a power of 2 keeps the Sobol' sequence balanced). Plus one nominal run per case. 1000 or more work; the cost is about 3 s per run of the 8.5 g case without muscles, about 30 s with muscles."
+        type: integer
+        minimum: 2
+        default: 64
+      method:
+        description: "Design and indices - lhs (Latin hypercube; first-order Sobol indices by RBD-FAST) or sobol (Saltelli sampling; first-order and total Sobol indices with bootstrap confidence intervals)."
+        enum: [lhs, sobol]
+        default: lhs
+      cases:
+        description: "Cases to sweep, names of this run's case registry (families whiplash and nbdl_frontal; results/cases/<case>). Default the 8.5 g whiplash case and NBDL 15 g mean input, both without muscles (a muscle NBDL case costs about 30 s per sample: 64 samples would add half an hour). [] runs no sweep."
+        type: array
+        items: {type: string}
+        uniqueItems: true
+        default: [whiplash_8.5g_none, nbdl15g_frontal_mean_nomuscles]
+      batch_size:
+        description: "Samples per Snakemake job (the nominal run is sample 0 of the first batch); each job reads the sample file and writes its own batch result."
+        type: integer
+        minimum: 1
+        default: 16
+      seed:
+        description: "Seed of the sampling (and of the bootstrap of the indices)."
+        type: integer
+        minimum: 0
+        default: 1
+      ranges:
+        description: "Range table of the sampled variables (relative to the repository) - name, parameters, kind, low, high, distribution, source; checked against the parameter tables."
+        type: string
+        minLength: 1
+        default: spine_model/data/uncertainty_ranges.csv
   report:
     description: Report build options.
     type: object

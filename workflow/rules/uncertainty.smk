@@ -1,0 +1,138 @@
+# Uncertainty sweeps (spine_model.uncertainty): the sample matrix of uncertainty_ranges.csv, batches of
+# samples per case (many samples per job, each job self-contained), bands, indices and failure count per
+# case, then the figures and tables of the report chapter (report/uncertainty.md).
+import re
+
+from spine_model import uncertainty as UNCERTAINTY
+from spine_model.case_registry import config_slice
+
+UNCERTAINTY_SETTINGS = config["uncertainty"]
+UNCERTAINTY_CASES = [case.name for case in UNCERTAINTY.check_cases(config, CASES)]
+UNCERTAINTY_RANGES = UNCERTAINTY_SETTINGS["ranges"]
+UNCERTAINTY_BATCHES = [f"{index:04d}" for index in range(UNCERTAINTY.batch_count(
+    UNCERTAINTY_SETTINGS["method"], UNCERTAINTY_SETTINGS["samples"],
+    UNCERTAINTY.variable_count(UNCERTAINTY.ranges_path(config)), UNCERTAINTY_SETTINGS["batch_size"]))]
+UNCERTAINTY_DIR = "results/uncertainty"
+UNCERTAINTY_TABLES = ("summary", "bands", "bands_timeseries", "indices", "ranking", "outputs")
+UNCERTAINTY_FIGURES = [f"uncertainty_{kind}_{case}" for case in UNCERTAINTY_CASES for kind in ("bands", "indices")]
+# what the report's quoted numbers (rule report_inputs) and its chapter (rule report) read
+UNCERTAINTY_REPORT_INPUTS = [f"{UNCERTAINTY_DIR}/{case}/{table}.csv" for case in UNCERTAINTY_CASES
+                             for table in UNCERTAINTY_TABLES]
+UNCERTAINTY_FRAGMENT = "report/_generated/uncertainty/cases.md"
+
+
+def uncertainty_config():
+    """The configuration slice of the design and aggregation (spine_model.uncertainty.DESIGN_CONFIG_KEYS)."""
+    return config_slice(config, UNCERTAINTY.DESIGN_CONFIG_KEYS)
+
+
+def uncertainty_batch_config(wildcards):
+    """The configuration slice of a batch of the case (spine_model.uncertainty.config_keys)."""
+    return config_slice(config, UNCERTAINTY.config_keys(CASES[wildcards.case]))
+
+
+def uncertainty_case_inputs(wildcards):
+    """Files a swept case reads besides the model: the NBDL T1 motion or a measured pulse."""
+    case = CASES[wildcards.case]
+    if case.family == "nbdl_frontal":
+        return [f"reference_data/nbdl{case.series}_frontal/t1.csv"]
+    return [case.pulse.file] if case.pulse is not None and case.pulse.kind == "measured" else []
+
+
+def uncertainty_batch_files(wildcards, suffix):
+    return [f"{UNCERTAINTY_DIR}/{wildcards.case}/batches/{batch}{suffix}" for batch in UNCERTAINTY_BATCHES]
+
+
+def uncertainty_targets():
+    """The sweep results of every configured case, their figures and the chapter's tables."""
+    return UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES] + [
+        UNCERTAINTY_FRAGMENT]
+
+
+rule uncertainty_design:
+    input:
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        tables=MODEL_TABLES,
+        ranges=UNCERTAINTY_RANGES,
+    output:
+        samples=f"{UNCERTAINTY_DIR}/samples.csv",
+        design=f"{UNCERTAINTY_DIR}/design.yaml",
+    params:
+        config=uncertainty_config(),
+        code=code_of("uncertainty_design.py"),
+    threads: 1
+    log:
+        "logs/uncertainty/design.log",
+    script:
+        "../scripts/uncertainty_design.py"
+
+
+rule uncertainty_batch:
+    input:
+        samples=f"{UNCERTAINTY_DIR}/samples.csv",
+        calibrated=CALIBRATED,
+        nodes=NODES,
+        tables=MODEL_TABLES,
+        ranges=UNCERTAINTY_RANGES,
+        ivnic_ranges=PANJABI_ROM,
+        case_inputs=uncertainty_case_inputs,
+    output:
+        outputs=f"{UNCERTAINTY_DIR}/{{case}}/batches/{{batch}}.csv",
+        units=f"{UNCERTAINTY_DIR}/{{case}}/batches/{{batch}}_units.csv",
+        series=f"{UNCERTAINTY_DIR}/{{case}}/batches/{{batch}}.npz",
+    params:
+        case=case_params,
+        config=uncertainty_batch_config,
+        code=code_of("uncertainty_batch.py"),
+    wildcard_constraints:
+        case="|".join(re.escape(name) for name in UNCERTAINTY_CASES) or "(?!)",
+        batch=r"\d{4}",
+    threads: 1
+    resources:
+        mem_mb=CASE_MEM_MB,
+    benchmark:
+        "results/benchmarks/uncertainty_{case}_{batch}.tsv"
+    log:
+        "logs/uncertainty/{case}_{batch}.log",
+    script:
+        "../scripts/uncertainty_batch.py"
+
+
+rule uncertainty_aggregate:
+    input:
+        samples=f"{UNCERTAINTY_DIR}/samples.csv",
+        design=f"{UNCERTAINTY_DIR}/design.yaml",
+        outputs=lambda wildcards: uncertainty_batch_files(wildcards, ".csv"),
+        units=lambda wildcards: uncertainty_batch_files(wildcards, "_units.csv"),
+        series=lambda wildcards: uncertainty_batch_files(wildcards, ".npz"),
+    output:
+        **{table: f"{UNCERTAINTY_DIR}/{{case}}/{table}.csv" for table in UNCERTAINTY_TABLES},
+    params:
+        config=uncertainty_config(),
+        code=code_of("uncertainty_aggregate.py"),
+    wildcard_constraints:
+        case="|".join(re.escape(name) for name in UNCERTAINTY_CASES) or "(?!)",
+    threads: 1
+    log:
+        "logs/uncertainty/{case}_aggregate.log",
+    script:
+        "../scripts/uncertainty_aggregate.py"
+
+
+rule uncertainty_report:
+    input:
+        design=f"{UNCERTAINTY_DIR}/design.yaml",
+        tables=UNCERTAINTY_REPORT_INPUTS,
+    output:
+        fragment=UNCERTAINTY_FRAGMENT,
+        figures=[f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
+    params:
+        cases=UNCERTAINTY_CASES,
+        figures_dir="results/figures",
+        code=code_of("uncertainty_report.py"),
+    threads: 1
+    log:
+        "logs/uncertainty/report.log",
+    script:
+        "../scripts/uncertainty_report.py"
