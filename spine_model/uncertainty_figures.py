@@ -2,8 +2,9 @@
 
 :func:`plot_bands` draws the 5-95 % bands of head rotation, head x and z over time with the median
 and the nominal run; :func:`plot_indices` the sensitivity indices of the key outputs;
-:func:`write_report_inputs` writes both per case (results/figures/ and a copy beside the chapter's
-fragment) and the markdown fragment the chapter includes (parameters, ranked assumptions, bands).
+:func:`write_figures` writes both per case into results/figures/ (rule ``uncertainty_figures``) and
+:func:`write_fragment` the markdown the chapter includes (sampled variables, ranked assumptions,
+bands) with copies of the figures (called by workflow/scripts/render_report_inputs.py).
 """
 from __future__ import annotations
 
@@ -99,21 +100,9 @@ def case_fragment(case: str, results_dir: Path, figure_dir_in_book: str) -> str:
     return "\n".join(lines)
 
 
-def write_report_inputs(cases, design_yaml: Path, results_dir: Path, fragment_dir: Path,
-                        figures_dir: Path) -> list[Path]:
-    """Figures of every case (``figures_dir`` and a copy in ``fragment_dir``) and ``cases.md``."""
-    fragment_dir, figures_dir = Path(fragment_dir), Path(figures_dir)
-    fragment_dir.mkdir(parents=True, exist_ok=True)
-    design = yaml.safe_load(Path(design_yaml).read_text()) if Path(design_yaml).is_file() else None
+def write_figures(cases, results_dir: Path, figures_dir: Path) -> list[Path]:
+    """The band and index figures of every swept case into ``figures_dir`` (PNG and SVG)."""
     written = []
-    parts = []
-    if design is not None:
-        parts += ["## Sampled variables", "",
-                  f"Design: {design['method']}, base sample size {design['samples']}, seed {design['seed']}, "
-                  f"{design['runs']} runs per case plus the nominal run; ranges from `{design['ranges']}`.", "",
-                  markdown_table(_variables_table(design), float_format="{:.4g}"), ""]
-    if not cases:
-        parts.append("*No sweep in this run (config `uncertainty.cases` is empty).*\n")
     for case in cases:
         base = Path(results_dir) / "uncertainty" / case
         summary = pd.read_csv(base / "summary.csv").iloc[0]
@@ -122,13 +111,44 @@ def write_report_inputs(cases, design_yaml: Path, results_dir: Path, fragment_di
                                                                pd.read_csv(base / "ranking.csv"), case,
                                                                summary["index"])}
         for name, fig in figures.items():
-            for path in save_figure(fig, figures_dir / name):
-                written.append(path)
-                if path.suffix == ".png":
-                    shutil.copyfile(path, fragment_dir / path.name)
-        parts.append(case_fragment(case, results_dir, f"_generated/{fragment_dir.name}"))
-    fragment = fragment_dir / "cases.md"
-    from spine_model.io import atomic_write_text
-    atomic_write_text(fragment, "\n".join(parts) + "\n")
-    written.append(fragment)
+            written += save_figure(fig, Path(figures_dir) / name)
     return written
+
+
+FRAGMENT_DIR = "uncertainty"  # below report/_generated: cases.md and the figures it shows
+
+
+def write_fragment(results_dir: Path, generated_dir: Path, cases=None, figures_dir: Path | None = None) -> bool:
+    """``<generated_dir>/uncertainty/cases.md`` (included by report/uncertainty.md) and copies of its
+    figures beside it, from ``results_dir``: the cases ``cases`` (default: every
+    results/uncertainty/<case>/summary.csv). Without sweep results it says so. Returns whether
+    there were results."""
+    from spine_model.io import atomic_write_text
+    results_dir = Path(results_dir)
+    figures_dir = Path(figures_dir) if figures_dir else results_dir / "figures"
+    out = Path(generated_dir) / FRAGMENT_DIR
+    out.mkdir(parents=True, exist_ok=True)
+    design_path = results_dir / "uncertainty" / "design.yaml"
+    if cases is None:
+        cases = sorted(p.parent.name for p in (results_dir / "uncertainty").glob("*/summary.csv"))
+    cases = [c for c in cases if (results_dir / "uncertainty" / c / "summary.csv").is_file()]
+    if not design_path.is_file() or not cases:
+        atomic_write_text(out / "cases.md", "*Uncertainty sweep results are not available in this run "
+                                            "(results/uncertainty/; config `uncertainty.cases`).*\n")
+        return False
+    design = yaml.safe_load(design_path.read_text())
+    parts = ["## Sampled variables", "",
+             f"Design: {design['method']}, base sample size {design['samples']}, seed {design['seed']}, "
+             f"{design['runs']} runs per case plus the nominal run; ranges from `{design['ranges']}`.", "",
+             markdown_table(_variables_table(design), float_format="{:.4g}"), ""]
+    for case in cases:
+        for kind in ("bands", "indices"):
+            source = figures_dir / f"uncertainty_{kind}_{case}.png"
+            if source.is_file():
+                shutil.copyfile(source, out / source.name)
+            else:
+                from spine_model.figures import placeholder_figure
+                save_figure(placeholder_figure(source.stem), out / source.stem, formats=("png",))
+        parts.append(case_fragment(case, results_dir, f"_generated/{FRAGMENT_DIR}"))
+    atomic_write_text(out / "cases.md", "\n".join(parts) + "\n")
+    return True

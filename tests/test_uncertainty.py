@@ -223,21 +223,27 @@ def _fake_simulate(config, case, model, root):
     return series, metrics
 
 
-def test_a_sweep_records_and_counts_every_failed_sample(tmp_path):
-    config = _config(samples=24, batch_size=10, cases=["whiplash_8.5g_none"])
-    out = tmp_path / "u"
-    samples = U.write_design(config, out)
-    assert len(samples) == 25
+def _fake_sweep(root: Path, samples: int = 24, batch_size: int = 10):
+    """A sweep of the stand-in simulation into ``root``/results/uncertainty (design, batches, aggregate)."""
+    config = _config(samples=samples, batch_size=batch_size, cases=["whiplash_8.5g_none"])
+    out = root / "results" / "uncertainty"
+    table = U.write_design(config, out)
     case = CaseRegistry(config)["whiplash_8.5g_none"]
-    batches = U.batch_count("lhs", 24, U.variable_count(U.RANGES_FILE), 10)
-    assert batches == 3
+    batches = U.batch_count("lhs", samples, U.variable_count(U.RANGES_FILE), batch_size)
+    work = root / "batches"
     for b in range(batches):
-        U.run_batch(config, case.as_dict(), out / "samples.csv", b, out / f"{b}.csv", out / f"{b}.npz",
+        U.run_batch(config, case.as_dict(), out / "samples.csv", b, work / f"{b}.csv", work / f"{b}.npz",
                     simulate=_fake_simulate)
     result = U.aggregate(config, case.name, out / "samples.csv", out / "design.yaml",
-                         [out / f"{b}.csv" for b in range(batches)], [out / f"{b}.npz" for b in range(batches)],
-                         out / "agg")
-    outputs = pd.read_csv(out / "agg" / "outputs.csv")
+                         [work / f"{b}.csv" for b in range(batches)], [work / f"{b}.npz" for b in range(batches)],
+                         out / case.name)
+    return table, batches, result, out / case.name
+
+
+def test_a_sweep_records_and_counts_every_failed_sample(tmp_path):
+    samples, batches, result, agg = _fake_sweep(tmp_path)
+    assert len(samples) == 25 and batches == 3
+    outputs = pd.read_csv(agg / "outputs.csv")
     expected_failures = int((samples["facet.stiffness"] > 8.0e6).sum())
     assert expected_failures > 0
     assert len(outputs) == 25 and list(outputs["sample"]) == list(range(25))
@@ -253,12 +259,31 @@ def test_a_sweep_records_and_counts_every_failed_sample(tmp_path):
     assert row["n_ok"] == 24 - expected_failures
     assert row["p05"] <= row["nominal"] <= row["p95"]  # monotone in one variable: the nominal is inside
     assert "NIC_max" in bands.index and bands.loc["NIC_max", "group"] == "injury"
-    series = pd.read_csv(out / "agg" / "bands_timeseries.csv")
+    series = pd.read_csv(agg / "bands_timeseries.csv")
     assert set(series["channel"]) == set(U.CHANNELS)
     head = series[series["channel"] == "head_x_mm"]
     assert (head["p05"] <= head["p95"] + 1e-12).all()
     ranking = result["ranking"]
     assert ranking["parameter"].iloc[0] == "facet.stiffness"  # the only variable the stand-in reads
+
+
+def test_the_chapter_fragment_shows_the_sweep_or_says_it_is_missing(tmp_path):
+    from spine_model import report_numbers as N
+    from spine_model.uncertainty_figures import write_fragment, write_figures
+    assert not write_fragment(tmp_path / "results", tmp_path / "generated")
+    assert "not available in this run" in (tmp_path / "generated/uncertainty/cases.md").read_text()
+    _, _, result, _ = _fake_sweep(tmp_path, samples=16, batch_size=17)
+    write_figures(["whiplash_8.5g_none"], tmp_path / "results", tmp_path / "results/figures")
+    assert write_fragment(tmp_path / "results", tmp_path / "generated")
+    text = (tmp_path / "generated/uncertainty/cases.md").read_text()
+    assert "## whiplash_8.5g_none" in text and "_generated/uncertainty/uncertainty_bands_whiplash_8.5g_none.png" in text
+    assert (tmp_path / "generated/uncertainty/uncertainty_indices_whiplash_8.5g_none.png").is_file()
+    failed = int(result["summary"]["failed"].iloc[0])
+    assert f"**{failed} failed**" in text
+    numbers = N.quoted_numbers(tmp_path / "results")
+    assert numbers["unc_w85_failures"].text.startswith(f"{failed} of 16 (")
+    assert "`facet.stiffness`" in numbers["unc_w85_top3"].text.split(",")[0]
+    assert numbers["unc_nbdl_failures"].text == N.NOT_AVAILABLE  # not swept here
 
 
 def test_a_batch_rejects_an_out_of_range_sample_before_running(tmp_path):

@@ -15,7 +15,7 @@ rule report_inputs:
         tables=MODEL_TABLES,
         provenance=sorted(str(p) for p in Path("reference_data").glob("*/provenance.yaml")),
         calibrated=CALIBRATED,  # quoted in the prose (spine_model.report_numbers)
-        uncertainty=UNCERTAINTY_REPORT_INPUTS,  # quoted in the uncertainty chapter (workflow/rules/uncertainty.smk)
+        uncertainty=UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
     output:
         done="report/_generated/.complete",
     params:
@@ -36,7 +36,6 @@ rule report:
         generated="report/_generated/.complete",
         pages=REPORT_PAGES,
         extension="report/_ext/generated_numbers.py",
-        uncertainty=UNCERTAINTY_FRAGMENT,
     output:
         index="report/_build/html/index.html",
     log:

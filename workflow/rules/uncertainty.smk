@@ -1,6 +1,7 @@
 # Uncertainty sweeps (spine_model.uncertainty): the sample matrix of uncertainty_ranges.csv, batches of
 # samples per case (many samples per job, each job self-contained), bands, indices and failure count per
-# case, then the figures and tables of the report chapter (report/uncertainty.md).
+# case, then their figures (the report chapter report/uncertainty.md: rule report_inputs).
+import json
 import re
 
 from spine_model import uncertainty as UNCERTAINTY
@@ -15,20 +16,25 @@ UNCERTAINTY_BATCHES = [f"{index:04d}" for index in range(UNCERTAINTY.batch_count
 UNCERTAINTY_DIR = "results/uncertainty"
 UNCERTAINTY_TABLES = ("summary", "bands", "bands_timeseries", "indices", "ranking", "outputs")
 UNCERTAINTY_FIGURES = [f"uncertainty_{kind}_{case}" for case in UNCERTAINTY_CASES for kind in ("bands", "indices")]
-# what the report's quoted numbers (rule report_inputs) and its chapter (rule report) read
+# what the report's quoted numbers and chapter fragment read (rule report_inputs)
 UNCERTAINTY_REPORT_INPUTS = [f"{UNCERTAINTY_DIR}/{case}/{table}.csv" for case in UNCERTAINTY_CASES
-                             for table in UNCERTAINTY_TABLES]
-UNCERTAINTY_FRAGMENT = "report/_generated/uncertainty/cases.md"
+                             for table in UNCERTAINTY_TABLES] + [f"{UNCERTAINTY_DIR}/design.yaml"]
+
+
+def sorted_slice(keys):
+    """The config slice of ``keys`` with every mapping in key order: the params trigger compares the
+    slice's text, which must not depend on the order the keys were written in the config file."""
+    return json.loads(json.dumps(config_slice(config, keys), sort_keys=True))
 
 
 def uncertainty_config():
     """The configuration slice of the design and aggregation (spine_model.uncertainty.DESIGN_CONFIG_KEYS)."""
-    return config_slice(config, UNCERTAINTY.DESIGN_CONFIG_KEYS)
+    return sorted_slice(UNCERTAINTY.DESIGN_CONFIG_KEYS)
 
 
 def uncertainty_batch_config(wildcards):
     """The configuration slice of a batch of the case (spine_model.uncertainty.config_keys)."""
-    return config_slice(config, UNCERTAINTY.config_keys(CASES[wildcards.case]))
+    return sorted_slice(UNCERTAINTY.config_keys(CASES[wildcards.case]))
 
 
 def uncertainty_case_inputs(wildcards):
@@ -44,9 +50,8 @@ def uncertainty_batch_files(wildcards, suffix):
 
 
 def uncertainty_targets():
-    """The sweep results of every configured case, their figures and the chapter's tables."""
-    return UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES] + [
-        UNCERTAINTY_FRAGMENT]
+    """The sweep results of every configured case and their figures."""
+    return UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES]
 
 
 rule uncertainty_design:
@@ -120,19 +125,18 @@ rule uncertainty_aggregate:
         "../scripts/uncertainty_aggregate.py"
 
 
-rule uncertainty_report:
+rule uncertainty_figures:
     input:
-        design=f"{UNCERTAINTY_DIR}/design.yaml",
         tables=UNCERTAINTY_REPORT_INPUTS,
     output:
-        fragment=UNCERTAINTY_FRAGMENT,
-        figures=[f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
+        [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
     params:
         cases=UNCERTAINTY_CASES,
+        results_dir="results",
         figures_dir="results/figures",
-        code=code_of("uncertainty_report.py"),
+        code=code_of("uncertainty_figures.py"),
     threads: 1
     log:
-        "logs/uncertainty/report.log",
+        "logs/uncertainty/figures.log",
     script:
-        "../scripts/uncertainty_report.py"
+        "../scripts/uncertainty_figures.py"

@@ -346,6 +346,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
 
     render_quoted_numbers(results_dir, out_dir, config, put, manifest)
 
+    # uncertainty chapter: its tables and figures (report/_generated/uncertainty/)
+    from spine_model.uncertainty_figures import write_fragment
+    write_fragment(results_dir, out_dir, (config or {}).get("uncertainty", {}).get("cases"), figures_dir)
+
     write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return manifest
 
