@@ -607,7 +607,6 @@ def _rear_t1_shift(tree):
 # --- uncertainty bands (uncertainty.md): results/uncertainty/<case>/ ----------------------------
 _UNC_CASES = {"w85": paper_case(), "nbdl": "nbdl15g_frontal_mean_nomuscles"}
 _UNC_CORES = 2  # the cores of the machine the sweep time is extrapolated to (the development machine)
-_UNC_WIDEST_GROUPS = ("kinematics", "level rotation", "disc force (Table 1)", "section load", "injury")
 
 
 def _unc_design(tree) -> dict:
@@ -657,31 +656,52 @@ def _unc_top(which: str) -> Callable[[ResultsTree], str]:
     return text
 
 
+_UNC_UNITS = {"deg": "°", "-": "", "m^2/s^2": "m²/s²", "N m": "N m", "Nm": "N m"}
+
+
+def _unc_sig(value: float, digits: int = 3) -> str:
+    """``value`` to ``digits`` significant figures (a typographic minus)."""
+    value = float(value)
+    decimals = 0 if value == 0 else max(0, digits - 1 - math.floor(math.log10(abs(value))))
+    return number_text(value, decimals)
+
+
+def _unc_span(low: float, high: float, unit: str) -> str:
+    """``96–114°``, ``−304 to −38 N m`` (a negative end: "to"), ``2.13–10.2`` (no unit)."""
+    unit = _UNC_UNITS.get(unit, unit)
+    joiner = " to " if min(low, high) < 0 else EN_DASH
+    span = f"{_unc_sig(low)}{joiner}{_unc_sig(high)}"
+    return span + (unit if unit in ("°", "%", "") else f" {unit}")
+
+
 def _unc_widest(which: str) -> Callable[[ResultsTree], str]:
-    """The three outputs with the widest band relative to their median (non-zero outputs of the report groups)."""
+    """The three key outputs (spine_model.uncertainty.KEY_OUTPUTS) with the widest band relative to
+    their median (small loads, such as a flexion moment of a fraction of a newton metre in an
+    extension case, would otherwise lead the list with large relative widths)."""
+    from spine_model.uncertainty import KEY_OUTPUTS
+
     def text(tree):
         bands = _unc_table(tree, which, "bands", ("output", "unit", "group", "p05", "p50", "p95", "relative_width"))
-        bands = bands[bands["group"].isin(_UNC_WIDEST_GROUPS) & bands["relative_width"].notna()
-                      & (bands["p50"].abs() > 0) & ~bands["output"].str.startswith("time_")]
+        bands = bands[bands["output"].isin(KEY_OUTPUTS) & bands["relative_width"].notna()
+                      & (bands["p50"].abs() > 0)]
         if bands.empty:
             raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv: no bands")
         top = bands.sort_values("relative_width", ascending=False).head(3)
-        return list_text([f"`{r.output}` ({number_text(r.p05, 3 if abs(r.p95) < 10 else 0)}{EN_DASH}"
-                          f"{number_text(r.p95, 3 if abs(r.p95) < 10 else 0)} {r.unit}, "
+        return list_text([f"`{r.output}` ({_unc_span(r.p05, r.p95, r.unit)}, "
                           f"{with_unit(100.0 * r.relative_width, '%', 0)} of the median)" for r in top.itertuples()])
     return text
 
 
-def _unc_band_of(which: str, output: str, decimals: int = 0) -> Callable[[ResultsTree], str]:
+def _unc_band_of(which: str, output: str) -> Callable[[ResultsTree], str]:
     def text(tree):
         bands = _unc_table(tree, which, "bands", ("output", "unit", "nominal", "p05", "p95"))
         rows = bands[bands["output"] == output]
         if rows.empty:
             raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv has no output {output}")
         r = rows.iloc[0]
-        unit = {"deg": "°"}.get(r["unit"], r["unit"])
-        span = f"{number_text(r['p05'], decimals)}{EN_DASH}{number_text(r['p95'], decimals)}"
-        return f"{span}{unit if unit in ('°', '%') else ' ' + unit} (nominal {with_unit(r['nominal'], unit, decimals)})"
+        unit = _UNC_UNITS.get(r["unit"], r["unit"])
+        nominal = _unc_sig(r["nominal"]) + (unit if unit in ("°", "%", "") else f" {unit}")
+        return f"{_unc_span(r['p05'], r['p95'], r['unit'])} (nominal {nominal})"
     return text
 
 
@@ -737,14 +757,15 @@ for _which in _UNC_CASES:
     _case_csv = f"results/uncertainty/{_UNC_CASES[_which]}"
     quoted(f"unc_{_which}_failures", f"{_case_csv}/summary.csv: failed, runs")(_unc_failures(_which))
     quoted(f"unc_{_which}_top3", f"{_case_csv}/ranking.csv: the three highest mean indices")(_unc_top(_which))
-    quoted(f"unc_{_which}_widest", f"{_case_csv}/bands.csv: the three largest (p95 - p05) / |p50|")(
+    quoted(f"unc_{_which}_widest", f"{_case_csv}/bands.csv: the three largest (p95 - p05) / |p50| of the key "
+                                   "outputs")(
         _unc_widest(_which))
 quoted("unc_w85_head_extension", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: peak_head_extension_deg")(
     _unc_band_of("w85", "peak_head_extension_deg"))
 quoted("unc_w85_nic", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: NIC_max")(
-    _unc_band_of("w85", "NIC_max", 1))
+    _unc_band_of("w85", "NIC_max"))
 quoted("unc_w85_nkm", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: Nkm_max")(
-    _unc_band_of("w85", "Nkm_max", 2))
+    _unc_band_of("w85", "Nkm_max"))
 quoted("unc_nbdl_head_flexion", f"results/uncertainty/{_UNC_CASES['nbdl']}/bands.csv: peak_head_flexion_deg")(
     _unc_band_of("nbdl", "peak_head_flexion_deg"))
 

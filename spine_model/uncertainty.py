@@ -440,19 +440,18 @@ def variable_count(path: Path = RANGES_FILE) -> int:
 
 
 def _write_npz(path: Path, **arrays) -> None:
+    """``arrays`` as a compressed .npz at ``path``, atomically (written in a hidden folder beside it)."""
     import os
-    import tempfile
+    import shutil
+    from spine_model.io import file_mode, temporary_directory
     path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".npz")
-    os.close(handle)
+    folder = temporary_directory(path.parent, path.name)
     try:
-        np.savez_compressed(temporary, **arrays)
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
+        np.savez_compressed(folder / path.name, **arrays)
+        os.chmod(folder / path.name, file_mode())
+        os.replace(folder / path.name, path)
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def read_samples(path: Path, variables: list[UncertainVariable]) -> pd.DataFrame:
