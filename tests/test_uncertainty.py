@@ -223,13 +223,13 @@ def _fake_simulate(config, case, model, root):
     return series, metrics
 
 
-def _fake_sweep(root: Path, samples: int = 24, batch_size: int = 10):
+def _fake_sweep(root: Path, samples: int = 24, batch_size: int = 10, method: str = "lhs"):
     """A sweep of the stand-in simulation into ``root``/results/uncertainty (design, batches, aggregate)."""
-    config = _config(samples=samples, batch_size=batch_size, cases=["whiplash_8.5g_none"])
+    config = _config(samples=samples, batch_size=batch_size, cases=["whiplash_8.5g_none"], method=method)
     out = root / "results" / "uncertainty"
     table = U.write_design(config, out)
     case = CaseRegistry(config)["whiplash_8.5g_none"]
-    batches = U.batch_count("lhs", samples, U.variable_count(U.RANGES_FILE), batch_size)
+    batches = U.batch_count(method, samples, U.variable_count(U.RANGES_FILE), batch_size)
     work = root / "batches"
     for b in range(batches):
         U.run_batch(config, case.as_dict(), out / "samples.csv", b, work / f"{b}.csv", work / f"{b}.npz",
@@ -265,6 +265,20 @@ def test_a_sweep_records_and_counts_every_failed_sample(tmp_path):
     assert (head["p05"] <= head["p95"] + 1e-12).all()
     ranking = result["ranking"]
     assert ranking["parameter"].iloc[0] == "facet.stiffness"  # the only variable the stand-in reads
+
+
+@pytest.mark.slow
+def test_a_sobol_sweep_gives_total_indices_and_leaves_out_the_blocks_of_failed_runs(tmp_path):
+    samples, _, result, agg = _fake_sweep(tmp_path, samples=16, batch_size=200, method="sobol")
+    d = U.variable_count(U.RANGES_FILE)
+    assert len(samples) == 16 * (d + 2) + 1
+    indices = pd.read_csv(agg / "indices.csv")
+    design = samples[samples["role"] == "design"].reset_index(drop=True)
+    failed_blocks = {i // (d + 2) for i in design.index[design["facet.stiffness"] > 8.0e6]}
+    assert set(indices["n"]) == {16 - len(failed_blocks)} and 0 < len(failed_blocks) < 16
+    st = indices[(indices["index"] == "ST") & (indices["output"] == "peak_head_extension_deg")].set_index("parameter")
+    assert st["value"].idxmax() == "facet.stiffness"  # the only variable the stand-in reads
+    assert result["ranking"]["parameter"].iloc[0] == "facet.stiffness" and result["ranking"]["index"].iloc[0] == "ST"
 
 
 def test_the_chapter_fragment_shows_the_sweep_or_says_it_is_missing(tmp_path):
