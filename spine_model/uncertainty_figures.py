@@ -17,7 +17,7 @@ import yaml
 
 from spine_model.figures import _legend, _new_figure, _style_axes, save_figure
 from spine_model.reporting import markdown_table
-from spine_model.uncertainty import CHANNELS, KEY_OUTPUTS, PERCENTILES
+from spine_model.uncertainty import CHANNELS, KEY_OUTPUTS, PERCENTILES, RBD_SAMPLES_PER_HARMONIC
 
 CHANNEL_LABELS = {"head_rotation_deg": ("head rotation (flexion +)", "deg"),
                   "head_x_mm": ("head x relative to T1", "mm"), "head_z_mm": ("head z relative to T1", "mm")}
@@ -93,7 +93,9 @@ def case_fragment(case: str, results_dir: Path, figure_dir_in_book: str) -> str:
              f":name: fig-uncertainty-indices-{case}", "",
              f"{case}: sensitivity indices of the key outputs.", "```", "",
              f"Ranked assumptions ({summary['index']} averaged over the key outputs; `outputs` = how many):", "",
-             markdown_table(ranking, float_format="{:.3f}"), "",
+             markdown_table(ranking, float_format="{:.3f}") if ranking["mean_index"].notna().any() else
+             "*No indices: too few successful samples for the estimator (RBD-FAST needs at least "
+             f"{RBD_SAMPLES_PER_HARMONIC}, Sobol at least two complete blocks).*", "",
              f"{BAND_TEXT} bands of the scalar outputs (nominal = the unperturbed model; width = p95 − p05; "
              "outputs that are zero in every run are left out):", "",
              markdown_table(bands.drop(columns=["relative_width"]), float_format="{:.4g}"), ""]
