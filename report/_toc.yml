@@ -10,6 +10,7 @@ parts:
       - file: findings
       - file: musculature
       - file: injury
+      - file: uncertainty
   - caption: Validation against experiments
     chapters:
       - file: validation

@@ -663,6 +663,172 @@ def _inj_oc_offset(tree):
             f"{with_unit(abs(dz), 'mm', 1)} {'below' if dz < 0 else 'above'}")
 
 
+# --- uncertainty bands (uncertainty.md): results/uncertainty/<case>/ ----------------------------
+_UNC_CASES = {"w85": paper_case(), "nbdl": "nbdl15g_frontal_mean_nomuscles"}
+_UNC_CORES = 2  # the cores of the machine the sweep time is extrapolated to (the development machine)
+
+
+def _unc_design(tree) -> dict:
+    path = tree.root / "uncertainty" / "design.yaml"
+    if not path.is_file():
+        raise Unavailable("results/uncertainty/design.yaml not in this run")
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise NumberInputError(f"{path}: invalid YAML ({exc})") from exc
+
+
+def _unc_table(tree, which: str, name: str, required=()) -> pd.DataFrame:
+    return tree.result_csv("uncertainty", _UNC_CASES[which], f"{name}.csv", required=required)
+
+
+@quoted("unc_band", "spine_model.uncertainty.PERCENTILES: the percentiles of the bands")
+def _unc_band(tree):
+    from spine_model.uncertainty import PERCENTILES
+    return f"{number_text(PERCENTILES[0])}{EN_DASH}{number_text(PERCENTILES[-1])} %"
+
+
+@quoted("unc_design", "results/uncertainty/design.yaml: method, samples, runs, variables")
+def _unc_design_text(tree):
+    design = _unc_design(tree)
+    method = {"lhs": "a Latin hypercube", "sobol": "Saltelli's Sobol scheme"}.get(design["method"], design["method"])
+    return (f"{method} of {design['runs']} runs per case (base sample size {design['samples']}, "
+            f"seed {design['seed']}) over {len(design['variables'])} variables")
+
+
+def _unc_failures(which: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        row = _unc_table(tree, which, "summary", ("failed", "runs", "failure_fraction")).iloc[0]
+        return f"{int(row['failed'])} of {int(row['runs'])} ({with_unit(100.0 * row['failure_fraction'], '%', 1)})"
+    return text
+
+
+def _unc_top(which: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        ranking = _unc_table(tree, which, "ranking", ("parameter", "mean_index", "index"))
+        ranking = ranking[ranking["mean_index"].notna()]
+        if ranking.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/ranking.csv: no indices (too few samples)")
+        top = ranking.head(3)
+        return list_text([f"`{r.parameter}` (mean {r.index} {number_text(r.mean_index, 2)})"
+                          for r in top.itertuples()])
+    return text
+
+
+_UNC_UNITS = {"deg": "°", "-": "", "m^2/s^2": "m²/s²", "N m": "N m", "Nm": "N m"}
+
+
+def _unc_sig(value: float, digits: int = 3) -> str:
+    """``value`` to ``digits`` significant figures (a typographic minus)."""
+    value = float(value)
+    decimals = 0 if value == 0 else max(0, digits - 1 - math.floor(math.log10(abs(value))))
+    return number_text(value, decimals)
+
+
+def _unc_span(low: float, high: float, unit: str) -> str:
+    """``96–114°``, ``−304 to −38 N m`` (a negative end: "to"), ``2.13–10.2`` (no unit)."""
+    unit = _UNC_UNITS.get(unit, unit)
+    joiner = " to " if min(low, high) < 0 else EN_DASH
+    span = f"{_unc_sig(low)}{joiner}{_unc_sig(high)}"
+    return span + (unit if unit in ("°", "%", "") else f" {unit}")
+
+
+def _unc_widest(which: str) -> Callable[[ResultsTree], str]:
+    """The three key outputs (spine_model.uncertainty.KEY_OUTPUTS) with the widest band relative to
+    their median (small loads, such as a flexion moment of a fraction of a newton metre in an
+    extension case, would otherwise lead the list with large relative widths)."""
+    from spine_model.uncertainty import KEY_OUTPUTS
+
+    def text(tree):
+        bands = _unc_table(tree, which, "bands", ("output", "unit", "group", "p05", "p50", "p95", "relative_width"))
+        bands = bands[bands["output"].isin(KEY_OUTPUTS) & bands["relative_width"].notna()
+                      & (bands["p50"].abs() > 0)]
+        if bands.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv: no bands")
+        top = bands.sort_values("relative_width", ascending=False).head(3)
+        return list_text([f"`{r.output}` ({_unc_span(r.p05, r.p95, r.unit)}, "
+                          f"{with_unit(100.0 * r.relative_width, '%', 0)} of the median)" for r in top.itertuples()])
+    return text
+
+
+def _unc_band_of(which: str, output: str) -> Callable[[ResultsTree], str]:
+    def text(tree):
+        bands = _unc_table(tree, which, "bands", ("output", "unit", "nominal", "p05", "p95"))
+        rows = bands[bands["output"] == output]
+        if rows.empty:
+            raise Unavailable(f"results/uncertainty/{_UNC_CASES[which]}/bands.csv has no output {output}")
+        r = rows.iloc[0]
+        unit = _UNC_UNITS.get(r["unit"], r["unit"])
+        nominal = _unc_sig(r["nominal"]) + (unit if unit in ("°", "%", "") else f" {unit}")
+        return f"{_unc_span(r['p05'], r['p95'], r['unit'])} (nominal {nominal})"
+    return text
+
+
+@quoted("unc_w85_seconds", f"results/uncertainty/{_UNC_CASES['w85']}/summary.csv: seconds_per_sample")
+def _unc_w85_seconds(tree):
+    return with_unit(_unc_table(tree, "w85", "summary", ("seconds_per_sample",)).iloc[0]["seconds_per_sample"], "s", 1)
+
+
+def _unc_cpu_seconds(tree, which: str) -> float:
+    """CPU seconds per sample of a case's sweep: the cpu_time of its batch jobs (Snakemake's
+    benchmark files results/benchmarks/uncertainty_<case>_<batch>.tsv) over the runs, nominal included."""
+    case = _UNC_CASES[which]
+    files = sorted((tree.root / "benchmarks").glob(f"uncertainty_{case}_[0-9]*.tsv"))
+    if not files:
+        raise Unavailable(f"results/benchmarks/uncertainty_{case}_*.tsv not in this run")
+    cpu = 0.0
+    for path in files:
+        try:
+            cpu += float(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0])
+        except Exception as exc:  # noqa: BLE001 - re-raised with the file name
+            raise NumberInputError(f"{path}: cannot read cpu_time ({exc})") from exc
+    runs = len(_unc_table(tree, which, "outputs", ("sample",)))
+    return cpu / runs
+
+
+@quoted("unc_w85_cpu_seconds", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv: cpu_time / runs")
+def _unc_w85_cpu_seconds(tree):
+    return with_unit(_unc_cpu_seconds(tree, "w85"), "s", 1)
+
+
+@quoted("unc_w85_1000", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv: cpu_time / runs x 1000 / "
+                        f"{_UNC_CORES} cores")
+def _unc_w85_1000(tree):
+    return with_unit(_unc_1000_minutes(tree), "min", 0)
+
+
+def _unc_1000_minutes(tree) -> float:
+    return 1000.0 * _unc_cpu_seconds(tree, "w85") / _UNC_CORES / 60.0
+
+
+_UNC_TARGET_MIN = 10.0  # issue 16: a 1000-sample cervical sweep in at most 10 min on the 2-core machine
+
+
+@quoted("unc_w85_speed_target", f"results/benchmarks/uncertainty_{_UNC_CASES['w85']}_*.tsv against the "
+                                f"{_UNC_TARGET_MIN:g} min target of issue 16")
+def _unc_w85_speed_target(tree):
+    within = _unc_1000_minutes(tree) <= _UNC_TARGET_MIN
+    return ("within the speed target of ten minutes" if within
+            else "longer than the speed target of ten minutes: this model version does not meet it")
+
+
+for _which in _UNC_CASES:
+    _case_csv = f"results/uncertainty/{_UNC_CASES[_which]}"
+    quoted(f"unc_{_which}_failures", f"{_case_csv}/summary.csv: failed, runs")(_unc_failures(_which))
+    quoted(f"unc_{_which}_top3", f"{_case_csv}/ranking.csv: the three highest mean indices")(_unc_top(_which))
+    quoted(f"unc_{_which}_widest", f"{_case_csv}/bands.csv: the three largest (p95 - p05) / |p50| of the key "
+                                   "outputs")(
+        _unc_widest(_which))
+quoted("unc_w85_head_extension", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: peak_head_extension_deg")(
+    _unc_band_of("w85", "peak_head_extension_deg"))
+quoted("unc_w85_nic", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: NIC_max")(
+    _unc_band_of("w85", "NIC_max"))
+quoted("unc_w85_nkm", f"results/uncertainty/{_UNC_CASES['w85']}/bands.csv: Nkm_max")(
+    _unc_band_of("w85", "Nkm_max"))
+quoted("unc_nbdl_head_flexion", f"results/uncertainty/{_UNC_CASES['nbdl']}/bands.csv: peak_head_flexion_deg")(
+    _unc_band_of("nbdl", "peak_head_flexion_deg"))
+
+
 # ---------------------------------------------------------------------------------------------
 # Entry points
 # ---------------------------------------------------------------------------------------------

@@ -16,6 +16,7 @@ rule report_inputs:
         tables=MODEL_TABLES,
         provenance=sorted(str(p) for p in Path("reference_data").glob("*/provenance.yaml")),
         calibrated=CALIBRATED,  # quoted in the prose (spine_model.report_numbers)
+        uncertainty=UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
     output:
         done="report/_generated/.complete",
     params:
