@@ -22,5 +22,5 @@ include: "workflow/rules/report.smk"
 
 rule all:
     input:
-        all_targets() + uncertainty_targets(),
+        all_targets(),
     default_target: True

@@ -93,6 +93,9 @@ def all_targets():
                 "results/tables/table1_disc_forces.csv", "results/summary/sensitivity.csv"]
     targets += MUSCLE_SENSITIVITY
     targets += [f"results/figures/{name}.png" for name in FIGURES + VALIDATION_FIGURES]
+    # defined in injury.smk / uncertainty.smk (included after this file; called once all are read)
+    targets += ["results/tables/injury_summary.csv"] + [f"results/figures/{name}.png" for name in INJURY_FIGURES]
+    targets += uncertainty_targets()
     if config["report"]["build"]:
         targets.append("report/_build/html/index.html")
     return targets
