@@ -846,6 +846,9 @@ class MuscleEquilibrium:
     rotations: dict          # rotation matrices (body -> global)
     loads: dict              # Musculature.body_loads at the equilibrium (rest activation, at rest)
     wall_seconds: float = np.nan
+    # muscle-load evaluations of the static solve: 'single' (Newton iterates) and 'batched' (the
+    # configurations of the finite-difference Jacobians, StaticMuscleLoads)
+    load_evaluations: dict = dataclasses.field(default_factory=dict)
 
 
 def _free_bodies(options: BuildOptions) -> list[str]:
@@ -878,7 +881,8 @@ def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOp
     rotations = {b: np.reshape(built.mbs.GetObjectOutputBody(built.body_index[b], out.RotationMatrix, [0.0, 0.0, 0.0], cfg),
                                (3, 3)) for b in free}
     loads = musculature.body_loads(positions, rotations)
-    return MuscleEquilibrium(coordinates, positions, rotations, loads, time.perf_counter() - start)
+    return MuscleEquilibrium(coordinates, positions, rotations, loads, time.perf_counter() - start,
+                             {"single": static.single_evaluations, "batched": static.batched_evaluations})
 
 
 def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, excitation: ExcitationProfile | None = None,
