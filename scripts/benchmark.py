@@ -3,7 +3,9 @@
 Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline] [--skip-convergence]
 Writes rows: case, simulated_s, steps, wall_s, cores, note, total_s (with set-up / equilibria where
 given), reference_s (the fixed reference workload with the same steps, :func:`reference_chain_seconds`,
-timed right after the case) and ratio = wall_s / reference_s: the ratio holds on a loaded machine.
+timed right after the case) and ratio = wall_s / reference_s (total_ratio = total_s / reference_s):
+the ratio holds on a loaded machine. The muscle cases: whiplash 8.5 g passive and active, NBDL 15 g
+and 8 g mean with the controlled neck muscles (:func:`bench_nbdl`).
 The whole-pipeline row runs `snakemake --cores 2` in a temporary copy of the repository (so
 results/ here is untouched). The jobs of the last pipeline run in this tree are added from their
 Snakemake benchmark files (results/benchmarks/*.tsv), where present. Beside --out:
@@ -27,13 +29,13 @@ import pandas as pd
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from spine_model import nbdl  # noqa: E402
+from spine_model import G_STANDARD, nbdl  # noqa: E402
 from spine_model.cases import run_lateral, run_nbdl_frontal, run_whiplash, segment_response, vertical_loading  # noqa: E402
 from spine_model.config import load_config  # noqa: E402
 from spine_model.io import atomic_write_csv  # noqa: E402
 from spine_model.musculature import run_whiplash_muscles  # noqa: E402
 from spine_model.whole_spine import run_rear_impact  # noqa: E402
-from spine_model.pipeline import excitation_for, model_for, solver_settings  # noqa: E402
+from spine_model.pipeline import controller_for, excitation_for, model_for, solver_settings  # noqa: E402
 from spine_model.pulses import triangular_pulse  # noqa: E402
 
 
@@ -83,13 +85,16 @@ def reference_chain_seconds(steps: int, end_time: float = 0.3) -> float:
 class RowsWithReference(list):
     """Benchmark rows; appending a dynamic case's row times the reference workload with the same
     step count and simulated time right away (the load of a shared machine drifts) and adds
-    ``reference_s`` and ``ratio`` = wall_s / reference_s."""
+    ``reference_s`` and ``ratio`` = wall_s / reference_s (and ``total_ratio`` = total_s / reference_s
+    where the row has a total with set-up and equilibria)."""
 
     def append(self, row: dict) -> None:
         steps, simulated = row.get("steps"), row.get("simulated_s")
         if simulated and steps and simulated > 0:
             reference = reference_chain_seconds(int(steps), float(simulated))
             row = {**row, "reference_s": round(reference, 3), "ratio": round(row["wall_s"] / reference, 2)}
+            if row.get("total_s"):
+                row["total_ratio"] = round(row["total_s"] / reference, 2)
         super().append(row)
 
 
@@ -119,20 +124,16 @@ def bench_cases(config: dict) -> list[dict]:
     rows.append({"case": f"segment_{segment['level'].replace('-', '')}_extension", "simulated_s": 0.0,
                  "steps": segment["load_steps"], "wall_s": round(time.perf_counter() - start, 3), "cores": 1,
                  "note": "static, build + solve"})
+    for series, muscles in (("15g", True), ("8g", True), ("15g", False)):
+        rows.append(bench_nbdl(config, model, series, muscles))
     _, t1 = nbdl.read_nbdl(REPO / "reference_data" / "nbdl15g_frontal")
     mean_rows = nbdl.subject_rows(t1, nbdl.MEAN)
-    nbdl_settings = solver_settings(config)
-    nbdl_settings.end_time = config["nbdl"]["end_time_ms"] * 1e-3
-    _, _, info = run_nbdl_frontal(model, nbdl.t1_motion(mean_rows, nbdl.MEAN), nbdl_settings, case="nbdl15g_frontal_mean")
-    rows.append({"case": "nbdl15g_frontal_mean", "simulated_s": nbdl_settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
-                 "note": "solver only (after the static gravity equilibrium), driven T1, one thread"})
     lateral_settings = solver_settings(config)
     lateral_settings.end_time = config["lateral"]["end_time_ms"] * 1e-3
     _, _, info = run_lateral(model, nbdl.lateral_pulse_shape(mean_rows, config["lateral"]["peak_g"], "left"),
-                             lateral_settings, case="nbdl7g_lateral_left")
-    rows.append({"case": "nbdl7g_lateral_left", "simulated_s": lateral_settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "note": "solver only, one thread"})
+                             lateral_settings, case="nbdl7g_lateral_left_nomuscles")
+    rows.append({"case": "nbdl7g_lateral_left_nomuscles", "simulated_s": lateral_settings.end_time, "steps": info["steps"],
+                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "note": "solver only, without muscles, one thread"})
     rear_settings = solver_settings(config)
     rear_settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
     _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
@@ -152,6 +153,28 @@ def bench_cases(config: dict) -> list[dict]:
     rows.append({"case": "vertical_compression", "simulated_s": 0.0, "steps": config["vertical"]["load_steps"],
                  "wall_s": round(time.perf_counter() - start, 3), "cores": 1, "note": "static, build + solve"})
     return rows
+
+
+def bench_nbdl(config: dict, model, series: str, muscles: bool) -> dict:
+    """The NBDL frontal case of the mean T1 input of ``series`` ('15g' or '8g') as the pipeline runs it
+    (pipeline.write_nbdl_case without writing): with the 72 neck muscles under the closed-loop
+    controller (case nbdl<series>_frontal_mean; total_s adds the tonic activation and the static
+    muscle equilibrium) or without them (..._nomuscles: the postural moments, after the static
+    gravity equilibrium)."""
+    nbdl_config = config["nbdl"]
+    _, t1 = nbdl.read_nbdl(REPO / "reference_data" / f"nbdl{series}_frontal")
+    motion = nbdl.t1_motion(nbdl.subject_rows(t1, nbdl.MEAN), nbdl.MEAN, cfc=nbdl_config["input_cfc"])
+    settings = solver_settings(config, nbdl_config["end_time_ms"])
+    case = f"nbdl{series}_frontal_mean" + ("" if muscles else "_nomuscles")
+    start = time.perf_counter()
+    _, _, info = run_nbdl_frontal(model, motion, settings, gravity=G_STANDARD if nbdl_config["gravity"] else 0.0,
+                                  case=case, postural_hold=nbdl_config["postural_hold"],
+                                  controller=controller_for(config) if muscles else None)
+    total = time.perf_counter() - start
+    what = ("72 muscles under the controller; total_s with the tonic activation and the static muscle equilibrium"
+            if muscles else "without muscles (postural moments); total_s with the static gravity equilibrium")
+    return {"case": case, "simulated_s": settings.end_time, "steps": info["steps"], "wall_s": round(info["wall_seconds"], 3),
+            "cores": 1, "total_s": round(total, 3), "note": f"solver only, driven T1, one thread, {what}"}
 
 
 CONVERGENCE_STEPS_MS = (0.05, 0.1, 0.2, 0.5, 1.0)

@@ -50,3 +50,16 @@ def test_convergence_table_compares_every_metric_with_the_smallest_step():
     assert rows.loc[0.1, "outside_tolerance"] == 0
     assert rows.loc[0.2, "outside_tolerance"] == int((~coarse["within"]).sum())
     assert rows.loc[0.2, "steps"] == 100 and rows.loc[0.1, "newton_per_step"] >= 1.0
+
+
+def test_nbdl_rows_are_the_pipeline_cases_with_and_without_the_controlled_muscles():
+    """A 20 ms NBDL 8 g mean run each way: the row names the pipeline's case, counts the steps of
+    the configured step size, and its total (with the static equilibria) contains the solver time."""
+    config = load_config(REPO / "config" / "config.yaml")
+    config["nbdl"]["end_time_ms"] = 20.0
+    model = benchmark.model_for(config)
+    for muscles, case in ((True, "nbdl8g_frontal_mean"), (False, "nbdl8g_frontal_mean_nomuscles")):
+        row = benchmark.bench_nbdl(config, model, "8g", muscles)
+        assert row["case"] == case
+        assert row["steps"] == round(20.0 / config["solver"]["step_size_ms"])
+        assert 0.0 < row["wall_s"] <= row["total_s"]
