@@ -596,9 +596,10 @@ class Musculature:
                                          loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=force)
             torque_load = mbs.CreateTorque(name=f"muscles_torque_{body}", itemNumber=body_index[body],
                                            loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=torque)
-            self._loads.append((int(force_load), int(torque_load), i))
+            self._loads.append((force_load, torque_load, i))  # Exudyn's LoadIndex: set faster than an int
 
         self._dampers = []  # (SpringDamper object, muscle index)
+        self._damper_objects = []
         if self.coupling == "semi-implicit":
             ground = None
             for s in np.nonzero(self._seg_cross)[0]:
@@ -617,6 +618,7 @@ class Musculature:
                     localPosition1=list(self._point_local[self._seg_b[s]]),
                     referenceLength=length0, stiffness=0.0, damping=0.0, show=False)
                 self._dampers.append((int(damper), int(self._seg_muscle[s])))
+                self._damper_objects.append(damper)  # Exudyn's ObjectIndex: set faster than an int
         self._damper_muscle = np.array([m for _, m in self._dampers], dtype=int)
         self._damping_set = np.zeros(len(self._dampers))  # the value each damper holds (created with 0)
 
@@ -667,8 +669,9 @@ class Musculature:
                 mbs.SetLoadParameter(torque_load, "loadVector", torques[i].tolist())
         if split and self._dampers:
             values = damping[self._damper_muscle]
-            for k in np.flatnonzero(values != self._damping_set):  # a slack muscle keeps its 0
-                mbs.SetObjectParameter(self._dampers[k][0], "damping", float(values[k]))
+            listed = values.tolist()
+            for k in np.flatnonzero(values != self._damping_set).tolist():  # a slack muscle keeps its 0
+                mbs.SetObjectParameter(self._damper_objects[k], "damping", listed[k])
             self._damping_set = values
         if self._records_t and state_time <= self._records_t[-1]:  # same state again: replace
             self._records_tension[-1], self._records_activation[-1] = tension, self._activation.copy()
