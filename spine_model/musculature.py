@@ -252,7 +252,7 @@ class _RigidBodyStates:
     """Position, rotation matrix (body -> global), velocity and angular velocity (global) of the CG
     of Exudyn rigid bodies with Euler-parameter nodes at their CGs (``CreateRigidBody``), for all
     bodies from the coordinate vectors: the numbers of Exudyn's own outputs (``GetObjectOutputBody``;
-    the same products and sums, checked bit for bit in tests/test_musculature.py) without four
+    the same products and sums, so the same bits; tests/test_musculature_coupling.py) without four
     output calls per body. Arrays with one row more than bodies (the ground last: r = 0, R = I,
     v = w = 0). Call after ``mbs.Assemble()``."""
 
