@@ -252,7 +252,7 @@ class _RigidBodyStates:
     """Position, rotation matrix (body -> global), velocity and angular velocity (global) of the CG
     of Exudyn rigid bodies with Euler-parameter nodes at their CGs (``CreateRigidBody``), for all
     bodies from the coordinate vectors: the numbers of Exudyn's own outputs (``GetObjectOutputBody``;
-    the same products and sums, checked bit for bit in tests/test_musculature.py) without four
+    the same products and sums, so the same bits; tests/test_musculature_coupling.py) without four
     output calls per body. Arrays with one row more than bodies (the ground last: r = 0, R = I,
     v = w = 0). Call after ``mbs.Assemble()``."""
 
@@ -596,9 +596,10 @@ class Musculature:
                                          loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=force)
             torque_load = mbs.CreateTorque(name=f"muscles_torque_{body}", itemNumber=body_index[body],
                                            loadVector=[0.0, 0.0, 0.0], bodyFixed=False, loadVectorUserFunction=torque)
-            self._loads.append((int(force_load), int(torque_load), i))
+            self._loads.append((force_load, torque_load, i))  # Exudyn's LoadIndex: set faster than an int
 
         self._dampers = []  # (SpringDamper object, muscle index)
+        self._damper_objects = []
         if self.coupling == "semi-implicit":
             ground = None
             for s in np.nonzero(self._seg_cross)[0]:
@@ -617,6 +618,7 @@ class Musculature:
                     localPosition1=list(self._point_local[self._seg_b[s]]),
                     referenceLength=length0, stiffness=0.0, damping=0.0, show=False)
                 self._dampers.append((int(damper), int(self._seg_muscle[s])))
+                self._damper_objects.append(damper)  # Exudyn's ObjectIndex: set faster than an int
         self._damper_muscle = np.array([m for _, m in self._dampers], dtype=int)
         self._damping_set = np.zeros(len(self._dampers))  # the value each damper holds (created with 0)
 
@@ -667,8 +669,9 @@ class Musculature:
                 mbs.SetLoadParameter(torque_load, "loadVector", torques[i].tolist())
         if split and self._dampers:
             values = damping[self._damper_muscle]
-            for k in np.flatnonzero(values != self._damping_set):  # a slack muscle keeps its 0
-                mbs.SetObjectParameter(self._dampers[k][0], "damping", float(values[k]))
+            listed = values.tolist()
+            for k in np.flatnonzero(values != self._damping_set).tolist():  # a slack muscle keeps its 0
+                mbs.SetObjectParameter(self._damper_objects[k], "damping", listed[k])
             self._damping_set = values
         if self._records_t and state_time <= self._records_t[-1]:  # same state again: replace
             self._records_tension[-1], self._records_activation[-1] = tension, self._activation.copy()
@@ -846,6 +849,9 @@ class MuscleEquilibrium:
     rotations: dict          # rotation matrices (body -> global)
     loads: dict              # Musculature.body_loads at the equilibrium (rest activation, at rest)
     wall_seconds: float = np.nan
+    # muscle-load evaluations of the static solve: 'single' (Newton iterates) and 'batched' (the
+    # configurations of the finite-difference Jacobians, StaticMuscleLoads)
+    load_evaluations: dict = dataclasses.field(default_factory=dict)
 
 
 def _free_bodies(options: BuildOptions) -> list[str]:
@@ -878,7 +884,8 @@ def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOp
     rotations = {b: np.reshape(built.mbs.GetObjectOutputBody(built.body_index[b], out.RotationMatrix, [0.0, 0.0, 0.0], cfg),
                                (3, 3)) for b in free}
     loads = musculature.body_loads(positions, rotations)
-    return MuscleEquilibrium(coordinates, positions, rotations, loads, time.perf_counter() - start)
+    return MuscleEquilibrium(coordinates, positions, rotations, loads, time.perf_counter() - start,
+                             {"single": static.single_evaluations, "batched": static.batched_evaluations})
 
 
 def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, excitation: ExcitationProfile | None = None,
