@@ -9,12 +9,13 @@ Mechanics
   once; path kinematics and point forces as :mod:`spine_model.muscle_paths` (straight segments,
   frictionless via points, tension equal along the path; point forces sum to zero).
 - Application: for every free body that carries a path point, one force at the CG and one torque
-  (both global frame) whose user functions return the body's current resultant of its muscle
-  point forces (torque = sum (point - CG) x force). The resultants come from a cache that a
-  pre-step user function (``mbs.SetPreStepUserFunction``) refreshes once per time step from the
-  body states at the start of the step (positions, rotation matrices, velocities, angular
-  velocities), after integrating the activation ODE (:func:`spine_model.muscle.activation_derivative`)
-  by one explicit Euler step.
+  (both global frame) that hold the body's current resultant of its muscle point forces (torque =
+  sum (point - CG) x force). A pre-step user function (``mbs.SetPreStepUserFunction``) sets them
+  as load vectors once per time step from the body states at the start of the step (positions,
+  rotation matrices, velocities, angular velocities, read from the coordinate vectors), after
+  integrating the activation ODE (:func:`spine_model.muscle.activation_derivative`) by one
+  explicit Euler step. Only the first load evaluation (the initial accelerations, before the first
+  pre-step) goes through load user functions, which that pre-step removes.
 - Coupling ``'semi-implicit'`` (default): the muscle force is explicit (lagged by one step) except
   for its velocity dependence, which is linearised: per step, each muscle's damping coefficient
   c = dF/d(dL/dt) at the start-of-step state (force-velocity slope) is set on an Exudyn
