@@ -1,27 +1,35 @@
 #!/usr/bin/env python
-"""Calibrate the closed-loop neck-muscle controller on the NBDL 8 g mean input (grid search).
+"""Calibrate the closed-loop neck-muscle controller on the NBDL 8 g mean input.
 
 Usage::
 
-    python scripts/calibrate_controller.py [--processes 2] [--out spine_model/nbdl_controller_calibration.csv]
+    python scripts/calibrate_controller.py [--stages screen nelder-mead] [--max-evaluations 45]
+                                           [--out spine_model/nbdl_controller_calibration.csv]
+    python scripts/calibrate_controller.py --validate nbdl15g_frontal   # the calibrated defaults on 15 g
 
 Target: the NBDL 8 g frontal point-wise mean head curves (reference_data/nbdl8g_frontal), the six
 head channels of :data:`spine_model.nbdl.COMPARED_CHANNELS`; fit measure: the ISO/TS 18571 overall
-score of each channel (spine_model.rating), objective: their mean (the minimum is reported too). The
-model: the calibrated passive neck of spine_model/data, T1 driven by the 8 g mean T1 motion, the
-72 HYOID muscles under :class:`spine_model.musculature.NeckController` (cases.run_nbdl_frontal).
-Every grid point is one row of the output table (gains, scores, peak head flexion and its time,
-wall time); the best row's gains are the defaults of ``nbdl.controller`` in
-workflow/schemas/config.schema.yaml (tests/test_nbdl_muscles.py checks they agree). NBDL 15 g is
-not used here: it is the validation.
+score of each channel (spine_model.rating), objective: their mean (maximised; the minimum is
+reported too). The model: the calibrated passive neck of spine_model/data, T1 driven by the 8 g mean
+T1 motion, the 72 HYOID muscles under :class:`spine_model.musculature.NeckController`
+(cases.run_nbdl_frontal).
+
+Search (the neck was recalibrated beyond the neutral zone after the first grid calibration, whose
+rows are in the git history of the output table): stage 'screen' runs the new otolith-type gain
+K_a over :data:`SCREEN` with the other parameters at :data:`START`; stage 'nelder-mead' runs a
+Nelder-Mead simplex over all six parameters from the best row so far, the parameters scaled by
+:data:`STEP` (the initial simplex edges) and held within :data:`BOUNDS` (a point outside is
+clipped onto them before it is run). Every evaluated point is one row of the output table (the
+table is rewritten after each run, so a stopped search keeps its rows); the best row's parameters
+are the defaults of ``nbdl.controller`` in workflow/schemas/config.schema.yaml
+(tests/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
+(``--validate`` only reports it).
 """
 from __future__ import annotations
 
 import argparse
-import itertools
 import sys
 import time
-from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
@@ -33,96 +41,179 @@ if str(REPO) not in sys.path:
 
 from spine_model.io import atomic_write_text  # noqa: E402
 
-#: the grids, run in stages (all combinations within a stage); delay and co-contraction are
-#: calibrated too (no published value is available here). Each stage refines the best region of the
-#: one before (stage 1: the rate gain mattered most, a proportional gain of 2 made every result worse).
-GRIDS = {
-    1: {"head_angle_gain": [0.5, 1.0, 2.0],   # [1/rad]
-        "head_rate_gain": [0.0, 0.1],         # [s/rad]
-        "length_gain": [0.0, 0.5, 1.0],       # [1 / optimal fibre length]
-        "delay_ms": [20.0],                   # [ms]
-        "co_contraction": [0.02]},            # [-]
-    2: {"head_angle_gain": [0.5],
-        "head_rate_gain": [0.2, 0.4],
-        "length_gain": [1.0],
-        "delay_ms": [10.0, 20.0],
-        "co_contraction": [0.02, 0.1]},
-    # stage 2: the largest rate gain was best, co-contraction 0.1 worse than 0.02, the delay minor
-    3: {"head_angle_gain": [0.25, 0.5],
-        "head_rate_gain": [0.8, 1.6],
-        "length_gain": [1.0],
-        "delay_ms": [20.0],
-        "co_contraction": [0.02]},
-}
+PARAMETERS = ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction",
+              "head_acceleration_gain")
+#: start: the defaults calibrated on the previous passive neck (K_p [1/rad], K_d [s/rad],
+#: K_l [1/l_opt], delay [ms], co-contraction [-], K_a [1/g])
+START = {"head_angle_gain": 0.5, "head_rate_gain": 0.4, "length_gain": 1.0, "delay_ms": 20.0,
+         "co_contraction": 0.02, "head_acceleration_gain": 0.0}
+#: initial simplex edge of each parameter (also its scale in the search)
+STEP = {"head_angle_gain": 0.5, "head_rate_gain": 0.4, "length_gain": 1.0, "delay_ms": 10.0,
+        "co_contraction": 0.03, "head_acceleration_gain": 0.05}
+#: search bounds. Gains >= 0 (a negative gain inverts the reflex); delay: ASSUMPTION 10-60 ms, the
+#: range of the neural delays the literature notes describe as effective (activation 25-50 ms after
+#: onset matters, Wittek et al. 2001), without a published value for this model;
+#: co-contraction up to 0.2 (the tonic solve must still hold the head upright)
+BOUNDS = {"head_angle_gain": (0.0, 5.0), "head_rate_gain": (0.0, 4.0), "length_gain": (0.0, 10.0),
+          "delay_ms": (10.0, 60.0), "co_contraction": (0.01, 0.2), "head_acceleration_gain": (0.0, 1.0)}
+SCREEN = {"head_acceleration_gain": [0.0, 0.05, 0.1, 0.2]}
 TARGET = "nbdl8g_frontal"
 OUT = REPO / "spine_model" / "nbdl_controller_calibration.csv"
 
 
-def evaluate(gains: dict) -> dict:
-    """ISO 18571 overall scores of one gain set on the 8 g mean input."""
+def controller_of(gains: dict):
+    from spine_model.musculature import NeckController
+    return NeckController(gains["head_angle_gain"], gains["head_rate_gain"], gains["length_gain"],
+                          gains["delay_ms"] * 1e-3, gains["co_contraction"],
+                          head_acceleration_gain=gains["head_acceleration_gain"])
+
+
+def evaluate(gains: dict, target: str = TARGET, subject: str = "mean") -> dict:
+    """ISO 18571 overall scores of one parameter set on the input of ``subject`` (a run or the
+    mean) of ``target``, against the same subject's head curves."""
     from spine_model import nbdl, rating
     from spine_model.cases import run_nbdl_frontal
-    from spine_model.musculature import NeckController
     from spine_model.parameters import resolve_model
     from spine_model.simulate import SimulationError, SolverSettings
 
-    head, t1 = nbdl.read_nbdl(REPO / "reference_data" / TARGET)
-    motion = nbdl.t1_motion(nbdl.subject_rows(t1, nbdl.MEAN), nbdl.MEAN)
-    controller = NeckController(gains["head_angle_gain"], gains["head_rate_gain"], gains["length_gain"],
-                                gains["delay_ms"] * 1e-3, gains["co_contraction"])
+    head, t1 = nbdl.read_nbdl(REPO / "reference_data" / target)
+    motion = nbdl.t1_motion(nbdl.subject_rows(t1, subject), subject)
     start = time.perf_counter()
     row = dict(gains)
     try:
-        series, metrics, _ = run_nbdl_frontal(resolve_model(), motion, SolverSettings(end_time=0.299),
-                                              controller=controller, case=f"calibration {gains}")
+        series, metrics, info = run_nbdl_frontal(resolve_model(), motion, SolverSettings(end_time=0.299),
+                                                 controller=controller_of(gains), case=f"calibration {gains}")
     except SimulationError as error:
         row.update(status=f"failed: {error}", wall_s=time.perf_counter() - start)
         return row
-    target = nbdl.subject_rows(head, nbdl.MEAN)
+    target_rows = nbdl.subject_rows(head, subject)
     for channel, (_, column, _, _) in nbdl.COMPARED_CHANNELS.items():
-        row[f"iso_{channel}"] = rating.iso18571_scores(target["time_ms"].to_numpy() * 1e-3, target[column].to_numpy(),
+        row[f"iso_{channel}"] = rating.iso18571_scores(target_rows["time_ms"].to_numpy() * 1e-3,
+                                                      target_rows[column].to_numpy(),
                                                       series["time_ms"].to_numpy() * 1e-3,
                                                       series[channel].to_numpy())["overall"]
     scores = [row[f"iso_{c}"] for c in nbdl.COMPARED_CHANNELS]
     values = dict(zip(metrics["metric"], metrics["value"]))
     row.update(iso_mean=float(np.mean(scores)), iso_min=float(np.min(scores)),
                peak_head_flexion_deg=values["peak_head_flexion_deg"],
-               time_peak_head_flexion_ms=values["time_peak_head_flexion_ms"], status="ok",
+               time_peak_head_flexion_ms=values["time_peak_head_flexion_ms"],
+               max_force_ratio=info["max_force_ratio"], **rest_posture(info["rest"]), status="ok",
                wall_s=time.perf_counter() - start)
     return row
 
 
+def rest_posture(rest) -> dict:
+    """The muscle-held rest posture the run starts from: head pitch and the C1-C2 and C4-C5
+    rotations [deg] (the rest state has two branches, docs/diagnosis_nbdl_controller.md)."""
+    return {"rest_head_pitch_deg": rest.head_pitch_deg, "rest_C1-C2_deg": rest.level_rotation_deg["C1-C2"],
+            "rest_C4-C5_deg": rest.level_rotation_deg["C4-C5"]}
+
+
+def fill_rest_postures(search: "Search") -> None:
+    """Add the rest posture to rows that lack it (a static solve each, no impact run)."""
+    from spine_model import G_STANDARD
+    from spine_model.cases import muscle_rest_state
+    from spine_model.parameters import resolve_model
+
+    model = resolve_model()
+    for row in search.rows:
+        if row["status"] == "ok" and not np.isfinite(row.get("rest_C1-C2_deg", np.nan)):
+            _, _, rest = muscle_rest_state(model, controller_of(row), G_STANDARD, "calibration rest")
+            row.update(rest_posture(rest))
+    search.write()
+
+
+def clipped(gains: dict) -> dict:
+    """The parameter set held within :data:`BOUNDS` (rounded to 4 significant digits, so that the
+    table shows what was run)."""
+    return {k: float(f"{min(max(gains[k], BOUNDS[k][0]), BOUNDS[k][1]):.4g}") for k in PARAMETERS}
+
+
+class Search:
+    """Evaluated points (one table row each, cached by parameter set), written after every run."""
+
+    def __init__(self, out: Path, keep: pd.DataFrame | None = None):
+        self.out = out
+        self.rows = [] if keep is None else keep.drop(columns=["target"], errors="ignore").to_dict("records")
+
+    def run(self, stage: str, gains: dict) -> dict:
+        gains = clipped(gains)
+        for row in self.rows:
+            if all(np.isclose(row[k], gains[k]) for k in PARAMETERS):
+                return row
+        row = {"stage": stage, **evaluate(gains)}
+        print(f"{stage}: {gains} -> iso_mean {row.get('iso_mean', float('nan')):.4f} "
+              f"({row['status'][:60]}, {row['wall_s']:.0f} s)", flush=True)
+        self.rows.append(row)
+        self.write()
+        return row
+
+    def best(self) -> dict:
+        ok = [r for r in self.rows if r["status"] == "ok"]
+        return max(ok, key=lambda r: r["iso_mean"])
+
+    def write(self) -> None:
+        table = pd.DataFrame(self.rows)
+        table.insert(0, "target", f"{TARGET} mean (scripts/calibrate_controller.py)")
+        table = table.sort_values("iso_mean", ascending=False, na_position="last")
+        atomic_write_text(self.out, table.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
+
+
+def screen(search: Search) -> None:
+    for name, values in SCREEN.items():
+        for value in values:
+            search.run("screen", {**START, name: value})
+
+
+def nelder_mead(search: Search, max_evaluations: int) -> None:
+    """Nelder-Mead on -(mean ISO score) in the scaled parameters; a failed run scores 0."""
+    from scipy.optimize import minimize
+
+    best = search.best()
+    x0 = np.array([best[k] / STEP[k] for k in PARAMETERS])
+    simplex = np.vstack([x0] + [x0 + np.eye(len(x0))[i] for i in range(len(x0))])
+
+    def objective(x):
+        row = search.run("nelder-mead", {k: v * STEP[k] for k, v in zip(PARAMETERS, x)})
+        return -row["iso_mean"] if row["status"] == "ok" else 0.0
+
+    minimize(objective, x0, method="Nelder-Mead",
+             options={"initial_simplex": simplex, "maxfev": max_evaluations, "xatol": 0.05, "fatol": 1e-3})
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--processes", type=int, default=2)
     ap.add_argument("--out", type=Path, default=OUT)
-    ap.add_argument("--stages", type=int, nargs="+", default=sorted(GRIDS), help="grid stages to run")
-    ap.add_argument("--append", type=Path, default=None,
-                    help="a table of earlier stages (this script's output) whose rows are kept")
+    ap.add_argument("--stages", nargs="+", default=["screen", "nelder-mead"], choices=["screen", "nelder-mead"])
+    ap.add_argument("--max-evaluations", type=int, default=45, help="Nelder-Mead function evaluations")
+    ap.add_argument("--keep", action="store_true", help="keep the rows of an existing --out table")
+    ap.add_argument("--fill-rest", action="store_true", help="add the rest posture to kept rows without it")
+    ap.add_argument("--validate", default=None, help="only run the config defaults on this series (no search)")
+    ap.add_argument("--validation-out", type=Path, default=None, help="--validate: table of the runs")
+    ap.add_argument("--subjects", nargs="+", default=["mean"], help="--validate: inputs to run (runs or 'mean')")
     args = ap.parse_args(argv)
-    grid = [{"stage": stage, **dict(zip(GRIDS[stage], values))}
-            for stage in args.stages for values in itertools.product(*GRIDS[stage].values())]
-    with Pool(args.processes) as pool:
-        rows = pool.map(_evaluate_staged, grid, chunksize=1)
-    table = pd.DataFrame(rows)
-    table.insert(0, "target", f"{TARGET} mean (scripts/calibrate_controller.py)")
-    if args.append is not None:
-        earlier = pd.read_csv(args.append, comment="#")
-        if "target" not in earlier:
-            earlier.insert(0, "target", table["target"].iloc[0])
-        if "stage" not in earlier:
-            earlier.insert(1, "stage", 1)
-        table = pd.concat([earlier[earlier["stage"].isin(set(earlier["stage"]) - set(args.stages))], table],
-                          ignore_index=True)
-    table = table.sort_values("iso_mean", ascending=False, na_position="last")
-    atomic_write_text(args.out, table.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
-    print(table.head(5).to_string())
+    if args.validate:
+        from spine_model.config import validate_config
+        gains = validate_config({})["nbdl"]["controller"]
+        rows = []
+        for subject in args.subjects:
+            rows.append({"series": args.validate, "subject": subject,
+                         **evaluate({k: gains[k] for k in PARAMETERS}, args.validate, subject)})
+            print(pd.Series(rows[-1]).to_string(), flush=True)
+        if args.validation_out is not None:
+            atomic_write_text(args.validation_out, pd.DataFrame(rows).to_csv(index=False, float_format="%.6g",
+                                                                             lineterminator="\n"))
+        return 0
+    search = Search(args.out, pd.read_csv(args.out) if args.keep and args.out.exists() else None)
+    if args.fill_rest:
+        fill_rest_postures(search)
+        return 0
+    if "screen" in args.stages:
+        screen(search)
+    if "nelder-mead" in args.stages:
+        nelder_mead(search, args.max_evaluations)
+    print(pd.DataFrame(search.rows).sort_values("iso_mean", ascending=False).head(5).to_string())
     return 0
-
-
-def _evaluate_staged(point: dict) -> dict:
-    gains = {k: v for k, v in point.items() if k != "stage"}
-    return {"stage": point["stage"], **evaluate(gains)}
 
 
 if __name__ == "__main__":

@@ -790,6 +790,30 @@ class _LevelMoments:
         return np.einsum("kj,kji->ki", self.mask, per_body) + gravity * self.gravity_unit
 
 
+def upright_level_moments(model: ResolvedModel, musculature: Musculature, base: str, free: list[str]):
+    """(passive (levels, 3), columns (levels * 3, M), level map) [Nm]: the level moments of the
+    muscles in the upright reference posture at rest: of the passive fibre forces (zero
+    activation), and per muscle the increase at full activation (isometric, linear in activation)."""
+    cg = {b: np.asarray(model.body(b)["cg"], dtype=float) for b in free}
+    musculature.bind(free, cg)
+    rotations = {b: np.eye(3) for b in free}
+    n = len(musculature.names)
+    linear = _LevelMoments(model, free, base)
+
+    def moments(activation) -> np.ndarray:
+        loads = musculature.body_loads(cg, rotations, activation=activation)
+        return linear(np.array([loads["force"][b] for b in linear.above]),
+                      np.array([loads["torque"][b] for b in linear.above]))
+
+    passive = moments(np.zeros(n))
+    columns = np.empty((passive.size, n))
+    for m in range(n):
+        unit = np.zeros(n)
+        unit[m] = 1.0
+        columns[:, m] = (moments(unit) - passive).ravel()
+    return passive, columns, linear
+
+
 def tonic_activation(model: ResolvedModel, musculature: Musculature, gravity: float, co_contraction: float,
                      base: str = "T1", free_bodies: list[str] | None = None,
                      moment_scale_Nm: float = 0.01) -> TonicActivation:
@@ -809,24 +833,8 @@ def tonic_activation(model: ResolvedModel, musculature: Musculature, gravity: fl
     from spine_model.parameters import BODIES
 
     free = list(free_bodies or BODIES)
-    cg = {b: np.asarray(model.body(b)["cg"], dtype=float) for b in free}
-    musculature.bind(free, cg)
-    rotations = {b: np.eye(3) for b in free}
     n = len(musculature.names)
-
-    linear = _LevelMoments(model, free, base)
-
-    def moments(activation) -> np.ndarray:
-        loads = musculature.body_loads(cg, rotations, activation=activation)
-        return linear(np.array([loads["force"][b] for b in linear.above]),
-                      np.array([loads["torque"][b] for b in linear.above]))
-
-    passive = moments(np.zeros(n))
-    columns = np.empty((passive.size, n))
-    for m in range(n):
-        unit = np.zeros(n)
-        unit[m] = 1.0
-        columns[:, m] = (moments(unit) - passive).ravel()
+    passive, columns, linear = upright_level_moments(model, musculature, base, free)
     gravity_only = gravity * linear.gravity_unit
     constant = (passive + gravity_only).ravel()
     target = np.full(n, max(co_contraction, musculature.minimum_activation))
@@ -849,19 +857,34 @@ class NeckController:
     """Closed-loop neck-muscle control (the structure of the active human body models: Östh et al.
     2012 / 2015, Happee et al. 2017; shared/notes/literature.md): per muscle m
 
-        u_m(t) = a_tonic,m + sum over (pitch, roll) of s_m (K_p e(t - tau) + K_d de/dt(t - tau))
-                 + K_l max(0, L_m(t - tau) - L_m,0) / l_opt,m
+        u_m(t) = a_tonic,m + sum over (pitch, roll) of s_m d(t - tau)
+                 + K_l max(0, L_m(t - tau) - L_m,0) / l_opt,m,
+        d_pitch = K_p e + K_d de/dt - K_a a_x / g,   d_roll = K_p e + K_d de/dt + K_a a_y / g,
 
     clipped to [0, 1]. e = head pitch (flexion +) and roll (right bending +) in space relative to the
-    upright reference (the vestibular / head-angle loop), s_m = +1 for the muscles that oppose it
+    upright reference (the vestibular / head-angle loop, head in space: the VCR type
+    that Putra et al. 2022 recommend over head-on-torso), s_m = +1 for the muscles that oppose it
     (extensors for pitch, left benders for roll; :func:`tonic_activation`) and -1 for the others,
-    so a flexing head drives the extensors and releases the flexors; the length loop (muscle spindles)
-    drives every muscle stretched beyond its rest length. tau: the neural delay of both loops.
-    a_tonic holds the head against gravity and contains the pre-impact co-contraction.
+    so a flexing head drives the extensors and releases the flexors; a_x, a_y: the head CG's linear
+    acceleration in the head frame (forward x, left y; without gravity, whose projection is the head
+    angle already fed back), the otolith-type vestibular input: a deceleration (a_x < 0) throws the
+    head into flexion, so it drives the extensors before the head has rotated, in proportion to the
+    severity. It is sensed as the mean acceleration over :data:`ACCELERATION_WINDOW_S` (a velocity
+    difference; the per-step difference of the implicit solver's velocities is noisy). The length
+    loop (muscle spindles) drives every muscle stretched beyond its rest length. tau: the neural
+    delay of all loops. a_tonic holds the head against gravity and contains the pre-impact
+    co-contraction.
 
     No gain, delay or co-contraction level is available from the cited papers (their abstracts,
     in the literature notes, give none): every value is CALIBRATED on the NBDL 8 g mean input and
-    validated on NBDL 15 g (``spine_model/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py).
+    validated on NBDL 15 g (``spine_model/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py;
+    the defaults of config ``nbdl.controller``: K_p 0.5409 /rad, K_d 0.572 s/rad, K_l 1.568 /l_opt,
+    delay 10 ms (the lower bound of the searched 10-60 ms), co-contraction 0.02838, K_a 0 (the
+    search's best, K_a 0.2003 /g, scored 0.7907, the same point without it 0.7914: the otolith-type
+    loop is kept as an option but not supported by the 8 g data); objective the mean ISO/TS 18571
+    overall score of the six head channels, 0.7914, i.e. a fit error of 0.209;
+    docs/diagnosis_nbdl_controller.md). The fit depends on the branch of the rest posture far more
+    than on the gains (same file).
     """
 
     head_angle_gain: float   # K_p [1/rad]
@@ -869,9 +892,14 @@ class NeckController:
     length_gain: float       # K_l [1 / optimal fibre length]
     delay_s: float           # tau [s]
     co_contraction: float    # [-] target activation of every muscle in the tonic solve
+    head_acceleration_gain: float = 0.0  # K_a [1/g] otolith-type head linear acceleration loop
+
+    #: [s] window of the sensed head linear acceleration (velocity difference over it). ASSUMPTION: a
+    #: smoothing choice, short against the 8 g / 15 g pulse rise (about 40 ms) and the delay.
+    ACCELERATION_WINDOW_S = 0.005
 
     def __post_init__(self):
-        for name in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_s"):
+        for name in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_s", "head_acceleration_gain"):
             if not getattr(self, name) >= 0.0:
                 raise ValueError(f"controller {name} must be >= 0, got {getattr(self, name)}")
         if not 0.0 <= self.co_contraction <= 1.0:
@@ -882,8 +910,8 @@ class NeckController:
 
     def static_activation(self, musculature: Musculature, R: np.ndarray) -> np.ndarray:
         """The activation at rest in pose R (slot rotation matrices): tonic plus the head-angle loop's
-        steady state (at rest the rate is 0 and the spindles sit at their rest length), so the
-        static equilibrium under gravity is the one the controller holds before the pulse."""
+        steady state (at rest the rate and acceleration are 0 and the spindles sit at their rest
+        length), so the static equilibrium under gravity is the one the controller holds before the pulse."""
         slot = musculature._free.index(self.head_body)
         pitch, roll = _pitch_roll(R[slot])
         tonic = np.broadcast_to(musculature.rest_activation, (len(musculature.names),))
@@ -895,32 +923,54 @@ class NeckController:
         self._t: list[float] = []
         self._angle: list[tuple] = []  # (pitch, roll) [rad]
         self._rate: list[tuple] = []   # (pitch rate, roll rate) [rad/s]
+        self._velocity: list[np.ndarray] = []  # head CG velocity in the head frame [m/s]
         self._length: list[np.ndarray] = []
         self._cursor = 0
+        self._window_cursor = 0
 
     def record(self, musculature: Musculature, time_s: float, states, length: np.ndarray) -> None:
-        """Store the sensed state of one update (head pitch and rate, muscle lengths)."""
-        _, R, _, w = states
+        """Store the sensed state of one update (head pitch and rate, head velocity, muscle lengths)."""
+        _, R, v, w = states
         slot = musculature._free.index(self.head_body)
         if self._t and time_s <= self._t[-1]:
             return
         self._t.append(time_s)
         self._angle.append(_pitch_roll(R[slot]))
         self._rate.append((float(w[slot][1]), float(w[slot][0])))
+        self._velocity.append(R[slot].T @ v[slot])
         self._length.append(length)
+
+    def _index_at(self, time_s: float, cursor: int) -> int:
+        """Index of the last record at or before ``time_s`` (0 before the first), advancing ``cursor``."""
+        while cursor + 1 < len(self._t) and self._t[cursor + 1] <= time_s:
+            cursor += 1
+        return cursor
+
+    def _head_acceleration(self, k: int, sensed: float) -> np.ndarray:
+        """Head CG acceleration (head frame) [m/s^2] at record k: velocity difference over the window."""
+        self._window_cursor = self._index_at(sensed - self.ACCELERATION_WINDOW_S, self._window_cursor)
+        j = self._window_cursor
+        if j >= k or self._t[j] > sensed - self.ACCELERATION_WINDOW_S:
+            return np.zeros(3)
+        return (self._velocity[k] - self._velocity[j]) / (self._t[k] - self._t[j])
 
     def excitation(self, musculature: Musculature, time_s: float) -> np.ndarray:
         """u (M,) at ``time_s`` from the states sensed ``delay_s`` earlier (the start state before)."""
+        from spine_model import G_STANDARD
+
         tonic = np.broadcast_to(musculature.rest_activation, (len(musculature.names),))
         if not self._t:
             return np.asarray(tonic, dtype=float)
         sensed = time_s - self.delay_s
-        while self._cursor + 1 < len(self._t) and self._t[self._cursor + 1] <= sensed:
-            self._cursor += 1
+        self._cursor = self._index_at(sensed, self._cursor)
         k = self._cursor if self._t[self._cursor] <= sensed else 0
         (pitch, roll), (pitch_rate, roll_rate) = self._angle[k], self._rate[k]
         drive_pitch = self.head_angle_gain * (pitch - self.reference_angle) + self.head_rate_gain * pitch_rate
         drive_roll = self.head_angle_gain * roll + self.head_rate_gain * roll_rate
+        if self.head_acceleration_gain > 0.0:
+            accel = self._head_acceleration(k, sensed) / G_STANDARD
+            drive_pitch -= self.head_acceleration_gain * accel[0]
+            drive_roll += self.head_acceleration_gain * accel[1]
         stretch = np.maximum(self._length[k] - self._length[0], 0.0) / musculature._array_parameters.optimal_fibre_length
         u = (tonic + musculature.extensor_sign * drive_pitch + musculature.lateral_sign * drive_roll
              + self.length_gain * stretch)

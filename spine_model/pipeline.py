@@ -272,7 +272,8 @@ def controller_for(config: dict):
     gains = config["nbdl"]["controller"]
     return NeckController(head_angle_gain=gains["head_angle_gain"], head_rate_gain=gains["head_rate_gain"],
                           length_gain=gains["length_gain"], delay_s=gains["delay_ms"] * 1e-3,
-                          co_contraction=gains["co_contraction"])
+                          co_contraction=gains["co_contraction"],
+                          head_acceleration_gain=gains["head_acceleration_gain"])
 
 
 def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:

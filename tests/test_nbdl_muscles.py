@@ -111,6 +111,22 @@ def test_controller_drives_extensors_when_the_head_flexes_after_the_delay():
         NeckController(1.0, 0.0, 0.0, -0.01, 0.0)
 
 
+def test_controller_head_deceleration_drives_extensors_after_the_delay():
+    """Otolith-type loop: the head decelerating forward at 10 g from t = 10 ms (head upright, no
+    rotation) gives the extensors +K_a x 10 and releases the flexors once the 5 ms sensing window
+    and the delay have passed; nothing before the delay."""
+    ctrl = NeckController(head_angle_gain=0.0, head_rate_gain=0.0, length_gain=0.0, delay_s=0.02, co_contraction=0.05,
+                          head_acceleration_gain=0.02)
+    m = _fake_musculature()
+    zero = np.zeros((1, 3))
+    for step in range(0, 61):
+        t = step * 1e-3
+        velocity = np.array([[-10.0 * G_STANDARD * max(t - 0.010, 0.0), 0.0, 0.0]])
+        ctrl.record(m, t, (zero, _pitched(0.0), velocity, zero), np.full(4, 0.2))
+    np.testing.assert_allclose(ctrl.excitation(m, 0.029), 0.05, atol=1e-12)
+    np.testing.assert_allclose(ctrl.excitation(m, 0.040), [0.25, 0.25, 0.0, 0.0], atol=1e-9)
+
+
 def test_controller_static_activation_is_the_feedback_steady_state():
     ctrl = NeckController(head_angle_gain=2.0, head_rate_gain=0.5, length_gain=1.0, delay_s=0.02, co_contraction=0.05)
     m = _fake_musculature()
@@ -157,8 +173,23 @@ def test_config_controller_defaults_are_the_best_calibration_row():
     table = pd.read_csv(CALIBRATION)
     best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
     gains = validate_config({})["nbdl"]["controller"]
-    for key in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction"):
+    for key in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction",
+                "head_acceleration_gain"):
         assert gains[key] == pytest.approx(best[key], rel=1e-9), key
+
+
+def test_default_controller_rests_in_the_posture_branch_it_was_calibrated_in(model):
+    """The muscle-held rest posture has two branches (upper neck flexed / lower extended, or the
+    reverse; docs/diagnosis_nbdl_controller.md) and the 8 g fit depends on which one a run starts
+    from. The config defaults must start from the branch of their calibration row (C1-C2 rotation
+    within 1 deg of the row's), so that a flip of the branch fails here, not silently in the scores."""
+    from spine_model.cases import muscle_rest_state
+    from spine_model.pipeline import controller_for
+    table = pd.read_csv(CALIBRATION)
+    best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
+    _, _, rest = muscle_rest_state(model, controller_for(validate_config({})), G_STANDARD, "defaults")
+    assert rest.level_rotation_deg["C1-C2"] == pytest.approx(best["rest_C1-C2_deg"], abs=1.0)
+    assert rest.head_pitch_deg == pytest.approx(best["rest_head_pitch_deg"], abs=0.5)
 
 
 @pytest.mark.slow

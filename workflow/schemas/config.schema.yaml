@@ -133,7 +133,7 @@ properties:
         uniqueItems: true
         default: [controlled, none]
       controller:
-        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (the best row of spine_model/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py).
+        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (objective - the mean ISO/TS 18571 overall score of the six head channels, 0.7914 at the defaults; the best row of spine_model/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py); validated on NBDL 15 g, never fitted to it.
         type: object
         additionalProperties: false
         default: {}
@@ -142,29 +142,34 @@ properties:
             description: Head-in-space pitch feedback gain K_p [1/rad] (excitation per rad of head flexion; extensors +, flexors -).
             type: number
             minimum: 0
-            default: 0.5
+            default: 0.5409
           head_rate_gain:
             description: Head pitch rate feedback gain K_d [s/rad].
             type: number
             minimum: 0
-            default: 0.4
+            default: 0.572
           length_gain:
             description: Muscle-length (spindle) feedback gain K_l [excitation per optimal fibre length of stretch beyond rest].
             type: number
             minimum: 0
-            default: 1.0
+            default: 1.568
           delay_ms:
-            description: Neural delay of both feedback loops [ms].
+            description: Neural delay of all feedback loops [ms] (the calibration searched 10-60 ms, an ASSUMPTION range; the default sits at its lower bound).
             type: number
             minimum: 0
             maximum: 200
-            default: 20.0
+            default: 10.0
           co_contraction:
             description: Pre-impact co-contraction - target activation of every muscle in the tonic static optimisation [-].
             type: number
             minimum: 0
             maximum: 1
-            default: 0.02
+            default: 0.02838
+          head_acceleration_gain:
+            description: Head linear acceleration (otolith-type vestibular) feedback gain K_a [excitation per g of head CG acceleration in the head frame; a deceleration drives the extensors]. Calibrated to 0 - at the simplex best K_a 0.2 scored 0.7907 on NBDL 8 g against 0.7914 without it.
+            type: number
+            minimum: 0
+            default: 0.0
   lateral:
     description: 7 g lateral case (paper Fig 5), toward the left and the right (one case nbdl7g_lateral_<side> each); no public lateral data - the pulse shape is a labelled assumption.
     type: object
