@@ -13,9 +13,11 @@ CALIBRATED = "results/calibration/calibrated_parameters.csv"  # the run's own ce
 NODES = "results/calibration/articulation_nodes.csv"
 PANJABI_2001 = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
 # the package data tables a model is built from; the packaged cervical calibration is not among
-# them: every case uses the run's calibration (CALIBRATED, NODES)
+# them (every case uses the run's calibration, CALIBRATED and NODES), nor the uncertainty ranges,
+# which only the sweep reads (a change of a range reruns the sweep, not every case)
+NOT_MODEL_TABLES = ("calibrated_parameters.csv", "articulation_nodes.csv", "uncertainty_ranges.csv")
 MODEL_TABLES = sorted(str(p) for p in Path("spine_model/data").glob("*")
-                      if p.is_file() and p.name not in ("calibrated_parameters.csv", "articulation_nodes.csv"))
+                      if p.is_file() and p.name not in NOT_MODEL_TABLES)
 # Memory per job [MB] for the scheduler (snakemake --resources mem_mb=N): the peak resident memory
 # in the benchmark files of a test-config run (results/benchmarks/*.tsv, max_rss 160-195 MB per
 # case job, 830 MB for the calibration; 2026-12-18, this machine), rounded up with a margin.
