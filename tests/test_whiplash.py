@@ -26,9 +26,11 @@ def findings(whiplash_8g5):
 
 # Known deficiency (report "Findings" page, issue 11): with the posterior bony contacts the C-shape
 # timing and the time of peak extension are reproduced, but the head drops more than "about 6 cm":
-# -109 mm against the -75..-45 mm band since the calibration beyond the neutral zone (was -86.7 mm).
+# -124.5 mm against the -75..-45 mm band since the upper cervical extension beyond 1 N m takes
+# Nightingale 2007's increments (-109 mm with the near-rigid fitted wall before, -86.7 mm before
+# the calibration beyond the neutral zone).
 # strict=True: the day it passes, the marker must go.
-HEAD_DROP_TOO_LARGE = pytest.mark.xfail(strict=True, reason="8.5 g head drop -109 mm, below the -75 mm band")
+HEAD_DROP_TOO_LARGE = pytest.mark.xfail(strict=True, reason="8.5 g head drop -124.5 mm, below the -75 mm band")
 
 
 @pytest.mark.parametrize("quantity", [
