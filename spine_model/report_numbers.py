@@ -345,8 +345,13 @@ def _w85_c7t1(tree):
     return with_unit(tree.metric(_W85, "max_extension_C7-T1_deg"), "°")
 
 
-@quoted("w85_c0c1_tension", f"{_W85_METRICS}: max_articulation_tension_C0-C1_N")
+@quoted("w85_c0c1_tension", f"{_W85_METRICS}: max_section_tension_C0-C1_N (the upper-neck section, passive tissues)")
 def _w85_c0c1(tree):
+    return force_text(tree.metric(_W85, "max_section_tension_C0-C1_N"))
+
+
+@quoted("w85_c0c1_articulation_tension", f"{_W85_METRICS}: max_articulation_tension_C0-C1_N")
+def _w85_c0c1_articulation(tree):
     return force_text(tree.metric(_W85, "max_articulation_tension_C0-C1_N"))
 
 
