@@ -23,8 +23,10 @@ The steps (each a Snakemake rule, ``workflow/rules/uncertainty.smk``, and usable
 from __future__ import annotations
 
 import math
+import re
 import time
 import traceback
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
@@ -35,6 +37,7 @@ import yaml
 
 from spine_model.config import ConfigError
 from spine_model.io import atomic_write_csv, atomic_write_text
+from spine_model.logs import LoudWarning
 from spine_model.parameters import DATA_DIR, ModelParameterError, ResolvedModel, _unknown_message, resolve_model
 
 REPO = Path(__file__).resolve().parent.parent
@@ -274,13 +277,26 @@ def ranges_path(config: Mapping) -> Path:
     return path if path.is_absolute() else REPO / path
 
 
+#: a triangular-pulse whiplash case: it exists only when its peak is in ``whiplash.peaks_g``
+PULSE_CASE = re.compile(r"^whiplash_\d+(\.\d+)?g_(none|passive|active|controlled)$")
+
+
 def check_cases(config: Mapping, registry) -> list:
-    """The registry cases of ``uncertainty.cases`` (a ConfigError names the key and the bad entry)."""
+    """The registry cases of ``uncertainty.cases`` (a ConfigError names the key and the bad entry).
+
+    A triangular-pulse whiplash case whose peak this run does not configure (e.g. the default
+    ``whiplash_8.5g_none`` when ``whiplash.peaks_g`` is ``[3.0]``) is skipped with a loud warning,
+    as the paper's 8.5 g comparisons are: changing the pulses must not break the sweep's default."""
     cases = []
     for index, name in enumerate(config["uncertainty"]["cases"]):
         try:
             case = registry[name]
         except KeyError:
+            if PULSE_CASE.match(name):
+                warnings.warn(LoudWarning(
+                    f"config key 'uncertainty.cases.{index}': '{name}' is not in this run's whiplash.peaks_g "
+                    f"({config['whiplash']['peaks_g']}): the sweep skips it"), stacklevel=2)
+                continue
             known = [c.name for f in FAMILIES for c in registry.family(f)]
             raise ConfigError(f"config key 'uncertainty.cases.{index}': '{name}' is not a case of this run; "
                               f"cases a sweep can run: {known}") from None

@@ -317,12 +317,22 @@ def test_a_batch_rejects_an_out_of_range_sample_before_running(tmp_path):
 # Configuration
 # ---------------------------------------------------------------------------------------------
 def test_unknown_or_unsupported_cases_name_the_config_key():
-    config = _config(cases=["whiplash_8.5g_none", "whiplash_9g_none"])
-    with pytest.raises(ConfigError, match=r"config key 'uncertainty.cases.1': 'whiplash_9g_none' is not a case"):
+    config = _config(cases=["whiplash_8.5g_none", "whiplash_8.5g_nnoe"])
+    with pytest.raises(ConfigError, match=r"config key 'uncertainty.cases.1': 'whiplash_8.5g_nnoe' is not a case"):
         U.check_cases(config, CaseRegistry(config))
     config = _config(cases=["segment_C3C4_flexion"])
     with pytest.raises(ConfigError, match="family 'segment'"):
         U.check_cases(config, CaseRegistry(config))
+
+
+def test_a_pulse_case_of_another_run_is_skipped_with_a_warning():
+    """The default sweep case whiplash_8.5g_none must not break a run with other pulses: a
+    triangular-pulse case whose peak is not in whiplash.peaks_g is skipped, loudly."""
+    from spine_model.logs import LoudWarning
+    config = _config(cases=["whiplash_9g_none", "whiplash_8.5g_none"])
+    with pytest.warns(LoudWarning, match=r"uncertainty.cases.0.*'whiplash_9g_none' is not in this run's whiplash.peaks_g"):
+        cases = U.check_cases(config, CaseRegistry(config))
+    assert [case.name for case in cases] == ["whiplash_8.5g_none"]
 
 
 @pytest.mark.parametrize("settings, key", [({"method": "morris"}, "uncertainty.method"),
