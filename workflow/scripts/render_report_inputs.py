@@ -233,12 +233,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         conflict = None
         if panjabi_path.is_file() and nightingale_path.is_file():
             # the O-C2 extension at -1 Nm of both data sets (the conflict the chapter explains)
-            panjabi = calibration.panjabi_sagittal_points(calibration.load_reference(panjabi_path))
-            oc2 = panjabi[(panjabi["segment"] == "O-C2") & (panjabi["moment_Nm"] < 0)]
-            at_1Nm = oc2.loc[(oc2["moment_Nm"] + 1.0).abs().idxmin()]
+            panjabi_deg = calibration.panjabi_oc2_rotation(calibration.load_reference(panjabi_path), "extension")
             ng = calibration.load_nightingale(nightingale_path)
-            ng_1Nm = ng[(ng["segment"] == "O-C2") & (ng["moment_Nm"] == -1.0)].iloc[0]
-            conflict = {"panjabi_deg": at_1Nm["rotation_deg"], "nightingale_mean_deg": ng_1Nm["mean_rotation_deg"],
+            ng_1Nm = ng[(ng["segment"] == "O-C2") & (ng["moment_Nm"] == -calibration.CONFLICT_MOMENT)].iloc[0]
+            conflict = {"panjabi_deg": panjabi_deg, "nightingale_mean_deg": ng_1Nm["mean_rotation_deg"],
                         "nightingale_lower_deg": ng_1Nm["lower_rotation_deg"]}
         put("calibration_nightingale.md", R.nightingale_before_after(validation, previous, conflict), True)
     else:
