@@ -197,11 +197,6 @@ def add_section_sensors(built: BuiltModel, levels=SECTION_LEVELS) -> dict[str, S
     return sensors
 
 
-def _on_body(built: BuiltModel, positions, rotations, body: str, point: np.ndarray) -> np.ndarray:
-    """Global trajectory [n, 3] of a point of ``body`` given at t = 0 (reference frame = global)."""
-    return positions[body] + np.einsum("nij,j->ni", rotations[body], point - built.cg[body])
-
-
 def _loads_on_upper(built: BuiltModel, level: str, rigid, rigid_sensors, ligaments, ligament_sensors,
                     positions, rotations, reference_point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Force [N] and moment about ``reference_point`` (a point of the upper vertebra, global at
@@ -219,7 +214,7 @@ def _loads_on_upper(built: BuiltModel, level: str, rigid, rigid_sensors, ligamen
     upper, lower = level.split("-")
     relative = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])  # upper in lower
     half = rotation_matrices(0.5 * rotation_vectors(relative))
-    reference = _on_body(built, positions, rotations, upper, reference_point)
+    reference = point_trajectory(positions, rotations, built, upper, reference_point)
     to_upper_frame = lambda vectors: np.einsum("nji,nj->ni", rotations[upper], vectors)  # noqa: E731
     force_total = np.zeros((len(reference), 3))
     moment_total = np.zeros((len(reference), 3))
@@ -227,13 +222,13 @@ def _loads_on_upper(built: BuiltModel, level: str, rigid, rigid_sensors, ligamen
         to_upper = -np.einsum("nji,jk->nik", half, joint)  # -R_half^T J
         force = np.einsum("nij,nj->ni", to_upper, built.mbs.GetSensorStoredData(force_sensor)[:, 1:4])
         torque = np.einsum("nij,nj->ni", to_upper, built.mbs.GetSensorStoredData(torque_sensor)[:, 1:4])
-        midpoint = 0.5 * (_on_body(built, positions, rotations, upper, point)
-                          + _on_body(built, positions, rotations, lower, point))
+        midpoint = 0.5 * (point_trajectory(positions, rotations, built, upper, point)
+                          + point_trajectory(positions, rotations, built, lower, point))
         force_total += force
         moment_total += torque + np.cross(to_upper_frame(midpoint - reference), force)
     for ligament, sensor in zip(ligaments, ligament_sensors):
         force = to_upper_frame(-built.mbs.GetSensorStoredData(sensor)[:, 1:4])
-        top = _on_body(built, positions, rotations, upper, ligament.upper_point)
+        top = point_trajectory(positions, rotations, built, upper, ligament.upper_point)
         force_total += force
         moment_total += np.cross(to_upper_frame(top - reference), force)
     return force_total, moment_total

@@ -6,8 +6,8 @@ import pytest
 from spine_model.builder import BuildOptions, build
 from spine_model.parameters import BODIES, resolve_model
 from spine_model.pulses import triangular_pulse
-from spine_model.simulate import (SECTION_LEVELS, SolverSettings, _loads_on_upper, _on_body, add_section_sensors,
-                                  level_frame, run_dynamic, run_static, section_elements, section_load, timeseries)
+from spine_model.simulate import (SECTION_LEVELS, SolverSettings, _loads_on_upper, add_section_sensors,
+                                  level_frame, point_trajectory, run_dynamic, run_static, section_elements, section_load, timeseries)
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def _inertia_load_of_bodies_above(model, pulse, built, run, level):
     omega x I omega has no sagittal component, and the lateral ones are zero by symmetry)."""
     upper, _ = level.split("-")
     positions, rotations, time_s = run["positions"], run["rotations"], run["time_s"]
-    centre = _on_body(built, positions, rotations, upper, level_frame(built, level)[0])
+    centre = point_trajectory(positions, rotations, built, upper, level_frame(built, level)[0])
     base = np.array([pulse(t) for t in time_s])
     force, moment = np.zeros((len(time_s), 3)), np.zeros((len(time_s), 3))
     for body in BODIES[:BODIES.index(upper) + 1]:
@@ -88,7 +88,7 @@ def test_static_segment_section_load_balances_the_applied_load(torque_y, share):
     section_force, section_moment = (values[-1] for values in section_load(built, sensors, positions, rotations))
     centre0, frame = level_frame(built, "C3-C4")
     rotation, position = rotations["C3"][-1], positions["C3"][-1]
-    centre = _on_body(built, positions, rotations, "C3", centre0)[-1]
+    centre = point_trajectory(positions, rotations, built, "C3", centre0)[-1]
     to_joint = (rotation @ frame).T  # global -> joint frame of the upper vertebra
     expected_force = -to_joint @ force
     expected_moment = -to_joint @ (torque + np.cross(position - centre, force))
