@@ -1,0 +1,1 @@
+"""Calibration: cervical (Panjabi 2001, Nightingale 2007) and thoracolumbar fits, and their writers."""

@@ -1,0 +1,1 @@
+"""The Exudyn multibody system: building it from a resolved model, muscles as loads, solving, outputs."""

@@ -1,0 +1,1 @@
+"""Figures and report inputs (read results, draw, write fragments)."""

@@ -1,0 +1,1 @@
+"""Validation: rows against experiments, ISO/TS 18571 rating, injury criteria."""
