@@ -24,7 +24,7 @@ nbdl:                             # NBDL 15 g frontal volunteers (reference_data
   subjects: [mean, PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]
   end_time_ms: 299.0              # the data end at 299 ms
   gravity: true                   # the volunteers sat upright in gravity
-  postural_hold: true             # tonic muscles stand-in (spine_model.cases.postural_torques)
+  postural_hold: true             # tonic muscles stand-in (spine_model.loading.posture.postural_torques)
   input_cfc: 60.0                 # SAE J211 CFC for sled kinematics
 lateral:                          # paper Fig 5; no public data: pulse shape = NBDL 15 g sled pulse scaled
   peak_g: 7.0
@@ -34,7 +34,7 @@ lateral:                          # paper Fig 5; no public data: pulse shape = N
 vertical:                         # axial loading head-T1; no public cervical data here (model only)
   max_force_N: 250.0              # covers the 223 N compression peak of the Yale bench-top tests (Ivancic 2006)
   load_steps: 25
-whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); no pelvis-seat contact, no head restraint
+whole_spine:                      # C0 ... sacrum (spine_model.cases.whole_spine); no pelvis-seat contact, no head restraint
   rear_impact_peaks_g: [4.5]      # triangular sacrum pulse, the bench-top shape (a stated choice)
   rear_impact_muscles: [none, passive]  # passive: thoracolumbar erector spinae + multifidus (MyoTorso)
   pulse_duration_ms: 105.0
@@ -57,7 +57,7 @@ solver:
   spectral_radius: 0.8
 model_overrides: {}
 # One-at-a-time sensitivity of the 8.5 g response to the parameters that have no public data
-# (the assumptions of spine_model/data/parameters.csv).
+# (the assumptions of spine_model/model/data/parameters.csv).
 sensitivity:
   - {label: "disc shear stiffness x10", overrides: {disc.k_shear_x: 1.0e+6, disc.k_shear_y: 1.0e+6}}
   - {label: "facet contact stiffness x10", overrides: {facet.stiffness: 5.0e+7}}
@@ -168,14 +168,14 @@ tolerances:
     lower: 0.0
     upper: 0.001
     source: "bilateral symmetry: a pulse to the right mirrors a pulse to the left; 1 micrometre allows round-off only"
-# Uncertainty bands and global sensitivity (spine_model.uncertainty; ranges and sources in
-# spine_model/data/uncertainty_ranges.csv). lhs: N runs per case; sobol: N (D + 2) runs (D = 18 variables).
+# Uncertainty bands and global sensitivity (spine_model.studies.uncertainty; ranges and sources in
+# spine_model/model/data/uncertainty_ranges.csv). lhs: N runs per case; sobol: N (D + 2) runs (D = 18 variables).
 uncertainty:
   samples: 64
   method: lhs
   cases: [whiplash_8.5g_none, nbdl15g_frontal_mean_nomuscles]  # no-muscle cases: about 3-5 s per sample each
   batch_size: 16
   seed: 1
-  ranges: spine_model/data/uncertainty_ranges.csv
+  ranges: spine_model/model/data/uncertainty_ranges.csv
 report:
   build: true

@@ -7,7 +7,7 @@ Not part of the pipeline: a reproducible record of how the numbers of the note w
     python docs/diagnosis_internal_forces.py moroney '{}' C3-C4        # posterior elements removed
     python docs/diagnosis_internal_forces.py calibration '{"facet.stiffness": 5e5}'
 
-The whiplash case is spine_model.cases.run_whiplash's set-up (T1 fixed, d'Alembert base loads,
+The whiplash case is spine_model.cases.whiplash.run_whiplash's set-up (T1 fixed, d'Alembert base loads,
 triangular 8.5 g / 105 ms pulse, no gravity, no muscles, SolverSettings() = config/config.yaml:
 h = 0.1 ms, 300 ms), plus Exudyn sensors on every ligament, facet and bony contact.
 """
@@ -19,14 +19,15 @@ import pandas as pd
 import exudyn as exu
 from exudyn.itemInterface import SensorObject
 
-from spine_model.builder import BuildOptions, build, disc_frame
-from spine_model.calibration import NIGHTINGALE, REFERENCE, calibration_check, nightingale_check
-from spine_model.cases import BODIES, DIRECTION_AXIS
-from spine_model.config import REPO, load_config
-from spine_model.parameters import DISC_LEVELS, resolve_model
-from spine_model.pulses import triangular_pulse
-from spine_model.simulate import SolverSettings, point_trajectory, relative_rotations, run_dynamic, run_static, timeseries
-from spine_model.validation import calibration_rows
+from spine_model.mbs.builder import BuildOptions, build, disc_frame
+from spine_model.calibration.cervical import NIGHTINGALE, REFERENCE, calibration_check, nightingale_check
+from spine_model.cases.segment import BODIES, DIRECTION_AXIS
+from spine_model.cases.config import REPO, load_config
+from spine_model.model.parameters import DISC_LEVELS, resolve_model
+from spine_model.loading.pulses import triangular_pulse
+from spine_model.mbs.simulate import (SolverSettings, point_trajectory, relative_rotations, run_dynamic, run_static,
+                                      timeseries)
+from spine_model.validation.rows import calibration_rows
 
 OV = exu.OutputVariableType
 

@@ -29,14 +29,17 @@ import pandas as pd
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from spine_model import G_STANDARD, nbdl  # noqa: E402
-from spine_model.cases import run_lateral, run_nbdl_frontal, run_whiplash, segment_response, vertical_loading  # noqa: E402
-from spine_model.config import load_config  # noqa: E402
+from spine_model import G_STANDARD  # noqa: E402
+from spine_model.loading import nbdl
+from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal  # noqa: E402
+from spine_model.cases.whiplash import run_whiplash
+from spine_model.cases.segment import segment_response, vertical_loading
+from spine_model.cases.config import load_config  # noqa: E402
 from spine_model.io import atomic_write_csv  # noqa: E402
-from spine_model.musculature import run_whiplash_muscles  # noqa: E402
-from spine_model.whole_spine import run_rear_impact  # noqa: E402
-from spine_model.pipeline import controller_for, excitation_for, model_for, solver_settings  # noqa: E402
-from spine_model.pulses import triangular_pulse  # noqa: E402
+from spine_model.cases.whiplash import run_whiplash_muscles  # noqa: E402
+from spine_model.cases.whole_spine import run_rear_impact  # noqa: E402
+from spine_model.cases.writer import controller_for, excitation_for, model_for, solver_settings  # noqa: E402
+from spine_model.loading.pulses import triangular_pulse  # noqa: E402
 
 
 REFERENCE_CHAIN_BODIES = 9

@@ -4,14 +4,14 @@
 Usage::
 
     python scripts/calibrate_controller.py [--stages screen nelder-mead] [--max-evaluations 45]
-                                           [--out spine_model/nbdl_controller_calibration.csv]
+                                           [--out spine_model/model/data/nbdl_controller_calibration.csv]
     python scripts/calibrate_controller.py --validate nbdl15g_frontal   # the calibrated defaults on 15 g
 
 Target: the NBDL 8 g frontal point-wise mean head curves (reference_data/nbdl8g_frontal), the six
-head channels of :data:`spine_model.nbdl.COMPARED_CHANNELS`; fit measure: the ISO/TS 18571 overall
-score of each channel (spine_model.rating), objective: their mean (maximised; the minimum is
-reported too). The model: the calibrated passive neck of spine_model/data, T1 driven by the 8 g mean
-T1 motion, the 72 HYOID muscles under :class:`spine_model.musculature.NeckController`
+head channels of :data:`spine_model.loading.nbdl.COMPARED_CHANNELS`; fit measure: the ISO/TS 18571 overall
+score of each channel (spine_model.validation.rating), objective: their mean (maximised; the minimum is
+reported too). The model: the calibrated passive neck of spine_model/model/data, T1 driven by the 8 g mean
+T1 motion, the 72 HYOID muscles under :class:`spine_model.mbs.musculature.NeckController`
 (cases.run_nbdl_frontal).
 
 Search (the neck was recalibrated beyond the neutral zone after the first grid calibration, whose
@@ -58,11 +58,11 @@ BOUNDS = {"head_angle_gain": (0.0, 5.0), "head_rate_gain": (0.0, 4.0), "length_g
           "delay_ms": (10.0, 60.0), "co_contraction": (0.01, 0.2), "head_acceleration_gain": (0.0, 1.0)}
 SCREEN = {"head_acceleration_gain": [0.0, 0.05, 0.1, 0.2]}
 TARGET = "nbdl8g_frontal"
-OUT = REPO / "spine_model" / "nbdl_controller_calibration.csv"
+OUT = REPO / "spine_model" / "model" / "data" / "nbdl_controller_calibration.csv"
 
 
 def controller_of(gains: dict):
-    from spine_model.musculature import NeckController
+    from spine_model.mbs.musculature import NeckController
     return NeckController(gains["head_angle_gain"], gains["head_rate_gain"], gains["length_gain"],
                           gains["delay_ms"] * 1e-3, gains["co_contraction"],
                           head_acceleration_gain=gains["head_acceleration_gain"])
@@ -71,10 +71,11 @@ def controller_of(gains: dict):
 def evaluate(gains: dict, target: str = TARGET, subject: str = "mean") -> dict:
     """ISO 18571 overall scores of one parameter set on the input of ``subject`` (a run or the
     mean) of ``target``, against the same subject's head curves."""
-    from spine_model import nbdl, rating
-    from spine_model.cases import run_nbdl_frontal
-    from spine_model.parameters import resolve_model
-    from spine_model.simulate import SimulationError, SolverSettings
+    from spine_model.loading import nbdl
+    from spine_model.validation import rating
+    from spine_model.cases.volunteer import run_nbdl_frontal
+    from spine_model.model.parameters import resolve_model
+    from spine_model.mbs.simulate import SimulationError, SolverSettings
 
     head, t1 = nbdl.read_nbdl(REPO / "reference_data" / target)
     motion = nbdl.t1_motion(nbdl.subject_rows(t1, subject), subject)
@@ -112,8 +113,8 @@ def rest_posture(rest) -> dict:
 def fill_rest_postures(search: "Search") -> None:
     """Add the rest posture to rows that lack it (a static solve each, no impact run)."""
     from spine_model import G_STANDARD
-    from spine_model.cases import muscle_rest_state
-    from spine_model.parameters import resolve_model
+    from spine_model.loading.posture import muscle_rest_state
+    from spine_model.model.parameters import resolve_model
 
     model = resolve_model()
     for row in search.rows:
@@ -193,7 +194,7 @@ def main(argv=None) -> int:
     ap.add_argument("--subjects", nargs="+", default=["mean"], help="--validate: inputs to run (runs or 'mean')")
     args = ap.parse_args(argv)
     if args.validate:
-        from spine_model.config import validate_config
+        from spine_model.cases.config import validate_config
         gains = validate_config({})["nbdl"]["controller"]
         rows = []
         for subject in args.subjects:

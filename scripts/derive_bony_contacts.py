@@ -5,7 +5,7 @@ Usage::
 
     python scripts/derive_bony_contacts.py [--shared PATH] [--out DIR] [--quiet]
 
-(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``). Writes
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes
 ``bony_contacts.csv`` and ``bony_contacts_provenance.yaml``. Deterministic.
 
 Why
@@ -21,7 +21,7 @@ point-on-plane contact per site for the builder (builder.bony_contact_definition
 
 Method, per level (upper on lower)
 ----------------------------------
-1. Centre of rotation c: the disc centre (spine_model.builder.disc_frame, from the committed
+1. Centre of rotation c: the disc centre (spine_model.mbs.builder.disc_frame, from the committed
    landmarks.csv) at C2-C3 ... C7-T1, the articulation centre (joints.csv) at C0-C1 and C1-C2.
 2. Candidates: the upper mesh's vertices of the posterior elements near the mid-plane (at least
    POSTERIOR_MARGIN behind c and within POSTERIOR_HALF_WIDTH of y = 0: laminae, spinous processes,
@@ -45,7 +45,7 @@ Method, per level (upper on lower)
    was tested to 3.5 N m (C4-C5, C6-C7); elsewhere the level's Panjabi 2001 extension at -1 N m plus
    the Nightingale increment from -1 to -3.5 N m of its tested neighbour (ASSUMPTION: C2-C3 and
    C3-C4 take C4-C5's, C5-C6 the mean of C4-C5's and C6-C7's; C0-C1 and C1-C2 their share of the
-   O-C2 increment, spine_model.calibration.upper_cervical_shares); C7-T1 (no data) takes C6-C7's.
+   O-C2 increment, spine_model.calibration.cervical.upper_cervical_shares); C7-T1 (no data) takes C6-C7's.
 
 The contact law, stiffness and damping are those of the facets (parameters.csv facet.*: assumptions).
 """
@@ -138,8 +138,8 @@ def first_contact(upper: dict, lower: dict, centre: np.ndarray) -> dict:
 
 def rotation_centre(model, level: str) -> np.ndarray:
     """Centre of the rigid extension [m]: the articulation centre (joints.csv) at C0-C1 and C1-C2,
-    the disc centre (spine_model.builder.disc_frame) below."""
-    from spine_model.builder import disc_frame
+    the disc centre (spine_model.mbs.builder.disc_frame) below."""
+    from spine_model.mbs.builder import disc_frame
 
     if level in ARTICULATIONS:
         return model.joint_centre(level)
@@ -167,7 +167,7 @@ def reference_extension(rom, nightingale, shares, level: str) -> tuple[float, st
     """Largest measured extension [deg, > 0] of the level (see the module text, step 5) and its source.
 
     ``nightingale``: the Nightingale 2007 table (NIGHTINGALE); ``shares``: the C0-C1 / C1-C2 shares
-    of the O-C2 extension (spine_model.calibration.upper_cervical_shares(...)["extension"])."""
+    of the O-C2 extension (spine_model.calibration.cervical.upper_cervical_shares(...)["extension"])."""
     source_level = "C6-C7" if level == "C7-T1" else level
     note = "" if source_level == level else " (no C7-T1 data: C6-C7 value)"
     peak = float(nightingale["moment_Nm"].abs().max())
@@ -187,11 +187,11 @@ def reference_extension(rom, nightingale, shares, level: str) -> tuple[float, st
 def derive(shared: Path) -> dict:
     import pandas as pd
 
-    from spine_model.parameters import resolve_model
+    from spine_model.model.parameters import resolve_model
 
     res = dg.derive(shared)
     meshes, origin = res["data"]["meshes"], res["origin_unshifted"]
-    from spine_model.calibration import load_reference, upper_cervical_shares
+    from spine_model.calibration.cervical import load_reference, upper_cervical_shares
 
     model = resolve_model({})
     rom = pd.read_csv(REPO / PANJABI_ROM)
@@ -233,7 +233,7 @@ def derive(shared: Path) -> dict:
 def provenance(res: dict, shared: Path) -> dict:
     hdir = shared / dg.HYOID_REL
     return {
-        "dataset": "cervical posterior bony contacts (spine_model/data/bony_contacts.csv)",
+        "dataset": "cervical posterior bony contacts (spine_model/model/data/bony_contacts.csv)",
         "derived_by": "scripts/derive_bony_contacts.py",
         "sources": {
             "hyoid_model": {"file": f"{dg.HYOID_REL}/{dg.OSIM_NAME}", "sha1": dg.sha1_file(hdir / dg.OSIM_NAME),
@@ -246,7 +246,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "nightingale2007": {"file": NIGHTINGALE, "sha1": dg.sha1_file(REPO / NIGHTINGALE),
                                 "citation": "Nightingale et al. 2007, J Biomech 40(3):535-542 (digitised, SAFER HBM "
                                             "validation)"},
-            "landmarks": "spine_model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation",
+            "landmarks": "spine_model/model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation",
         },
         "frame": "spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre [m]",
         "method": __doc__.split("Method, per level (upper on lower)")[1].split("The contact law")[0].strip(),
@@ -279,7 +279,7 @@ def write_outputs(res: dict, shared: Path, out: Path) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
     ap.add_argument("--quiet", action="store_true", help="do not print the summary")
     args = ap.parse_args(argv)
     res = derive(args.shared)

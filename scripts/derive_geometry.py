@@ -5,7 +5,7 @@ Usage::
 
     python scripts/derive_geometry.py [--shared PATH] [--out DIR] [--quiet]
 
-(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``). Writes ``bodies.csv``,
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes ``bodies.csv``,
 ``landmarks.csv``, ``joints.csv`` and ``geometry_provenance.yaml``. Deterministic: lengths are rounded
 to 1e-7 m, masses to 1e-9 kg, inertias to 1e-12 kg m^2, so a rerun is byte-identical.
 
@@ -1159,8 +1159,8 @@ def provenance(res: dict, shared: Path) -> dict:
         "description": "Body inertial data, vertebral landmarks and joint centres of spine_model derived from the "
                        "OpenSim HYOID 1.2 head-neck model (default upright pose).",
         "generated_by": "scripts/derive_geometry.py (deterministic; rerun reproduces the files byte for byte)",
-        "outputs": ["spine_model/data/bodies.csv", "spine_model/data/landmarks.csv", "spine_model/data/joints.csv",
-                    "spine_model/data/geometry_provenance.yaml"],
+        "outputs": ["spine_model/model/data/bodies.csv", "spine_model/model/data/landmarks.csv", "spine_model/model/data/joints.csv",
+                    "spine_model/model/data/geometry_provenance.yaml"],
         "source": {
             "model": "HYOID 1.2 (HYOID_1.2_ScaledStrenght_UpdatedInertia.osim, OpenSim 4.0 format)",
             "citation": "Mortensen JD, Vasavada AN, Merryweather AS (2018) PLoS ONE 13(6):e0199912; base model "
@@ -1284,8 +1284,8 @@ def default_shared() -> Path:
 
 
 def default_out() -> Path:
-    """``<repo>/spine_model/data``."""
-    return Path(__file__).resolve().parents[1] / "spine_model" / "data"
+    """``<repo>/spine_model/model/data``."""
+    return Path(__file__).resolve().parents[1] / "spine_model" / "model" / "data"
 
 
 def print_summary(res: dict) -> None:
@@ -1313,7 +1313,7 @@ def main(argv=None) -> int:
     """Command-line entry point."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", type=Path, default=default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--out", type=Path, default=default_out(), help="output folder (default <repo>/spine_model/model/data)")
     ap.add_argument("--quiet", action="store_true", help="do not print the summary")
     args = ap.parse_args(argv)
     res = derive(args.shared)

@@ -5,7 +5,7 @@ Usage::
 
     python scripts/derive_muscles.py [--shared PATH] [--out DIR] [--quiet]
 
-(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``). Writes ``muscles.csv``,
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes ``muscles.csv``,
 ``muscle_paths.csv`` and ``muscle_provenance.yaml``. Deterministic: parameters are written as the
 shortest repr of the .osim double, lengths rounded to 1e-7 m, so a rerun is byte-identical.
 
@@ -32,7 +32,7 @@ are kept on C1 / C3 (see the provenance, ``hyoid``). Left/right pairs (name, nam
 averaged about y = 0 like derive_geometry's landmarks; the raw asymmetry is reported.
 
 Resting state at the default pose: MTU length = path length, fibre length, pennation and passive
-force with the rigid tendon of spine_model.muscle (activation 0).
+force with the rigid tendon of spine_model.laws.muscle (activation 0).
 """
 from __future__ import annotations
 
@@ -51,8 +51,8 @@ for _p in (str(SCRIPTS), str(REPO)):
         sys.path.insert(0, _p)
 
 import derive_geometry as geo  # noqa: E402  (scripts/derive_geometry.py)
-from spine_model.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
-from spine_model.muscle_paths import path_length  # noqa: E402
+from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
+from spine_model.laws.muscle_paths import path_length  # noqa: E402
 
 OSIM_REL = f"{geo.HYOID_REL}/{geo.OSIM_NAME}"
 
@@ -430,8 +430,8 @@ def provenance(res: dict, shared: Path) -> dict:
         "description": "Muscle set of spine_model (parameters, paths at the default pose, resting state) derived "
                        "from the 72 muscles of the OpenSim HYOID 1.2 head-neck model.",
         "generated_by": "scripts/derive_muscles.py (deterministic; rerun reproduces the files byte for byte)",
-        "outputs": ["spine_model/data/muscles.csv", "spine_model/data/muscle_paths.csv",
-                    "spine_model/data/muscle_provenance.yaml"],
+        "outputs": ["spine_model/model/data/muscles.csv", "spine_model/model/data/muscle_paths.csv",
+                    "spine_model/model/data/muscle_provenance.yaml"],
         "source": {
             "model": "HYOID 1.2 (HYOID_1.2_ScaledStrenght_UpdatedInertia.osim, OpenSim 4.0 format), ForceSet",
             "citation": "Mortensen JD, Vasavada AN, Merryweather AS (2018) The inclusion of hyoid muscles improve "
@@ -462,11 +462,11 @@ def provenance(res: dict, shared: Path) -> dict:
                 "mirror_of": "the left/right partner",
                 "mtu_length_rest_m": "path length at the default pose [m]",
                 "fibre_length_rest_m": "fibre length with the rigid tendon, sqrt((l_MTU - l_Ts)^2 + (l_opt sin "
-                                       "alpha_opt)^2) [m] (spine_model.muscle.rigid_tendon_fibre_kinematics)",
+                                       "alpha_opt)^2) [m] (spine_model.laws.muscle.rigid_tendon_fibre_kinematics)",
                 "normalised_fibre_length_rest": "fibre_length_rest_m / optimal_fibre_length_m [-]",
                 "pennation_rest_rad": "pennation angle at rest [rad]",
                 "passive_force_rest_N": "passive MTU force at rest, activation 0, rigid tendon [N] "
-                                        "(spine_model.muscle.muscle_force)",
+                                        "(spine_model.laws.muscle.muscle_force)",
             },
             "muscle_paths.csv": {
                 "muscle": "muscle name", "point_index": "0-based order along the path (origin first, as in the "
@@ -479,7 +479,7 @@ def provenance(res: dict, shared: Path) -> dict:
                 "source": ".osim line of the point element",
             },
         },
-        "frame_and_pose": "as scripts/derive_geometry.py (spine_model/data/geometry_provenance.yaml): HYOID default "
+        "frame_and_pose": "as scripts/derive_geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default "
                           "pose, ours = (x_os, -z_os, y_os), origin at the T1 superior end-plate centre; origin in "
                           f"OpenSim ground {[round(float(v), 7) + 0.0 for v in geo.OS_TO_OURS.T @ res['origin']]} m",
         "body_map": {ob: {"ours": ours, "reason": why} for ob, (ours, why) in BODY_MAP.items()},
@@ -543,7 +543,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "moving_points": "none in HYOID 1.2. Rule: x/y/z functions evaluated at the default coordinates",
             "dropped_conditional_points": res["dropped_points"],
             "via_points": "consecutive points on the same spine_model body are kept (their segment is internal to "
-                          "the body, its length constant); spine_model.muscle_paths gives the point forces",
+                          "the body, its length constant); spine_model.laws.muscle_paths gives the point forces",
         },
         "symmetry": {
             "method": "left/right pairs (name, name_L) have identical parameters and body sequences (checked); each "
@@ -554,11 +554,11 @@ def provenance(res: dict, shared: Path) -> dict:
             "per_pair_max_raw_asymmetry_m": {k: round(v["max_m"], 7) + 0.0 for k, v in res["pair_asymmetry"].items()},
         },
         "rest_state": {
-            "pose": "default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.muscle; the .osim "
+            "pose": "default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle; the .osim "
                     "itself uses compliant tendons, ignore_tendon_compliance false, so OpenSim's equilibrium "
                     "fibre at rest is shorter by the tendon stretch under the resting force, zero where that force is "
                     "zero)",
-            "passive_curve": "spine_model.muscle FIBRE_FORCE_LENGTH_CURVE (OpenSim default FiberForceLengthCurve, "
+            "passive_curve": "spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (OpenSim default FiberForceLengthCurve, "
                              "flagged unverified there): zero at and below the optimal fibre length",
         },
         "summary": s,
@@ -571,7 +571,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "Several tendon slack lengths give a resting fibre length of exactly the optimal one (Mylohyoid_Post "
             "1.000001, longissi_cap_sklc6 0.9998): consistent with the path lengths evaluated here being those of "
             "the pose in which the .osim parameters were set.",
-            "The rigid tendon and the curves of spine_model.muscle are this model's; HYOID simulates compliant tendons.",
+            "The rigid tendon and the curves of spine_model.laws.muscle are this model's; HYOID simulates compliant tendons.",
             "Shoulder girdle and rib cage are rigid with T1 (as in HYOID).",
         ],
     }
@@ -610,7 +610,7 @@ def print_summary(res: dict) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", type=Path, default=geo.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=geo.default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--out", type=Path, default=geo.default_out(), help="output folder (default <repo>/spine_model/model/data)")
     ap.add_argument("--quiet", action="store_true", help="do not print the summary")
     args = ap.parse_args(argv)
     res = derive(args.shared)

@@ -39,7 +39,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from spine_model.laws import ligament_elastic_force  # noqa: E402  (needs the repo on sys.path)
+from spine_model.laws.tissue import ligament_elastic_force  # noqa: E402  (needs the repo on sys.path)
 
 SCRIPT = "scripts/derive_reference_data.py"
 
@@ -593,7 +593,7 @@ def _as_function(curve: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def law_force_N(d_mm: np.ndarray, stiffness_N_per_mm: float, toe_mm: float) -> np.ndarray:
-    """spine_model.laws.ligament_elastic_force in mm / N / N/mm (the law itself is SI)."""
+    """spine_model.laws.tissue.ligament_elastic_force in mm / N / N/mm (the law itself is SI)."""
     return np.array([ligament_elastic_force(float(x) * 1e-3, stiffness_N_per_mm * 1e3, toe_mm * 1e-3)
                      for x in np.asarray(d_mm, float)])
 
@@ -749,7 +749,7 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
         pooled_f = np.concatenate([c[:, 1] for c in curves])
         pk, pt, prmse = fit_ligament_law(pooled_d, pooled_f, law=_law_force_vectorised)
         if not np.allclose(_law_force_vectorised(pooled_d, pk, pt), law_force_N(pooled_d, pk, pt)):
-            raise AssertionError("vectorised law differs from spine_model.laws.ligament_elastic_force")
+            raise AssertionError("vectorised law differs from spine_model.laws.tissue.ligament_elastic_force")
         fail_d_med = float(np.median(fails[:, 0]))
         medians[lig] = [fmt(fail_d_med, 4),
                         fmt(float(np.median([float(r[6]) for r in fail_rows if r[0] == lig])), 4),
@@ -885,7 +885,7 @@ def derive_mattucci2015_ligaments(shared: Path, out: Path) -> None:
                 "force_sd_N = sample SD (ddof = 1) over the contributing specimens."),
             "ligament_laws.csv": (
                 "ligament,stiffness_N_per_mm,toe_elongation_mm,failure_elongation_mm,failure_force_N,"
-                "n_specimens,fit_rmse_N,source. spine_model.laws.ligament_elastic_force (quadratic toe "
+                "n_specimens,fit_rmse_N,source. spine_model.laws.tissue.ligament_elastic_force (quadratic toe "
                 "F = k d^2/(2 d_toe) up to d_toe, then F = k (d - d_toe/2)) fitted by least squares "
                 "to the mean corridor (all 40 grid points, unweighted; stiffness eliminated in closed "
                 "form, toe by grid search + bounded Brent); fit_rmse_N = RMS of law minus corridor "

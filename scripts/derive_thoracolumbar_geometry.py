@@ -5,7 +5,7 @@ Usage::
 
     python scripts/derive_thoracolumbar_geometry.py [--shared PATH] [--out DIR] [--figure PNG] [--quiet]
 
-(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``; ``--figure`` optional, e.g.
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``; ``--figure`` optional, e.g.
 ``/tmp/whole_spine_sagittal.png``). Writes ``thoracolumbar_bodies.csv`` (columns of bodies.csv),
 ``thoracolumbar_landmarks.csv`` (layout of landmarks.csv) and ``thoracolumbar_provenance.yaml``.
 Deterministic, same rounding as scripts/derive_geometry.py (1e-7 m, 1e-9 kg, 1e-12 kg m^2).
@@ -1045,10 +1045,10 @@ def provenance(res: dict, shared: Path) -> dict:
     gaps = [r["gap_m"] for j, r in diag["facets"].items() if j != "T1-T2"]
     return {
         "description": "Thoracolumbar bodies (T2-T12, L1-L5, sacrum) and vertebral landmarks of spine_model in the "
-                       "model frame of spine_model/data/landmarks.csv, registered onto its T1.",
+                       "model frame of spine_model/model/data/landmarks.csv, registered onto its T1.",
         "generated_by": "scripts/derive_thoracolumbar_geometry.py (deterministic; imports scripts/derive_geometry.py)",
-        "outputs": ["spine_model/data/thoracolumbar_bodies.csv", "spine_model/data/thoracolumbar_landmarks.csv",
-                    "spine_model/data/thoracolumbar_provenance.yaml"],
+        "outputs": ["spine_model/model/data/thoracolumbar_bodies.csv", "spine_model/model/data/thoracolumbar_landmarks.csv",
+                    "spine_model/model/data/thoracolumbar_provenance.yaml"],
         "sources": {
             "files": [{"path": str(f.relative_to(shared)), "sha1": dg.sha1_file(f)} for f in files],
             "myotorso": {
@@ -1442,7 +1442,7 @@ def print_summary(res: dict) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
     ap.add_argument("--figure", type=Path, default=None, help="write the sagittal whole-spine figure (PNG) here")
     ap.add_argument("--quiet", action="store_true", help="do not print the summary")
     args = ap.parse_args(argv)

@@ -5,7 +5,7 @@ Usage::
 
     python scripts/derive_thoracolumbar_muscles.py [--shared PATH] [--out DIR] [--quiet]
 
-(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/data``). Writes
+(default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes
 ``thoracolumbar_muscles.csv`` (columns of muscles.csv), ``thoracolumbar_muscle_paths.csv`` (columns of
 muscle_paths.csv) and ``thoracolumbar_muscle_provenance.yaml``. Deterministic: lengths rounded to
 1e-7 m, forces to 1e-6 N, as in scripts/derive_muscles.py, so a rerun is byte-identical.
@@ -50,7 +50,7 @@ none). Pennation 0 (MuJoCo has none). Left/right points and forces are mirror-av
 (a source left point lying on the right side is replaced by the mirrored right point).
 
 Resting state: MTU length = path length, fibre length, pennation and passive force with the rigid
-tendon of spine_model.muscle (activation 0), as in derive_muscles.py.
+tendon of spine_model.laws.muscle (activation 0), as in derive_muscles.py.
 """
 from __future__ import annotations
 
@@ -84,8 +84,8 @@ tlg = _load_script("derive_thoracolumbar_geometry")
 dg = tlg.dg
 dm = _load_script("derive_muscles")
 
-from spine_model.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
-from spine_model.muscle_paths import path_length  # noqa: E402
+from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
+from spine_model.laws.muscle_paths import path_length  # noqa: E402
 
 MYO_REL, CHAIN, ASSETS = tlg.MYO_REL, tlg.CHAIN, tlg.ASSETS
 CHAIN_NAME, ASSETS_NAME = Path(CHAIN).name, Path(ASSETS).name
@@ -650,7 +650,7 @@ def provenance(res: dict, shared: Path) -> dict:
                        "the MyoTorso MJCF model (MyoBack, converted from Christophy et al. 2012).",
         "generated_by": "scripts/derive_thoracolumbar_muscles.py (deterministic; imports "
                         "scripts/derive_thoracolumbar_geometry.py and scripts/derive_muscles.py)",
-        "outputs": [f"spine_model/data/{o}" for o in OUTPUTS],
+        "outputs": [f"spine_model/model/data/{o}" for o in OUTPUTS],
         "source": {
             "model": "MyoTorso (MuJoCo MJCF): torso/assets/myotorso_chain.xml (bodies, sites) and "
                      "torso/assets/myotorso_assets.xml (spatial tendons, general muscle actuators)",
@@ -688,10 +688,10 @@ def provenance(res: dict, shared: Path) -> dict:
                 "function_groups": "empty: the MJCF has no functional groups",
                 "mirror_of": "the left/right partner",
                 "mtu_length_rest_m": "path length at the default pose [m]",
-                "fibre_length_rest_m": "rigid-tendon fibre length (spine_model.muscle.rigid_tendon_fibre_kinematics) [m]",
+                "fibre_length_rest_m": "rigid-tendon fibre length (spine_model.laws.muscle.rigid_tendon_fibre_kinematics) [m]",
                 "normalised_fibre_length_rest": "fibre_length_rest_m / optimal_fibre_length_m [-]",
                 "pennation_rest_rad": "0",
-                "passive_force_rest_N": "passive force at rest, activation 0 (spine_model.muscle.muscle_force) [N]",
+                "passive_force_rest_N": "passive force at rest, activation 0 (spine_model.laws.muscle.muscle_force) [N]",
             },
             "thoracolumbar_muscle_paths.csv": {
                 "muscle": "muscle name", "point_index": "0-based order of the sites in the spatial tendon",
@@ -741,7 +741,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "named_level_differs_from_nearest": dict(s["named_level_differs_from_nearest"]),
             "torso_points_right_muscles": torso_points,
             "via_points": "consecutive points on the same body are kept (their segment is internal, constant length); "
-                          "via points on intermediate thoracic vertebrae load those vertebrae (spine_model.muscle_paths)",
+                          "via points on intermediate thoracic vertebrae load those vertebrae (spine_model.laws.muscle_paths)",
             "excluded_rule": "a muscle with all points on one body after the assignment is excluded (none here)",
         },
         "wrapping": {
@@ -788,12 +788,12 @@ def provenance(res: dict, shared: Path) -> dict:
             "not_used": {
                 "dynprm_tau_act_deact_s": [list(d) for d in dyn],
                 "dynprm_note": "MuJoCo muscle activation time constants (the Millard/Thelen form of "
-                               "spine_model.muscle.activation_derivative); recorded only, the musculature uses its own "
+                               "spine_model.laws.muscle.activation_derivative); recorded only, the musculature uses its own "
                                "defaults",
                 "curve_lmin_lmax_vmax_fvmax": curve,
                 "fpmax_range": [min(fp), max(fp)],
                 "curve_note": "MuJoCo's force-length / passive / force-velocity curves (lmin, lmax, vmax [L0/s], fpmax "
-                              "= passive force at lmax / F0, fvmax) are replaced by spine_model.muscle's Millard 2012 "
+                              "= passive force at lmax / F0, fvmax) are replaced by spine_model.laws.muscle's Millard 2012 "
                               "curves (vmax 10 L0/s in both)",
             },
             "per_pair": parameter_table(res),
@@ -812,8 +812,8 @@ def provenance(res: dict, shared: Path) -> dict:
             "worst_force_asymmetry_pair": s["worst_left_right_force_asymmetry_pair"],
         },
         "rest_state": {
-            "pose": "default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.muscle)",
-            "passive_curve": "spine_model.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre length)",
+            "pose": "default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle)",
+            "passive_curve": "spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre length)",
         },
         "summary": s,
         "caveats": [
@@ -831,7 +831,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "rib cage is rigid with its vertebrae (as thoracolumbar_bodies.csv lumps it).",
             "LTpT_T1 / LTpT_T2 run from L1 / L2 to T1 / T2: in MyoTorso L1-torso is rigid, so their source "
             "parameters were fitted on (almost) no excursion; in our model they span the thoracic joints.",
-            "The rigid tendon and the curves are this model's (spine_model.muscle), not MuJoCo's. MyoTorso's "
+            "The rigid tendon and the curves are this model's (spine_model.laws.muscle), not MuJoCo's. MyoTorso's "
             "active force-length curve spans l~ = lmin 0 ... lmax 2 (wider than the Millard curve, 0.44-1.81): "
             "fibres resting far from l~ = 1 (the normalised_fibre_length_rest extremes in the summary, e.g. "
             "LTpT_R12 at 0.49) give much less active force here than in MyoTorso.",
@@ -877,7 +877,7 @@ def print_summary(res: dict) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/data)")
+    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
     ap.add_argument("--quiet", action="store_true", help="do not print the summary")
     args = ap.parse_args(argv)
     res = derive(args.shared)

@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from spine_model import nbdl  # noqa: E402
+from spine_model.loading import nbdl  # noqa: E402
 
 TIMES_MS = (50, 75, 100, 125, 150, 175, 200)
 LEVELS = ("C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")
@@ -50,8 +50,9 @@ def reference_peak(series: str) -> dict:
 def muscle_roles(names: list[str]) -> np.ndarray:
     """+1 extensor / -1 flexor of every muscle, from the tonic solve (its sagittal-role rule)."""
     from spine_model import G_STANDARD
-    from spine_model.musculature import CONTROLLED, Musculature, NeckController, tonic_activation
-    from spine_model.parameters import resolve_model
+    from spine_model.mbs.musculature import CONTROLLED, Musculature, NeckController
+    from spine_model.loading.posture import tonic_activation
+    from spine_model.model.parameters import resolve_model
 
     model = resolve_model()
     m = Musculature(model, CONTROLLED, controller=NeckController(0.0, 0.0, 0.0, 0.0, 0.02))
@@ -91,7 +92,7 @@ def case_summary(case_dir: Path, reference: dict, f_max: pd.Series, roles: np.nd
 
 
 def results_report(results: Path) -> pd.DataFrame:
-    muscles = pd.read_csv(REPO / "spine_model" / "data" / "muscles.csv", keep_default_na=False)
+    muscles = pd.read_csv(REPO / "spine_model" / "model" / "data" / "muscles.csv", keep_default_na=False)
     f_max = pd.Series(muscles["max_isometric_force_N"].to_numpy(float), index=muscles["name"])
     rows, roles = [], None
     for series in ("nbdl8g_frontal", "nbdl15g_frontal"):
@@ -133,10 +134,10 @@ def capacity_run(series: str, variant: str, onset_s: float = 0.0, end_time: floa
     'extensors_max_tonic_flexors' (flexors held at their tonic level) or 'tonic' (u = tonic)."""
     import time
 
-    from spine_model import musculature as mus
-    from spine_model.cases import run_nbdl_frontal
-    from spine_model.parameters import resolve_model
-    from spine_model.simulate import SimulationError, SolverSettings
+    from spine_model.mbs import musculature as mus
+    from spine_model.cases.volunteer import run_nbdl_frontal
+    from spine_model.model.parameters import resolve_model
+    from spine_model.mbs.simulate import SimulationError, SolverSettings
 
     _, t1 = nbdl.read_nbdl(REPO / "reference_data" / series)
     motion = nbdl.t1_motion(nbdl.subject_rows(t1, nbdl.MEAN), nbdl.MEAN)
@@ -164,9 +165,9 @@ def moments_report() -> pd.DataFrame:
     """Sagittal (y) level moments [Nm] at full activation, upright, isometric: all extensors, all
     flexors (the controller's roles), the tonic activation, gravity; extension negative."""
     from spine_model import G_STANDARD
-    from spine_model.musculature import (CONTROLLED, Musculature, NeckController, tonic_activation,
-                                         upright_level_moments)
-    from spine_model.parameters import BODIES, resolve_model
+    from spine_model.mbs.musculature import CONTROLLED, Musculature, NeckController
+    from spine_model.loading.posture import tonic_activation, upright_level_moments
+    from spine_model.model.parameters import BODIES, resolve_model
 
     model = resolve_model()
     m = Musculature(model, CONTROLLED, controller=NeckController(0.5, 0.4, 1.0, 0.02, 0.02))
@@ -193,9 +194,9 @@ REST_SETS = ((0.5, 0.4, 1.0, 0.02, 0.02), (0.75, 0.6, 1.5, 0.01, 0.035), (1.0, 0
 def rest_report() -> pd.DataFrame:
     """The muscle-held rest posture (head pitch, level rotations [deg]) of each of :data:`REST_SETS`."""
     from spine_model import G_STANDARD
-    from spine_model.cases import muscle_rest_state
-    from spine_model.musculature import NeckController
-    from spine_model.parameters import resolve_model
+    from spine_model.loading.posture import muscle_rest_state
+    from spine_model.mbs.musculature import NeckController
+    from spine_model.model.parameters import resolve_model
 
     model = resolve_model()
     rows = []

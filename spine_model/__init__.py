@@ -18,5 +18,14 @@ The package is importable without Snakemake. Submodules:
 
 __version__ = "0.1.0"
 
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+"""The repository root (the checkout this package sits in): where results/, reference_data/ and
+workflow/ are found by default. Defined here only; every module that needs it imports it."""
+
+PACKAGE = Path(__file__).resolve().parent
+"""The package directory."""
+
 G_STANDARD = 9.81
 """Gravity / pulse unit used throughout: 1 g = 9.81 m/s^2 (the paper uses 9.8 m/s^2)."""

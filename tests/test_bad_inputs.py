@@ -11,12 +11,12 @@ import pandas as pd
 import pytest
 
 from spine_model import G_STANDARD
-from spine_model.config import ConfigError, coerce_to_schema, load_schema, validate_config, validate_workflow_config
+from spine_model.cases.config import (ConfigError, coerce_to_schema, load_schema, validate_config,
+                                      validate_workflow_config)
 from spine_model.io import atomic_write_csv, atomic_write_text, temporary_directory
-from spine_model.pulses import (PulseError, PulseWarning, Pulse, pulse_concerns, read_pulse_csv, triangular_pulse,
-                                warn_if_implausible)
-from spine_model.simulate import (PhysicalBoundWarning, SolverSettings, SolverSettingsError,
-                                  check_finite_and_bounded)
+from spine_model.loading.pulses import (PulseError, PulseWarning, Pulse, pulse_concerns, read_pulse_csv,
+                                        triangular_pulse, warn_if_implausible)
+from spine_model.mbs.simulate import PhysicalBoundWarning, SolverSettings, SolverSettingsError, check_finite_and_bounded
 
 
 # --- command-line values (Snakemake --config parses nested values as text) -------------------------
@@ -110,7 +110,7 @@ def test_every_numeric_key_requires_a_finite_number(path, value):
 
 
 def test_yaml_nan_is_rejected_from_a_file(tmp_path):
-    from spine_model.config import load_config
+    from spine_model.cases.config import load_config
     path = tmp_path / "nan.yaml"
     path.write_text("solver:\n  step_size_ms: .nan\n")
     with pytest.raises(ConfigError, match=r"nan.yaml: key 'solver.step_size_ms': nan is not a finite number"):
@@ -181,7 +181,7 @@ def test_head_rotation_through_the_trunk_is_flagged_loudly():
 @pytest.mark.slow
 def test_a_100g_pulse_is_flagged_as_implausible_and_non_physical(model):
     """The issue's probe: 100 g gave 302 deg of head rotation without a word."""
-    from spine_model.cases import run_whiplash
+    from spine_model.cases.whiplash import run_whiplash
     with pytest.warns(Warning) as record:
         series, _, _ = run_whiplash(model, triangular_pulse(100.0, 105.0), SolverSettings(end_time=0.3, step_size=2e-4),
                                     case="whiplash_100g")
@@ -257,8 +257,8 @@ def test_results_have_ordinary_permissions(tmp_path, umask_022):
 
 
 def test_case_folders_have_ordinary_permissions(tmp_path, umask_022):
-    from spine_model.pipeline import _CaseDirectory
-    with _CaseDirectory(tmp_path / "whiplash_8.5g_none") as folder:
+    from spine_model.cases.writer import CaseDirectory
+    with CaseDirectory(tmp_path / "whiplash_8.5g_none") as folder:
         atomic_write_csv(folder / "metrics.csv", pd.DataFrame({"metric": ["m"], "value": [1.0]}))
     assert _mode(tmp_path / "whiplash_8.5g_none") == 0o755
     assert _mode(tmp_path / "whiplash_8.5g_none" / "metrics.csv") == 0o644
@@ -277,7 +277,7 @@ def test_permissions_follow_a_stricter_umask(tmp_path):
 def test_snakemake_names_the_users_configfile_and_the_command_line(tmp_path):
     import subprocess
     import sys
-    from spine_model.config import REPO
+    from spine_model.cases.config import REPO
     env = {**os.environ, "PATH": f"{os.path.dirname(sys.executable)}{os.pathsep}{os.environ['PATH']}"}
     bad = tmp_path / "my_bad.yaml"
     bad.write_text("solver:\n  output_period_ms: .inf\n")
@@ -308,7 +308,7 @@ def test_loud_warnings_of_a_job_reach_the_log_and_the_console(tmp_path, capsys):
 
 
 def test_measured_pulse_of_the_pipeline_longer_than_the_run_is_flagged(tmp_path, monkeypatch):
-    from spine_model import pipeline
+    from spine_model.cases import writer as pipeline
     (tmp_path / "long.csv").write_text("time_ms,accel_g\n0,0\n200,8\n400,0\n")
     monkeypatch.setattr(pipeline, "REPO", tmp_path)
     config = validate_config({"measured_pulses": [{"name": "long", "file": "long.csv"}]})

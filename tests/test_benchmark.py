@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from spine_model.config import load_config
+from spine_model.cases.config import load_config
 
 REPO = Path(__file__).resolve().parent.parent
 _spec = importlib.util.spec_from_file_location("benchmark", REPO / "scripts" / "benchmark.py")

@@ -1,4 +1,4 @@
-"""Posterior bony contacts (spine_model/data/bony_contacts.csv, scripts/derive_bony_contacts.py).
+"""Posterior bony contacts (spine_model/model/data/bony_contacts.csv, scripts/derive_bony_contacts.py).
 
 Table checks read the committed files; the reproduction test needs ../shared and is skipped without
 it. The model checks build two-vertebra segments: the contacts must stiffen extension beyond the
@@ -15,9 +15,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.builder import BuildOptions, bony_contact_definitions, build
-from spine_model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
-from spine_model.simulate import facet_closures, relative_rotations, run_static
+from spine_model.mbs.builder import BuildOptions, bony_contact_definitions, build
+from spine_model.model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
+from spine_model.mbs.simulate import facet_closures, relative_rotations, run_static
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]

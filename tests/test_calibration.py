@@ -4,11 +4,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.calibration import (NIGHTINGALE, REFERENCE, articulation_nodes, calibration_check, load_nightingale,
-                                     load_reference, nightingale_check, upper_cervical_shares)
-from spine_model.laws import check_articulation_nodes
-from spine_model.config import REPO, load_config
-from spine_model.parameters import DATA_DIR
+from spine_model.calibration.cervical import (NIGHTINGALE, REFERENCE, articulation_nodes, calibration_check,
+                                              load_nightingale, load_reference, nightingale_check,
+                                              upper_cervical_shares)
+from spine_model.laws.tissue import check_articulation_nodes
+from spine_model.cases.config import REPO, load_config
+from spine_model.model.parameters import DATA_DIR
 
 BAND = load_config(REPO / "config" / "config.yaml")["tolerances"]["calibration_rom_error_deg"]
 
@@ -66,7 +67,7 @@ def test_articulation_nodes_are_the_panjabi_loading_branches():
     fitted node at 3.5 Nm, in extension (the side where the data sets conflict at 1 Nm) one node per
     Nightingale step 1.5 ... 3.5 Nm at Nightingale's mean O-C2 increment from 1 Nm; either way the
     distance beyond the outermost Panjabi node is split between the levels by upper_cervical_shares."""
-    from spine_model.calibration import nightingale_conflicts, nightingale_increments
+    from spine_model.calibration.cervical import nightingale_conflicts, nightingale_increments
     reference = load_reference(REPO / REFERENCE)
     nightingale = load_nightingale(REPO / NIGHTINGALE)
     assert nightingale_conflicts(reference, nightingale) == {"flexion": False, "extension": True}
@@ -115,7 +116,7 @@ O_C2_EXTENSION = ("O-C2", "extension")  # the data conflict (see the tests below
 
 def _conflict_offset_deg() -> float:
     """Panjabi's O-C2 extension at -1 Nm minus Nightingale's mean at -1 Nm [deg] (about -13)."""
-    from spine_model.calibration import CONFLICT_MOMENT, panjabi_oc2_rotation
+    from spine_model.calibration.cervical import CONFLICT_MOMENT, panjabi_oc2_rotation
     nightingale = load_nightingale(REPO / NIGHTINGALE)
     at_1Nm = nightingale[(nightingale["segment"] == "O-C2") & (nightingale["moment_Nm"] == -CONFLICT_MOMENT)].iloc[0]
     return panjabi_oc2_rotation(load_reference(REPO / REFERENCE), "extension") - at_1Nm["mean_rotation_deg"]
@@ -152,7 +153,7 @@ def test_o_c2_extension_beyond_1Nm_has_nightingales_stiffness(model):
     the model's O-C2 rotation from -1 Nm to each step to -3.5 Nm equals Nightingale's mean increment
     (measured within 0.01 deg; the tolerance allows for the load-step interpolation). Before, the fit to
     the absolute values ran to its 0.1 deg bound: a wall that the head hit at 8.5 g."""
-    from spine_model.calibration import model_rotations, nightingale_targets
+    from spine_model.calibration.cervical import model_rotations, nightingale_targets
     targets = nightingale_targets(load_nightingale(REPO / NIGHTINGALE), "O-C2", "extension")
     moments = targets["moment_Nm"].to_numpy()
     rotation = model_rotations(model, "C0-C2", "flexion_extension", moments, 36)
@@ -187,7 +188,7 @@ def test_multi_level_unit_is_the_levels_in_series(model):
     """O-C2 under a pure moment: the same moment passes through C0-C1 and C1-C2, so the unit's
     rotation is the sum of the two levels' (within 0.5 deg: the joints' small translations and the
     finite-rotation composition differ between the two set-ups)."""
-    from spine_model.cases import flexibility_curve
+    from spine_model.cases.segment import flexibility_curve
     moments = np.array([-3.0, -1.0, 1.0, 3.0])
 
     def at(level):

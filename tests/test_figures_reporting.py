@@ -1,4 +1,4 @@
-"""Tests of the report layer: spine_model.figures, spine_model.reporting and the report build.
+"""Tests of the report layer: spine_model.report.figures, spine_model.report.reporting and the report build.
 
 Fast tests use small synthetic DataFrames (their values are arbitrary shapes, not reference
 data). The test marked ``slow`` renders the report inputs from a synthetic ``results/`` tree and
@@ -25,8 +25,8 @@ import pytest  # noqa: E402
 import yaml  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from spine_model import figures as F  # noqa: E402
-from spine_model import reporting as R  # noqa: E402
+from spine_model.report import figures as F  # noqa: E402
+from spine_model.report import reporting as R  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 RENDER_SCRIPT = REPO / "workflow" / "scripts" / "render_report_inputs.py"
@@ -141,7 +141,7 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
     pd.DataFrame({"metric": ["translation_x_mm", "rotation_y_deg", "load"], "value": [-0.1, -3.0, -1.8],
                   "unit": ["mm", "deg", "Nm"]}).to_csv(segment / "metrics.csv", index=False)
     resolved_dir = res / "cases" / "whiplash_8.5g_none"
-    resolved = {  # layout of spine_model.parameters.ResolvedModel.to_dict()
+    resolved = {  # layout of spine_model.model.parameters.ResolvedModel.to_dict()
         "overrides": {},
         "parameters": {"disc.C2-C3.k_flexion": {"value": 1.5, "unit": "Nm/rad",
                                                 "source": "calibrated to Panjabi 2001 | fit"}},
@@ -170,9 +170,9 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
                  "whole_spine_vertical_loading"):
         F.save_figure(F.placeholder_figure(name, "synthetic stand-in"), figs / name)
     # the other per-pulse figures of the default cases (config/config.yaml, which the render script reads;
-    # spine_model.case_registry) and the injury chapter's figures and table
-    from spine_model.case_registry import CaseRegistry
-    from spine_model.config import load_config
+    # spine_model.cases.registry) and the injury chapter's figures and table
+    from spine_model.cases.registry import CaseRegistry
+    from spine_model.cases.config import load_config
     registry = CaseRegistry(load_config(REPO / "config" / "config.yaml"))
     for name in registry.case_figures() + list(F.INJURY_FIGURES):
         if not (figs / f"{name}.png").is_file():
@@ -485,7 +485,7 @@ def _nightingale_errors(model_at_end: float, rms: float) -> pd.DataFrame:
 
 
 def test_nightingale_rows_status_against_one_sd():
-    from spine_model.validation import nightingale_rows
+    from spine_model.validation.rows import nightingale_rows
     inside = nightingale_rows(_nightingale_errors(-7.0, 1.5))
     assert [r["case"] for r in inside] == ["segment_C4C5_flexibility"] * 2
     assert [r["status"] for r in inside] == ["pass", "pass"]
@@ -496,7 +496,7 @@ def test_nightingale_rows_status_against_one_sd():
 
 
 def test_nightingale_before_after_table_reads_the_validation_rows():
-    from spine_model.validation import nightingale_rows, to_frame
+    from spine_model.validation.rows import nightingale_rows, to_frame
     validation = to_frame(nightingale_rows(_nightingale_errors(-8.0, 0.5)))
     previous = _nightingale_errors(-5.0, 2.5)
     text = R.nightingale_before_after(validation, previous, {"panjabi_deg": -30.0, "nightingale_mean_deg": -20.0,
@@ -549,7 +549,7 @@ def test_section_load_table_lays_levels_out_as_columns():
 # ---------------------------------------------------------------------------------------------
 def _injury_summary(nic_oc_values):
     """A synthetic summary: one whiplash case per NIC_OC_max value (other criteria fixed)."""
-    from spine_model.injury import SUMMARY_COLUMNS
+    from spine_model.validation.injury import SUMMARY_COLUMNS
     rows = []
     for index, value in enumerate(nic_oc_values):
         case = f"whiplash_{index}.0g_none"
@@ -562,7 +562,7 @@ def _injury_summary(nic_oc_values):
 
 
 def test_injury_fragments_set_the_values_beside_the_published_ones():
-    from spine_model.injury import REFERENCE_VALUES
+    from spine_model.validation.injury import REFERENCE_VALUES
     fragments = R.injury_fragments(_injury_summary([20.0, 9.0, 5.0]), REFERENCE_VALUES)
     assert set(fragments) == set(R.injury_fragment_names())
     table = [line for line in fragments["injury_whiplash_references.md"].splitlines() if line.startswith("| ")]
@@ -584,7 +584,7 @@ def test_injury_fragments_set_the_values_beside_the_published_ones():
 
 
 def test_injury_figures_draw_the_published_values_with_their_sources():
-    from spine_model.injury import figure_references
+    from spine_model.validation.injury import figure_references
     time = np.linspace(0.0, 300.0, 61)
     frame = pd.DataFrame({"time_ms": time, "NIC_OC_m2_per_s2": np.sin(time / 50), "NIC_CG_m2_per_s2": time / 30,
                           "Nkm": time / 300, "Fx_N": -time, "Fz_N": time, "My_Nm": -time / 10})

@@ -8,10 +8,10 @@ import pandas as pd
 import pytest
 
 from spine_model import G_STANDARD
-from spine_model.case_registry import CaseRegistry, PulseSpec
-from spine_model.config import ConfigError, validate_config
-from spine_model.pulses import (HALF_SINE_SAMPLES, KMH, PulseError, half_sine_pulse, pulse_table, read_pulse_csv,
-                                trapezoidal_pulse, velocity_change)
+from spine_model.cases.registry import CaseRegistry, PulseSpec
+from spine_model.cases.config import ConfigError, validate_config
+from spine_model.loading.pulses import (HALF_SINE_SAMPLES, KMH, PulseError, half_sine_pulse, pulse_table,
+                                        read_pulse_csv, trapezoidal_pulse, velocity_change)
 
 DELTA_V = 15.76 * KMH  # [m/s]
 
@@ -134,7 +134,7 @@ def test_the_schema_rejects_unknown_keys_and_shapes():
 def test_the_written_input_reads_back_as_the_same_pulse(tmp_path, pulse):
     from spine_model.io import atomic_write_csv
     path = tmp_path / "input.csv"
-    atomic_write_csv(path, pulse_table(pulse), float_format="%.17g")  # as spine_model.pipeline writes it
+    atomic_write_csv(path, pulse_table(pulse), float_format="%.17g")  # as spine_model.cases.writer writes it
     table = pd.read_csv(path)
     assert list(table.columns) == ["time_ms", "accel_g", "velocity_m_per_s"]
     assert table["velocity_m_per_s"].iloc[-1] == pytest.approx(velocity_change(pulse)[-1], rel=1e-15)
@@ -147,7 +147,7 @@ def test_the_written_input_reads_back_as_the_same_pulse(tmp_path, pulse):
 
 def test_a_case_rerun_from_its_input_csv_is_the_same_case(tmp_path):
     """The generated case writes input.csv; a measured pulse naming that file gives the same time series."""
-    from spine_model.pipeline import write_whiplash_case
+    from spine_model.cases.writer import write_whiplash_case
     generated = {"name": "hs", "shape": "half_sine", "delta_v_kmh": 5.0, "duration_ms": 30.0}  # 7.4 g
     whiplash = {"end_time_ms": 40.0, "duration_ms": 30.0, "muscles": ["none"]}  # a short run
     write_whiplash_case(validate_config({"whiplash": whiplash, "generated_pulses": [generated]}), "whiplash_hs_none",

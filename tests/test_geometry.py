@@ -1,7 +1,7 @@
-"""Tests of the HYOID-derived geometry tables (spine_model/data/{bodies,landmarks,joints}.csv).
+"""Tests of the HYOID-derived geometry tables (spine_model/model/data/{bodies,landmarks,joints}.csv).
 
 The tables are produced by scripts/derive_geometry.py from shared/reference_sources (see
-spine_model/data/geometry_provenance.yaml). The reproduction test needs that folder and is skipped
+spine_model/model/data/geometry_provenance.yaml). The reproduction test needs that folder and is skipped
 without it; every other test only reads the committed tables (plus small synthetic meshes).
 """
 from __future__ import annotations
@@ -19,7 +19,7 @@ import pytest
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
-DATA = REPO / "spine_model" / "data"
+DATA = REPO / "spine_model" / "model" / "data"
 SCRIPT = REPO / "scripts" / "derive_geometry.py"
 SHARED = REPO.parent / "shared"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"

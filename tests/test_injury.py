@@ -7,11 +7,12 @@ import pandas as pd
 import pytest
 
 from spine_model import G_STANDARD
-from spine_model.injury import (NKM_EXTENSION_INTERCEPT_NM, NKM_FLEXION_INTERCEPT_NM, NKM_SHEAR_INTERCEPT_N,
-                                InjuryInputError, PhysiologicalRange, head_rebound_velocity, injury_table, iv_nic,
-                                nic, nkm, peak, physiological_ranges, project_to_sae_j211,
-                                relative_acceleration_from_displacement, sae_j211_to_project, write_injury_table)
-from spine_model.signals import SignalError
+from spine_model.validation.injury import (NKM_EXTENSION_INTERCEPT_NM, NKM_FLEXION_INTERCEPT_NM, NKM_SHEAR_INTERCEPT_N,
+                                           InjuryInputError, PhysiologicalRange, head_rebound_velocity, injury_table,
+                                           iv_nic, nic, nkm, peak, physiological_ranges, project_to_sae_j211,
+                                           relative_acceleration_from_displacement, sae_j211_to_project,
+                                           write_injury_table)
+from spine_model.loading.signals import SignalError
 
 DT = 5e-4  # [s] the output period of the dynamic cases
 TIME = np.arange(0.0, 0.3 + DT / 2, DT)
@@ -229,9 +230,9 @@ def _static_upper_neck(force, torque, ligaments, articulation_scale=1.0):
     """Static C0 on a fixed C1 under a load at the head CG: (neck force and moment on the head at
     the OC from all C0-C1 elements, the same from the articulation alone, the loads that balance the
     applied one), head frame."""
-    from spine_model.builder import BuildOptions, build
-    from spine_model.parameters import resolve_model
-    from spine_model.simulate import add_upper_neck_sensors, run_static, upper_neck_load
+    from spine_model.mbs.builder import BuildOptions, build
+    from spine_model.model.parameters import resolve_model
+    from spine_model.mbs.simulate import add_upper_neck_sensors, run_static, upper_neck_load
 
     model = resolve_model({})
     if articulation_scale != 1.0:
@@ -279,11 +280,11 @@ def test_upper_neck_load_includes_the_closed_bony_contact():
 def _head_balance(muscles: str | None, end_time: float):
     """8.5 g whiplash without gravity, run with the head's accelerations recorded: (neck force on
     the head, global; m a_head; neck My about the OC, global; I alpha - (OC - CG) x F, y)."""
-    from spine_model.builder import BuildOptions, build
-    from spine_model.musculature import Musculature, equilibrate
-    from spine_model.parameters import BODIES, resolve_model
-    from spine_model.pulses import triangular_pulse
-    from spine_model.simulate import SolverSettings, run_dynamic, timeseries
+    from spine_model.mbs.builder import BuildOptions, build
+    from spine_model.mbs.musculature import Musculature, equilibrate
+    from spine_model.model.parameters import BODIES, resolve_model
+    from spine_model.loading.pulses import triangular_pulse
+    from spine_model.mbs.simulate import SolverSettings, run_dynamic, timeseries
 
     model = resolve_model({})
     pulse = triangular_pulse(8.5, 105.0)
@@ -320,14 +321,14 @@ def test_upper_neck_load_includes_the_muscles():
     dynamic equilibrium holds within the one-step lag of the muscle loads."""
     # the muscles' share reaches about 860 N and 76 N m here. Found: largest error 2.1 % of the peak
     # (11 N, 1.6 N m) at 108 ms, just after the pulse ends, where the muscle tension, recorded per
-    # step and lagging the solver by one step (spine_model.musculature), changes fastest; 0.4 % RMS
+    # step and lagging the solver by one step (spine_model.mbs.musculature), changes fastest; 0.4 % RMS
     force, inertia_force, my, expected_my = _head_balance("passive", 0.15)
     assert np.abs(force - inertia_force).max() < 0.03 * np.abs(inertia_force).max()
     assert np.abs(my - expected_my).max() < 0.03 * np.abs(expected_my).max()
 
 
 def test_case_writer_reads_the_time_series_and_picks_the_t1_column(tmp_path):
-    from spine_model.injury import write_case_injury
+    from spine_model.validation.injury import write_case_injury
 
     series = synthetic_series().rename(columns={"head_x_mm": "head_x_t1_mm"})
     series["head_x_mm"] = 0.0  # whole spine: relative to the sacrum, not the NIC channel
@@ -378,7 +379,7 @@ def _analytic_point_x_acceleration(ddx, pitch, dpitch, ddpitch, offset):
 
 
 def test_rigid_body_transfer_equals_the_second_derivative_of_the_point_path():
-    from spine_model.injury import rigid_body_point_acceleration, sagittal_rotation_matrices
+    from spine_model.validation.injury import rigid_body_point_acceleration, sagittal_rotation_matrices
     x, ddx, pitch, dpitch, ddpitch = _planar_motion(TIME)
     offset = np.array([-0.0173, 0.0, -0.063])
     zeros = np.zeros_like(TIME)
@@ -391,7 +392,7 @@ def test_rigid_body_transfer_equals_the_second_derivative_of_the_point_path():
 
 
 def test_rigid_body_transfer_in_three_dimensions_is_centripetal_for_a_steady_spin():
-    from spine_model.injury import rigid_body_point_acceleration
+    from spine_model.validation.injury import rigid_body_point_acceleration
     axis = np.array([1.0, 2.0, 2.0]) / 3.0
     omega = 12.0 * axis  # [rad/s], steady: alpha = 0
     offset = np.array([0.05, -0.02, 0.03])
@@ -407,7 +408,7 @@ def test_rigid_body_transfer_in_three_dimensions_is_centripetal_for_a_steady_spi
 
 
 def test_oc_relative_acceleration_from_sampled_head_motion():
-    from spine_model.injury import oc_relative_acceleration
+    from spine_model.validation.injury import oc_relative_acceleration
     x, ddx, pitch, dpitch, ddpitch = _planar_motion(TIME)
     offset = np.array([-0.0173, 0.0, -0.063])
     computed = oc_relative_acceleration(TIME, x, pitch, offset)
@@ -430,7 +431,7 @@ def test_nic_at_the_oc_equals_the_cg_value_without_head_rotation_and_differs_wit
     offset = np.array([0.0, 0.0, -0.063])
     rotating = injury_table(series, oc_offset_m=offset).set_index("criterion")
     assert rotating.loc["NIC_OC_max", "value"] != pytest.approx(table.loc["NIC_max", "value"], rel=1e-3)
-    from spine_model.injury import oc_relative_acceleration
+    from spine_model.validation.injury import oc_relative_acceleration
     relative = oc_relative_acceleration(TIME, series["head_x_mm"].to_numpy() * 1e-3,
                                         np.radians(series["head_rotation_deg"].to_numpy()), offset)
     # at t = 0 (pitch 0, omega 0): a_OC,x = a_CG,x + alpha r_z = a_CG,x - 6.3, so a_rel = 40 + 6.3 m/s^2
@@ -438,8 +439,8 @@ def test_nic_at_the_oc_equals_the_cg_value_without_head_rotation_and_differs_wit
 
 
 def test_head_oc_offset_is_the_model_geometry():
-    from spine_model.injury import head_oc_offset
-    from spine_model.parameters import resolve_model
+    from spine_model.validation.injury import head_oc_offset
+    from spine_model.model.parameters import resolve_model
     model = resolve_model()
     expected = model.joint_centre("C0-C1") - model.body("C0")["cg"]
     assert np.allclose(head_oc_offset(), expected, atol=1e-12)
@@ -447,7 +448,7 @@ def test_head_oc_offset_is_the_model_geometry():
 
 
 def test_injury_curves_match_the_table_maxima():
-    from spine_model.injury import injury_curves
+    from spine_model.validation.injury import injury_curves
     series = synthetic_series()
     series["head_rotation_deg"] = np.degrees(0.5 * 100.0 * TIME ** 2)
     table = injury_table(series).set_index("criterion")
@@ -475,7 +476,7 @@ def test_nic_over_the_t1_pulse_ends_with_the_last_nonzero_input_sample():
 
 
 def test_head_pitch_adds_the_t1_angle_where_t1_rotates():
-    from spine_model.injury import head_pitch_deg
+    from spine_model.validation.injury import head_pitch_deg
     series = pd.DataFrame({"time_ms": [0.0, 1.0, 2.0], "head_rotation_deg": [1.0, 2.0, 3.0]})
     assert np.allclose(head_pitch_deg(series), [1.0, 2.0, 3.0])  # T1 translates only: the head angle itself
     series["t1_angle_deg"] = [0.0, -0.5, -1.0]  # NBDL: the head on a turning T1

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from spine_model import laws
+from spine_model.laws import tissue as laws
 
 K, TOE, TAU = 50e3, 1.0e-3, 0.005
 

@@ -3,10 +3,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.builder import BuildOptions, build
-from spine_model.cases import run_whiplash, segment_response
-from spine_model.pulses import Pulse
-from spine_model.simulate import SimulationError, SolverSettings, run_dynamic
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.cases.whiplash import run_whiplash
+from spine_model.cases.segment import segment_response
+from spine_model.loading.pulses import Pulse
+from spine_model.mbs.simulate import SimulationError, SolverSettings, run_dynamic
 
 SHORT = SolverSettings(end_time=0.05, step_size=2e-4, output_period=1e-3)
 
@@ -64,8 +65,8 @@ def test_segment_moments_rotate_in_their_direction(model):
 @pytest.mark.parametrize("spike", [float("nan"), 1e7])
 def test_diverging_simulation_raises_and_writes_nothing(tmp_path, monkeypatch, spike):
     """A pulse the solver cannot follow (NaN, or a 1e6 g spike) must raise, never write results."""
-    import spine_model.pipeline as pipeline
-    from spine_model.config import validate_config
+    from spine_model.cases import writer as pipeline
+    from spine_model.cases.config import validate_config
     bad = Pulse(np.array([0.0, 0.01, 0.011, 0.012]), np.array([0.0, 0.0, spike, 0.0]), "bad")
     monkeypatch.setattr(pipeline, "pulse_of", lambda *args, **kwargs: bad)
     config = validate_config({"whiplash": {"end_time_ms": 150.0}})
@@ -78,8 +79,8 @@ def test_diverging_simulation_raises_and_writes_nothing(tmp_path, monkeypatch, s
 
 def test_measured_pulse_case_runs_from_csv(tmp_path):
     """A case driven by a CSV pulse named in the config writes the whole results contract."""
-    from spine_model.config import validate_config
-    from spine_model.pipeline import write_whiplash_case
+    from spine_model.cases.config import validate_config
+    from spine_model.cases.writer import write_whiplash_case
     pulse = tmp_path / "sled.csv"
     pulse.write_text("time_ms,accel_g\n0,0\n20,2\n40,0\n")
     config = validate_config({"whiplash": {"end_time_ms": 105.0},
@@ -97,10 +98,10 @@ def test_measured_pulse_case_runs_from_csv(tmp_path):
 
 def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
     """The builder records the ligament and facet laws as Exudyn symbolic user functions (C++); the
-    same run with Python user functions calling spine_model.laws must give the same motion. Case:
+    same run with Python user functions calling spine_model.laws.tissue must give the same motion. Case:
     the L3-L5 segment pair (ligaments with slack, facets that close) and C4-C6 under a rising
     extension-then-flexion moment with the base fixed, fast enough for the rate terms to act."""
-    from spine_model.simulate import relative_rotations
+    from spine_model.mbs.simulate import relative_rotations
 
     def moment(t):
         return np.array([0.0, 15.0 * np.sin(2 * np.pi * 10.0 * t), 0.0])
@@ -121,12 +122,12 @@ def test_symbolic_ligament_and_facet_laws_equal_the_python_laws(model):
 def test_symbolic_articulation_law_equals_the_python_law(model):
     """The C0-C1 / C1-C2 articulation law (monotone C1 cubic through the nodes, linear beyond the
     end nodes, Kelvin-Voigt on the tangent) as an Exudyn symbolic user function gives the motion of
-    the Python user function calling spine_model.laws.articulation_moment. Case: C0-C1-C2 (C2 fixed,
+    the Python user function calling spine_model.laws.tissue.articulation_moment. Case: C0-C1-C2 (C2 fixed,
     ligaments off: the articulations alone) under a 5 Hz moment about all three axes, large
     enough to drive every axis of both levels through the cubic intervals on both sides of 0 and
     several beyond their end nodes (the linear continuation). Tolerance 1e-6 deg: round-off of two evaluation orders
     of the same expressions, amplified over 2000 steps."""
-    from spine_model.simulate import relative_rotations
+    from spine_model.mbs.simulate import relative_rotations
 
     def moment(t):
         return np.array([6.0, 6.0, 6.0]) * np.sin(2 * np.pi * 5.0 * t)
@@ -162,7 +163,7 @@ def test_constant_loads_and_pre_step_base_loads_equal_load_functions(model):
     a pre-step function sets once per step give the motion of Python load functions evaluated at
     every residual: C3 on a fixed C4 under a constant force and torque and a ramped base
     acceleration, both ways. Tolerance 1e-9 m / 1e-6 deg: round-off over 500 steps."""
-    from spine_model.simulate import relative_rotations
+    from spine_model.mbs.simulate import relative_rotations
 
     force, torque = np.array([20.0, 0.0, -30.0]), np.array([0.0, 1.5, 0.0])
 
@@ -208,7 +209,7 @@ def test_driven_base_offset_set_per_step_equals_the_python_offset_function(model
 def test_largest_rotation_step_detects_a_branch_jump():
     """run_static rejects a converged ramp in which a body turns by more than 60 deg in one load
     step (Newton landing on a distant, folded equilibrium) and retries with smaller steps."""
-    from spine_model.simulate import MAX_STATIC_ROTATION_STEP, largest_rotation_step
+    from spine_model.mbs.simulate import MAX_STATIC_ROTATION_STEP, largest_rotation_step
 
     def about_y(angle_deg):
         c, s = np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))
@@ -225,7 +226,7 @@ def test_rotation_vectors_of_many_matrices_equal_the_single_matrix_function():
     """simulate.rotation_vectors (all poses at once, used for every level angle) recovers known
     rotation vectors below 180 deg, including zero and tiny angles, and equals rotation_vector."""
     from scipy.spatial.transform import Rotation
-    from spine_model.simulate import rotation_vector, rotation_vectors
+    from spine_model.mbs.simulate import rotation_vector, rotation_vectors
 
     rng = np.random.default_rng(1)
     axes = rng.normal(size=(200, 3))

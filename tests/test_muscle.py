@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from spine_model import muscle as m
+from spine_model.laws import muscle as m
 
 # digastric_post of HYOID 1.2 (.osim lines 2477-2483): pennate, so cos(alpha) matters.
 DIGASTRIC_POST = m.MuscleParameters(max_isometric_force=109.62, optimal_fibre_length=0.0205,

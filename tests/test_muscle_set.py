@@ -1,8 +1,8 @@
-"""Tests of the HYOID-derived muscle set (spine_model/data/muscles.csv, muscle_paths.csv) and of the
-path mechanics in spine_model.muscle_paths.
+"""Tests of the HYOID-derived muscle set (spine_model/model/data/muscles.csv, muscle_paths.csv) and of the
+path mechanics in spine_model.laws.muscle_paths.
 
 The tables are produced by scripts/derive_muscles.py from shared/reference_sources (see
-spine_model/data/muscle_provenance.yaml). Tests that need that folder are skipped without it; the
+spine_model/model/data/muscle_provenance.yaml). Tests that need that folder are skipped without it; the
 others read only the committed tables (plus small synthetic .osim snippets).
 """
 from __future__ import annotations
@@ -18,14 +18,14 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.musculature import muscle_parameters, muscle_path_points
-from spine_model.muscle import muscle_force, rigid_tendon_fibre_kinematics
-from spine_model.muscle_paths import (path_length, path_length_and_velocity, path_point_forces,
-                                      path_point_velocities, path_points)
+from spine_model.mbs.musculature import muscle_parameters, muscle_path_points
+from spine_model.laws.muscle import muscle_force, rigid_tendon_fibre_kinematics
+from spine_model.laws.muscle_paths import (path_length, path_length_and_velocity, path_point_forces,
+                                           path_point_velocities, path_points)
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
-DATA = REPO / "spine_model" / "data"
+DATA = REPO / "spine_model" / "model" / "data"
 SCRIPT = REPO / "scripts" / "derive_muscles.py"
 SHARED = REPO.parent / "shared"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"

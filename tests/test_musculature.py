@@ -1,4 +1,4 @@
-"""Musculature (spine_model.musculature): the HYOID 1.2 muscle set as loads of the Exudyn model,
+"""Musculature (spine_model.mbs.musculature): the HYOID 1.2 muscle set as loads of the Exudyn model,
 states 'passive' and 'active', the rest equilibrium with muscles, and the whiplash response.
 
 Runs about 40 s: one rest equilibrium, three 50 ms rest runs, the 8.5 g case for 300 ms without and
@@ -10,15 +10,16 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.builder import BuildOptions, build
-from spine_model.cases import whiplash_metrics
-from spine_model.muscle import MuscleParameters, activation_derivative, muscle_force
-from spine_model.muscle_paths import path_length_and_velocity, path_point_forces, path_point_velocities, path_points
-from spine_model.musculature import (ExcitationProfile, Musculature, _ArrayParameters, equilibrate,
-                                     load_muscle_tables, tabulated_muscle_force)
-from spine_model.parameters import BODIES, ModelParameterError
-from spine_model.pulses import triangular_pulse
-from spine_model.simulate import SolverSettings, rotation_vector, run_dynamic, timeseries
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.cases.whiplash import whiplash_metrics
+from spine_model.laws.muscle import MuscleParameters, activation_derivative, muscle_force
+from spine_model.laws.muscle_paths import (path_length_and_velocity, path_point_forces, path_point_velocities,
+                                           path_points)
+from spine_model.mbs.musculature import (ExcitationProfile, Musculature, _ArrayParameters, equilibrate,
+                                         load_muscle_tables, tabulated_muscle_force)
+from spine_model.model.parameters import BODIES, ModelParameterError
+from spine_model.loading.pulses import triangular_pulse
+from spine_model.mbs.simulate import SolverSettings, rotation_vector, run_dynamic, timeseries
 
 FREE = [b for b in BODIES if b != "T1"]
 PULSE = triangular_pulse(8.5, 105.0)
@@ -158,7 +159,7 @@ def test_loads_match_muscle_paths_and_sum_to_zero_without_a_ground_fixed_body(mo
     assert scale > 100.0
     assert np.linalg.norm(total_force) < 1e-12 * scale
     assert np.linalg.norm(total_moment) < 1e-12 * scale
-    # the same loads muscle by muscle with spine_model.muscle_paths and spine_model.muscle
+    # the same loads muscle by muscle with spine_model.laws.muscle_paths and spine_model.laws.muscle
     muscles, paths = load_muscle_tables()
     force = {b: np.zeros(3) for b in BODIES}
     torque = {b: np.zeros(3) for b in BODIES}

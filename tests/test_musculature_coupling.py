@@ -1,4 +1,4 @@
-"""The fast paths of the musculature's Exudyn coupling (spine_model.musculature) give the numbers of
+"""The fast paths of the musculature's Exudyn coupling (spine_model.mbs.musculature) give the numbers of
 the direct ones: body states from the coordinate vectors, muscle loads as per-step load vectors,
 the batched loads of the static Jacobian, the array path of the Bezier curves, several poses of a
 muscle path at once.
@@ -12,13 +12,13 @@ import numpy as np
 import pytest
 import exudyn as exu
 
-from spine_model import muscle as muscle_law
-from spine_model.builder import BuildOptions, build
-from spine_model.muscle_paths import path_point_forces
-from spine_model.musculature import Musculature, _RigidBodyStates, equilibrate
-from spine_model.parameters import BODIES
-from spine_model.pulses import triangular_pulse
-from spine_model.simulate import SolverSettings, run_dynamic
+from spine_model.laws import muscle as muscle_law
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.laws.muscle_paths import path_point_forces
+from spine_model.mbs.musculature import Musculature, _RigidBodyStates, equilibrate
+from spine_model.model.parameters import BODIES
+from spine_model.loading.pulses import triangular_pulse
+from spine_model.mbs.simulate import SolverSettings, run_dynamic
 
 FREE = [b for b in BODIES if b != "T1"]
 # The fast paths do the same products and sums as the direct ones (Exudyn's outputs, one pose at a

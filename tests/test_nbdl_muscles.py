@@ -8,15 +8,15 @@ import pandas as pd
 import pytest
 
 from spine_model import G_STANDARD
-from spine_model.config import REPO, validate_config
-from spine_model.musculature import (CONTROLLED, Musculature, NeckController, _LevelMoments, level_moments,
-                                     tonic_activation)
-from spine_model.nbdl import read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
-from spine_model.parameters import BODIES
-from spine_model.simulate import SimulationError, SolverSettings
+from spine_model.cases.config import REPO, validate_config
+from spine_model.mbs.musculature import CONTROLLED, Musculature, NeckController
+from spine_model.loading.posture import _LevelMoments, level_moments, tonic_activation
+from spine_model.loading.nbdl import read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
+from spine_model.model.parameters import BODIES
+from spine_model.mbs.simulate import SimulationError, SolverSettings
 
 NBDL8 = REPO / "reference_data" / "nbdl8g_frontal"
-CALIBRATION = REPO / "spine_model" / "nbdl_controller_calibration.csv"
+CALIBRATION = REPO / "spine_model" / "model" / "data" / "nbdl_controller_calibration.csv"
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +69,7 @@ def test_tonic_activation_is_left_right_symmetric(tonic):
     """The HYOID set is bilateral and the load sagittal: each muscle and its mirror get the same
     tonic activation (0.001) and opposite lateral roles."""
     musculature, result = tonic
-    muscles = pd.read_csv(REPO / "spine_model" / "data" / "muscles.csv", keep_default_na=False)
+    muscles = pd.read_csv(REPO / "spine_model" / "model" / "data" / "muscles.csv", keep_default_na=False)
     mirror = dict(zip(muscles["name"], muscles["mirror_of"]))
     index = {n: i for i, n in enumerate(musculature.names)}
     pairs = [(index[n], index[mirror[n]]) for n in musculature.names if mirror.get(n) in index]
@@ -135,7 +135,7 @@ def test_controller_static_activation_is_the_feedback_steady_state():
 
 @pytest.fixture(scope="module")
 def rest(model, controller):
-    from spine_model.cases import muscle_rest_state
+    from spine_model.loading.posture import muscle_rest_state
     return muscle_rest_state(model, controller, G_STANDARD, "test")
 
 
@@ -149,14 +149,14 @@ def test_muscles_hold_the_head_upright_under_gravity(rest):
 
 
 def test_muscle_force_bound_fails_loudly(model, monkeypatch):
-    import spine_model.cases as cases
+    from spine_model.cases import volunteer
     musculature = Musculature(model, "passive")
     series = pd.DataFrame({f"muscle_force_{n}_N": [0.0, 1.5 * p.max_isometric_force]
                            for n, p in zip(musculature.names, musculature.parameters)})
-    assert cases.max_muscle_force_ratio(musculature, series, "x") == pytest.approx(1.5)
-    monkeypatch.setattr(cases, "MAX_MUSCLE_FORCE_RATIO", 1.2)
+    assert volunteer.max_muscle_force_ratio(musculature, series, "x") == pytest.approx(1.5)
+    monkeypatch.setattr(volunteer, "MAX_MUSCLE_FORCE_RATIO", 1.2)
     with pytest.raises(SimulationError, match="maximum isometric force"):
-        cases.max_muscle_force_ratio(musculature, series, "x")
+        volunteer.max_muscle_force_ratio(musculature, series, "x")
 
 
 def test_nbdl8g_sled_pulse_is_the_nominal_8_g_deceleration():
@@ -183,8 +183,8 @@ def test_default_controller_rests_in_the_posture_branch_it_was_calibrated_in(mod
     reverse; docs/diagnosis_nbdl_controller.md) and the 8 g fit depends on which one a run starts
     from. The config defaults must start from the branch of their calibration row (C1-C2 rotation
     within 1 deg of the row's), so that a flip of the branch fails here, not silently in the scores."""
-    from spine_model.cases import muscle_rest_state
-    from spine_model.pipeline import controller_for
+    from spine_model.loading.posture import muscle_rest_state
+    from spine_model.cases.writer import controller_for
     table = pd.read_csv(CALIBRATION)
     best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
     _, _, rest = muscle_rest_state(model, controller_for(validate_config({})), G_STANDARD, "defaults")
@@ -196,7 +196,7 @@ def test_default_controller_rests_in_the_posture_branch_it_was_calibrated_in(mod
 def test_controlled_nbdl8g_mean_is_at_rest_before_the_pulse_and_flexes_less_than_without(model, controller):
     """Starts from the muscle equilibrium (no jump in the first 20 ms) and, over 200 ms, the muscles
     reduce the head flexion of the ligamentous neck with postural moments."""
-    from spine_model.cases import run_nbdl_frontal
+    from spine_model.cases.volunteer import run_nbdl_frontal
     _, t1 = read_nbdl(NBDL8)
     motion = t1_motion(subject_rows(t1, "mean"), "mean")
     settings = SolverSettings(end_time=0.2)
@@ -210,8 +210,8 @@ def test_controlled_nbdl8g_mean_is_at_rest_before_the_pulse_and_flexes_less_than
 
 @pytest.mark.slow
 def test_controlled_lateral_right_mirrors_left(model, controller):
-    from spine_model.cases import run_lateral
-    from spine_model.nbdl import lateral_pulse_shape
+    from spine_model.cases.volunteer import run_lateral
+    from spine_model.loading.nbdl import lateral_pulse_shape
     _, t1 = read_nbdl(REPO / "reference_data" / "nbdl15g_frontal")
     rows = subject_rows(t1, "mean")
     settings = SolverSettings(end_time=0.12)
@@ -224,9 +224,9 @@ def test_controlled_lateral_right_mirrors_left(model, controller):
 
 def test_nbdl_cases_of_the_registry_carry_series_subject_and_muscle_state():
     """Each NBDL case is compared with the reference curve of its series and subject, from the
-    registry (spine_model.case_registry), not parsed from its name."""
-    from spine_model.case_registry import CaseRegistry
-    from spine_model.config import REPO, load_config
+    registry (spine_model.cases.registry), not parsed from its name."""
+    from spine_model.cases.registry import CaseRegistry
+    from spine_model.cases.config import REPO, load_config
     registry = CaseRegistry(load_config(REPO / "config" / "config.yaml"))
     case = registry["nbdl8g_frontal_test_1587_nomuscles"]
     assert (case.series, case.variant, case.muscles) == ("8g", "test_1587", "none")
@@ -237,7 +237,7 @@ def test_nbdl_cases_of_the_registry_carry_series_subject_and_muscle_state():
 
 def test_nbdl_iso_summary_has_one_block_per_series():
     """15 g / 8 g x with / without muscles, each with its own mean case and worst / best run."""
-    from spine_model.reporting import nbdl_iso_summary
+    from spine_model.report.reporting import nbdl_iso_summary
     rows = []
     for case, score in [("nbdl15g_frontal_mean", 0.7), ("nbdl15g_frontal_PID1635", 0.5), ("nbdl15g_frontal_PID1636", 0.6),
                         ("nbdl15g_frontal_mean_nomuscles", 0.3), ("nbdl8g_frontal_mean", 0.8),

@@ -4,7 +4,7 @@ import re
 import pytest
 
 from numeric_compare import DERIVED_TABLES, Tolerance, assert_files_match, split_numbers, text_differences
-from spine_model.parameters import DATA_DIR
+from spine_model.model.parameters import DATA_DIR
 
 PROVENANCE = DATA_DIR / "thoracolumbar_provenance.yaml"
 

@@ -5,8 +5,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.parameters import (LIGAMENT_TYPES, DISC_LEVELS, DATA_DIR, ModelParameterError, read_parameter_table,
-                                    resolve_model)
+from spine_model.model.parameters import (LIGAMENT_TYPES, DISC_LEVELS, DATA_DIR, ModelParameterError,
+                                          read_parameter_table, resolve_model)
 
 
 def test_every_parameter_has_unit_source_and_range(model):
@@ -27,7 +27,7 @@ def test_model_is_complete(model):
 
 
 def test_ligament_parameters_match_their_reference_fit(model):
-    from spine_model.config import REPO
+    from spine_model.cases.config import REPO
     fits = pd.read_csv(REPO / "reference_data/mattucci2015_ligaments/ligament_laws.csv").set_index("ligament")
     for kind in LIGAMENT_TYPES:
         row = fits.loc["CL" if kind == "JC" else kind]

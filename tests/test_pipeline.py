@@ -9,8 +9,8 @@ import pandas as pd
 import pytest
 
 from numeric_compare import FIT_RMS_MARGIN, Tolerance
-from spine_model.calibration import REFERENCE, calibration_check
-from spine_model.parameters import resolve_model
+from spine_model.calibration.cervical import REFERENCE, calibration_check
+from spine_model.model.parameters import resolve_model
 
 REPO = Path(__file__).resolve().parent.parent
 # least squares on log values stop at xtol 1e-6 (about 1e-5 relative in the value) and the table keeps
@@ -69,7 +69,7 @@ def test_pipeline_end_to_end(pipeline_copy):
     # rel 1e-3, or, where the fit does not determine it (e.g. an ALL slack beyond the extension
     # reached at -1 Nm), the committed table fits that level and direction at least as well
     fresh = pd.read_csv(copy / "results/calibration/calibrated_parameters.csv", comment="#").set_index("name")
-    committed = pd.read_csv(REPO / "spine_model/data/calibrated_parameters.csv", comment="#").set_index("name")
+    committed = pd.read_csv(REPO / "spine_model/model/data/calibrated_parameters.csv", comment="#").set_index("name")
     assert list(fresh.index) == list(committed.index)
     fresh_rms = pd.read_csv(copy / "results/summary/calibration_errors.csv").set_index(["level", "direction"])["rms_error_deg"]
     committed_rms = None
@@ -85,7 +85,7 @@ def test_pipeline_end_to_end(pipeline_copy):
             f"{key}), a better fit than the committed {committed.loc[name, 'value']:g} (RMS {committed_rms[key]:.3f} deg)")
     # ... and the committed upper cervical laws (flexion-extension fitted with Nightingale 2007)
     fresh_nodes = pd.read_csv(copy / "results/calibration/articulation_nodes.csv", comment="#")
-    committed_nodes = pd.read_csv(REPO / "spine_model/data/articulation_nodes.csv", comment="#")
+    committed_nodes = pd.read_csv(REPO / "spine_model/model/data/articulation_nodes.csv", comment="#")
     assert list(fresh_nodes[["level", "axis"]].itertuples(index=False)) == list(
         committed_nodes[["level", "axis"]].itertuples(index=False))
     assert fresh_nodes["moment_Nm"].to_numpy() == pytest.approx(committed_nodes["moment_Nm"].to_numpy(), rel=1e-6)
@@ -100,7 +100,7 @@ def test_pipeline_end_to_end(pipeline_copy):
     assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4",
             "whole_spine_whiplash_consistency", "rear_impact_whole_spine_4.5g", "whiplash_8.5g_muscles"} <= set(validation["case"])
     assert validation["score"].notna().sum() >= 2 * 6 * 5  # ISO components of both NBDL cases
-    # injury criteria of every dynamic case (rule injury, spine_model.injury)
+    # injury criteria of every dynamic case (rule injury, spine_model.validation.injury)
     injury = pd.read_csv(copy / "results/cases/whiplash_8.5g_none/injury.csv").set_index("criterion")
     assert {"NIC_max", "Nkm_max", "upper_neck_My_min", "IV-NIC_extension_C6-C7"} <= set(injury.index)
     assert injury.loc["NIC_max", "value"] > 0 and injury.loc["upper_neck_My_min", "value"] < 0  # extension at 8.5 g

@@ -14,9 +14,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from spine_model.case_registry import (RULE_CONFIG, CaseRegistry, PulseSpec, config_slice, peak_label,
-                                       rule_config, source_fingerprint)
-from spine_model.config import ConfigError, load_config, validate_config
+from spine_model.cases.registry import (RULE_CONFIG, CaseRegistry, PulseSpec, config_slice, peak_label, rule_config,
+                                        source_fingerprint)
+from spine_model.cases.config import ConfigError, load_config, validate_config
 
 REPO = Path(__file__).resolve().parent.parent
 WORKFLOW_PARTS = ["Snakefile", "workflow", "config", ".test", "spine_model", "reference_data", "report"]
@@ -109,7 +109,7 @@ def test_every_rule_slice_names_existing_config_keys():
 
 def test_a_writer_runs_from_its_slice_alone(tmp_path):
     """A rule script gets only its slice: a writer needing more would fail with a KeyError."""
-    from spine_model.pipeline import write_segment_case
+    from spine_model.cases.writer import write_segment_case
     config = validate_config({"segment": {"load_steps": 3}})
     metrics = write_segment_case(rule_config(config, "segment"), "extension", tmp_path / "segment_C3C4_extension")
     assert metrics.set_index("metric").loc["rotation_y_deg", "value"] < -0.5  # extension turns C3 backwards
@@ -120,9 +120,9 @@ def test_code_fingerprint_follows_the_imported_modules(tmp_path):
     assert source_fingerprint(scripts / "run_whiplash.py") == source_fingerprint(scripts / "run_segment.py")
     assert source_fingerprint(scripts / "make_table1.py") != source_fingerprint(scripts / "run_whiplash.py")
     script = tmp_path / "adapter.py"
-    script.write_text("from spine_model.laws import ligament_force\n")
+    script.write_text("from spine_model.laws.tissue import ligament_force\n")
     laws_only = source_fingerprint(script)
-    script.write_text("from spine_model import laws, figures\n")
+    script.write_text("from spine_model.laws import tissue\nfrom spine_model.report import figures\n")
     assert source_fingerprint(script) != laws_only
 
 
@@ -245,10 +245,10 @@ def _changed_after_editing(workflow: Path, module: str) -> dict:
 
 
 def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):
-    changed = _changed_after_editing(built_workflow, "figures.py")
+    changed = _changed_after_editing(built_workflow, "report/figures.py")
     assert "figures" in changed and "report_inputs" in changed
     assert not set(changed) & SIMULATION_RULES, "a figure module change must not rerun the simulations"
-    assert SIMULATION_RULES <= set(_changed_after_editing(built_workflow, "laws.py"))
+    assert SIMULATION_RULES <= set(_changed_after_editing(built_workflow, "laws/tissue.py"))
 
 
 def test_benchmark_reads_the_pipeline_benchmark_files(tmp_path):
@@ -270,7 +270,7 @@ def test_benchmark_reads_the_pipeline_benchmark_files(tmp_path):
 
 def test_table1_has_rows_per_pulse_and_the_paper_values_at_8_5_g_only():
     import pandas as pd
-    from spine_model.validation import paper_rows, table1
+    from spine_model.validation.rows import paper_rows, table1
     paper = pd.read_csv(REPO / "reference_data" / "paper_table1" / "table1_disc_forces.csv")
 
     def metrics(value):

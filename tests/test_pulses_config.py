@@ -4,8 +4,9 @@ import pytest
 import yaml
 
 from spine_model import G_STANDARD
-from spine_model.config import ConfigError, load_config, validate_config, whiplash_cases
-from spine_model.pulses import PulseError, read_pulse_csv, triangular_pulse
+from spine_model.cases.config import ConfigError, load_config, validate_config
+from spine_model.cases.registry import CaseRegistry
+from spine_model.loading.pulses import PulseError, read_pulse_csv, triangular_pulse
 
 
 def test_triangular_pulse_shape():
@@ -60,7 +61,7 @@ def test_config_defaults_and_cases():
     config = validate_config({})
     assert config["whiplash"]["peaks_g"] == [2.5, 4.5, 6.5, 8.5]
     assert config["whiplash"]["duration_ms"] == 105.0
-    assert whiplash_cases(config) == [f"whiplash_{peak}g_{state}" for peak in ("2.5", "4.5", "6.5", "8.5")
+    assert CaseRegistry(config).names("whiplash") == [f"whiplash_{peak}g_{state}" for peak in ("2.5", "4.5", "6.5", "8.5")
                                       for state in ("none", "passive", "active")]
     assert config["muscles"]["latency_ms"] == 70.0 and config["nbdl"]["subjects"][0] == "mean"
 
@@ -89,7 +90,7 @@ def test_repository_configs_are_valid():
     """The default config is valid, and so is the small test config merged over it as Snakemake
     does (--configfile updates the default mapping recursively; lists are replaced)."""
     from snakemake.utils import update_config
-    from spine_model.config import REPO
+    from spine_model.cases.config import REPO
     config = load_config(REPO / "config" / "config.yaml")
     assert config["tolerances"], "config.yaml must define the tolerance bands"
     merged = yaml.safe_load((REPO / "config" / "config.yaml").read_text())

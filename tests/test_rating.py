@@ -1,4 +1,4 @@
-"""Tests of spine_model.rating: ISO/TS 18571 scores via objective-rating-metrics, grades, peak errors.
+"""Tests of spine_model.validation.rating: ISO/TS 18571 scores via objective-rating-metrics, grades, peak errors.
 
 The signals are analytic shapes (half-sine pulses), not reference data. The first ISO call of the
 session compiles the package's DTW with numba (a few seconds); the signals are kept at 0.1 s
@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from spine_model import rating as R
+from spine_model.validation import rating as R
 
 T_END_S = 0.1
 

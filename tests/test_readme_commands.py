@@ -66,8 +66,8 @@ def test_targets_come_before_configfile(words):
 
 
 def test_yaml_examples_are_valid_configurations():
-    from spine_model.config import validate_config
-    from spine_model.parameters import resolve_model
+    from spine_model.cases.config import validate_config
+    from spine_model.model.parameters import resolve_model
     examples = [yaml.safe_load(block) for block in _blocks("yaml")]
     assert examples, "the README shows YAML examples"
     for example in examples:

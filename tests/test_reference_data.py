@@ -23,7 +23,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:  # importable without an installed package or a conftest
     sys.path.insert(0, str(REPO))
 
-from spine_model.laws import ligament_elastic_force  # noqa: E402
+from spine_model.laws.tissue import ligament_elastic_force  # noqa: E402
 from numeric_compare import DERIVED_TABLES, assert_files_match  # noqa: E402
 SHARED = REPO.parent / "shared"
 RD = REPO / "reference_data"
@@ -300,7 +300,7 @@ def test_ligament_law_parameters_positive_and_within_fit_range(laws, corridors):
 
 
 def test_fitted_laws_reproduce_corridor_mean(laws, corridors):
-    """The law (spine_model.laws) with the committed parameters reproduces its mean corridor.
+    """The law (spine_model.laws.tissue) with the committed parameters reproduces its mean corridor.
 
     Bound: RMSE below 10 % of the corridor's peak mean force and below the mean between-specimen
     SD. The fit is to the mean corridor itself (two parameters for a smooth curve; its RMSE is 1-5 %

@@ -3,11 +3,12 @@ cut between its vertebrae, checked by Newton-Euler balance of the bodies above t
 import numpy as np
 import pytest
 
-from spine_model.builder import BuildOptions, build
-from spine_model.parameters import BODIES, resolve_model
-from spine_model.pulses import triangular_pulse
-from spine_model.simulate import (SECTION_LEVELS, SolverSettings, _loads_on_upper, add_section_sensors,
-                                  level_frame, point_trajectory, run_dynamic, run_static, section_elements, section_load, timeseries)
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.model.parameters import BODIES, resolve_model
+from spine_model.loading.pulses import triangular_pulse
+from spine_model.mbs.simulate import (SECTION_LEVELS, SolverSettings, _loads_on_upper, add_section_sensors, level_frame,
+                                      point_trajectory, run_dynamic, run_static, section_elements, section_load,
+                                      timeseries)
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from spine_model.signals import SignalError, cfc_filter, uniform_step
+from spine_model.loading.signals import SignalError, cfc_filter, uniform_step
 
 
 def _gain(frequency_hz, cfc, dt=1e-4, duration=2.0):

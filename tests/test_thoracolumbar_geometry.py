@@ -1,4 +1,4 @@
-"""Tests of the thoracolumbar geometry tables (spine_model/data/thoracolumbar_*.{csv,yaml}).
+"""Tests of the thoracolumbar geometry tables (spine_model/model/data/thoracolumbar_*.{csv,yaml}).
 
 The tables are produced by scripts/derive_thoracolumbar_geometry.py from shared/reference_sources
 (MyoTorso meshes and inertials registered onto HYOID's T1; see thoracolumbar_provenance.yaml). The
@@ -19,7 +19,7 @@ import yaml
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
-DATA = REPO / "spine_model" / "data"
+DATA = REPO / "spine_model" / "model" / "data"
 SCRIPT = REPO / "scripts" / "derive_thoracolumbar_geometry.py"
 SHARED = REPO.parent / "shared"
 MYOTORSO = SHARED / "reference_sources" / "myo_sim_MyoTorso"

@@ -1,4 +1,4 @@
-"""Tests of the thoracolumbar muscle set (spine_model/data/thoracolumbar_muscles.csv,
+"""Tests of the thoracolumbar muscle set (spine_model/model/data/thoracolumbar_muscles.csv,
 thoracolumbar_muscle_paths.csv, thoracolumbar_muscle_provenance.yaml).
 
 The tables are produced by scripts/derive_thoracolumbar_muscles.py from the MyoTorso MJCF in
@@ -20,13 +20,13 @@ import pandas as pd
 import pytest
 import yaml
 
-from spine_model.musculature import muscle_parameters, muscle_path_points
-from spine_model.muscle import muscle_force
-from spine_model.muscle_paths import path_length
+from spine_model.mbs.musculature import muscle_parameters, muscle_path_points
+from spine_model.laws.muscle import muscle_force
+from spine_model.laws.muscle_paths import path_length
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
-DATA = REPO / "spine_model" / "data"
+DATA = REPO / "spine_model" / "model" / "data"
 SCRIPT = REPO / "scripts" / "derive_thoracolumbar_muscles.py"
 SHARED = REPO.parent / "shared"
 MYOTORSO = SHARED / "reference_sources" / "myo_sim_MyoTorso"

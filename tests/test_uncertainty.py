@@ -1,4 +1,4 @@
-"""Uncertainty sweeps (spine_model.uncertainty): range table, design, batches with failures,
+"""Uncertainty sweeps (spine_model.studies.uncertainty): range table, design, batches with failures,
 bands and sensitivity indices (on the Ishigami function, whose Sobol indices are known)."""
 from __future__ import annotations
 
@@ -10,11 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model import uncertainty as U
-from spine_model.case_registry import CaseRegistry
-from spine_model.config import ConfigError, load_config, validate_config
-from spine_model.parameters import DATA_DIR, read_parameter_table, resolve_model
-from spine_model.simulate import SimulationError
+from spine_model.studies import uncertainty as U
+from spine_model.cases.registry import CaseRegistry
+from spine_model.cases.config import ConfigError, load_config, validate_config
+from spine_model.model.parameters import DATA_DIR, read_parameter_table, resolve_model
+from spine_model.mbs.simulate import SimulationError
 
 REPO = Path(__file__).resolve().parents[1]
 # thoracolumbar / seat / trunk assumptions: not in the cervical model the sweeps run
@@ -61,7 +61,7 @@ def test_every_range_has_a_source_or_says_it_is_a_choice(variables):
 
 
 def test_data_derived_ranges_are_those_of_the_reference_data(variables):
-    """The rows that cite data hold the numbers spine_model.uncertainty.derived_ranges recomputes
+    """The rows that cite data hold the numbers spine_model.studies.uncertainty.derived_ranges recomputes
     (4 significant digits in the table: 0.1 % tolerance)."""
     derived = U.derived_ranges(REPO)
     by_name = {v.name: v for v in variables}
@@ -282,8 +282,8 @@ def test_a_sobol_sweep_gives_total_indices_and_leaves_out_the_blocks_of_failed_r
 
 
 def test_the_chapter_fragment_shows_the_sweep_or_says_it_is_missing(tmp_path):
-    from spine_model import report_numbers as N
-    from spine_model.uncertainty_figures import write_fragment, write_figures
+    from spine_model.report import numbers as N
+    from spine_model.report.uncertainty_figures import write_fragment, write_figures
     assert not write_fragment(tmp_path / "results", tmp_path / "generated")
     assert "not available in this run" in (tmp_path / "generated/uncertainty/cases.md").read_text()
     _, _, result, _ = _fake_sweep(tmp_path, samples=16, batch_size=17)

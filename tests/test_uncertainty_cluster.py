@@ -27,7 +27,7 @@ def test_a_sweep_runs_as_clean_separate_processes_through_cluster_generic(tmp_pa
     # jobs are what is tested); written after the copy, so newer than their inputs
     (copy / "results/calibration").mkdir(parents=True)
     for name in ("calibrated_parameters.csv", "articulation_nodes.csv"):
-        shutil.copyfile(REPO / "spine_model/data" / name, copy / "results/calibration" / name)
+        shutil.copyfile(REPO / "spine_model/model/data" / name, copy / "results/calibration" / name)
     jobs = tmp_path / "jobs"
     env = {**os.environ, "PYTHONPATH": str(copy), "SPINE_MODEL_PARENT_ONLY": "1", "LOCAL_CLUSTER_LOGS": str(jobs),
            "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}

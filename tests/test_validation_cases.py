@@ -5,12 +5,14 @@ import pandas as pd
 import pytest
 
 from spine_model import G_STANDARD
-from spine_model.builder import BuildOptions, build
-from spine_model.cases import gravity_equilibrium, postural_torques, run_lateral, run_nbdl_frontal, vertical_loading
-from spine_model.config import REPO
-from spine_model.nbdl import lateral_pulse_shape, read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
-from spine_model.parameters import BODIES
-from spine_model.simulate import SolverSettings, body_poses, run_dynamic, upright_deviation_deg
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.loading.posture import gravity_equilibrium, postural_torques
+from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal
+from spine_model.cases.segment import vertical_loading
+from spine_model.cases.config import REPO
+from spine_model.loading.nbdl import lateral_pulse_shape, read_nbdl, sled_pulse, subject_ids, subject_rows, t1_motion
+from spine_model.model.parameters import BODIES
+from spine_model.mbs.simulate import SolverSettings, body_poses, run_dynamic, upright_deviation_deg
 
 NBDL = REPO / "reference_data" / "nbdl15g_frontal"
 
@@ -145,12 +147,12 @@ def test_vertical_loading_is_monotonic_and_stiffening(model, direction, sign):
 def test_held_posture_far_from_the_reference_raises(model, monkeypatch):
     """gravity_equilibrium fails loudly, rather than returning a posture on another branch, when
     the held posture deviates from the reference by more than MAX_HELD_DEVIATION_DEG."""
-    import spine_model.cases as cases
-    from spine_model.simulate import SimulationError
+    from spine_model.loading import posture
+    from spine_model.mbs.simulate import SimulationError
 
     _, held, built = gravity_equilibrium(model, G_STANDARD)
     deviation = upright_deviation_deg(built, held)
-    assert 0.0 < deviation < cases.MAX_HELD_DEVIATION_DEG
-    monkeypatch.setattr(cases, "MAX_HELD_DEVIATION_DEG", 0.5 * deviation)
+    assert 0.0 < deviation < posture.MAX_HELD_DEVIATION_DEG
+    monkeypatch.setattr(posture, "MAX_HELD_DEVIATION_DEG", 0.5 * deviation)
     with pytest.raises(SimulationError, match="held posture under gravity deviates"):
         gravity_equilibrium(model, G_STANDARD)

@@ -1,4 +1,4 @@
-"""Tests of spine_model.validation_figures: Fig 6 motion-segment bars, model vs Panjabi 2001 rows,
+"""Tests of spine_model.report.validation_figures: Fig 6 motion-segment bars, model vs Panjabi 2001 rows,
 ligament laws vs Mattucci & Cronin 2015.
 
 Synthetic inputs are arbitrary shapes (not reference data); the fit tests use the curated
@@ -14,9 +14,9 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 
-from spine_model import validation_figures as V  # noqa: E402
-from spine_model.cases import SEGMENT_LOADS  # noqa: E402
-from spine_model.parameters import resolve_model  # noqa: E402
+from spine_model.report import validation_figures as V  # noqa: E402
+from spine_model.cases.segment import SEGMENT_LOADS  # noqa: E402
+from spine_model.model.parameters import resolve_model  # noqa: E402
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

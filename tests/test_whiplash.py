@@ -7,11 +7,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model import validation
-from spine_model.cases import run_whiplash
-from spine_model.config import REPO, load_config
-from spine_model.pulses import triangular_pulse
-from spine_model.simulate import SolverSettings
+from spine_model.validation import rows as validation
+from spine_model.cases.whiplash import run_whiplash
+from spine_model.cases.config import REPO, load_config
+from spine_model.loading.pulses import triangular_pulse
+from spine_model.mbs.simulate import SolverSettings
 
 CONFIG = load_config(REPO / "config" / "config.yaml")
 TOLERANCES = CONFIG["tolerances"]

@@ -5,17 +5,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spine_model.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
-from spine_model.calibration_thoracolumbar import (WILKE_ROM, error_table, fit_thoracolumbar, rom_targets,
+from spine_model.mbs.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
+from spine_model.calibration.thoracolumbar import (WILKE_ROM, error_table, fit_thoracolumbar, rom_targets,
                                                    rotation_range, sagittal_range_of_motion, segment_rotations)
-from spine_model.validation import rotation_multiples, thoracolumbar_rows
-from spine_model.cases import postural_torques
-from spine_model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
-                                    WHOLE_SPINE_BODIES, WHOLE_SPINE_LEVELS, ModelParameterError,
-                                    read_parameter_table)
-from spine_model.pulses import Pulse, triangular_pulse
-from spine_model.simulate import SolverSettings, relative_rotations
-from spine_model import whole_spine
+from spine_model.validation.rows import rotation_multiples, thoracolumbar_rows
+from spine_model.loading.posture import postural_torques
+from spine_model.model.parameters import (BODIES, DATA_DIR, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
+                                          WHOLE_SPINE_BODIES, WHOLE_SPINE_LEVELS, ModelParameterError,
+                                          read_parameter_table)
+from spine_model.loading.pulses import Pulse, triangular_pulse
+from spine_model.mbs.simulate import SolverSettings, relative_rotations, upright_deviation_deg
+from spine_model.cases import whole_spine
 from numeric_compare import FIT_RMS_MARGIN, Tolerance
 
 SHORT = SolverSettings(end_time=0.06, step_size=1e-4, output_period=1e-3)
@@ -101,7 +101,7 @@ def test_whole_spine_gravity_equilibrium_stays_upright(model):
     by moments fixed at the reference) follows: within 1.5 deg per cervical level (C0-C1 about
     1.2 deg since the thoracolumbar discs are fitted with facets and ligaments), 0.5 deg below T1."""
     _, result, built = whole_spine.whole_spine_equilibrium(model, 9.81)
-    assert whole_spine.upright_deviation_deg(built, result) < 1.5
+    assert upright_deviation_deg(built, result) < 1.5
     lower_part = [b for b in built.cg if b not in BODIES[:-1]]  # T1 ... S1
     rotations = {b: result["rotations"][b] for b in lower_part}
     assert max(np.abs(np.degrees(relative_rotations(rotations, u, l)[-1])).max()
@@ -254,7 +254,7 @@ def test_thoracic_segment_law_takes_half_the_range_each_way(model):
 def test_rotation_range_grows_as_the_disc_softens(model):
     """Monotonicity of the fitted quantity: halving the T5-T6 disc flexion stiffness widens the range."""
     import copy
-    from spine_model.parameters import Parameter
+    from spine_model.model.parameters import Parameter
     base = rotation_range(model, "T5-T6", "flexion_extension", 7.5)[2]
     softer = copy.copy(model)
     softer.parameters = dict(model.parameters)
@@ -414,7 +414,7 @@ def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
     """The seat back touches the most posterior spinous tip at t = 0 (gaps >= 0) and takes part in
     the rest equilibrium (no motion at t = 0); in a rear impact it keeps T1 far closer to the
     sacrum than a free trunk does."""
-    from spine_model.whole_spine import SeatBack, run_rear_impact
+    from spine_model.cases.whole_spine import SeatBack, run_rear_impact
 
     seat = SeatBack(model)
     gaps = [seat.gap(body) for body in seat.points]
@@ -428,11 +428,11 @@ def test_seat_back_touches_at_rest_and_supports_the_trunk(model):
 
 def test_symbolic_seat_back_law_equals_the_python_law(model):
     """The seat-back contacts as Exudyn symbolic user functions (builder.symbolic_contact_function)
-    give the motion of the Python user functions calling spine_model.laws.facet_contact_force:
+    give the motion of the Python user functions calling spine_model.laws.tissue.facet_contact_force:
     L3-L4 on a fixed L5 with the seat back at L3 and L4, pushed back into it by an extension moment
     and a posterior force, fast enough for the contact damping to act. Tolerance 1e-9 m (round-off
     of the same expressions)."""
-    from spine_model.whole_spine import SeatBack
+    from spine_model.cases.whole_spine import SeatBack
 
     def push(t):
         return np.array([-200.0 * np.sin(2 * np.pi * 10.0 * t) ** 2, 0.0, 0.0])
@@ -445,7 +445,7 @@ def test_symbolic_seat_back_law_equals_the_python_law(model):
                                           body_forces={"L3": push}, attachments=(seat,)))
         runs.append((seat, built, whole_spine.run_dynamic(built, settings, context="seat back check")))
     (seat, built, symbolic_run), (_, _, python_run) = runs
-    from spine_model.simulate import point_trajectory
+    from spine_model.mbs.simulate import point_trajectory
     tip = point_trajectory(symbolic_run["positions"], symbolic_run["rotations"], built, "L3", seat.points["L3"])
     assert tip[:, 0].min() < seat.plane_x - 1e-4  # the spinous tip presses > 0.1 mm into the seat back
     assert np.abs(symbolic_run["positions"]["L3"] - python_run["positions"]["L3"]).max() < 1e-9

@@ -1,7 +1,7 @@
 """Sphinx extension of the report: the numbers quoted in the prose, as MyST substitutions.
 
 The pages write ``{{key}}`` where they quote a result. The texts are generated from the results of
-the run by ``workflow/scripts/render_report_inputs.py`` (``spine_model.report_numbers``) into
+the run by ``workflow/scripts/render_report_inputs.py`` (``spine_model.report.numbers``) into
 ``_generated/numbers.yml``; this extension loads that file into ``myst_substitutions`` when the
 configuration is read. Without the file the build stops (run the workflow first), and a key a page
 uses that the file lacks is a MyST warning, an error in the report build (``-W``).

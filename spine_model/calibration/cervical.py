@@ -21,7 +21,7 @@
   Panjabi's (its neutral zone), the stiffness beyond it Nightingale's. A scale on the Panjabi
   node angles as a second fitted value (it brings O-C2 extension nearer Nightingale's near zero
   load) was tried and dropped: any scale below 1 made the whole-spine muscle equilibrium
-  (spine_model.whole_spine, one-load-step Newton) fail. ASSUMPTION (no per-level
+  (spine_model.cases.whole_spine, one-load-step Newton) fail. ASSUMPTION (no per-level
   data beyond 1 Nm): the increment is split between C0-C1 and C1-C2 in proportion to their
   Panjabi compliance beyond the neutral zone (rotation between the innermost and outermost
   loading points, :func:`upper_cervical_shares`). Lateral bending and axial
@@ -53,10 +53,9 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from spine_model.cases import DIRECTION_AXIS, flexibility_curve
-from spine_model.simulate import SimulationError
-from spine_model.parameters import (ARTICULATION_LEVELS, DIRECTIONS, Parameter, ResolvedModel,
-                                    resolve_model)
+from spine_model.cases.segment import DIRECTION_AXIS, flexibility_curve
+from spine_model.mbs.simulate import SimulationError
+from spine_model.model.parameters import ARTICULATION_LEVELS, DIRECTIONS, Parameter, ResolvedModel, resolve_model
 
 REFERENCE = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
 NIGHTINGALE = "reference_data/nightingale2007_cervical_flexibility/flexibility.csv"

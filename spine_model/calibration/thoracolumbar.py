@@ -48,13 +48,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from spine_model.builder import BuildOptions, build, disc_frame
-from spine_model.calibration import SLACK_STARTS
-from spine_model.parameters import (DATA_DIR, THORACIC_LEVELS, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
-                                    Parameter, ResolvedModel)
-from spine_model.simulate import SimulationError, relative_rotations, run_static
+from spine_model.mbs.builder import BuildOptions, build, disc_frame
+from spine_model import REPO
+from spine_model.calibration.cervical import SLACK_STARTS
+from spine_model.model.parameters import (DATA_DIR, THORACIC_LEVELS, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
+                                          Parameter, ResolvedModel)
+from spine_model.mbs.simulate import SimulationError, relative_rotations, run_static
 
-REPO = Path(__file__).resolve().parent.parent
 YAMAMOTO = "reference_data/yamamoto1989_lumbar_flexibility/flexibility.csv"
 WILKE = "reference_data/wilke2017_thoracic_axial_rotation/loading_curves.csv"
 WILKE_ROM = "reference_data/wilke2017_thoracic_rom_abstract/ranges.csv"
@@ -222,7 +222,7 @@ def _fit_log_stiffness(objective, bounds: tuple[float, float]) -> float:
 def _fit_flexion_with_slack(base: ResolvedModel, current: dict, level: str, data: pd.DataFrame) -> list[dict]:
     """Lumbar flexion/extension: disc k_flexion, the posterior-ligament slack and the ALL slack of the
     level fitted together (bounded least squares, several slack starts; the cervical method of
-    spine_model.calibration) to the Yamamoto 1989 points of both branches. The data have a wide
+    spine_model.calibration.cervical) to the Yamamoto 1989 points of both branches. The data have a wide
     neutral zone (about 5-7 deg at 2.5 Nm, then stiffening), which a linear disc with ligaments that
     engage after a slack follows; flexion and extension are resisted by different ligaments, so the
     two slacks are identifiable from the two branches. ``current`` is updated in place."""
@@ -302,7 +302,7 @@ def _fit_range(base: ResolvedModel, current: dict, level: str, direction: str, t
 def fit_thoracolumbar(repo: Path = REPO, model: ResolvedModel | None = None) -> pd.DataFrame:
     """The calibrated parameter rows (name, value, unit, min, max, source) of every thoracolumbar level:
     segment.<level>.k_* (linear segment laws) and disc.<level>.k_* (fitted with the ligaments and facets)."""
-    from spine_model.parameters import resolve_model
+    from spine_model.model.parameters import resolve_model
     data = rotation_data(repo)
     rom = rom_targets(repo)
     segment, segment_sources = segment_fit(repo)
@@ -422,7 +422,7 @@ def write_calibrated_table(path: Path = DATA_DIR / THORACOLUMBAR_CALIBRATED, rep
     """Fit and write the thoracolumbar calibrated table (loaded by resolve_model)."""
     from spine_model.io import atomic_write_text
     table = fit_thoracolumbar(repo)
-    header = ("# Thoracolumbar segment laws and disc bushings, written by spine_model.calibration_thoracolumbar."
+    header = ("# Thoracolumbar segment laws and disc bushings, written by spine_model.calibration.thoracolumbar."
               "write_calibrated_table (linear least squares, then bounded 1-D fits of the disc with the "
               "ligaments on the static model; deterministic).\n")
     atomic_write_text(Path(path), header + table.to_csv(index=False))

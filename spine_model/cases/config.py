@@ -3,6 +3,7 @@
 Errors name the file, the key path and what was expected; defaults from the schema are filled in.
 """
 from __future__ import annotations
+from spine_model import REPO
 
 import copy
 import math
@@ -11,7 +12,6 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-REPO = Path(__file__).resolve().parent.parent
 SCHEMA = REPO / "workflow" / "schemas" / "config.schema.yaml"
 
 
@@ -238,15 +238,3 @@ def validate_workflow_config(config: dict, configfiles=(), command_line: dict | 
         return "config (" + (", ".join(sources[:-1]) + " and " + sources[-1] if len(sources) > 1 else sources[0]) + ")"
 
     return validate_config(config, origin=origin, command_line=command_line)
-
-
-def peak_label(peak_g: float) -> str:
-    """Case label of a pulse peak (:func:`spine_model.case_registry.peak_label`, which owns the case names)."""
-    from spine_model.case_registry import peak_label as label  # lazy: case_registry imports this module
-    return label(peak_g)
-
-
-def whiplash_cases(config: dict) -> list[str]:
-    """The whiplash case names of a validated config (:class:`spine_model.case_registry.CaseRegistry`)."""
-    from spine_model.case_registry import CaseRegistry
-    return CaseRegistry(config).names("whiplash")

@@ -2,7 +2,7 @@
 
 Every case has a family (``whiplash``, ``segment``, ``nbdl_frontal``, ...), a name (its folder under
 ``results/cases/``), its pulse and muscle state where it has them, and the output files its rule
-writes. The Snakemake rules, the case writers (:mod:`spine_model.pipeline`), the figures, the
+writes. The Snakemake rules, the case writers (:mod:`spine_model.cases.writer`), the figures, the
 validation table and the report all take the cases from here, so a case name is built in one place
 (:func:`CaseRegistry`) and never parsed apart.
 
@@ -21,10 +21,10 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from spine_model.config import ConfigError
+from spine_model import PACKAGE, REPO
+from spine_model.cases.config import ConfigError
+from spine_model.model.parameters import DATA_DIR
 
-REPO = Path(__file__).resolve().parent.parent
-PACKAGE = Path(__file__).resolve().parent
 CASES_DIR = "results/cases"
 
 PAPER_PEAK_G = 8.5
@@ -77,7 +77,7 @@ def peak_label(peak_g: float) -> str:
 
 
 GENERATED_SHAPES = ("half_sine", "trapezoid")
-"""Pulse shapes generated from a velocity change (config ``generated_pulses``, spine_model.pulses)."""
+"""Pulse shapes generated from a velocity change (config ``generated_pulses``, spine_model.loading.pulses)."""
 
 
 @dataclass(frozen=True)
@@ -99,7 +99,7 @@ class PulseSpec:
     fall_ms: float | None = None
 
     def pulse(self, root: Path = REPO):
-        from spine_model.pulses import KMH, half_sine_pulse, read_pulse_csv, trapezoidal_pulse, triangular_pulse
+        from spine_model.loading.pulses import KMH, half_sine_pulse, read_pulse_csv, trapezoidal_pulse, triangular_pulse
         if self.kind == "triangular":
             return triangular_pulse(self.peak_g, self.duration_ms, self.peak_time_ms)
         context = f"generated pulse '{self.label}'"
@@ -188,8 +188,8 @@ class CaseRegistry:
     cases: list[Case] = field(default_factory=list)
 
     def __post_init__(self):
-        from spine_model.cases import SEGMENT_LOADS
-        from spine_model.parameters import LEVELS
+        from spine_model.cases.segment import SEGMENT_LOADS
+        from spine_model.model.parameters import LEVELS
         config = self.config
         whiplash = config["whiplash"]
         self.pulses = self._whiplash_pulses(config)
@@ -255,9 +255,9 @@ class CaseRegistry:
 
     @staticmethod
     def _generated_pulse(entry: dict, key: str, taken: set[str]) -> PulseSpec:
-        """The pulse of a ``generated_pulses`` entry, checked by building it once (spine_model.pulses):
+        """The pulse of a ``generated_pulses`` entry, checked by building it once (spine_model.loading.pulses):
         a bad entry stops the run with a message naming its config key."""
-        from spine_model.pulses import PulseError
+        from spine_model.loading.pulses import PulseError
         name, shape = entry.get("name"), entry.get("shape")
         if name in taken:
             raise ConfigError(f"config key '{key}.name': '{name}' is also the label of another whiplash pulse "
@@ -432,20 +432,34 @@ def rule_config(config: dict, rule: str) -> dict:
     return config_slice(config, RULE_CONFIG[rule])
 
 
+def _module_file(module: str) -> Path | None:
+    """The file of a dotted spine_model module name ('mbs.builder', 'cases', '__init__'), or None."""
+    if module == "__init__":
+        return PACKAGE / "__init__.py"
+    path = PACKAGE.joinpath(*module.split("."))
+    for candidate in (path.with_suffix(".py"), path / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
 def _imported_modules(path: Path) -> set[str]:
-    """The spine_model submodules a Python file imports (also inside functions)."""
+    """The spine_model modules (dotted names below the package) a Python file imports, also inside
+    functions; a module inside a subpackage brings the subpackage's __init__ along."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
-    found = set()
+    found = {"__init__"}
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
-            found |= {a.name.split(".")[1] for a in node.names if a.name.startswith("spine_model.")}
+            found |= {a.name.partition(".")[2] for a in node.names if a.name.startswith("spine_model.")}
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             if node.module == "spine_model":
-                found |= {a.name for a in node.names if (PACKAGE / f"{a.name}.py").is_file()}
-                found.add("__init__")
+                found |= {a.name for a in node.names}
             elif node.module.startswith("spine_model."):
-                found.add(node.module.split(".")[1])
-    return {m for m in found if (PACKAGE / f"{m}.py").is_file()}
+                base = node.module.partition(".")[2]
+                found.add(base)
+                found |= {f"{base}.{a.name}" for a in node.names}
+    parents = {".".join(m.split(".")[:k]) for m in found for k in range(1, m.count(".") + 1)}
+    return {m for m in found | parents if _module_file(m) is not None}
 
 
 @lru_cache(maxsize=None)
@@ -456,20 +470,20 @@ def _module_closure(module: str) -> frozenset[str]:
         if name in seen:
             continue
         seen.add(name)
-        todo.extend(_imported_modules(PACKAGE / f"{name}.py") - seen)
+        todo.extend(_imported_modules(_module_file(name)) - seen)
     return frozenset(seen)
 
 
 def source_fingerprint(script: Path) -> str:
     """SHA-256 (first 16 hex digits) of the spine_model modules ``script`` imports, directly or
-    through other modules, and of every package data table (spine_model/data/): a rule whose
+    through other modules, and of every package data table (spine_model/model/data/): a rule whose
     fingerprint param changed is rerun by Snakemake's params trigger. File contents only, so the
     value is the same on every machine and checkout."""
     modules = {"__init__"}
     for module in _imported_modules(Path(script)):
         modules |= _module_closure(module)
-    files = sorted(PACKAGE / f"{m}.py" for m in modules)
-    files += sorted(p for p in (PACKAGE / "data").rglob("*") if p.is_file())
+    files = sorted(_module_file(m) for m in modules)
+    files += sorted(p for p in DATA_DIR.rglob("*") if p.is_file())
     digest = hashlib.sha256()
     for path in files:
         digest.update(path.relative_to(PACKAGE).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")

@@ -1,10 +1,10 @@
 """Whole-spine cases (C0 ... T1, T2-T12, L1-L5, S1): seated rear impact, the T1-driven whiplash
 consistency check against the cervical model, and vertical loading of the thoracolumbar column.
 
-Thoracolumbar levels are one linear bushing each (see :mod:`spine_model.calibration_thoracolumbar`);
+Thoracolumbar levels are one linear bushing each (see :mod:`spine_model.calibration.thoracolumbar`);
 the cervical spine is the unchanged cervical model (discs, articulations, ligaments, facets).
 No muscles; the tonic posture is held by the postural moment pairs of
-:func:`spine_model.cases.postural_torques` about the sacrum chain. No seat back, no belt, no
+:func:`spine_model.loading.posture.postural_torques` about the sacrum chain. No seat back, no belt, no
 pelvis / thigh contact: the sacrum is the only body that is driven.
 """
 from __future__ import annotations
@@ -15,13 +15,15 @@ import numpy as np
 import pandas as pd
 
 from spine_model import G_STANDARD
-from spine_model.builder import BuildOptions, build, symbolic_contact_function
-from spine_model.cases import (axial_load, constant_loads, guided_axial_curve, pose_table, postural_torques,
-                               ramped_loads, run_whiplash)
-from spine_model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
-from spine_model.pulses import Pulse
-from spine_model.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, run_dynamic, run_static,
-                                  static_coordinates, timeseries, upright_deviation_deg)
+from spine_model.mbs.builder import BuildOptions, build, symbolic_contact_function
+from spine_model.cases.segment import axial_load, guided_axial_curve
+from spine_model.mbs.builder import constant_loads, ramped_loads
+from spine_model.cases.whiplash import pose_table, run_whiplash
+from spine_model.loading.posture import postural_torques
+from spine_model.model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
+from spine_model.loading.pulses import Pulse
+from spine_model.mbs.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, run_dynamic,
+                                      run_static, static_coordinates, timeseries)
 
 BASE = "S1"
 MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM = 1700.0  # about twice the head CG height above the sacrum
@@ -31,7 +33,7 @@ THORACOLUMBAR_COLUMN = WHOLE_SPINE_BODIES[WHOLE_SPINE_BODIES.index("T1"):]  # T1
 def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -> dict[str, np.ndarray]:
     """Rotational stiffness [Nm/rad] about the disc-frame x, y, z axes per thoracolumbar level that
     stands for the tonic trunk muscles' stiffness (with the postural moments of
-    :func:`spine_model.cases.postural_torques`, which only balance the upright posture).
+    :func:`spine_model.loading.posture.postural_torques`, which only balance the upright posture).
 
     The passive thoracolumbar column cannot carry the trunk: the gravitational (negative) stiffness
     of everything above a level against a rigid tilt about it, W_above x (z_CG,above - z_centre), exceeds
@@ -39,8 +41,8 @@ def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -
     static solve collapses. Each level gets trunk.postural_stiffness_factor x that value in flexion /
     extension and lateral bending (none in axial rotation, on which gravity has no such effect).
     ASSUMPTION (no trunk-muscle stiffness data in shared/)."""
-    from spine_model.builder import disc_frame
-    from spine_model.parameters import THORACOLUMBAR_LEVELS
+    from spine_model.mbs.builder import disc_frame
+    from spine_model.model.parameters import THORACOLUMBAR_LEVELS
     factor = model.value("trunk.postural_stiffness_factor")
     order = [b for b in WHOLE_SPINE_BODIES if WHOLE_SPINE_BODIES.index(b) <= WHOLE_SPINE_BODIES.index(base)]
     stiffness = {}
@@ -88,14 +90,14 @@ REAR_IMPACT_MUSCLE_STATES = ("none", "passive")
 
 def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive", coupling: str = "explicit"):
     """The thoracolumbar erector spinae and multifidus (126 muscles, MyoTorso) as a
-    :class:`spine_model.musculature.Musculature` in ``state`` (baseline excitation, the cervical
+    :class:`spine_model.mbs.musculature.Musculature` in ``state`` (baseline excitation, the cervical
     muscle element and activation constants).
 
     ``coupling`` 'explicit' by default: the semi-implicit damping of the cervical muscles cures an
     instability on the light C1 (0.4 kg), which carries no thoracolumbar muscle; on the trunk bodies
     the explicit force is stable, 1.5x faster (no damper per muscle segment) and gives the same 4.5 g
     rear impact to within 0.001 deg (tests/test_whole_spine.py compares the two)."""
-    from spine_model.musculature import Musculature, load_thoracolumbar_muscle_tables
+    from spine_model.mbs.musculature import Musculature, load_thoracolumbar_muscle_tables
     muscles, paths = load_thoracolumbar_muscle_tables()
     return Musculature(model, state, muscles=muscles, paths=paths, coupling=coupling)
 
@@ -119,10 +121,10 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     ``muscles`` 'passive': the thoracolumbar muscles (:func:`thoracolumbar_musculature`) act too;
     the postural moments also balance their resting moments in the reference posture
     (:func:`rest_muscle_loads`), and the rest state is the static equilibrium with the muscle loads
-    following the pose (:func:`spine_model.musculature.equilibrate`). The cervical muscles are not
+    following the pose (:func:`spine_model.mbs.musculature.equilibrate`). The cervical muscles are not
     part of this case.
 
-    Time series: the results contract of :func:`spine_model.simulate.timeseries` relative to the
+    Time series: the results contract of :func:`spine_model.mbs.simulate.timeseries` relative to the
     sacrum (rotation_<upper>-<lower>_deg for every level C0-C1 ... L5-S1, head_* of C0 relative to
     S1; the base acceleration column is renamed sacrum_accel_g), plus T1 relative to the sacrum
     (t1_x_mm, t1_z_mm displacement of its CG, t1_rotation_deg sagittal angle, flexion +), the head
@@ -152,7 +154,7 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     if musculature is None:
         coordinates, equilibrium = rest_coordinates, rest
     else:
-        from spine_model.musculature import equilibrate
+        from spine_model.mbs.musculature import equilibrate
         # one load step, as whole_spine_equilibrium (a ramp lands on a flexed branch of the neck),
         # Newton starting from the rest posture without muscles: the postural moments balance the
         # muscles' resting moments, so the two postures are close, and Newton from the reference
@@ -254,7 +256,7 @@ def pulse_displacement(pulse: Pulse):
 def run_whole_spine_whiplash_consistency(model: ResolvedModel, pulse: Pulse, settings: SolverSettings,
                                          drive: str = "dalembert",
                                          case: str = "whole_spine_whiplash") -> tuple[dict, pd.DataFrame, pd.DataFrame]:
-    """The whole-spine model with T1 driven as in :func:`spine_model.cases.run_whiplash` against the
+    """The whole-spine model with T1 driven as in :func:`spine_model.cases.whiplash.run_whiplash` against the
     cervical model (no gravity; the bodies below T1 hang from it).
 
     ``drive``: 'dalembert' = exactly the cervical case (T1 the ground-fixed base, d'Alembert load
@@ -302,7 +304,7 @@ SEAT_BACK_BODIES = ("T2", "T3", "T4", "T5", "T6", "T7", "T8", "T9", "T10", "T11"
 
 def rest_spinous_tips(model: ResolvedModel, result: dict, bodies=None) -> dict[str, np.ndarray]:
     """{body: spinous-tip position [m, global]} at the last step of a static ``result`` (positions /
-    rotations of the body CGs, :func:`spine_model.simulate.run_static`)."""
+    rotations of the body CGs, :func:`spine_model.mbs.simulate.run_static`)."""
     bodies = SEAT_BACK_BODIES if bodies is None else bodies
     return {body: result["positions"][body][-1] + result["rotations"][body][-1]
             @ (model.landmark(body, "spinous_tip") - model.body(body)["cg"]) for body in bodies}
@@ -312,7 +314,7 @@ class SeatBack:
     """A rigid, vertical seat back fixed to the sled (the sacrum's frame), touching the back.
 
     Each thoracic and lumbar vertebra pushes on it at its spinous-process tip through a frictionless,
-    compression-only contact (:func:`spine_model.laws.facet_contact_force`: quadratic toe, then
+    compression-only contact (:func:`spine_model.laws.tissue.facet_contact_force`: quadratic toe, then
     linear, with Kelvin-Voigt damping) that stands for the back's soft tissue and the seat
     padding. The plane is the vertical x = min(spinous-tip x) at t = 0 (it touches the most
     posterior tip; the others start at their distance from it): ``rest_tips`` {body: tip position
@@ -324,7 +326,7 @@ class SeatBack:
     def __init__(self, model: ResolvedModel, bodies=SEAT_BACK_BODIES, symbolic: bool = True,
                  rest_tips: dict[str, np.ndarray] | None = None):
         # symbolic: the contact law as an Exudyn symbolic user function (C++, builder.symbolic_contact_function);
-        # False: a Python user function calling spine_model.laws (the reference it is tested against)
+        # False: a Python user function calling spine_model.laws.tissue (the reference it is tested against)
         self.symbolic = symbolic
         self.points = {body: model.landmark(body, "spinous_tip") for body in bodies}
         # gaps are measured in the reference posture (the contact law sees the displacement from it)
@@ -340,7 +342,7 @@ class SeatBack:
         return float(self.points[body][0] - self.plane_x)
 
     def attach(self, mbs, body_index: dict, cg: dict, keep_alive: list) -> None:
-        from spine_model import laws  # the builder's laws, imported here to keep this module light
+        from spine_model.laws import tissue as laws  # the builder's laws, imported here to keep this module light
 
         seat = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
         for body, point in self.points.items():

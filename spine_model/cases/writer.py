@@ -12,17 +12,20 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from spine_model import G_STANDARD, calibration, calibration_thoracolumbar, nbdl, whole_spine
-from spine_model.cases import (SEGMENT_LOAD_LABELS, flexibility_curve, run_lateral, run_nbdl_frontal, run_whiplash,
-                               segment_response, vertical_loading)
-from spine_model.case_registry import PAPER_PEAK_G, Case, CaseRegistry, PulseSpec, as_case
-from spine_model.io import atomic_write_csv, atomic_write_text, temporary_directory
-from spine_model.musculature import MUSCLE_STATES, ExcitationProfile, run_whiplash_muscles
-from spine_model.parameters import DATA_DIR, DISC_LEVELS, ResolvedModel, resolve_model
-from spine_model.pulses import Pulse, pulse_table, read_pulse_csv, triangular_pulse, warn_if_implausible
-from spine_model.simulate import SolverSettings
+from spine_model import G_STANDARD, REPO
+from spine_model.loading import nbdl
+from spine_model.cases import whole_spine
+from spine_model.cases.segment import SEGMENT_LOAD_LABELS, segment_response, vertical_loading
+from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal
+from spine_model.cases.whiplash import run_whiplash
+from spine_model.cases.registry import PAPER_PEAK_G, Case, CaseRegistry, PulseSpec, as_case
+from spine_model.io import atomic_write_csv, temporary_directory
+from spine_model.mbs.musculature import MUSCLE_STATES, ExcitationProfile
+from spine_model.cases.whiplash import run_whiplash_muscles
+from spine_model.model.parameters import DISC_LEVELS, ResolvedModel, resolve_model
+from spine_model.loading.pulses import Pulse, pulse_table, read_pulse_csv, triangular_pulse, warn_if_implausible
+from spine_model.mbs.simulate import SolverSettings
 
-REPO = Path(__file__).resolve().parent.parent
 
 
 def model_for(config: dict, calibrated: Path | None = None, articulation_nodes: Path | None = None) -> ResolvedModel:
@@ -40,14 +43,14 @@ def solver_settings(config: dict, end_time_ms: float | None = None) -> SolverSet
 
 
 def _case(config: dict, case) -> Case:
-    """A case given as :class:`~spine_model.case_registry.Case`, its dict form (Snakemake params)
+    """A case given as :class:`~spine_model.cases.registry.Case`, its dict form (Snakemake params)
     or its name (looked up in the registry of the full ``config``)."""
     return CaseRegistry(config)[case] if isinstance(case, str) else as_case(case)
 
 
 def pulse_for(config: dict, pulse_label: str) -> Pulse:
     """The pulse of a whiplash pulse label of the config: '<peak>g' (triangular) or a measured
-    pulse name (the registry's pulses, :class:`spine_model.case_registry.CaseRegistry`)."""
+    pulse name (the registry's pulses, :class:`spine_model.cases.registry.CaseRegistry`)."""
     spec = next((p for p in CaseRegistry(config).pulses if p.label == pulse_label), None)
     if spec is None:
         raise KeyError(f"no pulse '{pulse_label}' in the config (peaks_g or measured_pulses)")
@@ -71,7 +74,7 @@ def pulse_of(spec: PulseSpec, pulse_file: Path | None = None, end_time_ms: float
     return pulse
 
 
-class _CaseDirectory:
+class CaseDirectory:
     """Write into a temporary sibling directory; move it into place only on success."""
 
     def __init__(self, out_dir: Path):
@@ -96,11 +99,11 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
                         articulation_nodes: Path | None = None, pulse_file: Path | None = None) -> dict:
     """Run a whiplash case (a registry case, its dict or its name) and write timeseries, metrics,
     poses, run info, model and its input pulse (``input.csv``: time_ms, accel_g, velocity_m_per_s at
-    the pulse's samples, readable as a measured pulse, :func:`spine_model.pulses.pulse_table`). A measured pulse is read from ``pulse_file`` (default: its config path
+    the pulse's samples, readable as a measured pulse, :func:`spine_model.loading.pulses.pulse_table`). A measured pulse is read from ``pulse_file`` (default: its config path
     relative to the repository).
 
     Muscle states 'passive' and 'active' start from the static equilibrium with the muscle loads
-    (:func:`spine_model.musculature.equilibrate`); the excitation comes from the config's
+    (:func:`spine_model.mbs.musculature.equilibrate`); the excitation comes from the config's
     ``muscles`` section (``latency_ms`` overrides its latency)."""
     spec = _case(config, case)
     case, muscles = spec.name, spec.muscles
@@ -117,7 +120,7 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
                                                      gravity=gravity, case=case,
                                                      controller=controller_for(config) if muscles == "controlled" else None)
         metrics = pd.concat([metrics, muscle_metrics(series, info)], ignore_index=True)
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "poses.csv", info["poses"])
@@ -189,7 +192,7 @@ def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path 
         + [{"metric": f"rotation_{a}_deg", "value": final[f"rotation_{a}_deg"], "unit": "deg"} for a in "xyz"]
         + [{"metric": "load", "value": final["load_value"], "unit": final["load_unit"]},
            {"metric": "wall_time", "value": wall, "unit": "s"}])
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "response.csv", response)
         atomic_write_csv(tmp / "metrics.csv", metrics)
         atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
@@ -197,49 +200,6 @@ def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path 
             "wall_s": wall}]))
         model.write_yaml(tmp / "model.yaml")
     return metrics
-
-
-def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: Path | None = None,
-                           articulation_nodes: Path | None = None, reference: Path | None = None) -> pd.DataFrame:
-    """+/-1 Nm flexibility curves of one level in the three directions, beside Panjabi 2001
-    (``reference``, default the repository's reference_data file)."""
-    model = model_for(config, calibrated, articulation_nodes)
-    steps = config["calibration"]["load_steps"]
-    reference = Path(reference) if reference is not None else REPO / calibration.REFERENCE
-    points, errors = calibration.calibration_check(model, reference, steps, levels=[level])
-    curves = pd.concat([flexibility_curve(model, level, d, 1.0, steps) for d in calibration.DIRECTIONS])
-    with _CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "curve.csv", curves)
-        atomic_write_csv(tmp / "points.csv", points)
-        atomic_write_csv(tmp / "errors.csv", errors)
-        model.write_yaml(tmp / "model.yaml")
-    return errors
-
-
-def write_calibration(config: dict, out_dir: Path, reference: Path | None = None,
-                      start_table: Path | None = None, nightingale: Path | None = None) -> pd.DataFrame:
-    """Run the calibration from ``start_table`` (default spine_model/data/calibration_start.csv) to
-    ``reference`` (default the repository's Panjabi 2001 file) and ``nightingale`` (default the
-    repository's Nightingale 2007 file); writes calibrated_parameters.csv and articulation_nodes.csv."""
-    reference = Path(reference) if reference is not None else REPO / calibration.REFERENCE
-    nightingale = Path(nightingale) if nightingale is not None else REPO / calibration.NIGHTINGALE
-    start_table = Path(start_table) if start_table is not None else DATA_DIR / "calibration_start.csv"
-    nodes = calibration.articulation_nodes(calibration.load_reference(reference))
-    base = resolve_model(config.get("model_overrides", {}), calibrated=start_table, articulation_nodes=nodes)
-    start = time.perf_counter()
-    table, nodes = calibration.calibrate(reference, config["calibration"]["load_steps"], base,
-                                         nightingale_path=nightingale,
-                                         panjabi_band_deg=config["tolerances"]["calibration_rom_error_deg"]["upper"])
-    wall = time.perf_counter() - start
-    out_dir = Path(out_dir)
-    header = (f"# Calibrated by spine_model.calibration to Panjabi 2001 ({calibration.REFERENCE}) and Nightingale 2007 "
-              f"({calibration.NIGHTINGALE}); {wall:.0f} s on this machine.\n")
-    atomic_write_text(out_dir / "calibrated_parameters.csv", header + table.to_csv(index=False, lineterminator="\n"))
-    atomic_write_text(out_dir / "articulation_nodes.csv",
-                      "# Upper cervical articulation laws from the Panjabi 2001 loading branches, flexion / extension "
-                      "fitted jointly with Nightingale 2007 O-C2 (spine_model.calibration).\n"
-                      + nodes.to_csv(index=False, lineterminator="\n"))
-    return table
 
 
 SENSITIVITY_METRICS = ["peak_head_extension_deg", "time_peak_head_extension_ms", "min_head_x_mm", "min_head_z_mm"]
@@ -274,7 +234,7 @@ NBDL_DIR = REPO / "reference_data" / "nbdl15g_frontal"
 
 def controller_for(config: dict):
     """The closed-loop neck-muscle controller of the config (``nbdl.controller``; delay in ms there)."""
-    from spine_model.musculature import NeckController
+    from spine_model.mbs.musculature import NeckController
 
     gains = config["nbdl"]["controller"]
     return NeckController(head_angle_gain=gains["head_angle_gain"], head_rate_gain=gains["head_rate_gain"],
@@ -310,7 +270,7 @@ def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path 
     inputs = pd.DataFrame({"time_ms": series["time_ms"], "t1_x_inertial_mm": applied[:, 0] * 1e3,
                            "t1_z_mm": applied[:, 2] * 1e3, "t1_rotation_y_deg": np.degrees(applied[:, 4]),
                            "sled_x_mm": motion.sled_position(time_s) * 1e3})
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "input.csv", inputs)
@@ -339,7 +299,7 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
                        articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR,
                        muscles: bool = True) -> dict:
     """The 7 g lateral case toward one side (pulse shape: a labelled assumption, see
-    :func:`spine_model.nbdl.lateral_pulse_shape`); writes timeseries, metrics, pulse, model."""
+    :func:`spine_model.loading.nbdl.lateral_pulse_shape`); writes timeseries, metrics, pulse, model."""
     lateral = config["lateral"]
     model = model_for(config, calibrated, articulation_nodes)
     _, t1 = nbdl.read_nbdl(reference_dir)
@@ -349,7 +309,7 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
                                         case=out_dir.name, controller=controller_for(config) if muscles else None)
     if muscles:
         metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "pulse.csv", pd.DataFrame({"time_ms": pulse.time_s * 1e3,
@@ -388,7 +348,7 @@ def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated:
 def _write_axial_case(model, curve: pd.DataFrame, displacement_column: str, out_dir: Path) -> pd.DataFrame:
     """curve.csv, metrics.csv (:func:`vertical_metrics`) and model.yaml of an axial loading case."""
     metrics = vertical_metrics(curve, displacement_column, displacement_column.replace("_mm", "_at_max_force_mm"))
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "curve.csv", curve)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         model.write_yaml(tmp / "model.yaml")
@@ -402,20 +362,12 @@ def _whole_spine_settings(config: dict) -> SolverSettings:
     return solver_settings(config, config["whole_spine"]["end_time_ms"])
 
 
-def write_thoracolumbar_errors(config: dict, out: Path, root: Path = REPO) -> pd.DataFrame:
-    """Model vs the thoracic and lumbar segment data under ``root``/reference_data, per level and
-    direction (:func:`spine_model.calibration_thoracolumbar.error_table`)."""
-    table = calibration_thoracolumbar.error_table(model_for(config), Path(root))
-    atomic_write_csv(Path(out), table)
-    return table
-
-
 def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
                            articulation_nodes: Path | None = None) -> dict:
     """A rear-impact case of the registry (``rear_impact_whole_spine_<peak>g`` without muscles,
     ``..._passive`` with the thoracolumbar muscles): sacrum driven by a triangular pulse (the
     bench-top shape), gravity on, from the static seated equilibrium
-    (:func:`spine_model.whole_spine.run_rear_impact`); the cervical levels use the run's calibration."""
+    (:func:`spine_model.cases.whole_spine.run_rear_impact`); the cervical levels use the run's calibration."""
     spec = _case(config, case)
     model = model_for(config, calibrated, articulation_nodes)
     pulse = spec.pulse.pulse()
@@ -423,7 +375,7 @@ def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path |
     series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
                                                         seat_back=config["whole_spine"]["seat_back"],
                                                         muscles=spec.muscles)
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "poses.csv", info["poses"])
@@ -445,7 +397,7 @@ def write_consistency_case(config: dict, out_dir: Path, calibrated: Path | None 
                                                                              drive="motion", case=out_dir.name)
     metrics = pd.DataFrame([{"metric": name, "value": value, "unit": "s" if "wall" in name else
                              ("deg" if name.endswith("deg") else "mm")} for name, value in difference.items()])
-    with _CaseDirectory(out_dir) as tmp:
+    with CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "timeseries.csv", series)
         model.write_yaml(tmp / "model.yaml")

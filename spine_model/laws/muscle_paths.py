@@ -17,7 +17,7 @@ carry the points.
 Shapes: ``n`` points, ``(n, 3)`` arrays of global coordinates [m]; rotations ``(n, 3, 3)`` map a
 body-frame vector to global axes (v_global = R v_local). Conventions of spine_model: global frame x
 anterior, y left, z superior; lengths m, velocities m/s, forces N. Velocity of the path:
-dL/dt > 0 when the muscle lengthens (the sign convention of :mod:`spine_model.muscle`).
+dL/dt > 0 when the muscle lengthens (the sign convention of :mod:`spine_model.laws.muscle`).
 """
 from __future__ import annotations
 

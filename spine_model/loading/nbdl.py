@@ -30,7 +30,7 @@ import pandas as pd
 from scipy.interpolate import CubicSpline
 
 from spine_model import G_STANDARD
-from spine_model.signals import cfc_filter, uniform_step
+from spine_model.loading.signals import cfc_filter, uniform_step
 
 MEAN = "mean"
 CORRIDOR = ("mean_minus_1SD", "mean_plus_1SD")
@@ -137,8 +137,8 @@ def lateral_pulse_shape(t1_rows: pd.DataFrame, peak_g: float, side: str):
     """The lateral T1 pulse of the 7 g lateral case: a LABELLED ASSUMPTION, no lateral sled data
     being public here. Shape: the NBDL 15 g frontal mean sled pulse (:func:`sled_pulse` of the
     mean rows), scaled to ``peak_g``; direction: T1 accelerated toward ``side`` ('left' = +y), so
-    the head lags toward the other side. Returns a :class:`spine_model.pulses.Pulse` along y."""
-    from spine_model.pulses import Pulse  # local: pulses does not depend on nbdl
+    the head lags toward the other side. Returns a :class:`spine_model.loading.pulses.Pulse` along y."""
+    from spine_model.loading.pulses import Pulse  # local: pulses does not depend on nbdl
 
     if side not in ("left", "right"):
         raise ValueError(f"lateral pulse side must be 'left' or 'right', got {side!r}")

@@ -1,4 +1,4 @@
-"""Build an Exudyn multibody system from a :class:`~spine_model.parameters.ResolvedModel`.
+"""Build an Exudyn multibody system from a :class:`~spine_model.model.parameters.ResolvedModel`.
 
 Frames: global x anterior, y left, z superior, origin at the centre of the T1 superior end plate
 (upright HYOID posture). Every free body's reference frame is parallel to the global frame with
@@ -10,17 +10,17 @@ Elements
   intrinsic large-rotation formulation) at a fixed offset from the upper vertebra (see
   :func:`disc_frame`);
 - C0-C1, C1-C2: no disc; a 6-DOF bushing at the HYOID joint centre with stiff translations and a
-  nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.articulation_moment`);
+  nonlinear moment-angle law per rotation axis (:func:`spine_model.laws.tissue.articulation_moment`);
 - ligaments ALL, PLL, LF, ISL, SSL and left/right JC at C2-C3 ... C7-T1: point-to-point,
-  tension-only, toe + linear, rate dependent (:func:`spine_model.laws.ligament_force`);
+  tension-only, toe + linear, rate dependent (:func:`spine_model.laws.tissue.ligament_force`);
 - thoracolumbar levels T1-T2 ... L5-S1 (whole-spine builds, any contiguous sub-list of
   WHOLE_SPINE_BODIES): one 6-DOF linear viscoelastic disc bushing per level at the disc centre of
   :func:`disc_frame`, plus at T1-T2 ... L4-L5 the ligaments ALL, PLL, LF, ISL, SSL with the cervical
   laws (no JC: :func:`ligament_kinds`) and at T2-T3 ... L4-L5 the facet contacts (:func:`has_facets`);
-  the disc stiffnesses are fitted with these in place (spine_model.calibration_thoracolumbar). The rib cage adds (thoracic.rib_cage_factor - 1)
+  the disc stiffnesses are fitted with these in place (spine_model.calibration.thoracolumbar). The rib cage adds (thoracic.rib_cage_factor - 1)
   x the fitted linear segment stiffness at T1-T2 ... T9-T10 (:func:`thoracolumbar_disc_stiffness`);
 - facet joints (left/right) at C2-C3 ... C7-T1 and T2-T3 ... L4-L5: frictionless, compression-only contact normal to
-  the lower vertebra's superior facet (:func:`spine_model.laws.facet_contact_force`), the element
+  the lower vertebra's superior facet (:func:`spine_model.laws.tissue.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar);
 - posterior bony contacts at C0-C1 ... C7-T1 (:func:`bony_contact_definitions`, data/bony_contacts.csv
   from scripts/derive_bony_contacts.py): the facet law on a plane fixed in the lower vertebra where
@@ -43,10 +43,10 @@ import numpy as np
 import exudyn as exu
 import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
 
-from spine_model import laws
-from spine_model.parameters import (BODIES, DISC_LEVELS, ARTICULATION_LEVELS, RIB_CAGE_LEVELS, THORACOLUMBAR_LEVELS,
-                                    THORACOLUMBAR_LIGAMENT_LEVELS, WHOLE_SPINE_BODIES, ResolvedModel,
-                                    ModelParameterError)
+from spine_model.laws import tissue as laws
+from spine_model.model.parameters import (BODIES, DISC_LEVELS, ARTICULATION_LEVELS, RIB_CAGE_LEVELS,
+                                          THORACOLUMBAR_LEVELS, THORACOLUMBAR_LIGAMENT_LEVELS, WHOLE_SPINE_BODIES,
+                                          ResolvedModel, ModelParameterError)
 
 # (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
 LIGAMENT_ATTACHMENTS = [
@@ -90,21 +90,21 @@ class BuildOptions:
     body_torques: dict[str, Vector3Function | np.ndarray] = field(default_factory=dict)
     ligaments: bool = True  # ligaments and facet contacts (False: discs and articulations only)
     vertical_guide: str | None = None  # a body held to pure vertical translation (axial column tests)
-    # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.musculature),
+    # muscles: an object with attach(mbs, body_index, cg, keep_alive) (spine_model.mbs.musculature),
     # called once after all other elements; bodies missing from body_index are ground-fixed
     musculature: object | None = None
     # further elements with the same attach(mbs, body_index, cg, keep_alive) (e.g. the seat back
-    # of spine_model.whole_spine), attached after the musculature
+    # of spine_model.cases.whole_spine), attached after the musculature
     attachments: tuple = ()
     # thoracic levels T1-T2 ... T9-T10: rotational stiffnesses x thoracic.rib_cage_factor (the rib
     # cage, not a body of the model); False for isolated motion segments as tested in vitro
     rib_cage: bool = True
     # extra rotational stiffness [Nm/rad] about the disc-frame x, y, z axes added to a thoracolumbar
-    # bushing, per level (the trunk muscles' postural stiffness, spine_model.whole_spine.postural_stiffness)
+    # bushing, per level (the trunk muscles' postural stiffness, spine_model.cases.whole_spine.postural_stiffness)
     level_rotational_stiffness: dict[str, np.ndarray] = field(default_factory=dict)
     # ligament, facet and articulation laws and the driven-base offset as Exudyn symbolic user
-    # functions (evaluated in C++; the same expressions as spine_model.laws); False: Python user
-    # functions calling spine_model.laws (and base_motion at every residual)
+    # functions (evaluated in C++; the same expressions as spine_model.laws.tissue); False: Python user
+    # functions calling spine_model.laws.tissue (and base_motion at every residual)
     symbolic_user_functions: bool = True
 
 
@@ -323,7 +323,7 @@ def _python_ligament_function(ligament: Ligament):
 
 
 def _symbolic_ligament_force(elongation, elongation_rate, k: float, d_toe: float, tau: float):
-    """:func:`spine_model.laws.ligament_force` written with exudyn.symbolic expressions (every branch
+    """:func:`spine_model.laws.tissue.ligament_force` written with exudyn.symbolic expressions (every branch
     an IfThenElse: a plain Python ``if`` would be recorded as one branch)."""
     esym = exu.symbolic
     zero = esym.Real(0.0)
@@ -336,7 +336,7 @@ def _symbolic_ligament_force(elongation, elongation_rate, k: float, d_toe: float
 
 
 def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, damping_time: float):
-    """:func:`spine_model.laws.ligament_force` with these constants as an Exudyn *symbolic*
+    """:func:`spine_model.laws.tissue.ligament_force` with these constants as an Exudyn *symbolic*
     springForceUserFunction: recorded once from the same expressions (exudyn.symbolic IfThenElse
     for every branch, as a plain Python ``if`` would be recorded as one branch) and evaluated in
     C++, which removes the Python call per ligament and evaluation (the whole spine has 110
@@ -352,14 +352,14 @@ def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, dam
 
 
 def symbolic_facet_function(mbs, contact: FacetContact):
-    """:func:`spine_model.laws.facet_contact_force` of ``contact`` as an Exudyn symbolic
+    """:func:`spine_model.laws.tissue.facet_contact_force` of ``contact`` as an Exudyn symbolic
     springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
     same expressions as the Python law (tests/test_model.py checks they agree)."""
     return symbolic_contact_function(mbs, contact.gap, contact.stiffness, contact.toe_closure, contact.damping_time)
 
 
 def symbolic_contact_function(mbs, gap: float, stiffness: float, toe_closure: float, damping_time: float):
-    """:func:`spine_model.laws.facet_contact_force` with these constants ([m], [N/m], [m], [s]) as an
+    """:func:`spine_model.laws.tissue.facet_contact_force` with these constants ([m], [N/m], [m], [s]) as an
     Exudyn symbolic springForceTorqueUserFunction of a RigidBodySpringDamper: the normal force along
     its joint z axis only (frictionless), no moment."""
     gap, k, toe, tau = float(gap), float(stiffness), float(toe_closure), float(damping_time)
@@ -411,7 +411,7 @@ def _articulation_user_function(law: dict):
 
 
 def _symbolic_articulation_axis(angle, angular_velocity, angles, moments, slopes, tau: float):
-    """Moment + tau * tangent * rate of :func:`spine_model.laws.articulation_moment` as an
+    """Moment + tau * tangent * rate of :func:`spine_model.laws.tissue.articulation_moment` as an
     exudyn.symbolic expression: the same Hermite basis per interval, the intervals and the linear
     continuations selected by nested IfThenElse (the Python law's searchsorted branches)."""
     esym = exu.symbolic
@@ -440,7 +440,7 @@ def _symbolic_articulation_axis(angle, angular_velocity, angles, moments, slopes
 
 def symbolic_articulation_function(mbs, law: dict):
     """The articulation law of :func:`_articulation_user_function` (stiff Kelvin-Voigt translations,
-    :func:`spine_model.laws.articulation_moment` per rotation axis with Kelvin-Voigt damping on the
+    :func:`spine_model.laws.tissue.articulation_moment` per rotation axis with Kelvin-Voigt damping on the
     tangent) as an Exudyn symbolic springForceTorqueUserFunction, evaluated in C++: the Python
     version was the largest share of a whiplash case's time (one call per articulation and
     residual evaluation). tests/test_model.py checks it equals the Python law."""
@@ -700,3 +700,14 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     mbs.Assemble()
     return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
                       ligaments, facets, keep_alive, bony_contacts)
+
+
+def constant_loads(vectors: dict[str, np.ndarray]) -> dict:
+    """Constant body loads (dynamic runs): the vectors themselves, which the builder applies as
+    constant loads without a user function (a Python call per body and residual evaluation)."""
+    return {body: np.array(v, dtype=float) for body, v in vectors.items()}
+
+
+def ramped_loads(vectors: dict[str, np.ndarray]) -> dict:
+    """Body load functions ramped with the static load factor (static solves see t = load factor)."""
+    return {body: (lambda factor, v=v: factor * v) for body, v in vectors.items()}

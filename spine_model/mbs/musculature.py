@@ -3,17 +3,17 @@
 State 'none' is no :class:`Musculature` at all (``BuildOptions(musculature=None)``).
 
 Mechanics
-- Muscles, parameters and paths: ``spine_model/data/muscles.csv`` (rows with ``included`` true) and
+- Muscles, parameters and paths: ``spine_model/model/data/muscles.csv`` (rows with ``included`` true) and
   ``muscle_paths.csv`` (global points at t = 0; see ``muscle_provenance.yaml``). Force law:
-  :func:`spine_model.muscle.muscle_force` (Hill type, rigid tendon), evaluated for all muscles at
-  once; path kinematics and point forces as :mod:`spine_model.muscle_paths` (straight segments,
+  :func:`spine_model.laws.muscle.muscle_force` (Hill type, rigid tendon), evaluated for all muscles at
+  once; path kinematics and point forces as :mod:`spine_model.laws.muscle_paths` (straight segments,
   frictionless via points, tension equal along the path; point forces sum to zero).
 - Application: for every free body that carries a path point, one force at the CG and one torque
   (both global frame) that hold the body's current resultant of its muscle point forces (torque =
   sum (point - CG) x force). A pre-step user function (``mbs.SetPreStepUserFunction``) sets them
   as load vectors once per time step from the body states at the start of the step (positions,
   rotation matrices, velocities, angular velocities, read from the coordinate vectors), after
-  integrating the activation ODE (:func:`spine_model.muscle.activation_derivative`) by one
+  integrating the activation ODE (:func:`spine_model.laws.muscle.activation_derivative`) by one
   explicit Euler step. Only the first load evaluation (the initial accelerations, before the first
   pre-step) goes through load user functions, which that pre-step removes.
 - Coupling ``'semi-implicit'`` (default): the muscle force is explicit (lagged by one step) except
@@ -40,13 +40,13 @@ Excitation (:class:`ExcitationProfile`; all values overridable)
   reflex co-contraction; ASSUMPTION). With u0 = 0 the activation leaves its floor once u exceeds
   the minimum activation (1.5 ms after the latency with the defaults).
 - Activation time constants, minimum activation, maximum contraction velocity:
-  :class:`spine_model.muscle.MuscleParameters` defaults (0.010 s / 0.040 s / 10 l_opt/s are OpenSim
+  :class:`spine_model.laws.muscle.MuscleParameters` defaults (0.010 s / 0.040 s / 10 l_opt/s are OpenSim
   defaults, flagged there as recalled and unverified; minimum activation 0.01 is the .osim's value
   for all 72 muscles). Activation never drops below the minimum activation, as in OpenSim.
 
 Rest state: the muscles pull at rest (passive fibre force plus the minimum activation), so the
 upright posture is not an equilibrium; :func:`equilibrate` finds the static equilibrium with the
-muscle loads included and returns the coordinates to start :func:`spine_model.simulate.run_dynamic`
+muscle loads included and returns the coordinates to start :func:`spine_model.mbs.simulate.run_dynamic`
 from.
 """
 from __future__ import annotations
@@ -59,14 +59,13 @@ import numpy as np
 import pandas as pd
 import exudyn as exu
 
-from spine_model.builder import BuildOptions, build
-from spine_model import muscle as muscle_law
-from spine_model.muscle import MuscleParameters, activation_derivative, muscle_force
-from spine_model.muscle_paths import path_length
-from spine_model.parameters import SACRUM_TABLE_NAME, ModelParameterError, ResolvedModel
-from spine_model.simulate import SimulationError, static_coordinates, static_settings
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.laws import muscle as muscle_law
+from spine_model.laws.muscle import MuscleParameters, activation_derivative, muscle_force
+from spine_model.laws.muscle_paths import path_length
+from spine_model.model.parameters import DATA_DIR, SACRUM_TABLE_NAME, ModelParameterError, ResolvedModel
+from spine_model.mbs.simulate import SimulationError, static_coordinates, static_settings
 
-DATA_DIR = Path(__file__).resolve().parent / "data"
 MUSCLE_STATES = ("none", "passive", "active")
 #: 'controlled': the closed-loop neck-muscle controller (:class:`NeckController`) on top of a tonic
 #: activation that holds the head under gravity (:func:`tonic_activation`); an option of the
@@ -118,7 +117,7 @@ class ExcitationProfile:
 
 class _ArrayParameters:
     """Duck-typed :class:`MuscleParameters` with one array entry per muscle, so that
-    :func:`spine_model.muscle.muscle_force` (array-capable) evaluates all muscles in one call."""
+    :func:`spine_model.laws.muscle.muscle_force` (array-capable) evaluates all muscles in one call."""
 
     def __init__(self, parameters: list[MuscleParameters]):
         for name in ("max_isometric_force", "optimal_fibre_length", "tendon_slack_length",
@@ -138,7 +137,7 @@ CURVE_SAMPLES = 20001
 
 
 class _TabulatedCurve:
-    """A :class:`spine_model.muscle.BezierCurve` sampled exactly (``evaluate_curve``) on a uniform
+    """A :class:`spine_model.laws.muscle.BezierCurve` sampled exactly (``evaluate_curve``) on a uniform
     grid and linearly interpolated; outside the domain the curve's own linear extrapolation."""
 
     def __init__(self, curve, samples: int = CURVE_SAMPLES):
@@ -177,7 +176,7 @@ def _tables() -> dict:
 
 def tabulated_muscle_force(mtu_length, mtu_velocity, activation, params: _ArrayParameters,
                            with_damping: bool = False):
-    """:func:`spine_model.muscle.muscle_force` for arrays of muscles with the three curves
+    """:func:`spine_model.laws.muscle.muscle_force` for arrays of muscles with the three curves
     tabulated (:data:`CURVE_SAMPLES`); same formula, about 50x faster. [N], never negative.
     ``with_damping``: also return dF/d(mtu_velocity) [N s/m] at the same state (0 where the force
     is 0), from the tabulated slope of the force-velocity curve."""
@@ -330,12 +329,12 @@ def load_thoracolumbar_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.Data
 
 
 class Musculature:
-    """Muscle loads for :func:`spine_model.builder.build` (``BuildOptions(musculature=...)``).
+    """Muscle loads for :func:`spine_model.mbs.builder.build` (``BuildOptions(musculature=...)``).
 
     ``state``: 'passive' or 'active' ('none' = no Musculature). ``excitation``: the excitation
     profile (default :class:`ExcitationProfile`). ``names``: optional subset of muscle names.
     ``muscles`` / ``paths``: tables as :func:`load_muscle_tables` returns (default: the package
-    data). ``exact_curves``: evaluate the Bezier curves exactly (:func:`spine_model.muscle.muscle_force`,
+    data). ``exact_curves``: evaluate the Bezier curves exactly (:func:`spine_model.laws.muscle.muscle_force`,
     about 50x slower) instead of the tabulated curves (:func:`tabulated_muscle_force`).
     ``coupling``: 'semi-implicit' (default) or 'explicit' (see the module doc).
     ``minimum_activation``: activation floor [-] (default the .osim's 0.01; at rest it gives
@@ -814,7 +813,7 @@ def solve_static_with_muscles(built, static_loads: StaticMuscleLoads, load_steps
                               context: str = "muscle equilibrium", retries: int = 2,
                               initial_coordinates: np.ndarray | None = None) -> None:
     """Static solve of a model built with :class:`StaticMuscleLoads`: the settings of
-    :func:`spine_model.simulate.run_static` (tolerances 1e-8 N / Nm, load ramp, retries with 4x
+    :func:`spine_model.mbs.simulate.run_static` (tolerances 1e-8 N / Nm, load ramp, retries with 4x
     more load steps from the unloaded state) plus the loads' Jacobian with respect to every ODE2
     coordinate. Leaves the solution in the system's current configuration. ``initial_coordinates``:
     the ODE2 coordinates Newton starts from (default the reference configuration)."""
@@ -889,163 +888,6 @@ def equilibrate(model: ResolvedModel, musculature: Musculature, options: BuildOp
                              {"single": static.single_evaluations, "batched": static.batched_evaluations})
 
 
-def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, excitation: ExcitationProfile | None = None,
-                         gravity: float = 0.0, case: str = "whiplash", equilibrium: bool = True,
-                         controller: "NeckController | None" = None):
-    """The bench-top whiplash case (T1 translates with ``pulse``) with muscle state 'none',
-    'passive' or 'active' (the paper's states), or 'controlled' (an option: ``controller`` on a
-    tonic activation from :func:`tonic_activation` with the case's gravity), started from the
-    static equilibrium with the muscle loads (:func:`equilibrate`; ``equilibrium=False`` starts from
-    the upright reference pose). Returns (timeseries with the muscle columns, metrics, info) like
-    cases.run_whiplash."""
-    from spine_model.cases import pose_table, whiplash_metrics  # lazy: cases may import this module
-    from spine_model.parameters import BODIES
-    from spine_model.simulate import check_finite_and_bounded, run_dynamic, timeseries
-
-    if state not in MUSCLE_STATES + (CONTROLLED,):
-        raise ValueError(f"muscle state must be one of {MUSCLE_STATES + (CONTROLLED,)}, got {state!r}")
-    if state == CONTROLLED:
-        if controller is None:
-            raise ValueError(f"muscle state '{CONTROLLED}' needs a controller")
-        musculature = Musculature(model, state, controller=controller)
-        tonic = tonic_activation(model, musculature, gravity, controller.co_contraction)
-        musculature.set_tonic_activation(tonic.activation, tonic.extensor_sign, tonic.lateral_sign)
-    else:
-        musculature = None if state == "none" else Musculature(model, state, excitation)
-    options = BuildOptions(bodies=list(BODIES), fixed_body="T1", base_acceleration=pulse, gravity=gravity,
-                           musculature=musculature)
-    rest = None
-    if musculature is not None and equilibrium:
-        rest = equilibrate(model, musculature, options, context=f"{case}: muscle equilibrium")
-    built = build(model, options)
-    run = run_dynamic(built, settings, context=case, initial_coordinates=None if rest is None else rest.coordinates)
-    series = timeseries(built, run, base_acceleration=pulse)
-    check_finite_and_bounded(series, case)
-    if musculature is not None:
-        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run), "equilibrium": rest, "run": run}
-    return series, whiplash_metrics(series), info
-
-
-# ---------------------------------------------------------------------------------------------
-# Tonic activation (static optimisation) and the closed-loop neck-muscle controller
-# ---------------------------------------------------------------------------------------------
-@dataclass
-class TonicActivation:
-    """Result of :func:`tonic_activation`."""
-
-    activation: np.ndarray        # (M,) [-]
-    extensor_sign: np.ndarray     # (M,) +1 extensor (its tension extends the levels it crosses), -1 flexor
-    lateral_sign: np.ndarray      # (M,) +1 if its tension bends the neck to the left (-x moment), else -1
-    residual_Nm: np.ndarray       # (levels, 3) moment left at each level C0-C1 ... C7-T1 [Nm, global]
-    levels: list                  # level names of residual_Nm rows
-
-
-def level_moments(model: ResolvedModel, loads: dict, gravity: float, base: str = "T1") -> np.ndarray:
-    """(levels, 3) [Nm] moment that each level C0-C1 ... (base) would have to carry in the upright
-    reference posture so that every body above it is in equilibrium under ``gravity`` and the
-    CG loads ``loads`` ({body: (force, torque)}): the negative of the postural moment pairs
-    (:func:`spine_model.cases.postural_torques`), accumulated from the head down."""
-    from spine_model.cases import postural_torques  # lazy: cases imports this module's users
-
-    torques = postural_torques(model, gravity, base=base, extra_loads=loads)
-    order = list(torques)
-    # torques[upper] -= M_k and torques[lower] += M_k, so M_k = -sum of the torques above level k
-    return -np.cumsum([torques[b] for b in order[:-1]], axis=0)
-
-
-class _LevelMoments:
-    """:func:`level_moments` as a linear map, for many load sets on the same model: the moment at
-    level k of the loads on the bodies above it, M_k = sum_b (cg_b - c_k) x F_b + T_b. The level
-    centres c_k are recovered from :func:`level_moments` itself (unit forces), so both agree."""
-
-    def __init__(self, model: ResolvedModel, bodies: list[str], base: str):
-        self.above = [b for b in bodies if b != base]
-        self.cg = np.array([np.asarray(model.body(b)["cg"], dtype=float) for b in self.above])
-        self.gravity_unit = level_moments(model, {}, 1.0, base=base)  # [Nm per m/s^2]
-        n = len(self.above)
-        # centre of level k from the moment of a unit z force on the top body: M = (cg - c) x e_z
-        centres = []
-        for k in range(n):
-            body = self.above[k]
-            mx = level_moments(model, {body: (np.array([0.0, 0.0, 1.0]), np.zeros(3))}, 0.0, base=base)[k]
-            my = level_moments(model, {body: (np.array([1.0, 0.0, 0.0]), np.zeros(3))}, 0.0, base=base)[k]
-            # (r x e_z) = (r_y, -r_x, 0), (r x e_x) = (0, r_z, -r_y) with r = cg - c
-            r = np.array([-mx[1], mx[0], my[1]])
-            centres.append(self.cg[k] - r)
-        self.centres = np.array(centres)
-        self.mask = np.tril(np.ones((n, n)))  # mask[k, j] = 1 if body j is at or above level k
-
-    def __call__(self, forces: np.ndarray, torques: np.ndarray, gravity: float = 0.0) -> np.ndarray:
-        """forces, torques (bodies above, 3) -> (levels, 3)."""
-        arms = self.cg[None, :, :] - self.centres[:, None, :]               # (k, j, 3)
-        per_body = np.cross(arms, forces[None, :, :]) + torques[None, :, :]  # (k, j, 3)
-        return np.einsum("kj,kji->ki", self.mask, per_body) + gravity * self.gravity_unit
-
-
-def upright_level_moments(model: ResolvedModel, musculature: Musculature, base: str, free: list[str]):
-    """(passive (levels, 3), columns (levels * 3, M), level map) [Nm]: the level moments of the
-    muscles in the upright reference posture at rest: of the passive fibre forces (zero
-    activation), and per muscle the increase at full activation (isometric, linear in activation)."""
-    cg = {b: np.asarray(model.body(b)["cg"], dtype=float) for b in free}
-    musculature.bind(free, cg)
-    rotations = {b: np.eye(3) for b in free}
-    n = len(musculature.names)
-    linear = _LevelMoments(model, free, base)
-
-    def moments(activation) -> np.ndarray:
-        loads = musculature.body_loads(cg, rotations, activation=activation)
-        return linear(np.array([loads["force"][b] for b in linear.above]),
-                      np.array([loads["torque"][b] for b in linear.above]))
-
-    passive = moments(np.zeros(n))
-    columns = np.empty((passive.size, n))
-    for m in range(n):
-        unit = np.zeros(n)
-        unit[m] = 1.0
-        columns[:, m] = (moments(unit) - passive).ravel()
-    return passive, columns, linear
-
-
-def tonic_activation(model: ResolvedModel, musculature: Musculature, gravity: float, co_contraction: float,
-                     base: str = "T1", free_bodies: list[str] | None = None,
-                     moment_scale_Nm: float = 0.01) -> TonicActivation:
-    """Static optimisation of the tonic activation that holds the upright posture under gravity.
-
-    The muscles are the only active load: at the reference posture (zero velocity) the level
-    moments are linear in the activation, M(a) = M_0 + A a (M_0: gravity and the passive fibre
-    forces, A: one column per muscle, the moment of its active isometric tension). Solved:
-    minimise |M(a)|^2 / s^2 + |a - c|^2 over minimum activation <= a <= 1 (bounded linear least
-    squares), c the pre-impact co-contraction level (every muscle), s = ``moment_scale_Nm``: the
-    moment balance dominates (s = 0.01 Nm: a 0.01 Nm residual weighs as a 1 activation deviation
-    from c), the activation stays closest to the co-contraction level among the balancing ones
-    (the classical minimum-activation criterion, about c instead of 0). Sagittal role of each
-    muscle: the sign of its summed y moment over the levels (extension = -y)."""
-    from scipy.optimize import lsq_linear
-
-    from spine_model.parameters import BODIES
-
-    free = list(free_bodies or BODIES)
-    n = len(musculature.names)
-    passive, columns, linear = upright_level_moments(model, musculature, base, free)
-    gravity_only = gravity * linear.gravity_unit
-    constant = (passive + gravity_only).ravel()
-    target = np.full(n, max(co_contraction, musculature.minimum_activation))
-    matrix = np.vstack([columns / moment_scale_Nm, np.eye(n)])
-    rhs = np.concatenate([-constant / moment_scale_Nm, target])
-    result = lsq_linear(matrix, rhs, bounds=(musculature.minimum_activation, 1.0), method="bvls")
-    if not result.success:
-        raise SimulationError(f"tonic activation: the bounded least squares failed ({result.message})")
-    activation = np.clip(result.x, musculature.minimum_activation, 1.0)
-    residual = (constant + columns @ activation).reshape(passive.shape)
-    summed = columns.reshape(passive.shape[0], 3, n).sum(axis=0)  # (3, M) moment per unit activation
-    order = [b for b in free if b != base] + [base]
-    levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
-    return TonicActivation(activation, np.where(summed[1] < 0.0, 1.0, -1.0), np.where(summed[0] < 0.0, 1.0, -1.0),
-                           residual, levels)
-
-
 @dataclass
 class NeckController:
     """Closed-loop neck-muscle control (the structure of the active human body models: Östh et al.
@@ -1071,7 +913,7 @@ class NeckController:
 
     No gain, delay or co-contraction level is available from the cited papers (their abstracts,
     in the literature notes, give none): every value is CALIBRATED on the NBDL 8 g mean input and
-    validated on NBDL 15 g (``spine_model/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py;
+    validated on NBDL 15 g (``spine_model/model/data/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py;
     the defaults of config ``nbdl.controller``: K_p 0.5409 /rad, K_d 0.572 s/rad, K_l 1.568 /l_opt,
     delay 10 ms (the lower bound of the searched 10-60 ms), co-contraction 0.02838, K_a 0 (the
     search's best, K_a 0.2003 /g, scored 0.7907, the same point without it 0.7914: the otolith-type

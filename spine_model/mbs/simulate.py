@@ -14,10 +14,11 @@ import pandas as pd
 import exudyn as exu
 from exudyn.itemInterface import SensorBody, SensorObject
 
-from spine_model import G_STANDARD, laws
-from spine_model.builder import BuiltModel, disc_frame
+from spine_model import G_STANDARD
+from spine_model.laws import tissue as laws
+from spine_model.mbs.builder import BuiltModel, disc_frame
 from spine_model.logs import LoudWarning
-from spine_model.parameters import ARTICULATION_LEVELS, DISC_LEVELS, THORACOLUMBAR_LEVELS
+from spine_model.model.parameters import ARTICULATION_LEVELS, DISC_LEVELS, THORACOLUMBAR_LEVELS
 
 
 class SimulationError(RuntimeError):
@@ -133,7 +134,7 @@ def level_frame(built: BuiltModel, level: str) -> tuple[np.ndarray, np.ndarray]:
     """Centre (global, t = 0) [m] and joint frame J (columns = axes, fixed in the upper vertebra from
     t = 0) of a level's section: the HYOID joint centre with the global axes at C0-C1 / C1-C2 (the
     articulation's own frame; at C0-C1 the centre is the occipital condyles), the disc centre and
-    frame of :func:`spine_model.builder.disc_frame` at the disc levels (z normal to the upper
+    frame of :func:`spine_model.mbs.builder.disc_frame` at the disc levels (z normal to the upper
     vertebra's inferior end plate)."""
     upper, lower = level.split("-")
     if level in ARTICULATION_LEVELS:
@@ -263,10 +264,10 @@ def section_load(built: BuiltModel, sensors: SectionSensors, positions: dict[str
 def muscle_load_on_head(musculature, time_s, positions: dict[str, np.ndarray], rotations: dict[str, np.ndarray],
                         cg: dict[str, np.ndarray], oc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Force [N] and moment about the OC [N m] of the muscles on the head, [n, 3] each, head frame:
-    per muscle with path points on C0, the path point forces (:func:`spine_model.muscle_paths.path_point_forces`,
+    per muscle with path points on C0, the path point forces (:func:`spine_model.laws.muscle_paths.path_point_forces`,
     the recorded tension interpolated to the output times) at its head points. The tension is the
     musculature's per-step record (the Exudyn load lags it by one step)."""
-    from spine_model.muscle_paths import path_point_forces
+    from spine_model.laws.muscle_paths import path_point_forces
 
     tensions = musculature.timeseries_columns(time_s)
     # point -> muscle, in path order (the musculature has no public accessor for it)
@@ -508,7 +509,7 @@ def timeseries(built: BuiltModel, run: dict, base_acceleration=None, head_body: 
         else:  # articulations: joint frame = global axes at t = 0
             columns[f"articulation_axial_{level}_N"] = force[:, 2]
     if run.get("upper_neck") is not None:
-        # the neck's load on the head at the occipital condyles, head frame (spine_model.injury: SAE J211)
+        # the neck's load on the head at the occipital condyles, head frame (spine_model.validation.injury: SAE J211)
         for name, values, unit in (("force", run["upper_neck"][0], "N"), ("moment", run["upper_neck"][1], "Nm")):
             for axis, component in zip("xyz", values.T):
                 columns[f"upper_neck_{name}_{axis}_{unit}"] = component

@@ -2,7 +2,7 @@
 
 A model is the union of
 - ``data/parameters.csv``: scalar parameters (name, value, unit, min, max, source),
-- ``data/calibrated_parameters.csv``: the calibrated scalars written by :mod:`spine_model.calibration`,
+- ``data/calibrated_parameters.csv``: the calibrated scalars written by :mod:`spine_model.calibration.cervical`,
 - ``data/articulation_nodes.csv``: the moment-angle nodes of the upper cervical articulations,
 - ``data/bodies.csv``, ``data/landmarks.csv``, ``data/joints.csv``: inertia and geometry derived
   from the OpenSim HYOID model by ``scripts/derive_geometry.py``.
@@ -212,7 +212,7 @@ def load_base_parameters(data_dir: Path = DATA_DIR, calibrated: Path | None = No
     """Base table plus the calibrated table (``calibrated`` path, default the packaged one)."""
     parameters = read_parameter_table(Path(data_dir) / "parameters.csv")
     calibrated_path = Path(calibrated) if calibrated is not None else Path(data_dir) / "calibrated_parameters.csv"
-    # the thoracolumbar fit (spine_model.calibration_thoracolumbar) is its own table: the cervical
+    # the thoracolumbar fit (spine_model.calibration.thoracolumbar) is its own table: the cervical
     # calibration step of the pipeline writes the cervical table only
     for path in (calibrated_path, Path(data_dir) / THORACOLUMBAR_CALIBRATED):
         if path.exists():
@@ -225,7 +225,7 @@ def load_base_parameters(data_dir: Path = DATA_DIR, calibrated: Path | None = No
 
 def read_articulation_nodes(source: Path | pd.DataFrame) -> pd.DataFrame:
     """Read (or check, if given a DataFrame) the articulation node table."""
-    from spine_model import laws
+    from spine_model.laws import tissue as laws
     if isinstance(source, pd.DataFrame):
         path, nodes = "articulation nodes", source
     else:

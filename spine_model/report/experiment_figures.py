@@ -1,5 +1,5 @@
 """Figures of the validation cases against experiments: NBDL 15 g frontal (paper Fig 4), 7 g lateral
-(Fig 5), vertical loading of head-T1. Pure plotting on results tables (see :mod:`spine_model.figures`
+(Fig 5), vertical loading of head-T1. Pure plotting on results tables (see :mod:`spine_model.report.figures`
 for the style and the writer); experimental data are passed in, never generated here.
 """
 from __future__ import annotations
@@ -10,8 +10,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from spine_model.figures import STYLE, _legend, _new_figure, _require_columns, _style_axes, _zero_line, add_note
-from spine_model.nbdl import COMPARED_CHANNELS, CORRIDOR, MEAN
+from spine_model.report.figures import STYLE, _legend, _new_figure, _require_columns, _style_axes, _zero_line, add_note
+from spine_model.loading.nbdl import COMPARED_CHANNELS, CORRIDOR, MEAN
 
 SUBJECT_STYLE = {"color": "0.55", "linewidth": 0.8, "alpha": 0.8}
 NBDL_TIME_CHANNELS = ["head_angle_deg", "head_accel_x_g", "head_accel_z_g", "head_angular_accel_y_rad_per_s2"]
@@ -153,8 +153,8 @@ def plot_vertical(curves: Mapping[str, pd.DataFrame]) -> Figure:
 def plot_whole_spine_views(model) -> Figure:
     """Paper Fig 3, all regions: sagittal view of the whole-spine model's own geometry (body outlines
     from the landmarks, CGs), head to sacrum."""
-    from spine_model.model_views import body_outlines
-    from spine_model.parameters import WHOLE_SPINE_BODIES
+    from spine_model.report.model_views import body_outlines
+    from spine_model.model.parameters import WHOLE_SPINE_BODIES
 
     outlines = body_outlines(model, WHOLE_SPINE_BODIES)
     fig, ax = _new_figure(figsize=(4.8, 8.5))
@@ -170,7 +170,7 @@ def plot_whole_spine_views(model) -> Figure:
     _style_axes(ax, "x (anterior) [mm]", "z (superior) [mm]")
     ax.set_title("Whole-spine model, sagittal view (+ = body CG)", fontsize=STYLE["title_size"])
     add_note(ax, "Cervical geometry: HYOID 1.2; T2-S1: MyoTorso vertebra meshes registered onto T1 "
-                 "(spine_model/data/thoracolumbar_provenance.yaml).", loc="lower left", wrap=42)
+                 "(spine_model/model/data/thoracolumbar_provenance.yaml).", loc="lower left", wrap=42)
     return fig
 
 

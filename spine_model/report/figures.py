@@ -320,7 +320,7 @@ def plot_calibration_beyond_neutral_zone(curves: pd.DataFrame, nightingale: pd.D
     """Flexion / extension to +-3.5 Nm per Nightingale 2007 segment (O-C2, C4-C5, C6-C7): the model
     curve (line), Nightingale's mean (markers) and +-1 SD corridor (band), and Panjabi 2001's loading
     points within +-1 Nm (O-C2: C0-C1 + C1-C2). Moment on y, rotation on x, as the other calibration
-    figures. Inputs: spine_model.calibration.beyond_neutral_zone_curves, load_nightingale,
+    figures. Inputs: spine_model.calibration.cervical.beyond_neutral_zone_curves, load_nightingale,
     panjabi_sagittal_points."""
     _require_columns(curves, ["segment", "moment_Nm", "rotation_deg"], "model curves")
     _require_columns(nightingale, ["segment", "moment_Nm", "mean_rotation_deg", "lower_rotation_deg",
@@ -355,8 +355,8 @@ def plot_calibration_beyond_neutral_zone(curves: pd.DataFrame, nightingale: pd.D
 
 def plot_calibration_nightingale(model, load_steps: int = 12) -> Figure:
     """:func:`plot_calibration_beyond_neutral_zone` for ``model`` and the committed reference data."""
-    from spine_model import calibration
-    from spine_model.config import REPO
+    from spine_model.calibration import cervical as calibration
+    from spine_model.cases.config import REPO
     return plot_calibration_beyond_neutral_zone(
         calibration.beyond_neutral_zone_curves(model, load_steps),
         calibration.load_nightingale(REPO / calibration.NIGHTINGALE),
@@ -455,7 +455,7 @@ def plot_muscle_comparison(series_by_state: Mapping[str, pd.DataFrame], peak_g: 
 
 
 # ---------------------------------------------------------------------------------------------
-# Injury criteria over time (spine_model.injury.injury_curves), whiplash pulse series
+# Injury criteria over time (spine_model.validation.injury.injury_curves), whiplash pulse series
 # ---------------------------------------------------------------------------------------------
 INJURY_FIGURES = ("injury_nic_whiplash", "injury_nkm_whiplash", "injury_upper_neck_whiplash")
 """The figures of the "Injury criteria" chapter (rule injury_summary)."""
@@ -486,7 +486,7 @@ def _reference_lines(ax, references, axis: str = "y") -> None:
 def plot_injury_nic(curves: Mapping[str, Mapping[str, pd.DataFrame]], references=()) -> Figure:
     """NIC(t) per muscle state (one panel each) and pulse (one colour each): at the occipital
     condyles (solid) and at the head CG (thin dashed). ``curves``: state -> pulse text ->
-    :func:`spine_model.injury.injury_curves` frame; ``references``: (label, value, lower, upper)
+    :func:`spine_model.validation.injury.injury_curves` frame; ``references``: (label, value, lower, upper)
     lines [m^2/s^2], each label naming its source."""
     fig, axes, states = _injury_panels(curves, 1, 4.2)
     for column, state in enumerate(states):
@@ -561,7 +561,7 @@ def plot_injury_upper_neck(curves: Mapping[str, Mapping[str, pd.DataFrame]], ref
 
 def injury_figures(curves: Mapping[str, Mapping[str, pd.DataFrame]], references: Mapping[str, list]) -> dict:
     """{name: Figure} of :data:`INJURY_FIGURES` from the curves (state -> pulse text -> frame) and the
-    reference lines of :func:`spine_model.injury.figure_references`; placeholders without curves."""
+    reference lines of :func:`spine_model.validation.injury.figure_references`; placeholders without curves."""
     if not curves:
         return {name: placeholder_figure(name, "no triangular whiplash pulse in this run") for name in INJURY_FIGURES}
     return {"injury_nic_whiplash": plot_injury_nic(curves, references.get("NIC", ())),

@@ -8,7 +8,7 @@ table of every quoted number with its source to ``report/_generated/report_numbe
 
 Each quoted number is a small pure function of the results tree (``results/``), of the run's
 configuration (for the configured inputs the prose restates, such as the reflex latency) and of
-the package data (``spine_model/data``, for derived geometry). A number whose input is absent from
+the package data (``spine_model/model/data``, for derived geometry). A number whose input is absent from
 the run (a case that was not configured, a file not yet written) gets the text ``n/a`` and is
 listed as unavailable; a present but malformed file raises :class:`NumberInputError` naming the
 file.
@@ -24,7 +24,7 @@ from typing import Callable, Mapping
 import pandas as pd
 import yaml
 
-from spine_model.config import peak_label
+from spine_model.cases.registry import peak_label
 
 NOT_AVAILABLE = "n/a"
 PAPER_PEAK_G = 8.5  # the pulse level of the paper's findings and Table 1 (paper, Figs 8-10)
@@ -34,7 +34,7 @@ THORACIC = tuple(f"T{i}-T{i + 1}" for i in range(1, 12))
 LUMBAR_WITH_LIGAMENTS = ("L1-L2", "L2-L3", "L3-L4", "L4-L5")
 CALIBRATED_DISC_LEVELS = ("C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7")
 
-# validation.csv rows quoted in the text (quantity names of spine_model.validation)
+# validation.csv rows quoted in the text (quantity names of spine_model.validation.rows)
 Q_C_SHAPE_TRANSITION = "time the upper levels (C0-C3) turn from flexion to extension"
 Q_HEAD_DROP = "minimum head z (vertical) displacement"
 Q_REBOUND = "head rotation remaining at the end / peak extension"
@@ -125,7 +125,7 @@ class ResultsTree:
     """Lazy, cached access to the files of one results folder; missing files raise Unavailable."""
 
     def __init__(self, results_dir, config: Mapping | None = None, data_dir=None):
-        from spine_model.parameters import DATA_DIR
+        from spine_model.model.parameters import DATA_DIR
         self.root = Path(results_dir)
         self.config = config
         self.data_dir = Path(data_dir) if data_dir is not None else DATA_DIR
@@ -197,7 +197,7 @@ class ResultsTree:
         return value
 
     def data_csv(self, name: str, required=()) -> pd.DataFrame:
-        return self.csv(self.data_dir / name, f"spine_model/data/{name}", required)
+        return self.csv(self.data_dir / name, f"spine_model/model/data/{name}", required)
 
     def glob_cases(self, pattern: str) -> list[str]:
         return sorted(p.name for p in (self.root / "cases").glob(pattern) if (p / "metrics.csv").is_file())
@@ -477,17 +477,17 @@ for _key, _config_key, _unit in (("segment_moment", "moment_Nm", "N m"), ("segme
 
 
 # --- model (model.md): the posterior bony contacts, package data ---------------------------------
-@quoted("bony_contact_c7t1_offset", "spine_model/data/bony_contacts.csv: |y_m| of the C7-T1 pair")
+@quoted("bony_contact_c7t1_offset", "spine_model/model/data/bony_contacts.csv: |y_m| of the C7-T1 pair")
 def _c7t1_offset(tree):
     table = tree.data_csv("bony_contacts.csv", required=("level", "y_m"))
     rows = table[table["level"] == "C7-T1"]
     if rows.empty:
-        raise NumberInputError("spine_model/data/bony_contacts.csv: no C7-T1 contact")
+        raise NumberInputError("spine_model/model/data/bony_contacts.csv: no C7-T1 contact")
     return with_unit(float(rows["y_m"].abs().max()) * 1e3, "mm", 1)
 
 
 @quoted("bony_contact_data_set_levels",
-        "spine_model/data/bony_contacts.csv: levels whose reference_extension_deg exceeds mesh_contact_angle_deg")
+        "spine_model/model/data/bony_contacts.csv: levels whose reference_extension_deg exceeds mesh_contact_angle_deg")
 def _data_set_levels(tree):
     table = tree.data_csv("bony_contacts.csv", required=("level", "mesh_contact_angle_deg", "reference_extension_deg"))
     measured = table.dropna(subset=["reference_extension_deg"])
@@ -655,7 +655,7 @@ def _inj_late_oc(tree):
     return f"{late} of {len(rows)}"
 
 
-@quoted("inj_oc_offset", "spine_model/data/joints.csv (C0-C1) minus spine_model/data/bodies.csv (C0 CG)")
+@quoted("inj_oc_offset", "spine_model/model/data/joints.csv (C0-C1) minus spine_model/model/data/bodies.csv (C0 CG)")
 def _inj_oc_offset(tree):
     joints = tree.data_csv("joints.csv", required=("level", "x_m", "z_m"))
     bodies = tree.data_csv("bodies.csv", required=("body", "cg_x_m", "cg_z_m"))
@@ -687,9 +687,9 @@ def _unc_table(tree, which: str, name: str, required=()) -> pd.DataFrame:
     return tree.result_csv("uncertainty", _UNC_CASES[which], f"{name}.csv", required=required)
 
 
-@quoted("unc_band", "spine_model.uncertainty.PERCENTILES: the percentiles of the bands")
+@quoted("unc_band", "spine_model.studies.uncertainty.PERCENTILES: the percentiles of the bands")
 def _unc_band(tree):
-    from spine_model.uncertainty import PERCENTILES
+    from spine_model.studies.uncertainty import PERCENTILES
     return f"{number_text(PERCENTILES[0])}{EN_DASH}{number_text(PERCENTILES[-1])} %"
 
 
@@ -739,10 +739,10 @@ def _unc_span(low: float, high: float, unit: str) -> str:
 
 
 def _unc_widest(which: str) -> Callable[[ResultsTree], str]:
-    """The three key outputs (spine_model.uncertainty.KEY_OUTPUTS) with the widest band relative to
+    """The three key outputs (spine_model.studies.uncertainty.KEY_OUTPUTS) with the widest band relative to
     their median (small loads, such as a flexion moment of a fraction of a newton metre in an
     extension case, would otherwise lead the list with large relative widths)."""
-    from spine_model.uncertainty import KEY_OUTPUTS
+    from spine_model.studies.uncertainty import KEY_OUTPUTS
 
     def text(tree):
         bands = _unc_table(tree, which, "bands", ("output", "unit", "group", "p05", "p50", "p95", "relative_width"))
@@ -856,7 +856,7 @@ def substitutions(numbers: Mapping[str, QuotedNumber]) -> dict[str, str]:
 
 
 def substitutions_yaml(numbers: Mapping[str, QuotedNumber]) -> str:
-    header = ("# Generated by workflow/scripts/render_report_inputs.py (spine_model.report_numbers) from the\n"
+    header = ("# Generated by workflow/scripts/render_report_inputs.py (spine_model.report.numbers) from the\n"
               "# results of this run; read by report/_ext/generated_numbers.py. Do not edit.\n")
     return header + yaml.safe_dump(substitutions(numbers), allow_unicode=True, sort_keys=True)
 

@@ -368,7 +368,7 @@ def table1_markdown(table1_df: pd.DataFrame) -> str:
         return (MUSCLE_ORDER.index(m) if m in MUSCLE_ORDER else len(MUSCLE_ORDER), m)
 
     if "peak_g" not in df.columns:  # a table of the paper's pulse only
-        from spine_model.case_registry import PAPER_PEAK_G
+        from spine_model.cases.registry import PAPER_PEAK_G
         df["peak_g"] = PAPER_PEAK_G
     rows = []
     for peak in sorted(df["peak_g"].astype(float).unique()):
@@ -623,7 +623,7 @@ ISO_COMPONENTS = ("corridor", "phase", "magnitude", "slope", "overall")
 def iso_score_table(validation_df: pd.DataFrame) -> pd.DataFrame:
     """The ISO 18571 rows of the validation table pivoted: one row per case and compared channel,
     one column per score component, plus the ISO grade of the overall score."""
-    from spine_model.rating import iso18571_rating
+    from spine_model.validation.rating import iso18571_rating
 
     rows = validation_df[validation_df["quantity"].astype(str).str.startswith("ISO 18571 ")]
     if rows.empty:
@@ -677,7 +677,7 @@ def nbdl_iso_summary(validation_df: pd.DataFrame) -> pd.DataFrame:
 
 
 # ---------------------------------------------------------------------------------------------
-# Per-pulse sections of the whiplash and musculature chapters (cases: spine_model.case_registry)
+# Per-pulse sections of the whiplash and musculature chapters (cases: spine_model.cases.registry)
 # ---------------------------------------------------------------------------------------------
 def _figure_block(name: str, label: str, alt: str, width: str, caption: str) -> str:
     return (f"```{{figure}} _generated/figures/{name}.png\n:name: {label}\n:alt: {alt}\n:width: {width}\n\n"
@@ -727,7 +727,7 @@ def pulse_sections(cases) -> str:
 
 def max_rotation_section(cases) -> str:
     """Figs 14-18 (maximum angle per level against the pulse peak) when a triangular pulse was run."""
-    from spine_model.case_registry import MAX_ROTATION_FIGURES
+    from spine_model.cases.registry import MAX_ROTATION_FIGURES
     triangular = [c for c in cases if c.pulse.kind == "triangular"]
     if not triangular:
         return "*No triangular pulse in this run: the maximum angles against the pulse peak are not drawn.*\n"
@@ -767,11 +767,11 @@ def paper_note_markdown(note: str | None) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
-# Injury criteria chapter (results/tables/injury_summary.csv, spine_model.injury)
+# Injury criteria chapter (results/tables/injury_summary.csv, spine_model.validation.injury)
 # ---------------------------------------------------------------------------------------------
 INJURY_GROUPS = {"whiplash": "whiplash sled (T1 pulse)", "nbdl15g": "NBDL 15 g frontal", "nbdl8g": "NBDL 8 g frontal",
                  "rear_impact": "whole-spine rear impact"}
-"""Report groups of the injury cases (spine_model.injury.case_group) and their names."""
+"""Report groups of the injury cases (spine_model.validation.injury.case_group) and their names."""
 INJURY_TABLES = ("nic", "nkm", "loads", "ivnic", "kinematics", "references")
 INJURY_SUMMARY_COLUMNS = ["case", "family", "group", "pulse", "muscles", "criterion", "value", "unit", "time_ms"]
 REAR_IMPACT_GROUPS = ("whiplash", "rear_impact")  # the groups the rear-impact NIC / IV-NIC values apply to
@@ -813,7 +813,7 @@ def _versus(value, reference: float, lower=None, upper=None) -> str:
 
 
 def injury_reference_values_table(references) -> str:
-    """The published values of :data:`spine_model.injury.REFERENCE_VALUES` as a table."""
+    """The published values of :data:`spine_model.validation.injury.REFERENCE_VALUES` as a table."""
     units = {"m^2/s^2": "m²/s²"}
     rows = [{"reference": r.label,
              "value": f"{r.lower:g}–{r.upper:g}" if r.lower is not None and r.lower == r.value

@@ -15,9 +15,9 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from spine_model.figures import _legend, _new_figure, _style_axes, save_figure
-from spine_model.reporting import markdown_table
-from spine_model.uncertainty import CHANNELS, KEY_OUTPUTS, PERCENTILES, RBD_SAMPLES_PER_HARMONIC
+from spine_model.report.figures import _legend, _new_figure, _style_axes, save_figure
+from spine_model.report.reporting import markdown_table
+from spine_model.studies.uncertainty import CHANNELS, KEY_OUTPUTS, PERCENTILES, RBD_SAMPLES_PER_HARMONIC
 
 CHANNEL_LABELS = {"head_rotation_deg": ("head rotation (flexion +)", "deg"),
                   "head_x_mm": ("head x relative to T1", "mm"), "head_z_mm": ("head z relative to T1", "mm")}
@@ -149,7 +149,7 @@ def write_fragment(results_dir: Path, generated_dir: Path, cases=None, figures_d
             if source.is_file():
                 shutil.copyfile(source, out / source.name)
             else:
-                from spine_model.figures import placeholder_figure
+                from spine_model.report.figures import placeholder_figure
                 save_figure(placeholder_figure(source.stem), out / source.stem, formats=("png",))
         parts.append(case_fragment(case, results_dir, f"_generated/{FRAGMENT_DIR}"))
     atomic_write_text(out / "cases.md", "\n".join(parts) + "\n")

@@ -8,12 +8,12 @@
   Cronin 2015 specimen curves and their mean +/- 1 SD corridor; :func:`ligament_fit_rows`: RMS
   force error of each law against the corridor mean.
 
-Plotting follows :mod:`spine_model.figures` (object-oriented Matplotlib on an Agg canvas, the same
-STYLE; files written by :func:`spine_model.figures.save_figure` as PNG and SVG). Units: mm, deg,
+Plotting follows :mod:`spine_model.report.figures` (object-oriented Matplotlib on an Agg canvas, the same
+STYLE; files written by :func:`spine_model.report.figures.save_figure` as PNG and SVG). Units: mm, deg,
 N, Nm. Project frame: x anterior, y left, z superior; rotations of the upper vertebra relative to
 the lower: x = right lateral bending, y = flexion, z = left axial rotation. Panjabi 2001 signs:
 flexion, LEFT lateral bending, LEFT axial rotation positive (mapped with
-:data:`spine_model.cases.DIRECTION_AXIS`).
+:data:`spine_model.cases.segment.DIRECTION_AXIS`).
 
 No experimental value is invented or extrapolated: Panjabi's curves end at +/-1 Nm and are drawn
 there (not at 1.8 Nm); the paper's own experimental Fig 6 values (its ref. [23]) are not public
@@ -30,13 +30,13 @@ import pandas as pd
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from spine_model import laws
-from spine_model.cases import DIRECTION_AXIS, SEGMENT_LOAD_LABELS, SEGMENT_LOADS
-from spine_model.figures import STYLE, _new_figure, _require_columns, _style_axes, add_note, save_figure
-from spine_model.parameters import DISC_LEVELS, ResolvedModel
-from spine_model.rating import relative_error
+from spine_model.laws import tissue as laws
+from spine_model import REPO
+from spine_model.cases.segment import DIRECTION_AXIS, SEGMENT_LOAD_LABELS, SEGMENT_LOADS
+from spine_model.report.figures import STYLE, _new_figure, _require_columns, _style_axes, add_note, save_figure
+from spine_model.model.parameters import DISC_LEVELS, ResolvedModel
+from spine_model.validation.rating import relative_error
 
-REPO = Path(__file__).resolve().parent.parent
 PANJABI_DIR = REPO / "reference_data" / "panjabi2001_cervical_flexibility"
 MATTUCCI_DIR = REPO / "reference_data" / "mattucci2015_ligaments"
 """Curated Mattucci tables: corridors, failure points, fitted laws and the per-specimen curves
@@ -255,7 +255,7 @@ def plot_fig06_segment_bars(responses: Mapping[str, pd.DataFrame], panjabi=None,
 def fig06_segment_bars(responses: Mapping[str, pd.DataFrame], panjabi, path_stem, level: str = "C3-C4") -> list[Path]:
     """Paper Fig 6: bars of the 3 translations (mm, left axis) and 3 rotations (deg, right axis) of
     the upper vertebra of ``level`` under each of the 12 motion-segment loads, one panel per load
-    (forces +AS ... -TNS on top, moments +RLB ... -LAR below; ``spine_model.cases.SEGMENT_LOADS``).
+    (forces +AS ... -TNS on top, moments +RLB ... -LAR below; ``spine_model.cases.segment.SEGMENT_LOADS``).
 
     ``responses``: ``{load: table}`` for every key of :data:`FIG06_ORDER`, each a ``response.csv``
     (the last load step is drawn) or a ``metrics.csv`` table of the case. Raises ValueError naming
@@ -280,7 +280,7 @@ def segment_comparison_rows(panjabi=None, curve: pd.DataFrame | None = None,
     own load steps). Columns: level, direction, moment_Nm (Panjabi sign), load (the Fig 6 load of
     that sense), load_label, model_rotation_deg, panjabi_rotation_deg (both in Panjabi's convention:
     flexion, left bending, left axial rotation positive), difference_deg (model - Panjabi),
-    relative_error (fraction, :func:`spine_model.rating.relative_error`), model_source.
+    relative_error (fraction, :func:`spine_model.validation.rating.relative_error`), model_source.
     """
     if curve is None and responses is None:
         raise ValueError("segment_comparison_rows: give a flexibility curve or the Fig 6 responses")
@@ -324,7 +324,7 @@ def ligament_law(model: ResolvedModel, ligament: str, level: str | None = None) 
 
 
 def law_force(model: ResolvedModel, ligament: str, elongation_mm, level: str | None = None) -> np.ndarray:
-    """Quasi-static force [N] of the model law (:func:`spine_model.laws.ligament_elastic_force`) at
+    """Quasi-static force [N] of the model law (:func:`spine_model.laws.tissue.ligament_elastic_force`) at
     elongations [mm] beyond the law's reference length."""
     p = ligament_law(model, ligament, level)
     k = p["stiffness_N_per_mm"] * 1e3
@@ -504,7 +504,7 @@ def plot_ligament_laws(model: ResolvedModel, mattucci_dir=None, level: str | Non
 def ligament_law_figure(model: ResolvedModel, mattucci_dir, path_stem,
                         level: str | None = None) -> list[Path]:
     """One panel per ligament type (ALL, PLL, LF, ISL, JC, SSL): the model's quasi-static law
-    (:func:`spine_model.laws.ligament_elastic_force`, resolved parameters of ``model``; solid over the
+    (:func:`spine_model.laws.tissue.ligament_elastic_force`, resolved parameters of ``model``; solid over the
     corridor range, dashed beyond it up to the model failure elongation, square at failure) beside
     every included Mattucci & Cronin 2015 specimen curve (grey; curated ``<mattucci_dir>/specimens.csv``,
     skipped with a note when absent), the

@@ -35,12 +35,12 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from spine_model.config import ConfigError
+from spine_model.cases.config import ConfigError
+from spine_model import REPO
 from spine_model.io import atomic_write_csv, atomic_write_text
 from spine_model.logs import LoudWarning
-from spine_model.parameters import DATA_DIR, ModelParameterError, ResolvedModel, _unknown_message, resolve_model
+from spine_model.model.parameters import DATA_DIR, ResolvedModel, _unknown_message, resolve_model
 
-REPO = Path(__file__).resolve().parent.parent
 RANGES_FILE = DATA_DIR / "uncertainty_ranges.csv"
 RANGE_COLUMNS = ["name", "parameters", "kind", "low", "high", "distribution", "source"]
 KINDS = ("value", "factor")
@@ -61,7 +61,7 @@ _FAMILY_KEYS = {"whiplash": ("solver", "whiplash.end_time_ms", "whiplash.gravity
 def config_keys(case) -> tuple[str, ...]:
     """The config keys a batch of ``case`` reads (its rule's ``params:`` slice): a change of any
     other key does not rerun it (muscle excitation and controller only for the muscle states)."""
-    from spine_model.case_registry import as_case
+    from spine_model.cases.registry import as_case
     case = as_case(case)
     keys = DESIGN_CONFIG_KEYS + _FAMILY_KEYS[case.family]
     if case.muscles in ("passive", "active"):
@@ -314,9 +314,12 @@ def simulate_case(config: Mapping, case, model: ResolvedModel, root: Path = REPO
     """Run one case of the registry (dict or Case) with ``model``; returns (time series, metrics):
     the case's own metrics plus (NBDL) the whiplash peak metrics of its series (per-level peaks,
     disc and section loads) whose names the case's metrics do not already use."""
-    from spine_model import G_STANDARD, nbdl, pipeline
-    from spine_model.case_registry import as_case
-    from spine_model.cases import run_nbdl_frontal, run_whiplash, whiplash_metrics
+    from spine_model import G_STANDARD
+    from spine_model.loading import nbdl
+    from spine_model.cases import writer as pipeline
+    from spine_model.cases.registry import as_case
+    from spine_model.cases.volunteer import run_nbdl_frontal
+    from spine_model.cases.whiplash import run_whiplash, whiplash_metrics
     case = as_case(case)
     if case.family == "whiplash":
         pulse = pipeline.pulse_of(case.pulse, Path(root) / case.pulse.file if case.pulse.file else None,
@@ -326,7 +329,7 @@ def simulate_case(config: Mapping, case, model: ResolvedModel, root: Path = REPO
         if case.muscles == "none":
             series, metrics, _ = run_whiplash(model, pulse, settings, gravity=gravity, case=case.name)
         else:
-            from spine_model.musculature import run_whiplash_muscles
+            from spine_model.cases.whiplash import run_whiplash_muscles
             controller = pipeline.controller_for(config) if case.muscles == "controlled" else None
             series, metrics, _ = run_whiplash_muscles(model, pulse, settings, case.muscles,
                                                       pipeline.excitation_for(config), gravity=gravity,
@@ -349,8 +352,8 @@ def simulate_case(config: Mapping, case, model: ResolvedModel, root: Path = REPO
 
 def sample_outputs(series: pd.DataFrame, metrics: pd.DataFrame, ranges=None) -> dict[str, float]:
     """The scalar outputs of one run: its metrics (peaks, times, disc and section loads) and the
-    injury criteria of :func:`spine_model.injury.injury_table` (by criterion name)."""
-    from spine_model import injury
+    injury criteria of :func:`spine_model.validation.injury.injury_table` (by criterion name)."""
+    from spine_model.validation import injury
     values = {str(m): float(v) for m, v in zip(metrics["metric"], metrics["value"])}
     table = injury.injury_table(series, ranges, relative_x_column=injury.case_relative_x_column(series))
     values.update({str(c): float(v) for c, v in zip(table["criterion"], table["value"])})
@@ -383,8 +386,8 @@ def run_batch(config: Mapping, case, samples_csv: Path, batch: int, out_csv: Pat
 
     Every sample's overrides are checked before the first run (a bad range stops the batch with the
     error); a sample whose simulation fails is recorded as failed with its message."""
-    from spine_model import injury
-    from spine_model.case_registry import as_case
+    from spine_model.validation import injury
+    from spine_model.cases.registry import as_case
     case = as_case(case)
     settings = config["uncertainty"]
     base = resolve_model(config.get("model_overrides", {}), calibrated=calibrated,

@@ -16,7 +16,7 @@ the head (the head lagging behind the neck, as early in a rear impact).
 Which model element each criterion uses:
 - NIC, T1 x-acceleration, head rebound: kinematics only (head CG relative to T1, the T1 input).
 - Upper-neck Fx, Fz, My and Nkm: the time-series columns ``upper_neck_*`` written by
-  :func:`spine_model.simulate.timeseries`: the C0-C1 articulation bushing (6-DOF, at the C0-C1 joint
+  :func:`spine_model.mbs.simulate.timeseries`: the C0-C1 articulation bushing (6-DOF, at the C0-C1 joint
   centre = occipital condyles) plus the C0-C1 posterior bony contacts plus, with muscles, the path
   forces of every muscle attached to the head, moved to the joint centre, in the head frame: every
   element that joins the head to the rest (the section load; tests check the head's equilibrium).
@@ -30,11 +30,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from spine_model import G_STANDARD
+from spine_model import G_STANDARD, REPO
 from spine_model.io import atomic_write_csv
-from spine_model.signals import cfc_filter, uniform_step
+from spine_model.loading.signals import cfc_filter, uniform_step
 
-REPO = Path(__file__).resolve().parent.parent
 PANJABI_ROM_FILE = REPO / "reference_data" / "panjabi2001_cervical_flexibility" / "rom_1Nm.csv"
 
 
@@ -108,8 +107,8 @@ def rigid_body_point_acceleration(acceleration_cg, angular_velocity, angular_acc
 def head_oc_offset(data_dir: Path | None = None) -> np.ndarray:
     """r = OC - head CG [m] in the reference posture, model axes: the C0-C1 joint centre (the
     occipital condyles, ``joints.csv``) minus the C0 centre of mass (``bodies.csv``), the points the
-    model's upper-neck load and head CG refer to (spine_model/data, HYOID 1.2 geometry)."""
-    from spine_model.parameters import DATA_DIR
+    model's upper-neck load and head CG refer to (spine_model/model/data, HYOID 1.2 geometry)."""
+    from spine_model.model.parameters import DATA_DIR
     data_dir = Path(DATA_DIR if data_dir is None else data_dir)
     try:
         joints = pd.read_csv(data_dir / "joints.csv")

@@ -14,8 +14,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from spine_model.case_registry import PAPER_PEAK_G, peak_label
-from spine_model.parameters import LEVELS
+from spine_model.cases.registry import PAPER_PEAK_G, peak_label
+from spine_model.model.parameters import LEVELS
 
 COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status", "score",
            "relative_error"]
@@ -176,8 +176,8 @@ NIGHTINGALE_SOURCE = "Nightingale et al. 2007 (reference_data/nightingale2007_ce
 def nightingale_rows(errors: pd.DataFrame) -> list[dict]:
     """Per Nightingale 2007 segment (O-C2 = model unit C0-C2, C4-C5, C6-C7) and side: the rotation at
     3.5 Nm against the mean +-1 SD, and the RMS error over the 0.5 Nm steps against the mean SD
-    (issue 11 targets; ``errors`` from :func:`spine_model.calibration.nightingale_check`)."""
-    from spine_model.calibration import NIGHTINGALE_UNITS
+    (issue 11 targets; ``errors`` from :func:`spine_model.calibration.cervical.nightingale_check`)."""
+    from spine_model.calibration.cervical import NIGHTINGALE_UNITS
     rows = []
     for _, error in errors.iterrows():
         case = f"segment_{NIGHTINGALE_UNITS[error['segment']].replace('-', '')}_flexibility"
@@ -194,7 +194,7 @@ def nightingale_rows(errors: pd.DataFrame) -> list[dict]:
 
 def capsule_laxity_rows(model, laxity: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Capsule (JC) elongation at 5 N in the model (slack + law) vs Ivancic et al. 2008 Table 2."""
-    from spine_model import laws
+    from spine_model.laws import tissue as laws
     law_elongation = laws.ligament_elongation_at_force(5.0, model.value("ligament.JC.stiffness"),
                                                        model.value("ligament.JC.toe_elongation"))
     rows = []
@@ -366,8 +366,8 @@ def nbdl_rows(case: str, subject: str, series: pd.DataFrame, head_reference: pd.
               tolerances: dict, dataset: str = "nbdl15g_frontal") -> list[dict]:
     """ISO 18571 scores of every compared head channel against the volunteer (the mean curve for the
     mean input), and the peak value and peak time against the volunteers' scatter."""
-    from spine_model import rating  # lazy: the ISO package loads numba
-    from spine_model.nbdl import COMPARED_CHANNELS
+    from spine_model.validation import rating  # lazy: the ISO package loads numba
+    from spine_model.loading.nbdl import COMPARED_CHANNELS
 
     citation = NBDL_CITATIONS[dataset]
     rows = []
@@ -437,7 +437,7 @@ def vertical_rows(metrics_by_direction: dict[str, pd.DataFrame]) -> list[dict]:
 
 def segment_rows(comparison: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Paper Fig 6 chapter: rotation of the motion segment at the Panjabi 2001 +/-1 Nm moments, model
-    vs experiment (:func:`spine_model.validation_figures.segment_comparison_rows`); the 1.8 Nm
+    vs experiment (:func:`spine_model.report.validation_figures.segment_comparison_rows`); the 1.8 Nm
     responses of Fig 6 have no public experimental counterpart here."""
     band = tolerances["calibration_rom_error_deg"]
     rows = []
@@ -478,7 +478,7 @@ def with_errors(table: pd.DataFrame) -> pd.DataFrame:
 # ---------------------------------------------------------------------------------------------
 def thoracolumbar_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
     """Thoracic / lumbar segment model vs data at the largest measured load, per level and direction
-    (:func:`spine_model.calibration_thoracolumbar.error_table`); a full range of motion (thoracic
+    (:func:`spine_model.calibration.thoracolumbar.error_table`); a full range of motion (thoracic
     flexion/extension, lateral bending) against the band its source states (Wilke 2017)."""
     rows = []
     for _, item in errors.iterrows():
@@ -509,7 +509,7 @@ def thoracolumbar_rows(errors: pd.DataFrame, tolerances: dict) -> list[dict]:
 def rotation_multiples(metrics: pd.DataFrame, ranges: pd.DataFrame) -> pd.DataFrame:
     """Peak sagittal rotation of every thoracolumbar level of a rear impact (metrics
     max_<flexion|extension>_<level>_deg) as a multiple of the level's measured one-direction range of
-    motion (``ranges``: :func:`spine_model.calibration_thoracolumbar.sagittal_range_of_motion`) and
+    motion (``ranges``: :func:`spine_model.calibration.thoracolumbar.sagittal_range_of_motion`) and
     of its full range: level, direction, peak_deg, range_deg, multiple, full_range_deg,
     full_range_multiple, moment_Nm, source. Missing metrics raise, naming them."""
     values = dict(zip(metrics["metric"], metrics["value"]))

@@ -5,7 +5,7 @@ rule calibrate:
     input:
         reference=PANJABI_2001,
         nightingale="reference_data/nightingale2007_cervical_flexibility/flexibility.csv",
-        start="spine_model/data/calibration_start.csv",
+        start="spine_model/model/data/calibration_start.csv",
         tables=MODEL_TABLES,
     output:
         calibrated=CALIBRATED,

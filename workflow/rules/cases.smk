@@ -1,4 +1,4 @@
-# Whiplash bench-top sled cases and motion-segment load cases (case names: spine_model/case_registry.py).
+# Whiplash bench-top sled cases and motion-segment load cases (case names: spine_model/cases/registry.py).
 
 
 rule whiplash:
@@ -12,7 +12,7 @@ rule whiplash:
         timeseries=case_output("timeseries.csv"),
         poses=case_output("poses.csv"),
         model=case_output("model.yaml"),
-        input=case_output("input.csv"),  # the T1 pulse of the case (spine_model.pulses.pulse_table)
+        input=case_output("input.csv"),  # the T1 pulse of the case (spine_model.loading.pulses.pulse_table)
     params:
         case=case_params,
         config=whiplash_config,

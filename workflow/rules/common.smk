@@ -1,14 +1,14 @@
 # Shared helpers: config validation, case lists and target lists (no logic in rules or lambdas).
 from pathlib import Path
-from spine_model.config import validate_workflow_config
-from spine_model.case_registry import CaseRegistry, rule_config, source_fingerprint
+from spine_model.cases.config import validate_workflow_config
+from spine_model.cases.registry import CaseRegistry, rule_config, source_fingerprint
 
 # --config values arrive as text: read by the schema's types; messages name the file or option of the key
 validated = validate_workflow_config(config, workflow.config_settings.configfiles, workflow.config_settings.config)
 config.clear()
 config.update(validated)
 
-CASES = CaseRegistry(config)  # every case of the run, built once (spine_model/case_registry.py)
+CASES = CaseRegistry(config)  # every case of the run, built once (spine_model/cases/registry.py)
 CALIBRATED = "results/calibration/calibrated_parameters.csv"  # the run's own cervical calibration
 NODES = "results/calibration/articulation_nodes.csv"
 PANJABI_2001 = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
@@ -16,7 +16,7 @@ PANJABI_2001 = "reference_data/panjabi2001_cervical_flexibility/flexibility.csv"
 # them (every case uses the run's calibration, CALIBRATED and NODES), nor the uncertainty ranges,
 # which only the sweep reads (a change of a range reruns the sweep, not every case)
 NOT_MODEL_TABLES = ("calibrated_parameters.csv", "articulation_nodes.csv", "uncertainty_ranges.csv")
-MODEL_TABLES = sorted(str(p) for p in Path("spine_model/data").glob("*")
+MODEL_TABLES = sorted(str(p) for p in Path("spine_model/model/data").glob("*")
                       if p.is_file() and p.name not in NOT_MODEL_TABLES)
 # Memory per job [MB] for the scheduler (snakemake --resources mem_mb=N): the peak resident memory
 # in the benchmark files of a test-config run (results/benchmarks/*.tsv, max_rss 160-195 MB per
@@ -30,7 +30,7 @@ MUSCLE_SENSITIVITY = ["results/summary/muscle_latency_sensitivity.csv"] if "acti
 SEGMENT_CASES = CASES.names("segment")
 FLEXIBILITY_CASES = CASES.names("flexibility")
 NBDL_CASES = CASES.names("nbdl_frontal")
-# the dynamic cases whose time series give injury criteria (rule injury, spine_model.injury)
+# the dynamic cases whose time series give injury criteria (rule injury, spine_model.validation.injury)
 INJURY_FAMILIES = ("whiplash", "nbdl_frontal", "rear_impact")
 INJURY_CASES = [name for family in INJURY_FAMILIES for name in CASES.names(family)]
 INJURY_CASES_REGEX = "|".join(CASES.names_regex(family) for family in INJURY_FAMILIES)
@@ -62,7 +62,7 @@ def case_params(wildcards):
 
 
 def config_of(rule):
-    """The configuration slice a rule's script reads (spine_model.case_registry.RULE_CONFIG)."""
+    """The configuration slice a rule's script reads (spine_model.cases.registry.RULE_CONFIG)."""
     return rule_config(config, rule)
 
 

@@ -1,5 +1,5 @@
 # Figures named after the paper (results/figures/figNN_<what>.png and .svg); one set per pulse of the
-# run (spine_model.case_registry: the paper's number where the paper has that figure).
+# run (spine_model.cases.registry: the paper's number where the paper has that figure).
 
 
 rule figures:

@@ -1,13 +1,13 @@
-# Injury criteria of every dynamic case (spine_model.injury): NIC, Nkm, IV-NIC, upper-neck loads;
+# Injury criteria of every dynamic case (spine_model.validation.injury): NIC, Nkm, IV-NIC, upper-neck loads;
 # the run's summary table and the figures of the "Injury criteria" chapter.
-from spine_model.figures import INJURY_FIGURES
+from spine_model.report.figures import INJURY_FIGURES
 
 
 rule injury:
     input:
         timeseries=case_output("timeseries.csv"),
-        ranges=PANJABI_ROM,  # IV-NIC physiological ranges (spine_model.injury.physiological_ranges)
-        tables=MODEL_TABLES,  # the OC offset from the head CG (joints.csv, bodies.csv: spine_model.injury.head_oc_offset)
+        ranges=PANJABI_ROM,  # IV-NIC physiological ranges (spine_model.validation.injury.physiological_ranges)
+        tables=MODEL_TABLES,  # the OC offset from the head CG (joints.csv, bodies.csv: spine_model.validation.injury.head_oc_offset)
     output:
         injury=case_output("injury.csv"),
     params:

@@ -15,7 +15,7 @@ rule report_inputs:
         resolved_model=CASES.paths(CASES.pulse_cases[:1], "model.yaml"),
         tables=MODEL_TABLES,
         provenance=sorted(str(p) for p in Path("reference_data").glob("*/provenance.yaml")),
-        calibrated=CALIBRATED,  # quoted in the prose (spine_model.report_numbers)
+        calibrated=CALIBRATED,  # quoted in the prose (spine_model.report.numbers)
         uncertainty=UNCERTAINTY_REPORT_INPUTS + [f"results/figures/{name}.png" for name in UNCERTAINTY_FIGURES],
     output:
         done="report/_generated/.complete",

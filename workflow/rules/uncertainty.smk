@@ -1,11 +1,11 @@
-# Uncertainty sweeps (spine_model.uncertainty): the sample matrix of uncertainty_ranges.csv, batches of
+# Uncertainty sweeps (spine_model.studies.uncertainty): the sample matrix of uncertainty_ranges.csv, batches of
 # samples per case (many samples per job, each job self-contained), bands, indices and failure count per
 # case, then their figures (the report chapter report/uncertainty.md: rule report_inputs).
 import json
 import re
 
-from spine_model import uncertainty as UNCERTAINTY
-from spine_model.case_registry import config_slice
+from spine_model.studies import uncertainty as UNCERTAINTY
+from spine_model.cases.registry import config_slice
 
 UNCERTAINTY_SETTINGS = config["uncertainty"]
 UNCERTAINTY_CASES = [case.name for case in UNCERTAINTY.check_cases(config, CASES)]
@@ -28,12 +28,12 @@ def sorted_slice(keys):
 
 
 def uncertainty_config():
-    """The configuration slice of the design and aggregation (spine_model.uncertainty.DESIGN_CONFIG_KEYS)."""
+    """The configuration slice of the design and aggregation (spine_model.studies.uncertainty.DESIGN_CONFIG_KEYS)."""
     return sorted_slice(UNCERTAINTY.DESIGN_CONFIG_KEYS)
 
 
 def uncertainty_batch_config(wildcards):
-    """The configuration slice of a batch of the case (spine_model.uncertainty.config_keys)."""
+    """The configuration slice of a batch of the case (spine_model.studies.uncertainty.config_keys)."""
     return sorted_slice(UNCERTAINTY.config_keys(CASES[wildcards.case]))
 
 

@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: "Configuration of the spine_model pipeline (config/config.yaml). Every key has a default. Every number must be finite: the type 'number' is checked as a finite number (spine_model.config.FiniteValidator), so .nan and .inf are rejected; values given on the command line (--config) are read by these types."
+description: "Configuration of the spine_model pipeline (config/config.yaml). Every key has a default. Every number must be finite: the type 'number' is checked as a finite number (spine_model.cases.config.FiniteValidator), so .nan and .inf are rejected; values given on the command line (--config) are read by these types."
 type: object
 additionalProperties: false
 properties:
@@ -55,7 +55,7 @@ properties:
         file: {description: "Path of the CSV file (relative to the repository root)", type: string}
         scale: {description: "Factor applied to the acceleration", type: number, default: 1.0}
   generated_pulses:
-    description: "T1 pulses generated from a velocity change (spine_model.pulses): a half sine or a trapezoid, given by delta_v_kmh with peak_g or duration_ms (exactly one; the other follows from the velocity change), the trapezoid also by rise_ms and fall_ms; one case whiplash_<name>_none each, its pulse written to results/cases/<case>/input.csv."
+    description: "T1 pulses generated from a velocity change (spine_model.loading.pulses): a half sine or a trapezoid, given by delta_v_kmh with peak_g or duration_ms (exactly one; the other follows from the velocity change), the trapezoid also by rise_ms and fall_ms; one case whiplash_<name>_none each, its pulse written to results/cases/<case>/input.csv."
     type: array
     default: []
     items:
@@ -71,7 +71,7 @@ properties:
         rise_ms: {description: "Trapezoid only - linear rise from 0 to the plateau [ms] (0 for a step)", type: number, minimum: 0}
         fall_ms: {description: "Trapezoid only - linear fall from the plateau to 0 [ms] (0 for a step)", type: number, minimum: 0}
   muscles:
-    description: Excitation of the HYOID muscle set (spine_model.musculature.ExcitationProfile); every value is a labelled assumption (no reflex data in the sources).
+    description: Excitation of the HYOID muscle set (spine_model.mbs.musculature.ExcitationProfile); every value is a labelled assumption (no reflex data in the sources).
     type: object
     additionalProperties: false
     default: {}
@@ -127,7 +127,7 @@ properties:
         type: boolean
         default: true
       postural_hold:
-        description: Hold the upright posture against gravity by constant moment pairs per level (stand-in for tonic muscles; spine_model.cases.postural_torques); false lets the ligamentous neck hang under gravity.
+        description: Hold the upright posture against gravity by constant moment pairs per level (stand-in for tonic muscles; spine_model.loading.posture.postural_torques); false lets the ligamentous neck hang under gravity.
         type: boolean
         default: true
       input_cfc:
@@ -149,7 +149,7 @@ properties:
         uniqueItems: true
         default: [controlled, none]
       controller:
-        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (objective - the mean ISO/TS 18571 overall score of the six head channels, 0.7914 at the defaults; the best row of spine_model/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py); validated on NBDL 15 g, never fitted to it.
+        description: Closed-loop neck-muscle controller (spine_model.mbs.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (objective - the mean ISO/TS 18571 overall score of the six head channels, 0.7914 at the defaults; the best row of spine_model/model/data/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py); validated on NBDL 15 g, never fitted to it.
         type: object
         additionalProperties: false
         default: {}
@@ -244,7 +244,7 @@ properties:
         items: {type: number, exclusiveMinimum: 0, maximum: 50}
         default: [4.5]
       rear_impact_muscles:
-        description: Muscle states of the rear impact; 'none' = case rear_impact_whole_spine_<peak>g, 'passive' = rear_impact_whole_spine_<peak>g_passive with the thoracolumbar erector spinae and multifidus (spine_model.whole_spine.thoracolumbar_musculature).
+        description: Muscle states of the rear impact; 'none' = case rear_impact_whole_spine_<peak>g, 'passive' = rear_impact_whole_spine_<peak>g_passive with the thoracolumbar erector spinae and multifidus (spine_model.cases.whole_spine.thoracolumbar_musculature).
         type: array
         items: {type: string, enum: [none, passive]}
         minItems: 1
@@ -262,7 +262,7 @@ properties:
         maximum: 2000
         default: 300.0
       seat_back:
-        description: Support the back by a rigid vertical seat back at the thoracic and lumbar spinous processes (spine_model.whole_spine.SeatBack; parameters seat.*, all assumptions); false lets the trunk pivot freely about the sacrum.
+        description: Support the back by a rigid vertical seat back at the thoracic and lumbar spinous processes (spine_model.cases.whole_spine.SeatBack; parameters seat.*, all assumptions); false lets the trunk pivot freely about the sacrum.
         type: boolean
         default: true
       consistency_peak_g:
@@ -308,7 +308,7 @@ properties:
       output_period_ms: {description: "Output period of the time series [ms]", type: number, exclusiveMinimum: 0, default: 0.5}
       spectral_radius: {description: "Generalized-alpha spectral radius (numerical damping)", type: number, minimum: 0, maximum: 1, default: 0.8}
   model_overrides:
-    description: Model parameter overrides by name (see spine_model/data/parameters.csv), applied to every case.
+    description: Model parameter overrides by name (see spine_model/model/data/parameters.csv), applied to every case.
     type: object
     default: {}
     additionalProperties: {type: number}
@@ -336,7 +336,7 @@ properties:
         upper: {type: number}
         source: {type: string, minLength: 1}
   uncertainty:
-    description: "Uncertainty bands and global sensitivity (spine_model.uncertainty, report chapter 'Uncertainty bands'): every variable of the range table is sampled (SALib), each listed case is run once per sample with the sampled model overrides (over model_overrides), in batches of samples per Snakemake job; results under results/uncertainty/<case>/."
+    description: "Uncertainty bands and global sensitivity (spine_model.studies.uncertainty, report chapter 'Uncertainty bands'): every variable of the range table is sampled (SALib), each listed case is run once per sample with the sampled model overrides (over model_overrides), in batches of samples per Snakemake job; results under results/uncertainty/<case>/."
     type: object
     additionalProperties: false
     default: {}
@@ -370,7 +370,7 @@ properties:
         description: "Range table of the sampled variables (relative to the repository) - name, parameters, kind, low, high, distribution, source; checked against the parameter tables."
         type: string
         minLength: 1
-        default: spine_model/data/uncertainty_ranges.csv
+        default: spine_model/model/data/uncertainty_ranges.csv
   report:
     description: Report build options.
     type: object

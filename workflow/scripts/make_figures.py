@@ -1,14 +1,14 @@
 """Snakemake adapter: every figure of the paper that the cases allow (results/figures/*.png, .svg), one
-set per pulse of the run; the names come from spine_model.case_registry (the paper's number where the
+set per pulse of the run; the names come from spine_model.cases.registry (the paper's number where the
 paper has the figure)."""
 from pathlib import Path
 
 import pandas as pd
 
-from spine_model import figures, model_views
-from spine_model.case_registry import MAX_ROTATION_FIGURES, Case
+from spine_model.report import figures, model_views
+from spine_model.cases.registry import MAX_ROTATION_FIGURES, Case
 from spine_model.logs import redirect_to_log
-from spine_model.parameters import resolve_model
+from spine_model.model.parameters import resolve_model
 
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent

@@ -1,11 +1,12 @@
 """Snakemake adapter: results/tables/injury_summary.csv (every injury.csv of the run with its case) and the
-injury figures of the whiplash pulse series (spine_model.injury, spine_model.figures)."""
+injury figures of the whiplash pulse series (spine_model.validation.injury, spine_model.report.figures)."""
 from pathlib import Path
 
 import pandas as pd
 
-from spine_model import figures, injury
-from spine_model.case_registry import Case
+from spine_model.report import figures
+from spine_model.validation import injury
+from spine_model.cases.registry import Case
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
 

@@ -1,10 +1,10 @@
 """Snakemake adapter: Table 1 (max disc tension / compression per pulse and muscle state) beside the paper's 8.5 g values."""
 import pandas as pd
 
-from spine_model.case_registry import Case
+from spine_model.cases.registry import Case
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
-from spine_model.validation import table1
+from spine_model.validation.rows import table1
 
 with redirect_to_log(snakemake.log[0]):
     cases = [Case.from_dict(c) for c in snakemake.params.cases]

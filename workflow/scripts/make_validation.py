@@ -3,12 +3,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from spine_model import calibration, nbdl, validation
-from spine_model.case_registry import Case, nbdl_suffix
-from spine_model.validation_figures import segment_comparison_rows
+from spine_model.calibration import cervical as calibration
+from spine_model.loading import nbdl
+from spine_model.validation import rows as validation
+from spine_model.cases.registry import Case, nbdl_suffix
+from spine_model.report.validation_figures import segment_comparison_rows
 from spine_model.io import atomic_write_csv
 from spine_model.logs import redirect_to_log
-from spine_model.parameters import resolve_model
+from spine_model.model.parameters import resolve_model
 
 with redirect_to_log(snakemake.log[0]):
     config = snakemake.params.config

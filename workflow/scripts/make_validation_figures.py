@@ -3,10 +3,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from spine_model import experiment_figures, model_views, validation_figures
-from spine_model.figures import save_figure
+from spine_model.report import experiment_figures, model_views, validation_figures
+from spine_model.report.figures import save_figure
 from spine_model.logs import redirect_to_log
-from spine_model.parameters import WHOLE_SPINE_BODIES, resolve_model
+from spine_model.model.parameters import WHOLE_SPINE_BODIES, resolve_model
 
 
 def by_variant(paths, muscles: str | None = None):

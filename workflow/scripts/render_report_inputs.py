@@ -1,6 +1,6 @@
 """Write the report's generated inputs: markdown fragments and figures in ``report/_generated/``.
 
-Thin wrapper around :mod:`spine_model.reporting` (fragments) and :mod:`spine_model.figures`
+Thin wrapper around :mod:`spine_model.report.reporting` (fragments) and :mod:`spine_model.report.figures`
 (placeholder images). Reads the results contract; every input is optional: a missing file gives a
 fragment saying "not available in this run" and a missing figure a placeholder PNG, so the book
 always builds. A present but malformed file stops the run with an error naming the file.
@@ -37,7 +37,7 @@ for _p in (Path.cwd(), Path(__file__).resolve().parents[2]):
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
-from spine_model import reporting as R  # noqa: E402
+from spine_model.report import reporting as R  # noqa: E402
 
 VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "whole_spine", "findings",
                      "other")
@@ -124,10 +124,10 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
 
     ``config``: the run's configuration (the numbers the prose restates from it, see
     :func:`render_quoted_numbers`); None leaves those numbers "n/a". ``pulse_cases`` /
-    ``muscle_cases`` (spine_model.case_registry dicts: one case per pulse, muscles off / every pulse
+    ``muscle_cases`` (spine_model.cases.registry dicts: one case per pulse, muscles off / every pulse
     and muscle state), ``paper_note`` and ``figure_names`` come from the Snakemake rule; without
     them the cases of ``config`` (or of config/config.yaml) are used."""
-    from spine_model.case_registry import Case, CaseRegistry
+    from spine_model.cases.registry import Case, CaseRegistry
     if pulse_cases is None or figure_names is None:
         registry = CaseRegistry(config) if config else _default_registry()
         if pulse_cases is None:
@@ -135,7 +135,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
             muscle_cases = [c.as_dict() for c in registry.table1_cases]
             paper_note = registry.paper_note
         if figure_names is None:
-            from spine_model.figures import INJURY_FIGURES
+            from spine_model.report.figures import INJURY_FIGURES
             figure_names = registry.case_figures() + registry.validation_figures() + list(INJURY_FIGURES)
     pulse_cases = [Case.from_dict(c) for c in pulse_cases]
     muscle_cases = [Case.from_dict(c) for c in (muscle_cases or [])]
@@ -184,18 +184,18 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
             else R.not_available(f"Metrics of the cases results/cases/{pattern}"), bool(tables))
 
     # musculature: the muscle set (package data) and the latency sensitivity ------------------
-    from spine_model.parameters import DATA_DIR
+    from spine_model.model.parameters import DATA_DIR
     muscles = read_csv(DATA_DIR / "muscles.csv", MUSCLE_TABLE_COLUMNS)
     put("muscle_table.md", R.markdown_table(muscles[MUSCLE_TABLE_COLUMNS], float_format="{:.4g}")
-        if muscles is not None else R.not_available("The muscle set (spine_model/data/muscles.csv)"),
+        if muscles is not None else R.not_available("The muscle set (spine_model/model/data/muscles.csv)"),
         muscles is not None)
     contacts = read_csv(DATA_DIR / "bony_contacts.csv", BONY_CONTACT_TABLE_COLUMNS)
     put("bony_contacts.md", R.markdown_table(contacts[BONY_CONTACT_TABLE_COLUMNS], float_format="{:.4g}")
-        if contacts is not None else R.not_available("The bony contacts (spine_model/data/bony_contacts.csv)"),
+        if contacts is not None else R.not_available("The bony contacts (spine_model/model/data/bony_contacts.csv)"),
         contacts is not None)
     calibration = read_csv(Path(DATA_DIR).parent / "nbdl_controller_calibration.csv", ["iso_mean", "status"])
     put("controller_calibration.md", R.markdown_table(calibration, float_format="{:.3g}") if calibration is not None
-        else R.not_available("The controller calibration (spine_model/nbdl_controller_calibration.csv)"),
+        else R.not_available("The controller calibration (spine_model/model/data/nbdl_controller_calibration.csv)"),
         calibration is not None)
     lpath = results_dir / "summary" / "muscle_latency_sensitivity.csv"
     latency = read_csv(lpath, ["latency_ms", "peak_head_extension_deg"])
@@ -225,8 +225,8 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
 
     # calibration beyond the neutral zone (Nightingale 2007), before / after ------------------
     if validation is not None:
-        from spine_model import calibration
-        from spine_model.parameters import DATA_DIR
+        from spine_model.calibration import cervical as calibration
+        from spine_model.model.parameters import DATA_DIR
         previous = pd.read_csv(DATA_DIR / "previous_model_nightingale2007.csv", comment="#")
         panjabi_path = reference_dir / "panjabi2001_cervical_flexibility" / "flexibility.csv"
         nightingale_path = reference_dir / "nightingale2007_cervical_flexibility" / "flexibility.csv"
@@ -243,7 +243,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         put("calibration_nightingale.md", R.not_available("Validation results (results/summary/validation.csv)"), False)
 
     # 8.5 g whiplash before / after the calibration beyond the neutral zone ---------------------
-    from spine_model.parameters import DATA_DIR as _data_dir
+    from spine_model.model.parameters import DATA_DIR as _data_dir
     previous_whiplash = pd.read_csv(_data_dir / "previous_model_whiplash_8.5g.csv", comment="#")
     whiplash_metrics = {}
     for state in ("none", "passive", "active"):
@@ -311,7 +311,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         else R.not_available("Metrics of the muscle states"), bool(muscle_tables))
 
     # injury criteria of every dynamic case (results/tables/injury_summary.csv) ----------------
-    from spine_model.injury import REFERENCE_VALUES
+    from spine_model.validation.injury import REFERENCE_VALUES
     injury_summary = read_csv(results_dir / "tables" / "injury_summary.csv", R.INJURY_SUMMARY_COLUMNS)
     for name, text in R.injury_fragments(injury_summary, REFERENCE_VALUES).items():
         put(name, text, injury_summary is not None or name == "injury_references.md")
@@ -345,7 +345,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
             placeholder_needed.append(name)
             status[name] = False
     if placeholder_needed:
-        from spine_model import figures as F  # matplotlib only when needed
+        from spine_model.report import figures as F  # matplotlib only when needed
         for name in placeholder_needed:
             F.save_figure(F.placeholder_figure(name), fig_out / name, formats=("png",))
     manifest["figures"] = {k: ("copied" if v else "placeholder") for k, v in status.items()}
@@ -354,7 +354,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     render_quoted_numbers(results_dir, out_dir, config, put, manifest)
 
     # uncertainty chapter: its tables and figures (report/_generated/uncertainty/)
-    from spine_model.uncertainty_figures import write_fragment
+    from spine_model.report.uncertainty_figures import write_fragment
     write_fragment(results_dir, out_dir, (config or {}).get("uncertainty", {}).get("cases"), figures_dir)
 
     write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
@@ -365,7 +365,7 @@ def render_quoted_numbers(results_dir: Path, out_dir: Path, config, put, manifes
     """The numbers the prose quotes (``{{key}}`` in report/*.md): ``numbers.yml`` for the book's
     substitutions and ``report_numbers.md``, the table of every quoted number with its source.
     Numbers whose input is not in this run are "n/a" and listed in the manifest."""
-    from spine_model import report_numbers as N
+    from spine_model.report import numbers as N
     try:
         numbers = N.quoted_numbers(results_dir, config)
     except N.NumberInputError as exc:
@@ -424,14 +424,14 @@ def _from_snakemake(sm) -> dict:
 
 def _default_registry():
     """The cases of the default configuration (config/config.yaml), for a run without Snakemake."""
-    from spine_model.case_registry import CaseRegistry
-    from spine_model.config import REPO, load_config
+    from spine_model.cases.registry import CaseRegistry
+    from spine_model.cases.config import REPO, load_config
     return CaseRegistry(load_config(REPO / "config" / "config.yaml"))
 
 
 def _load_run_config(configfile) -> dict:
     """config/config.yaml with ``configfile`` merged over it, as Snakemake does (validated)."""
-    from spine_model.config import ConfigError, REPO, validate_config
+    from spine_model.cases.config import ConfigError, REPO, validate_config
     merged = read_yaml(REPO / "config" / "config.yaml") or {}
     if configfile:
         if not Path(configfile).is_file():

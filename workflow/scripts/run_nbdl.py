@@ -1,8 +1,8 @@
-"""Snakemake adapter: one NBDL 15 g or 8 g frontal case (with or without muscles) (spine_model.pipeline.write_nbdl_case)."""
+"""Snakemake adapter: one NBDL 15 g or 8 g frontal case (with or without muscles) (spine_model.cases.writer.write_nbdl_case)."""
 from pathlib import Path
 
 from spine_model.logs import redirect_to_log
-from spine_model.pipeline import write_nbdl_case
+from spine_model.cases.writer import write_nbdl_case
 
 with redirect_to_log(snakemake.log[0]):
     out_dir = Path(snakemake.output.metrics).parent

@@ -1,8 +1,8 @@
-"""Snakemake adapter: one whiplash case (spine_model.pipeline.write_whiplash_case)."""
+"""Snakemake adapter: one whiplash case (spine_model.cases.writer.write_whiplash_case)."""
 from pathlib import Path
 
 from spine_model.logs import redirect_to_log
-from spine_model.pipeline import write_whiplash_case
+from spine_model.cases.writer import write_whiplash_case
 
 with redirect_to_log(snakemake.log[0]):
     out_dir = Path(snakemake.output.metrics).parent

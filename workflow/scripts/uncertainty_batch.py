@@ -1,8 +1,8 @@
-"""Snakemake adapter: one batch of samples of one case (spine_model.uncertainty.run_batch)."""
+"""Snakemake adapter: one batch of samples of one case (spine_model.studies.uncertainty.run_batch)."""
 from pathlib import Path
 
 from spine_model.logs import redirect_to_log
-from spine_model.uncertainty import run_batch
+from spine_model.studies.uncertainty import run_batch
 
 with redirect_to_log(snakemake.log[0]):
     frame = run_batch(snakemake.params.config, snakemake.params.case, Path(snakemake.input.samples),

@@ -1,7 +1,7 @@
-"""Snakemake adapter: results/cases/<case>/injury.csv from its time series (spine_model.injury)."""
+"""Snakemake adapter: results/cases/<case>/injury.csv from its time series (spine_model.validation.injury)."""
 from pathlib import Path
 
-from spine_model import injury
+from spine_model.validation import injury
 from spine_model.logs import redirect_to_log
 
 with redirect_to_log(snakemake.log[0]):

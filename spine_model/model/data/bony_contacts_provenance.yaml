@@ -1,4 +1,4 @@
-dataset: cervical posterior bony contacts (spine_model/data/bony_contacts.csv)
+dataset: cervical posterior bony contacts (spine_model/model/data/bony_contacts.csv)
 derived_by: scripts/derive_bony_contacts.py
 sources:
   hyoid_model:
@@ -18,10 +18,10 @@ sources:
     file: reference_data/nightingale2007_cervical_flexibility/flexibility.csv
     sha1: 6e779aca35ae38be7b5eb1111c96983a08b18f96
     citation: Nightingale et al. 2007, J Biomech 40(3):535-542 (digitised, SAFER HBM validation)
-  landmarks: 'spine_model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation'
+  landmarks: 'spine_model/model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation'
 frame: 'spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre
   [m]'
-method: "----------------------------------\n1. Centre of rotation c: the disc centre (spine_model.builder.disc_frame,\
+method: "----------------------------------\n1. Centre of rotation c: the disc centre (spine_model.mbs.builder.disc_frame,\
   \ from the committed\n   landmarks.csv) at C2-C3 ... C7-T1, the articulation centre (joints.csv) at\
   \ C0-C1 and C1-C2.\n2. Candidates: the upper mesh's vertices of the posterior elements near the mid-plane\
   \ (at least\n   POSTERIOR_MARGIN behind c and within POSTERIOR_HALF_WIDTH of y = 0: laminae, spinous\
@@ -43,7 +43,7 @@ method: "----------------------------------\n1. Centre of rotation c: the disc c
   \ is the Nightingale 2007 mean at -3.5 N m where the level\n   was tested to 3.5 N m (C4-C5, C6-C7);\
   \ elsewhere the level's Panjabi 2001 extension at -1 N m plus\n   the Nightingale increment from -1\
   \ to -3.5 N m of its tested neighbour (ASSUMPTION: C2-C3 and\n   C3-C4 take C4-C5's, C5-C6 the mean\
-  \ of C4-C5's and C6-C7's; C0-C1 and C1-C2 their share of the\n   O-C2 increment, spine_model.calibration.upper_cervical_shares);\
+  \ of C4-C5's and C6-C7's; C0-C1 and C1-C2 their share of the\n   O-C2 increment, spine_model.calibration.cervical.upper_cervical_shares);\
   \ C7-T1 (no data) takes C6-C7's."
 parameters:
   posterior_margin_m: 0.005

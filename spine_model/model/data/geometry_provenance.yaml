@@ -2,10 +2,10 @@ description: Body inertial data, vertebral landmarks and joint centres of spine_
   OpenSim HYOID 1.2 head-neck model (default upright pose).
 generated_by: scripts/derive_geometry.py (deterministic; rerun reproduces the files byte for byte)
 outputs:
-- spine_model/data/bodies.csv
-- spine_model/data/landmarks.csv
-- spine_model/data/joints.csv
-- spine_model/data/geometry_provenance.yaml
+- spine_model/model/data/bodies.csv
+- spine_model/model/data/landmarks.csv
+- spine_model/model/data/joints.csv
+- spine_model/model/data/geometry_provenance.yaml
 source:
   model: HYOID 1.2 (HYOID_1.2_ScaledStrenght_UpdatedInertia.osim, OpenSim 4.0 format)
   citation: Mortensen JD, Vasavada AN, Merryweather AS (2018) PLoS ONE 13(6):e0199912; base model Vasavada

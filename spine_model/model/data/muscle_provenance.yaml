@@ -2,9 +2,9 @@ description: Muscle set of spine_model (parameters, paths at the default pose, r
   from the 72 muscles of the OpenSim HYOID 1.2 head-neck model.
 generated_by: scripts/derive_muscles.py (deterministic; rerun reproduces the files byte for byte)
 outputs:
-- spine_model/data/muscles.csv
-- spine_model/data/muscle_paths.csv
-- spine_model/data/muscle_provenance.yaml
+- spine_model/model/data/muscles.csv
+- spine_model/model/data/muscle_paths.csv
+- spine_model/model/data/muscle_provenance.yaml
 source:
   model: HYOID 1.2 (HYOID_1.2_ScaledStrenght_UpdatedInertia.osim, OpenSim 4.0 format), ForceSet
   citation: Mortensen JD, Vasavada AN, Merryweather AS (2018) The inclusion of hyoid muscles improve moment
@@ -41,10 +41,10 @@ columns:
     mirror_of: the left/right partner
     mtu_length_rest_m: path length at the default pose [m]
     fibre_length_rest_m: fibre length with the rigid tendon, sqrt((l_MTU - l_Ts)^2 + (l_opt sin alpha_opt)^2)
-      [m] (spine_model.muscle.rigid_tendon_fibre_kinematics)
+      [m] (spine_model.laws.muscle.rigid_tendon_fibre_kinematics)
     normalised_fibre_length_rest: fibre_length_rest_m / optimal_fibre_length_m [-]
     pennation_rest_rad: pennation angle at rest [rad]
-    passive_force_rest_N: passive MTU force at rest, activation 0, rigid tendon [N] (spine_model.muscle.muscle_force)
+    passive_force_rest_N: passive MTU force at rest, activation 0, rigid tendon [N] (spine_model.laws.muscle.muscle_force)
   muscle_paths.csv:
     muscle: muscle name
     point_index: 0-based order along the path (origin first, as in the PathPointSet)
@@ -56,7 +56,7 @@ columns:
       are digastricpost-P1/P2)
     kind: fixed (PathPoint) / conditional (ConditionalPathPoint) / moving (MovingPathPoint)
     source: .osim line of the point element
-frame_and_pose: 'as scripts/derive_geometry.py (spine_model/data/geometry_provenance.yaml): HYOID default
+frame_and_pose: 'as scripts/derive_geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default
   pose, ours = (x_os, -z_os, y_os), origin at the T1 superior end-plate centre; origin in OpenSim ground
   [-0.046475, 0.3604156, 0.0] m'
 body_map:
@@ -188,7 +188,7 @@ path_treatment:
   moving_points: 'none in HYOID 1.2. Rule: x/y/z functions evaluated at the default coordinates'
   dropped_conditional_points: []
   via_points: consecutive points on the same spine_model body are kept (their segment is internal to the
-    body, its length constant); spine_model.muscle_paths gives the point forces
+    body, its length constant); spine_model.laws.muscle_paths gives the point forces
 symmetry:
   method: left/right pairs (name, name_L) have identical parameters and body sequences (checked); each
     right point p_R and its partner p_L are replaced by m = (p_R + M p_L)/2 and M m, M = diag(1, -1, 1),
@@ -233,10 +233,10 @@ symmetry:
     obl_cap_sup: 0.0
     obl_cap_inf: 0.0
 rest_state:
-  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.muscle; the .osim itself
+  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle; the .osim itself
     uses compliant tendons, ignore_tendon_compliance false, so OpenSim's equilibrium fibre at rest is
     shorter by the tendon stretch under the resting force, zero where that force is zero)
-  passive_curve: 'spine_model.muscle FIBRE_FORCE_LENGTH_CURVE (OpenSim default FiberForceLengthCurve,
+  passive_curve: 'spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (OpenSim default FiberForceLengthCurve,
     flagged unverified there): zero at and below the optimal fibre length'
 summary:
   n_muscles_osim: 72
@@ -299,5 +299,5 @@ caveats:
 - 'Several tendon slack lengths give a resting fibre length of exactly the optimal one (Mylohyoid_Post
   1.000001, longissi_cap_sklc6 0.9998): consistent with the path lengths evaluated here being those of
   the pose in which the .osim parameters were set.'
-- The rigid tendon and the curves of spine_model.muscle are this model's; HYOID simulates compliant tendons.
+- The rigid tendon and the curves of spine_model.laws.muscle are this model's; HYOID simulates compliant tendons.
 - Shoulder girdle and rib cage are rigid with T1 (as in HYOID).

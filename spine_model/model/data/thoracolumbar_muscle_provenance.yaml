@@ -4,9 +4,9 @@ description: 'Thoracolumbar erector spinae (iliocostalis IL_*, longissimus LTpT_
 generated_by: scripts/derive_thoracolumbar_muscles.py (deterministic; imports scripts/derive_thoracolumbar_geometry.py
   and scripts/derive_muscles.py)
 outputs:
-- spine_model/data/thoracolumbar_muscles.csv
-- spine_model/data/thoracolumbar_muscle_paths.csv
-- spine_model/data/thoracolumbar_muscle_provenance.yaml
+- spine_model/model/data/thoracolumbar_muscles.csv
+- spine_model/model/data/thoracolumbar_muscle_paths.csv
+- spine_model/model/data/thoracolumbar_muscle_provenance.yaml
 source:
   model: 'MyoTorso (MuJoCo MJCF): torso/assets/myotorso_chain.xml (bodies, sites) and torso/assets/myotorso_assets.xml
     (spatial tendons, general muscle actuators)'
@@ -58,11 +58,11 @@ columns:
     function_groups: 'empty: the MJCF has no functional groups'
     mirror_of: the left/right partner
     mtu_length_rest_m: path length at the default pose [m]
-    fibre_length_rest_m: rigid-tendon fibre length (spine_model.muscle.rigid_tendon_fibre_kinematics)
+    fibre_length_rest_m: rigid-tendon fibre length (spine_model.laws.muscle.rigid_tendon_fibre_kinematics)
       [m]
     normalised_fibre_length_rest: fibre_length_rest_m / optimal_fibre_length_m [-]
     pennation_rest_rad: '0'
-    passive_force_rest_N: passive force at rest, activation 0 (spine_model.muscle.muscle_force) [N]
+    passive_force_rest_N: passive force at rest, activation 0 (spine_model.laws.muscle.muscle_force) [N]
   thoracolumbar_muscle_paths.csv:
     muscle: muscle name
     point_index: 0-based order of the sites in the spatial tendon
@@ -231,7 +231,7 @@ body_assignment:
     LTpT_R12_r:
     - 4 LTpT_R12_r_LTpT_r12_R-P2_2 -> T12 (named_level)
   via_points: consecutive points on the same body are kept (their segment is internal, constant length);
-    via points on intermediate thoracic vertebrae load those vertebrae (spine_model.muscle_paths)
+    via points on intermediate thoracic vertebrae load those vertebrae (spine_model.laws.muscle_paths)
   excluded_rule: a muscle with all points on one body after the assignment is excluded (none here)
 wrapping:
   treatment: 'wrap geoms of the spatial tendons ignored, their sites kept: straight segments between sites
@@ -356,7 +356,7 @@ parameters:
     dynprm_tau_act_deact_s:
     - - 0.015
       - 0.05
-    dynprm_note: MuJoCo muscle activation time constants (the Millard/Thelen form of spine_model.muscle.activation_derivative);
+    dynprm_note: MuJoCo muscle activation time constants (the Millard/Thelen form of spine_model.laws.muscle.activation_derivative);
       recorded only, the musculature uses its own defaults
     curve_lmin_lmax_vmax_fvmax:
       lmin:
@@ -371,7 +371,7 @@ parameters:
     - 0.243619
     - 4.94697
     curve_note: MuJoCo's force-length / passive / force-velocity curves (lmin, lmax, vmax [L0/s], fpmax
-      = passive force at lmax / F0, fvmax) are replaced by spine_model.muscle's Millard 2012 curves (vmax
+      = passive force at lmax / F0, fvmax) are replaced by spine_model.laws.muscle's Millard 2012 curves (vmax
       10 L0/s in both)
   per_pair:
     IL_L1:
@@ -2765,8 +2765,8 @@ symmetry:
   worst_force_asymmetry_relative: 0.373191
   worst_force_asymmetry_pair: LTpT_T1
 rest_state:
-  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.muscle)
-  passive_curve: spine_model.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre length)
+  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle)
+  passive_curve: spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre length)
 summary:
   n_muscles: 126
   n_included: 126
@@ -2841,7 +2841,7 @@ caveats:
   rib cage is rigid with its vertebrae (as thoracolumbar_bodies.csv lumps it).'
 - 'LTpT_T1 / LTpT_T2 run from L1 / L2 to T1 / T2: in MyoTorso L1-torso is rigid, so their source parameters
   were fitted on (almost) no excursion; in our model they span the thoracic joints.'
-- 'The rigid tendon and the curves are this model''s (spine_model.muscle), not MuJoCo''s. MyoTorso''s
+- 'The rigid tendon and the curves are this model''s (spine_model.laws.muscle), not MuJoCo''s. MyoTorso''s
   active force-length curve spans l~ = lmin 0 ... lmax 2 (wider than the Millard curve, 0.44-1.81): fibres
   resting far from l~ = 1 (the normalised_fibre_length_rest extremes in the summary, e.g. LTpT_R12 at
   0.49) give much less active force here than in MyoTorso.'

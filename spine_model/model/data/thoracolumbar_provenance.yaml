@@ -1,10 +1,10 @@
 description: Thoracolumbar bodies (T2-T12, L1-L5, sacrum) and vertebral landmarks of spine_model in the
-  model frame of spine_model/data/landmarks.csv, registered onto its T1.
+  model frame of spine_model/model/data/landmarks.csv, registered onto its T1.
 generated_by: scripts/derive_thoracolumbar_geometry.py (deterministic; imports scripts/derive_geometry.py)
 outputs:
-- spine_model/data/thoracolumbar_bodies.csv
-- spine_model/data/thoracolumbar_landmarks.csv
-- spine_model/data/thoracolumbar_provenance.yaml
+- spine_model/model/data/thoracolumbar_bodies.csv
+- spine_model/model/data/thoracolumbar_landmarks.csv
+- spine_model/model/data/thoracolumbar_provenance.yaml
 sources:
   files:
   - path: reference_sources/myo_sim_MyoTorso/README.md
