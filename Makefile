@@ -29,7 +29,7 @@ test-fast: $(STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -m "not slow" -q
 
 bench: $(STAMP)
-	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python scripts/benchmark.py --out results/benchmark.csv
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m spine_model.studies.benchmark --out results/benchmark.csv
 
 clean:
 	rm -rf results logs report/_build report/_generated .snakemake

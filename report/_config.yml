@@ -3,13 +3,13 @@
 # fetched at build time, and MathJax served from the book itself (sphinx-mathjax-offline), so the
 # equations render without a network. Pages only include what workflow/scripts/render_report_inputs.py
 # wrote into _generated/ (fragments, figures, and numbers.yml: the numbers quoted in the prose,
-# written {{key}} in the pages and loaded as MyST substitutions by _ext/generated_numbers.py).
+# written {{key}} in the pages and loaded as MyST substitutions by the package's spine_model/report/book_numbers.py).
 title: spine_model validation report
 author: spine_model contributors
 copyright: "2025"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, _generated, _ext, README.md, .gitignore]
+exclude_patterns: [_build, _generated, README.md, .gitignore]
 
 execute:
   execute_notebooks: "off"
@@ -44,10 +44,9 @@ repository:
 
 sphinx:
   recursive_update: true
-  local_extensions:
-    generated_numbers: _ext
   extra_extensions:
     - sphinx-mathjax-offline
+    - spine_model.report.book_numbers
   config:
     html_theme_options:
       use_download_button: false

@@ -35,11 +35,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-REPO = Path(__file__).resolve().parents[1]
-if str(REPO) not in sys.path:
-    sys.path.insert(0, str(REPO))
+from spine_model import REPO
 
-from spine_model.io import atomic_write_text  # noqa: E402
+
+from spine_model.io import atomic_write_text
 
 PARAMETERS = ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction",
               "head_acceleration_gain")

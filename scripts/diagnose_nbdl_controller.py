@@ -26,11 +26,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-REPO = Path(__file__).resolve().parents[1]
-if str(REPO) not in sys.path:
-    sys.path.insert(0, str(REPO))
+from spine_model import REPO
 
-from spine_model.loading import nbdl  # noqa: E402
+
+from spine_model.loading import nbdl
 
 TIMES_MS = (50, 75, 100, 125, 150, 175, 200)
 LEVELS = ("C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 
-REPO = Path(__file__).resolve().parent.parent
+from spine_model import REPO
+
 REGRESSION = REPO / "tests" / "regression"
 
 

@@ -1,17 +1,14 @@
-"""scripts/benchmark.py: the reference workload, the accuracy tolerances and the step-size
+"""spine_model/studies/benchmark.py: the reference workload, the accuracy tolerances and the step-size
 convergence table (make bench)."""
-import importlib.util
 import math
 from pathlib import Path
 
 import pytest
 
 from spine_model.cases.config import load_config
+from spine_model.studies import benchmark
 
 REPO = Path(__file__).resolve().parent.parent
-_spec = importlib.util.spec_from_file_location("benchmark", REPO / "scripts" / "benchmark.py")
-benchmark = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(benchmark)
 
 
 def test_metric_tolerances_are_those_of_issue_14():

@@ -1,4 +1,4 @@
-"""Posterior bony contacts (spine_model/model/data/bony_contacts.csv, scripts/derive_bony_contacts.py).
+"""Posterior bony contacts (spine_model/model/data/bony_contacts.csv, derivation/bony_contacts.py).
 
 Table checks read the committed files; the reproduction test needs ../shared and is skipped without
 it. The model checks build two-vertebra segments: the contacts must stiffen extension beyond the
@@ -6,7 +6,6 @@ measured +/-1 Nm range, leave flexion untouched and stay symmetric.
 """
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -15,23 +14,19 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from derivation import bony_contacts
+
 from spine_model.mbs.builder import BuildOptions, bony_contact_definitions, build
 from spine_model.model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
 from spine_model.mbs.simulate import facet_closures, relative_rotations, run_static
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
-SCRIPT = REPO / "scripts" / "derive_bony_contacts.py"
+DERIVATION = "derivation.bony_contacts"
 SHARED = REPO.parent / "shared"
 HAVE_SOURCES = (SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck").is_dir()
 LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
 
-
-def _script():
-    spec = importlib.util.spec_from_file_location("derive_bony_contacts", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +37,7 @@ def table() -> pd.DataFrame:
 @pytest.mark.slow
 @pytest.mark.skipif(not HAVE_SOURCES, reason="../shared/reference_sources not available")
 def test_script_reproduces_committed_tables(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=600)
     for name in ("bony_contacts.csv", "bony_contacts_provenance.yaml"):
         assert_files_match(tmp_path / name, DATA_DIR / name, DERIVED_TABLES)
@@ -68,7 +63,7 @@ def test_contacts_are_posterior_with_unit_normals_and_open_gaps(table, model):
     normals = table[["normal_x", "normal_y", "normal_z"]].to_numpy()
     assert np.allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-6)
     assert (table["gap_m"] > 0).all() and (table["gap_m"] < 0.02).all()
-    script = _script()
+    script = bony_contacts
     for row in table.itertuples():
         centre = script.rotation_centre(model, row.level)
         assert row.x_m < centre[0] - 0.005, row.level  # posterior elements
@@ -78,7 +73,7 @@ def test_gap_is_the_closure_at_the_engagement_angle_and_never_inside_the_measure
     """gap = rigid-rotation closure at max(mesh contact angle, largest measured extension): the
     contact cannot stop a segment before the extension Nightingale 2007 measured under 3.5 Nm (C4-C5,
     C6-C7; neighbours: Panjabi 2001 at -1 Nm plus the neighbour's increment), nor before Panjabi's."""
-    script = _script()
+    script = bony_contacts
     rom = pd.read_csv(REPO / script.PANJABI_ROM)
     nightingale = pd.read_csv(REPO / script.NIGHTINGALE)
     end = nightingale[nightingale["moment_Nm"] == -3.5].set_index("segment")["mean_rotation_deg"]

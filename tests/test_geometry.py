@@ -1,13 +1,12 @@
 """Tests of the HYOID-derived geometry tables (spine_model/model/data/{bodies,landmarks,joints}.csv).
 
-The tables are produced by scripts/derive_geometry.py from shared/reference_sources (see
+The tables are produced by derivation/geometry.py from shared/reference_sources (see
 spine_model/model/data/geometry_provenance.yaml). The reproduction test needs that folder and is skipped
 without it; every other test only reads the committed tables (plus small synthetic meshes).
 """
 from __future__ import annotations
 
 import base64
-import importlib.util
 import subprocess
 import sys
 import zlib
@@ -16,11 +15,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
+from derivation import geometry
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
-SCRIPT = REPO / "scripts" / "derive_geometry.py"
+DERIVATION = "derivation.geometry"
 SHARED = REPO.parent / "shared"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"
 OUTPUTS = ["bodies.csv", "landmarks.csv", "joints.csv", "geometry_provenance.yaml"]
@@ -33,11 +34,6 @@ MID_SAGITTAL = ["endplate_superior_centre", "endplate_inferior_centre", "dens_ti
                 "posterior_arch", "posterior_tubercle", "occipital_condyle_centre", "basion", "opisthion"]
 
 
-def _load_script():
-    spec = importlib.util.spec_from_file_location("derive_geometry", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
@@ -71,7 +67,7 @@ def _inertia(row) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 @pytest.mark.skipif(not HYOID.is_dir(), reason=f"HYOID reference sources not available at {HYOID}")
 def test_script_reproduces_committed_tables(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
         assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)
@@ -125,7 +121,7 @@ def test_masses_match_hyoid(bodies):
 
 @pytest.mark.skipif(not HYOID.is_dir(), reason=f"HYOID reference sources not available at {HYOID}")
 def test_masses_equal_osim_values(bodies):
-    mod = _load_script()
+    mod = geometry
     model = mod.parse_osim(HYOID / mod.OSIM_NAME)
     for label, body, _ in mod.BODY_MAP:
         if label != "T1":
@@ -262,7 +258,7 @@ def _box_mesh(a, b, c):
 
 
 def test_mesh_inertia_of_box():
-    mod = _load_script()
+    mod = geometry
     a, b, c = 0.03, 0.02, 0.01
     pts, quads = _box_mesh(a, b, c)
     tris = mod.triangulate({"polys": [np.array(q) for q in quads], "strips": []})
@@ -302,7 +298,7 @@ def _vtp_text(pts, quads, fmt):
 
 @pytest.mark.parametrize("fmt", ["ascii", "binary", "zlib"])
 def test_read_vtp_formats(tmp_path, fmt):
-    mod = _load_script()
+    mod = geometry
     pts, quads = _box_mesh(0.03, 0.02, 0.01)
     path = tmp_path / f"box_{fmt}.vtp"
     path.write_text(_vtp_text(pts, quads, fmt))
@@ -314,7 +310,7 @@ def test_read_vtp_formats(tmp_path, fmt):
 
 
 def test_plane_section_of_box():
-    mod = _load_script()
+    mod = geometry
     pts, quads = _box_mesh(0.03, 0.02, 0.01)
     tris = mod.triangulate({"polys": [np.array(q) for q in quads], "strips": []})
     loops = mod.plane_section(pts, tris, 1, 0.01)

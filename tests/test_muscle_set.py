@@ -1,13 +1,12 @@
 """Tests of the HYOID-derived muscle set (spine_model/model/data/muscles.csv, muscle_paths.csv) and of the
 path mechanics in spine_model.laws.muscle_paths.
 
-The tables are produced by scripts/derive_muscles.py from shared/reference_sources (see
+The tables are produced by derivation/muscles.py from shared/reference_sources (see
 spine_model/model/data/muscle_provenance.yaml). Tests that need that folder are skipped without it; the
 others read only the committed tables (plus small synthetic .osim snippets).
 """
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -16,6 +15,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
+from derivation import muscles as muscle_derivation
 import yaml
 
 from spine_model.mbs.musculature import muscle_parameters, muscle_path_points
@@ -26,7 +27,7 @@ from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
-SCRIPT = REPO / "scripts" / "derive_muscles.py"
+DERIVATION = "derivation.muscles"
 SHARED = REPO.parent / "shared"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"
 OSIM = HYOID / "HYOID_1.2_ScaledStrenght_UpdatedInertia.osim"
@@ -35,11 +36,6 @@ needs_shared = pytest.mark.skipif(not OSIM.is_file(), reason=f"HYOID reference s
 MIRROR = np.diag([1.0, -1.0, 1.0])
 
 
-def _load_script():
-    spec = importlib.util.spec_from_file_location("derive_muscles", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +63,7 @@ def provenance() -> dict:
 # --------------------------------------------------------------------------------------------
 @needs_shared
 def test_script_reproduces_committed_files(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
         assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)
@@ -85,7 +81,7 @@ def test_muscle_and_point_count_match_osim(muscles, paths):
 
 @needs_shared
 def test_raw_left_right_asymmetry_is_small_and_reported(provenance):
-    res = _load_script().derive(SHARED)
+    res = muscle_derivation.derive(SHARED)
     worst = max(v["max_m"] for v in res["pair_asymmetry"].values())
     assert worst < 2e-3, "HYOID left/right muscle points should mirror within 2 mm"
     assert provenance["summary"]["worst_left_right_asymmetry_m"] == pytest.approx(worst, abs=1e-7)
@@ -313,7 +309,7 @@ _SYNTHETIC = """<?xml version="1.0" encoding="UTF-8" ?>
 
 
 def test_reader_conditional_and_moving_points(tmp_path):
-    mod = _load_script()
+    mod = muscle_derivation
     f = tmp_path / "m.osim"
     f.write_text(_SYNTHETIC.format(wrap=""), encoding="utf-8")
     parsed = mod.parse_muscles(f)
@@ -331,7 +327,7 @@ def test_reader_conditional_and_moving_points(tmp_path):
 
 
 def test_reader_reports_wrap_objects(tmp_path):
-    mod = _load_script()
+    mod = muscle_derivation
     f = tmp_path / "w.osim"
     wrap = "<PathWrapSet>\n<objects>\n<PathWrap name=\"pw\">\n</PathWrap>\n</objects>\n</PathWrapSet>"
     f.write_text(_SYNTHETIC.format(wrap=wrap), encoding="utf-8")

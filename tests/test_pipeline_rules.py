@@ -252,10 +252,7 @@ def test_a_package_change_reruns_the_jobs_importing_it(built_workflow):
 
 
 def test_benchmark_reads_the_pipeline_benchmark_files(tmp_path):
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("benchmark_script", REPO / "scripts" / "benchmark.py")
-    benchmark = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(benchmark)
+    from spine_model.studies import benchmark
     (tmp_path / "whiplash_8.5g_none.tsv").write_text(
         "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
         "33.89\t0:00:33\t178.62\t339.0\t100.0\t110.0\t0.0\t0.2\t50.0\t16.0\n")

@@ -17,19 +17,19 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
+from derivation import reference_data
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
-if str(REPO) not in sys.path:  # importable without an installed package or a conftest
-    sys.path.insert(0, str(REPO))
 
 from spine_model.laws.tissue import ligament_elastic_force  # noqa: E402
 from numeric_compare import DERIVED_TABLES, assert_files_match  # noqa: E402
 SHARED = REPO.parent / "shared"
 RD = REPO / "reference_data"
-SCRIPT = REPO / "scripts" / "derive_reference_data.py"
+DERIVATION = "derivation.reference_data"
 
-#: folders written by scripts/derive_reference_data.py
+#: folders written by derivation/reference_data.py
 DERIVED_DATASETS = [
     "panjabi2001_cervical_flexibility",
     "panjabi2001_abstract",
@@ -76,7 +76,7 @@ def derived(tmp_path_factory) -> Path:
     if not (SHARED / "reference_sources").is_dir():
         pytest.skip(f"{SHARED}/reference_sources not found")
     out = tmp_path_factory.mktemp("reference_data")
-    res = subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(out)],
+    res = subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(out)],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     return out
@@ -96,7 +96,7 @@ def test_derivation_reproduces_committed_files(derived):
 def test_rerun_is_deterministic(derived, tmp_path):
     # byte for byte on purpose: two runs on the same machine use the same kernels, so any
     # difference is nondeterminism in the script (set order, unseeded randomness), not round-off
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path)],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path)],
                    check=True, capture_output=True, timeout=120)
     for name in DERIVED_DATASETS:
         for p in (derived / name).iterdir():
@@ -104,7 +104,7 @@ def test_rerun_is_deterministic(derived, tmp_path):
 
 
 def test_script_refuses_missing_shared(tmp_path):
-    res = subprocess.run([sys.executable, str(SCRIPT), "--shared", str(tmp_path / "nope"),
+    res = subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(tmp_path / "nope"),
                           "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
     assert res.returncode != 0 and "reference_sources" in res.stderr
     assert not (tmp_path / "out").exists()
@@ -123,10 +123,10 @@ def test_every_dataset_folder_has_provenance_with_required_keys():
 
 
 def test_derivation_function_named_in_provenance_exists():
-    text = SCRIPT.read_text(encoding="utf-8")
+    text = Path(reference_data.__file__).read_text(encoding="utf-8")
     for name in DERIVED_DATASETS:
         fn = _provenance(RD / name)["derivation_function"]
-        assert re.search(rf"^def {fn}\(", text, re.M), f"{name}: {fn} not in {SCRIPT.name}"
+        assert re.search(rf"^def {fn}\(", text, re.M), f"{name}: {fn} not in derivation/reference_data.py"
 
 
 @needs_shared

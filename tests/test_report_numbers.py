@@ -11,7 +11,6 @@
 """
 from __future__ import annotations
 
-import importlib.util
 import os
 import re
 import shutil
@@ -65,15 +64,15 @@ ALLOWED_IN = {
     },
     "contract.md": {"180°": "definition: unwrapping beyond ±180°"},
     "intro.md": {"9.8 m/s²": "citation: the paper's value of g"},
-    "model.md": {"5 mm": "input: search rule of scripts/derive_bony_contacts.py",
-                 "10 mm": "input: search rule of scripts/derive_bony_contacts.py",
+    "model.md": {"5 mm": "input: search rule of derivation/bony_contacts.py",
+                 "10 mm": "input: search rule of derivation/bony_contacts.py",
                  "20.2°": "citation: Panjabi et al. 2001, C0-C1 extension at 1 N m",
                  "56.7°": "citation: Panjabi et al. 2001, C1-C2 axial rotation at ±1 N m"},
     "musculature.md": {
         "4.9 %": "input: tendon strain at maximum isometric force of the HYOID .osim",
         "5 %": "derived data: rigid-tendon error bound, spine_model.laws.muscle docstring (from muscles.csv)",
         "10 / 40 ms": "input: OpenSim default activation / deactivation time constants",
-        "1.2 mm": "derived data: scripts/derive_muscles.py symmetrisation (spine_model/model/data/muscle_provenance.yaml)",
+        "1.2 mm": "derived data: derivation/muscles.py symmetrisation (spine_model/model/data/muscle_provenance.yaml)",
         "0.01": "input: the .osim minimum activation",
         "50 ms": "definition: duration of the tested rest check (tests/test_musculature.py)"},
     "nbdl_frontal.md": {"0.0155 mm": "reference data: quantisation of the NBDL film displacement",
@@ -325,9 +324,7 @@ def test_render_writes_numbers_for_the_book(tmp_path):
 
 
 def test_book_extension_loads_numbers_and_requires_the_file(tmp_path):
-    spec = importlib.util.spec_from_file_location("generated_numbers", REPO / "report" / "_ext" / "generated_numbers.py")
-    ext = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(ext)
+    from spine_model.report import book_numbers as ext
     app, config = SimpleNamespace(srcdir=str(tmp_path)), SimpleNamespace(myst_substitutions={"other": "x"})
     from sphinx.errors import ConfigError
     with pytest.raises(ConfigError, match="numbers.yml: missing"):

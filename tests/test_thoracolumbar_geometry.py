@@ -1,13 +1,12 @@
 """Tests of the thoracolumbar geometry tables (spine_model/model/data/thoracolumbar_*.{csv,yaml}).
 
-The tables are produced by scripts/derive_thoracolumbar_geometry.py from shared/reference_sources
+The tables are produced by derivation/thoracolumbar_geometry.py from shared/reference_sources
 (MyoTorso meshes and inertials registered onto HYOID's T1; see thoracolumbar_provenance.yaml). The
 reproduction tests need that folder and are skipped without it; the physics checks only read the
 committed tables (together with the cervical landmarks.csv / bodies.csv they join at T1).
 """
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -15,12 +14,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
+from derivation import thoracolumbar_geometry
 import yaml
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
-SCRIPT = REPO / "scripts" / "derive_thoracolumbar_geometry.py"
+DERIVATION = "derivation.thoracolumbar_geometry"
 SHARED = REPO.parent / "shared"
 MYOTORSO = SHARED / "reference_sources" / "myo_sim_MyoTorso"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"
@@ -52,12 +53,6 @@ T1_TOLERANCE = 1e-5
 DISC_MIN, DISC_MAX = 1e-3, 1.5e-2
 """m: accepted range of the end-plate separation (centre of the lower end plate to the upper end-plate line)."""
 
-
-def _load_script():
-    spec = importlib.util.spec_from_file_location("derive_thoracolumbar_geometry", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +100,7 @@ def _upward_normal(lm, level, end) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 @pytest.mark.skipif(not HAVE_SOURCES, reason=SKIP_REASON)
 def test_script_reproduces_committed_tables(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
         assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)
@@ -113,7 +108,7 @@ def test_script_reproduces_committed_tables(tmp_path):
 
 @pytest.mark.skipif(not HAVE_SOURCES, reason=SKIP_REASON)
 def test_lumbar_and_sacrum_inertials_equal_source(bodies):
-    mod = _load_script()
+    mod = thoracolumbar_geometry
     myo = mod.load_myotorso(SHARED)
     for level in LUMBAR + ["sacrum"]:
         inertial = myo["bodies"][mod.MYO_BODY[level]]["inertial"]
@@ -127,7 +122,7 @@ def test_lumbar_and_sacrum_inertials_equal_source(bodies):
 @pytest.mark.skipif(not HAVE_SOURCES, reason=SKIP_REASON)
 def test_myotorso_meshes_are_scaled_tlspine_shells():
     """Basis of the similarity registration: MyoTorso's vertebra meshes are tlspine shells x 0.87."""
-    mod = _load_script()
+    mod = thoracolumbar_geometry
     myo = mod.load_myotorso(SHARED)
     shells = mod.hyoid_tlspine_cross_check(SHARED, np.zeros(3))["shells"]
     for level in ["T1", "T7", "L3"]:
@@ -413,7 +408,7 @@ def test_contact_patch_on_two_boxes():
     """facet_contact_patches on a known geometry: two boxes per side, 1 mm apart (lower top face z = 0, upper
     bottom face z = 1 mm): the lower normal is +z, the centres sit over the face centres, the gap is 1 mm +
     the band's side strips."""
-    mod = _load_script()
+    mod = thoracolumbar_geometry
 
     def box(lo, hi):
         x = np.array([[lo[0], lo[1], lo[2]], [hi[0], lo[1], lo[2]], [hi[0], hi[1], lo[2]], [lo[0], hi[1], lo[2]],
@@ -444,7 +439,7 @@ def test_signed_distance_against_winding_number_and_dense_samples():
     interpenetrating MyoTorso meshes (L3 samples vs the L4 mesh)."""
     from scipy.spatial import cKDTree
 
-    mod = _load_script()
+    mod = thoracolumbar_geometry
     geoms = mod.load_myotorso(SHARED)["geoms"]
     upper, lower = geoms[mod.MESH_OF["L3"]], geoms[mod.MESH_OF["L4"]]
     p = mod.dg.sample_surface(upper["points"], upper["tris"], 1e-3)[0][::7]

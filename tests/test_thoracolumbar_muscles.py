@@ -1,7 +1,7 @@
 """Tests of the thoracolumbar muscle set (spine_model/model/data/thoracolumbar_muscles.csv,
 thoracolumbar_muscle_paths.csv, thoracolumbar_muscle_provenance.yaml).
 
-The tables are produced by scripts/derive_thoracolumbar_muscles.py from the MyoTorso MJCF in
+The tables are produced by derivation/thoracolumbar_muscles.py from the MyoTorso MJCF in
 shared/reference_sources (erector spinae and multifidus, registered like the thoracolumbar geometry;
 see the provenance). The reproduction and source-comparison tests need that folder and are skipped
 without it; the physics and consistency checks read only the committed tables (with bodies.csv,
@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
 import yaml
 
 from spine_model.mbs.musculature import muscle_parameters, muscle_path_points
@@ -27,7 +28,7 @@ from numeric_compare import DERIVED_TABLES, assert_files_match
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
-SCRIPT = REPO / "scripts" / "derive_thoracolumbar_muscles.py"
+DERIVATION = "derivation.thoracolumbar_muscles"
 SHARED = REPO.parent / "shared"
 MYOTORSO = SHARED / "reference_sources" / "myo_sim_MyoTorso"
 HYOID = SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck"
@@ -98,7 +99,7 @@ def centres(lm) -> dict:
 # --------------------------------------------------------------------------------------------
 @needs_shared
 def test_script_reproduces_committed_files(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPT), "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
+    subprocess.run([sys.executable, "-m", DERIVATION, "--shared", str(SHARED), "--out", str(tmp_path), "--quiet"],
                    check=True, cwd=REPO, timeout=300)
     for name in OUTPUTS:
         assert_files_match(tmp_path / name, DATA / name, DERIVED_TABLES)

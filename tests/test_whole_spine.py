@@ -379,7 +379,7 @@ def test_whole_spine_vertical_loading(model):
 def test_rear_impact_at_8g5_runs_to_300ms_and_stays_bounded(model):
     """The strongest bench-top pulse on the whole spine at the production step: completes, finite,
     and the trunk is driven rearward relative to the sacrum. (Speed is measured by
-    scripts/benchmark.py, not here.)"""
+    spine_model/studies/benchmark.py, not here.)"""
     series, metrics, info = whole_spine.run_rear_impact(model, triangular_pulse(8.5, 105.0),
                                                         SolverSettings(end_time=0.3, step_size=1e-4,
                                                                        output_period=5e-4))

@@ -37,7 +37,7 @@
       bending points, (3) the disc axial-rotation stiffness to the six axial-rotation points.
 - C7-T1 (no Panjabi data): takes the C6-C7 values, stated as such in the source column.
 - Nightingale 2007 at C4-C5 and C6-C7 (to 3.5 Nm) is met with linear discs: the posterior bony
-  contacts (data/bony_contacts.csv, scripts/derive_bony_contacts.py) engage only beyond the
+  contacts (data/bony_contacts.csv, derivation/bony_contacts.py) engage only beyond the
   largest measured extension, so the lower levels' response to 3.5 Nm is that of the disc,
   ligaments and facets fitted above; :func:`nightingale_check` measures it.
 

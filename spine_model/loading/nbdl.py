@@ -1,7 +1,7 @@
 """NBDL 15 g and 8 g frontal volunteer tests (Ewing & Thomas 1972; paper Fig 4): T1 input and comparisons.
 
 Data: ``reference_data/nbdl15g_frontal`` and ``reference_data/nbdl8g_frontal`` (same layout, both
-curated by ``scripts/derive_reference_data.py``; read their ``provenance.yaml``: the 8 g T1 rotation
+curated by ``derivation/reference_data.py``; read their ``provenance.yaml``: the 8 g T1 rotation
 is read as radians there, a labelled assumption). Frames and signs, as established there from the
 data for both series: x anterior, z superior,
 +y rotation = flexion; displacements and rotations are relative to the SLED; linear accelerations

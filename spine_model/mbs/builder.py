@@ -23,7 +23,7 @@ Elements
   the lower vertebra's superior facet (:func:`spine_model.laws.tissue.facet_contact_force`), the element
   that stops extension (the paper's model has "frictionless facet joints", after van Lopik & Acar);
 - posterior bony contacts at C0-C1 ... C7-T1 (:func:`bony_contact_definitions`, data/bony_contacts.csv
-  from scripts/derive_bony_contacts.py): the facet law on a plane fixed in the lower vertebra where
+  from derivation/bony_contacts.py): the facet law on a plane fixed in the lower vertebra where
   the laminae / spinous processes / posterior arch of the meshes meet in extension; they stop the
   unlimited sliding of the infinite-plane facets (included with the ligaments).
 
@@ -289,7 +289,7 @@ def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetCont
 
 
 def bony_contact_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
-    """Posterior bony contacts (data/bony_contacts.csv, scripts/derive_bony_contacts.py) between
+    """Posterior bony contacts (data/bony_contacts.csv, derivation/bony_contacts.py) between
     the bodies of ``levels``: where the laminae / spinous processes (C7-T1: articular
     processes) of the meshes meet in extension. Each is a compression-only contact on a plane fixed
     in the lower vertebra, with the facet law (facet.stiffness, toe_closure, damping_time) and the

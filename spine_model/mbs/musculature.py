@@ -318,7 +318,7 @@ def muscle_path_points(paths: pd.DataFrame, name: str) -> np.ndarray:
 
 def load_thoracolumbar_muscle_tables(data_dir: Path = DATA_DIR) -> tuple[pd.DataFrame, pd.DataFrame]:
     """(muscles, paths) of the thoracolumbar erector spinae (iliocostalis, longissimus) and multifidus
-    derived from MyoTorso by scripts/derive_thoracolumbar_muscles.py (thoracolumbar_muscles.csv,
+    derived from MyoTorso by derivation/thoracolumbar_muscles.py (thoracolumbar_muscles.csv,
     thoracolumbar_muscle_paths.csv; see thoracolumbar_muscle_provenance.yaml), same layout as
     :func:`load_muscle_tables`; the tables' body 'sacrum' is the model's S1."""
     muscles = pd.read_csv(data_dir / "thoracolumbar_muscles.csv", dtype={"included": str, "note": str},

@@ -5,7 +5,7 @@ A model is the union of
 - ``data/calibrated_parameters.csv``: the calibrated scalars written by :mod:`spine_model.calibration.cervical`,
 - ``data/articulation_nodes.csv``: the moment-angle nodes of the upper cervical articulations,
 - ``data/bodies.csv``, ``data/landmarks.csv``, ``data/joints.csv``: inertia and geometry derived
-  from the OpenSim HYOID model by ``scripts/derive_geometry.py``.
+  from the OpenSim HYOID model by ``derivation/geometry.py``.
 
 :func:`resolve_model` applies overrides (``{"disc.C3-C4.k_flexion": 2.0, ...}``), rejects unknown
 names and out-of-range values, and returns a :class:`ResolvedModel`, which can be written to YAML
@@ -114,7 +114,7 @@ class ResolvedModel:
     joints: pd.DataFrame
     articulation_nodes: pd.DataFrame
     overrides: dict[str, float] = field(default_factory=dict)
-    # posterior bony contact sites (data/bony_contacts.csv, scripts/derive_bony_contacts.py);
+    # posterior bony contact sites (data/bony_contacts.csv, derivation/bony_contacts.py);
     # empty: no bony contacts
     bony_contacts: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=BONY_CONTACT_COLUMNS))
 

@@ -36,7 +36,7 @@ rule report:
     input:
         generated="report/_generated/.complete",
         pages=REPORT_PAGES,
-        extension="report/_ext/generated_numbers.py",
+        extension="spine_model/report/book_numbers.py",
     output:
         index="report/_build/html/index.html",
     log:

@@ -28,16 +28,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-# Snakemake runs a copy of this script from .snakemake/scripts/: find the package from the
-# working directory (the repo) or from this file's location.
-for _p in (Path.cwd(), Path(__file__).resolve().parents[2]):
-    if (_p / "spine_model" / "__init__.py").exists() and str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import pandas as pd
+import yaml
 
-import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
-
-from spine_model.report import reporting as R  # noqa: E402
+from spine_model.report import reporting as R
 
 VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "whole_spine", "findings",
                      "other")

@@ -1,5 +1,5 @@
 dataset: cervical posterior bony contacts (spine_model/model/data/bony_contacts.csv)
-derived_by: scripts/derive_bony_contacts.py
+derived_by: derivation/bony_contacts.py
 sources:
   hyoid_model:
     file: reference_sources/opensim_HYOID_Mortensen2018_neck/HYOID_1.2_ScaledStrenght_UpdatedInertia.osim
@@ -18,7 +18,7 @@ sources:
     file: reference_data/nightingale2007_cervical_flexibility/flexibility.csv
     sha1: 6e779aca35ae38be7b5eb1111c96983a08b18f96
     citation: Nightingale et al. 2007, J Biomech 40(3):535-542 (digitised, SAFER HBM validation)
-  landmarks: 'spine_model/model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation'
+  landmarks: 'spine_model/model/data/landmarks.csv, joints.csv (derivation/geometry.py): centres of rotation'
 frame: 'spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre
   [m]'
 method: "----------------------------------\n1. Centre of rotation c: the disc centre (spine_model.mbs.builder.disc_frame,\
@@ -31,8 +31,8 @@ method: "----------------------------------\n1. Centre of rotation c: the disc c
   \ winding number\n   >= 0.5 = inside).\n3. The upper mesh is rotated rigidly about c (about the y axis,\
   \ extension = negative flexion) in\n   ANGLE_STEP steps up to MAX_ANGLE; the first step at which a candidate\
   \ enters the lower mesh is\n   the mesh contact angle. The site = the deepest entering vertex there\
-  \ (exact distance to the lower\n   mesh, derive_thoracolumbar_geometry.closest_points); its point in\
-  \ the reference pose is the\n   contact point, the outward normal of the lower mesh's closest triangle\
+  \ (exact distance to the lower\n   mesh, derivation.thoracolumbar_geometry.closest_points); its point\
+  \ in the reference pose is the\n   contact point, the outward normal of the lower mesh's closest triangle\
   \ there the contact normal.\n4. Symmetry: a site within MIDLINE_HALF_WIDTH of y = 0 becomes one contact\
   \ on the mid-plane (y = 0,\n   normal projected onto the sagittal plane); a lateral site becomes a left/right\
   \ pair (mirror image).\n5. Clearance (gap): the closure of the contact under the rigid rotation, closure(theta)\

@@ -1,6 +1,6 @@
 description: Body inertial data, vertebral landmarks and joint centres of spine_model derived from the
   OpenSim HYOID 1.2 head-neck model (default upright pose).
-generated_by: scripts/derive_geometry.py (deterministic; rerun reproduces the files byte for byte)
+generated_by: derivation/geometry.py (deterministic; rerun reproduces the files byte for byte)
 outputs:
 - spine_model/model/data/bodies.csv
 - spine_model/model/data/landmarks.csv

@@ -1,6 +1,6 @@
 description: Muscle set of spine_model (parameters, paths at the default pose, resting state) derived
   from the 72 muscles of the OpenSim HYOID 1.2 head-neck model.
-generated_by: scripts/derive_muscles.py (deterministic; rerun reproduces the files byte for byte)
+generated_by: derivation/muscles.py (deterministic; rerun reproduces the files byte for byte)
 outputs:
 - spine_model/model/data/muscles.csv
 - spine_model/model/data/muscle_paths.csv
@@ -20,7 +20,7 @@ source:
     sha1: 1850e8f892aad97d2921fc5e03c59533a80311af
   - path: reference_sources/opensim_HYOID_Mortensen2018_neck/Geometry/tlspine.vtp
     sha1: 897b06d1551986edbe9465f7eefb383c37ba055d
-  note: tlspine.vtp is read (through scripts/derive_geometry.py) only for the origin (T1 superior end-plate
+  note: tlspine.vtp is read (through derivation/geometry.py) only for the origin (T1 superior end-plate
     centre)
 columns:
   muscles.csv:
@@ -56,7 +56,7 @@ columns:
       are digastricpost-P1/P2)
     kind: fixed (PathPoint) / conditional (ConditionalPathPoint) / moving (MovingPathPoint)
     source: .osim line of the point element
-frame_and_pose: 'as scripts/derive_geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default
+frame_and_pose: 'as derivation/geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default
   pose, ours = (x_os, -z_os, y_os), origin at the T1 superior end-plate centre; origin in OpenSim ground
   [-0.046475, 0.3604156, 0.0] m'
 body_map:
@@ -192,7 +192,7 @@ path_treatment:
 symmetry:
   method: left/right pairs (name, name_L) have identical parameters and body sequences (checked); each
     right point p_R and its partner p_L are replaced by m = (p_R + M p_L)/2 and M m, M = diag(1, -1, 1),
-    like the landmark symmetrisation of derive_geometry (a sagittal load must not excite lateral motion);
+    like the landmark symmetrisation of derivation.geometry (a sagittal load must not excite lateral motion);
     the change per point is half the raw asymmetry
   raw_asymmetry: distance |p_R - M p_L| before averaging, max over the points of each pair [m]
   per_pair_max_raw_asymmetry_m:
@@ -233,9 +233,9 @@ symmetry:
     obl_cap_sup: 0.0
     obl_cap_inf: 0.0
 rest_state:
-  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle; the .osim itself
-    uses compliant tendons, ignore_tendon_compliance false, so OpenSim's equilibrium fibre at rest is
-    shorter by the tendon stretch under the resting force, zero where that force is zero)
+  pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle; the .osim
+    itself uses compliant tendons, ignore_tendon_compliance false, so OpenSim's equilibrium fibre at rest
+    is shorter by the tendon stretch under the resting force, zero where that force is zero)
   passive_curve: 'spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (OpenSim default FiberForceLengthCurve,
     flagged unverified there): zero at and below the optimal fibre length'
 summary:
@@ -299,5 +299,6 @@ caveats:
 - 'Several tendon slack lengths give a resting fibre length of exactly the optimal one (Mylohyoid_Post
   1.000001, longissi_cap_sklc6 0.9998): consistent with the path lengths evaluated here being those of
   the pose in which the .osim parameters were set.'
-- The rigid tendon and the curves of spine_model.laws.muscle are this model's; HYOID simulates compliant tendons.
+- The rigid tendon and the curves of spine_model.laws.muscle are this model's; HYOID simulates compliant
+  tendons.
 - Shoulder girdle and rib cage are rigid with T1 (as in HYOID).

@@ -1,8 +1,8 @@
 description: 'Thoracolumbar erector spinae (iliocostalis IL_*, longissimus LTpT_* / LTpL_*) and multifidus
   (MF_*) of spine_model: parameters, paths at the default pose and resting state, derived from the MyoTorso
   MJCF model (MyoBack, converted from Christophy et al. 2012).'
-generated_by: scripts/derive_thoracolumbar_muscles.py (deterministic; imports scripts/derive_thoracolumbar_geometry.py
-  and scripts/derive_muscles.py)
+generated_by: derivation/thoracolumbar_muscles.py (deterministic; imports derivation/thoracolumbar_geometry.py
+  and derivation/muscles.py)
 outputs:
 - spine_model/model/data/thoracolumbar_muscles.csv
 - spine_model/model/data/thoracolumbar_muscle_paths.csv
@@ -33,7 +33,7 @@ source:
     sha1: 1850e8f892aad97d2921fc5e03c59533a80311af
   - path: reference_sources/opensim_HYOID_Mortensen2018_neck/Geometry/tlspine.vtp
     sha1: 897b06d1551986edbe9465f7eefb383c37ba055d
-  note: the HYOID .osim / tlspine.vtp and the MyoTorso meshes are read only through derive_thoracolumbar_geometry.py
+  note: the HYOID .osim / tlspine.vtp and the MyoTorso meshes are read only through derivation/thoracolumbar_geometry.py
     (registration onto our T1, vertebral body centres, bone distance check)
   scope: 126 of the 210 actuators (prefixes IL_, LTpT_, LTpL_, MF_); psoas, quadratus lumborum, obliques
     and rectus abdominis are not part of this set
@@ -74,7 +74,7 @@ columns:
     source: myotorso_chain.xml line of the site, myotorso_assets.xml line of its reference in the tendon,
       symmetrisation, body rule
 frame:
-  method: 'sites composed down the MJCF chain from sacrum (derive_thoracolumbar_geometry.element_frame,
+  method: 'sites composed down the MJCF chain from sacrum (derivation.thoracolumbar_geometry.element_frame,
     pos + quat / euler in rad), then p_ours = s R p + t: the registration of MyoTorso''s thoracic1_s.stl
     onto our T1 (thoracolumbar_provenance.yaml, registration), i.e. exactly the transform of the vertebra
     meshes, CGs and landmarks of thoracolumbar_bodies/landmarks.csv'
@@ -93,7 +93,7 @@ frame:
   - 0.120160302
   - 2.78081521e-07
   - -0.56223768
-  site_offset_from_vertebra_vs_mjcf_max_m: 3.79e-16
+  site_offset_from_vertebra_vs_mjcf_max_m: 3.62e-16
   site_offset_check: 'for every point on T2-T12, L1-L5 or the sacrum: (point - registered mesh centroid)
     minus s R (MJCF site - MJCF mesh centroid); zero up to round-off, i.e. every site keeps its place
     relative to its vertebra, scaled by s'
@@ -235,7 +235,7 @@ body_assignment:
   excluded_rule: a muscle with all points on one body after the assignment is excluded (none here)
 wrapping:
   treatment: 'wrap geoms of the spatial tendons ignored, their sites kept: straight segments between sites
-    (as derive_muscles.py for OpenSim paths); side sites are not path points'
+    (as derivation/muscles.py for OpenSim paths); side sites are not path points'
   wrap_geoms:
     back_cylinder_s:
       n_muscles: 14
@@ -371,8 +371,8 @@ parameters:
     - 0.243619
     - 4.94697
     curve_note: MuJoCo's force-length / passive / force-velocity curves (lmin, lmax, vmax [L0/s], fpmax
-      = passive force at lmax / F0, fvmax) are replaced by spine_model.laws.muscle's Millard 2012 curves (vmax
-      10 L0/s in both)
+      = passive force at lmax / F0, fvmax) are replaced by spine_model.laws.muscle's Millard 2012 curves
+      (vmax 10 L0/s in both)
   per_pair:
     IL_L1:
       class: source
@@ -2766,7 +2766,8 @@ symmetry:
   worst_force_asymmetry_pair: LTpT_T1
 rest_state:
   pose: default pose (t = 0), activation 0, velocity 0, rigid tendon (spine_model.laws.muscle)
-  passive_curve: spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre length)
+  passive_curve: spine_model.laws.muscle FIBRE_FORCE_LENGTH_CURVE (zero at and below the optimal fibre
+    length)
 summary:
   n_muscles: 126
   n_included: 126

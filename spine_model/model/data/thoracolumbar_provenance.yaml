@@ -1,6 +1,6 @@
 description: Thoracolumbar bodies (T2-T12, L1-L5, sacrum) and vertebral landmarks of spine_model in the
   model frame of spine_model/model/data/landmarks.csv, registered onto its T1.
-generated_by: scripts/derive_thoracolumbar_geometry.py (deterministic; imports scripts/derive_geometry.py)
+generated_by: derivation/thoracolumbar_geometry.py (deterministic; imports derivation/geometry.py)
 outputs:
 - spine_model/model/data/thoracolumbar_bodies.csv
 - spine_model/model/data/thoracolumbar_landmarks.csv
@@ -109,7 +109,7 @@ sources:
     contains: 'tlspine.vtp (HYOID 70 kg rigid ''spine'' body): 30 closed shells = T1-T12, L1-L5 (212 vertices
       each), 12 thoracic disc plates (26 vertices) and a 452-vertex sacrum, already in our frame; no masses
       or inertias per vertebra'
-    use: our T1 (via derive_geometry.py) and a cross-check of the curve in HYOID's own pose
+    use: our T1 (via derivation/geometry.py) and a cross-check of the curve in HYOID's own pose
   literature:
     file: notes/literature.md
     line: 60
@@ -128,9 +128,9 @@ frames:
     script''s composition'
 registration:
   method: MyoTorso thoracic1_s.stl (composed into the MuJoCo world) mapped onto our T1 (top shell of HYOID
-    tlspine.vtp in our frame, as in derive_geometry.py) by the least-squares similarity transform over
-    the 212 vertex pairs (Umeyama); pairs from iterative closest points, checked one-to-one. p_ours =
-    s R p_myotorso + t
+    tlspine.vtp in our frame, as in derivation/geometry.py) by the least-squares similarity transform
+    over the 212 vertex pairs (Umeyama); pairs from iterative closest points, checked one-to-one. p_ours
+    = s R p_myotorso + t
   why_similarity: every MyoTorso vertebra mesh is a tlspine.vtp shell scaled by 0.87 (see mesh_identity_vs_tlspine),
     so the scale restores HYOID's size and makes T1 coincide exactly; a rigid fit leaves the size mismatch
     (rigid_only residual below)
@@ -238,8 +238,8 @@ bodies:
     the 0 kg pelvis and the CG location; not documented)
   T2-T12: 'ASSUMPTION (no per-vertebra source data): see the rows'' *_source texts and thoracic_assumption
     below'
-  symmetry: symmetrised with derive_geometry.symmetrise (mid-sagittal points and CGs y = 0, Ixy = Iyz
-    = 0); largest change 1.499 mm
+  symmetry: symmetrised with derivation.geometry.symmetrise (mid-sagittal points and CGs y = 0, Ixy =
+    Iyz = 0); largest change 1.499 mm
 lumbar_results:
   cg_minus_vertebra_mesh_centroid_m:
     L1:
@@ -383,7 +383,7 @@ thoracic_assumption:
   consequences: T12 (assumed) is heavier than L1 (source); the thoracic inertias are bone-shaped (about
     1e-4..1e-3 kg m^2) while the lumbar ones are trunk slices (5e-3..1.8e-2 kg m^2)
 landmark_methods:
-  vertebrae: 'derive_geometry.py functions on the y = 0 section of each registered mesh: split_anterior_posterior
+  vertebrae: 'derivation/geometry.py functions on the y = 0 section of each registered mesh: split_anterior_posterior
     (body / arch loops), vertebral_body_landmarks (diagonal rim extremes, end-plate centre = rim midpoint,
     posterior_wall_superior), posterior_arch_landmarks (lamina and spinous points)'
   sacrum: 'largest y = 0 section loop of sacrum.stl: S1 anterior-superior rim max(x+z), posterior-superior
@@ -393,10 +393,10 @@ landmark_methods:
     on that line (for an L5-S1 disc)'
   facets: contact patches of neighbouring registered meshes, T1-T2 ... L4-L5 (see facets below)
   not_derived: 'L5 facet_inferior_* and sacrum facet_superior_* (L5-S1: sacrum.stl has no superior articular
-    processes, see facets.L5-S1); T1 facet_inferior_* are landmarks.csv''s (derive_geometry.py); sacrum
+    processes, see facets.L5-S1); T1 facet_inferior_* are landmarks.csv''s (derivation/geometry.py); sacrum
     inferior / posterior landmarks'
 facets:
-  method: 'for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derive_geometry.sample_surface,
+  method: 'for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derivation.geometry.sample_surface,
     1 mm) in the region x < x_limit, |y| >= 3 mm (x_limit = the more posterior of the upper''s body_posterior_inferior
     and the lower''s body_posterior_superior x minus 3 mm); the signed distance of each sample to the
     OTHER mesh is computed exactly (closest point on the triangles; negative inside, ray-parity majority
@@ -407,7 +407,7 @@ facets:
     = normal of the area-weighted least-squares plane of the lower patch, signed as the lower mesh''s
     mean outward normal over the patch (out of the lower''s superior articular surface, towards the upper
     vertebra: the cervical convention of landmarks.csv and builder.facet_definitions, whose contact axis
-    z is this normal). Then symmetrised (derive_geometry.symmetrise: points mirrored, normals mirrored
+    z is this normal). Then symmetrised (derivation.geometry.symmetrise: points mirrored, normals mirrored
     as directions)'
   thresholds:
     band_m: 0.0015
@@ -417,10 +417,10 @@ facets:
     sampling_m: 0.001
     orientation_probe_step_m: 0.002
   threshold_choice:
-    band: '1.5 mm, the band of derive_geometry.facets_by_contact (C1-C2). The data offer no natural value:
-      the patch area grows about linearly with the band from 0.5 to 4 mm at every level (the coarse meshes
-      meet at shallow angles; found in a sweep, not recomputed here); band_sensitivity gives the change
-      of normals and centres for 1.0 and 2.0 mm'
+    band: '1.5 mm, the band of derivation.geometry.facets_by_contact (C1-C2). The data offer no natural
+      value: the patch area grows about linearly with the band from 0.5 to 4 mm at every level (the coarse
+      meshes meet at shallow angles; found in a sweep, not recomputed here); band_sensitivity gives the
+      change of normals and centres for 1.0 and 2.0 mm'
     min_abs_y: '3 mm only splits left / right: the smallest |y| of any patch sample is 5.9 mm (no mid-line
       contact of laminae or spinous processes within the band)'
     posterior_margin: '3 mm: without it the end-plate (disc) contacts of T1-T2, T6-T7, T9-T10, T10-T11
@@ -474,7 +474,7 @@ facets:
       ones, not behind them); T9-T10 ... T11-T12 are already lumbar-like (an early thoracolumbar transition).
       T12-L1 ... L4-L5: medial-facing as in anatomy, less steep than vertical and more sagittal than 45
       deg'
-  T1-T2: 'T1''s facet_inferior_* are landmarks.csv''s (derive_geometry.py: exposed down-facing surface
+  T1-T2: 'T1''s facet_inferior_* are landmarks.csv''s (derivation/geometry.py: exposed down-facing surface
     in the articular-pillar box) and are not rewritten here; they lie 14.0 mm from T2''s superior facets
     (the cervical C2-C3 ... C7-T1 pairs of geometry_provenance.yaml are 8-13 mm apart). T1''s contact
     patch with T2 (per_joint.T1-T2.t1_facet_inferior) lies 14.0 mm from landmarks.csv''s T1 facet_inferior_left
@@ -569,8 +569,8 @@ facets:
           normal_change_deg: 0.607
           centre_shift_m: 0.00028
       t1_facet_inferior:
-        used: landmarks.csv T1 facet_inferior_left/right (derive_geometry.py, exposed down-facing surface
-          |n_z| >= 0.5 in the articular-pillar box)
+        used: landmarks.csv T1 facet_inferior_left/right (derivation/geometry.py, exposed down-facing
+          surface |n_z| >= 0.5 in the articular-pillar box)
         landmarks_csv_left_m:
         - -0.021165
         - 0.017041
@@ -729,7 +729,7 @@ facets:
           plane_flatness_lower: 0.06247
           lsq_vs_mean_outward_normal_deg: 3.108
           lower_vs_upper_plane_deg: 2.886
-          symmetrised_vs_raw_normal_deg: 3.699e-05
+          symmetrised_vs_raw_normal_deg: 3.701e-05
           upper_approach_rate_along_normal: 0.5908
           lower_departure_rate_along_normal: 0.8268
         right:
@@ -743,7 +743,7 @@ facets:
           plane_flatness_lower: 0.06247
           lsq_vs_mean_outward_normal_deg: 3.108
           lower_vs_upper_plane_deg: 2.886
-          symmetrised_vs_raw_normal_deg: 3.7e-05
+          symmetrised_vs_raw_normal_deg: 3.699e-05
           upper_approach_rate_along_normal: 0.5923
           lower_departure_rate_along_normal: 0.8256
       band_sensitivity:
@@ -786,7 +786,7 @@ facets:
           plane_flatness_lower: 0.1127
           lsq_vs_mean_outward_normal_deg: 4.12
           lower_vs_upper_plane_deg: 1.763
-          symmetrised_vs_raw_normal_deg: 4.004e-05
+          symmetrised_vs_raw_normal_deg: 4.003e-05
           upper_approach_rate_along_normal: 0.7742
           lower_departure_rate_along_normal: 0.8037
       band_sensitivity:
@@ -815,7 +815,7 @@ facets:
           plane_flatness_lower: 0.0577
           lsq_vs_mean_outward_normal_deg: 1.95
           lower_vs_upper_plane_deg: 8.045
-          symmetrised_vs_raw_normal_deg: 3.788e-05
+          symmetrised_vs_raw_normal_deg: 3.79e-05
           upper_approach_rate_along_normal: 0.8787
           lower_departure_rate_along_normal: 0.8944
         right:
@@ -858,7 +858,7 @@ facets:
           plane_flatness_lower: 0.09539
           lsq_vs_mean_outward_normal_deg: 3.164
           lower_vs_upper_plane_deg: 1.678
-          symmetrised_vs_raw_normal_deg: 3.829e-05
+          symmetrised_vs_raw_normal_deg: 3.83e-05
           upper_approach_rate_along_normal: 0.5709
           lower_departure_rate_along_normal: 0.8089
         right:
@@ -1030,7 +1030,7 @@ facets:
           plane_flatness_lower: 0.1456
           lsq_vs_mean_outward_normal_deg: 9.686
           lower_vs_upper_plane_deg: 24.07
-          symmetrised_vs_raw_normal_deg: 4.039e-05
+          symmetrised_vs_raw_normal_deg: 4.038e-05
           upper_approach_rate_along_normal: 0.5752
           lower_departure_rate_along_normal: 0.867
         right:
@@ -1044,7 +1044,7 @@ facets:
           plane_flatness_lower: 0.1456
           lsq_vs_mean_outward_normal_deg: 9.686
           lower_vs_upper_plane_deg: 24.07
-          symmetrised_vs_raw_normal_deg: 4.039e-05
+          symmetrised_vs_raw_normal_deg: 4.038e-05
           upper_approach_rate_along_normal: 0.5752
           lower_departure_rate_along_normal: 0.867
       band_sensitivity:
@@ -1073,7 +1073,7 @@ facets:
           plane_flatness_lower: 0.02611
           lsq_vs_mean_outward_normal_deg: 5.654
           lower_vs_upper_plane_deg: 10.34
-          symmetrised_vs_raw_normal_deg: 4.022e-05
+          symmetrised_vs_raw_normal_deg: 4.024e-05
           upper_approach_rate_along_normal: 0.6133
           lower_departure_rate_along_normal: 0.8916
         right:
@@ -1087,7 +1087,7 @@ facets:
           plane_flatness_lower: 0.02611
           lsq_vs_mean_outward_normal_deg: 5.654
           lower_vs_upper_plane_deg: 10.34
-          symmetrised_vs_raw_normal_deg: 4.022e-05
+          symmetrised_vs_raw_normal_deg: 4.024e-05
           upper_approach_rate_along_normal: 0.6133
           lower_departure_rate_along_normal: 0.8916
       band_sensitivity:
@@ -1130,7 +1130,7 @@ facets:
           plane_flatness_lower: 0.0275
           lsq_vs_mean_outward_normal_deg: 8.54
           lower_vs_upper_plane_deg: 8.252
-          symmetrised_vs_raw_normal_deg: 4.041e-05
+          symmetrised_vs_raw_normal_deg: 4.04e-05
           upper_approach_rate_along_normal: 0.6081
           lower_departure_rate_along_normal: 0.8758
       band_sensitivity:
@@ -1159,7 +1159,7 @@ facets:
           plane_flatness_lower: 0.07698
           lsq_vs_mean_outward_normal_deg: 3.992
           lower_vs_upper_plane_deg: 15.33
-          symmetrised_vs_raw_normal_deg: 4.033e-05
+          symmetrised_vs_raw_normal_deg: 4.034e-05
           upper_approach_rate_along_normal: 0.4371
           lower_departure_rate_along_normal: 0.8202
         right:
@@ -1173,7 +1173,7 @@ facets:
           plane_flatness_lower: 0.07698
           lsq_vs_mean_outward_normal_deg: 3.992
           lower_vs_upper_plane_deg: 15.33
-          symmetrised_vs_raw_normal_deg: 4.033e-05
+          symmetrised_vs_raw_normal_deg: 4.034e-05
           upper_approach_rate_along_normal: 0.4505
           lower_departure_rate_along_normal: 0.8232
       band_sensitivity:
@@ -1202,7 +1202,7 @@ facets:
           plane_flatness_lower: 0.07363
           lsq_vs_mean_outward_normal_deg: 6.21
           lower_vs_upper_plane_deg: 15.22
-          symmetrised_vs_raw_normal_deg: 3.973e-05
+          symmetrised_vs_raw_normal_deg: 3.974e-05
           upper_approach_rate_along_normal: 0.4947
           lower_departure_rate_along_normal: 0.8509
         right:
@@ -1216,7 +1216,7 @@ facets:
           plane_flatness_lower: 0.07363
           lsq_vs_mean_outward_normal_deg: 6.21
           lower_vs_upper_plane_deg: 15.22
-          symmetrised_vs_raw_normal_deg: 3.974e-05
+          symmetrised_vs_raw_normal_deg: 3.973e-05
           upper_approach_rate_along_normal: 0.5078
           lower_departure_rate_along_normal: 0.8507
       band_sensitivity:
@@ -1389,11 +1389,11 @@ curve:
       distance_to_endplate_superior_below_L5_m: 0.0104
   pose_difference_tlspine_minus_myotorso:
     T1:
-      sagittal_rotation_deg: -2.882e-15
+      sagittal_rotation_deg: -4.484e-15
       centroid_shift_m:
       - 1.041e-16
-      - 5.001e-18
-      - -4.77e-17
+      - 5.584e-18
+      - -3.73e-17
     T2:
       sagittal_rotation_deg: 1.865
       centroid_shift_m:

@@ -3,40 +3,39 @@
 
 Usage::
 
-    python scripts/derive_muscles.py [--shared PATH] [--out DIR] [--quiet]
+    python -m derivation.muscles [--shared PATH] [--out DIR] [--quiet]
 
 (default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes ``muscles.csv``,
 ``muscle_paths.csv`` and ``muscle_provenance.yaml``. Deterministic: parameters are written as the
 shortest repr of the .osim double, lengths rounded to 1e-7 m, so a rerun is byte-identical.
 
 Input (read-only): ``shared/reference_sources/opensim_HYOID_Mortensen2018_neck/
-HYOID_1.2_ScaledStrenght_UpdatedInertia.osim`` (the .osim that scripts/derive_geometry.py uses) and,
-through derive_geometry, the T1 mesh that defines our origin.
+HYOID_1.2_ScaledStrenght_UpdatedInertia.osim`` (the .osim that derivation/geometry.py uses) and,
+through derivation.geometry, the T1 mesh that defines our origin.
 
 What is read, per muscle of the ForceSet (72 Millard2012EquilibriumMuscle in HYOID 1.2):
 max_isometric_force, optimal_fiber_length, tendon_slack_length, pennation_angle_at_optimal and the
 GeometryPath. PathPoint: fixed location in its body. ConditionalPathPoint: kept when its coordinate's
 default value lies in its range (kind "conditional", range recorded), dropped otherwise (listed in the
 provenance). MovingPathPoint: x/y/z_location functions evaluated at the default coordinate values with
-derive_geometry.eval_osim_function (unsupported functions raise; kind "moving"). Wrap objects: any
+derivation.geometry.eval_osim_function (unsupported functions raise; kind "moving"). Wrap objects: any
 non-empty WrapObjectSet or PathWrapSet stops the script (a straight-line path would silently be
 wrong); HYOID 1.2 has none, so the polyline through the points is OpenSim's own path. (HYOID 1.2
 has no conditional or moving points either: every point is a PathPoint.)
 
-Pose and frame: identical to derive_geometry (HYOID default pose, body frames composed down the
+Pose and frame: identical to derivation.geometry (HYOID default pose, body frames composed down the
 joint tree; ours = (x_os, -z_os, y_os); origin = centre of the T1 superior end plate); points are
 global coordinates at t = 0. Bodies: skull, jaw -> C0; cerv1..cerv7 -> C1..C7; spine, ribcage,
 scapulae, clavicles (welded to spine in HYOID) -> T1. The hyoid is not a body in HYOID 1.2: the
 .osim itself defines the hyoid end of each hyoid muscle in the cerv1 or cerv3 frame, and those points
 are kept on C1 / C3 (see the provenance, ``hyoid``). Left/right pairs (name, name_L) are mirror-
-averaged about y = 0 like derive_geometry's landmarks; the raw asymmetry is reported.
+averaged about y = 0 like derivation.geometry's landmarks; the raw asymmetry is reported.
 
 Resting state at the default pose: MTU length = path length, fibre length, pennation and passive
 force with the rigid tendon of spine_model.laws.muscle (activation 0).
 """
 from __future__ import annotations
 
-import argparse
 import re
 import sys
 import xml.etree.ElementTree as ET
@@ -44,15 +43,10 @@ from pathlib import Path
 
 import numpy as np
 
-SCRIPTS = Path(__file__).resolve().parent
-REPO = SCRIPTS.parent
-for _p in (str(SCRIPTS), str(REPO)):
-    if _p not in sys.path:
-        sys.path.insert(0, _p)
-
-import derive_geometry as geo  # noqa: E402  (scripts/derive_geometry.py)
-from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
-from spine_model.laws.muscle_paths import path_length  # noqa: E402
+from derivation import geometry as geo
+from derivation.common import run
+from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics
+from spine_model.laws.muscle_paths import path_length
 
 OSIM_REL = f"{geo.HYOID_REL}/{geo.OSIM_NAME}"
 
@@ -429,7 +423,7 @@ def provenance(res: dict, shared: Path) -> dict:
     return {
         "description": "Muscle set of spine_model (parameters, paths at the default pose, resting state) derived "
                        "from the 72 muscles of the OpenSim HYOID 1.2 head-neck model.",
-        "generated_by": "scripts/derive_muscles.py (deterministic; rerun reproduces the files byte for byte)",
+        "generated_by": "derivation/muscles.py (deterministic; rerun reproduces the files byte for byte)",
         "outputs": ["spine_model/model/data/muscles.csv", "spine_model/model/data/muscle_paths.csv",
                     "spine_model/model/data/muscle_provenance.yaml"],
         "source": {
@@ -442,7 +436,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "commit": geo.source_commit(hdir / "README.md"),
             "licence": "MIT (model, LICENSE_model_MIT.txt, copyright 2018); myoconverter repository Apache-2.0",
             "files": [{"path": str(f.relative_to(shared)), "sha1": geo.sha1_file(f)} for f in files],
-            "note": "tlspine.vtp is read (through scripts/derive_geometry.py) only for the origin (T1 superior "
+            "note": "tlspine.vtp is read (through derivation/geometry.py) only for the origin (T1 superior "
                     "end-plate centre)",
         },
         "columns": {
@@ -479,7 +473,7 @@ def provenance(res: dict, shared: Path) -> dict:
                 "source": ".osim line of the point element",
             },
         },
-        "frame_and_pose": "as scripts/derive_geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default "
+        "frame_and_pose": "as derivation/geometry.py (spine_model/model/data/geometry_provenance.yaml): HYOID default "
                           "pose, ours = (x_os, -z_os, y_os), origin at the T1 superior end-plate centre; origin in "
                           f"OpenSim ground {[round(float(v), 7) + 0.0 for v in geo.OS_TO_OURS.T @ res['origin']]} m",
         "body_map": {ob: {"ours": ours, "reason": why} for ob, (ours, why) in BODY_MAP.items()},
@@ -548,7 +542,7 @@ def provenance(res: dict, shared: Path) -> dict:
         "symmetry": {
             "method": "left/right pairs (name, name_L) have identical parameters and body sequences (checked); each "
                       "right point p_R and its partner p_L are replaced by m = (p_R + M p_L)/2 and M m, M = diag(1, "
-                      "-1, 1), like the landmark symmetrisation of derive_geometry (a sagittal load must not excite "
+                      "-1, 1), like the landmark symmetrisation of derivation.geometry (a sagittal load must not excite "
                       "lateral motion); the change per point is half the raw asymmetry",
             "raw_asymmetry": "distance |p_R - M p_L| before averaging, max over the points of each pair [m]",
             "per_pair_max_raw_asymmetry_m": {k: round(v["max_m"], 7) + 0.0 for k, v in res["pair_asymmetry"].items()},
@@ -608,16 +602,7 @@ def print_summary(res: dict) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", type=Path, default=geo.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=geo.default_out(), help="output folder (default <repo>/spine_model/model/data)")
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
-    args = ap.parse_args(argv)
-    res = derive(args.shared)
-    write_outputs(res, args.shared, args.out)
-    if not args.quiet:
-        print_summary(res)
-    return 0
+    return run(__doc__, derive, write_outputs, print_summary, argv)
 
 
 if __name__ == "__main__":

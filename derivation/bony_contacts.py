@@ -3,7 +3,7 @@
 
 Usage::
 
-    python scripts/derive_bony_contacts.py [--shared PATH] [--out DIR] [--quiet]
+    python -m derivation.bony_contacts [--shared PATH] [--out DIR] [--quiet]
 
 (default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes
 ``bony_contacts.csv`` and ``bony_contacts_provenance.yaml``. Deterministic.
@@ -16,7 +16,7 @@ model's C5-C6 facets slid 15 mm (the articular surfaces are about 10 mm long). I
 the CT-derived solid model of the paper (MSC.visualNastran 4D works on the bone solids), extension
 ends when bone meets bone: the laminae and spinous processes of neighbouring vertebrae, and at C7-T1
 the inferior articular processes on T1. This script finds where the HYOID meshes (the same meshes
-and frame as scripts/derive_geometry.py) first meet in extension and writes one compression-only
+and frame as derivation/geometry.py) first meet in extension and writes one compression-only
 point-on-plane contact per site for the builder (builder.bony_contact_definitions).
 
 Method, per level (upper on lower)
@@ -32,7 +32,7 @@ Method, per level (upper on lower)
 3. The upper mesh is rotated rigidly about c (about the y axis, extension = negative flexion) in
    ANGLE_STEP steps up to MAX_ANGLE; the first step at which a candidate enters the lower mesh is
    the mesh contact angle. The site = the deepest entering vertex there (exact distance to the lower
-   mesh, derive_thoracolumbar_geometry.closest_points); its point in the reference pose is the
+   mesh, derivation.thoracolumbar_geometry.closest_points); its point in the reference pose is the
    contact point, the outward normal of the lower mesh's closest triangle there the contact normal.
 4. Symmetry: a site within MIDLINE_HALF_WIDTH of y = 0 becomes one contact on the mid-plane (y = 0,
    normal projected onto the sagittal plane); a lateral site becomes a left/right pair (mirror image).
@@ -51,29 +51,14 @@ The contact law, stiffness and damping are those of the facets (parameters.csv f
 """
 from __future__ import annotations
 
-import argparse
-import importlib.util
 import sys
 from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-
-def _load_script(name: str):
-    """Import scripts/<name>.py (works whether or not scripts/ is on sys.path)."""
-    path = Path(__file__).resolve().parent / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(name, mod)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-tg = _load_script("derive_thoracolumbar_geometry")
-dg = tg.dg  # scripts/derive_geometry.py, as loaded by the thoracolumbar script
+from derivation import geometry as dg, thoracolumbar_geometry as tg
+from derivation.common import run
+from spine_model import REPO
 
 LEVELS = ["C0-C1", "C1-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
 ARTICULATIONS = ["C0-C1", "C1-C2"]
@@ -234,7 +219,7 @@ def provenance(res: dict, shared: Path) -> dict:
     hdir = shared / dg.HYOID_REL
     return {
         "dataset": "cervical posterior bony contacts (spine_model/model/data/bony_contacts.csv)",
-        "derived_by": "scripts/derive_bony_contacts.py",
+        "derived_by": "derivation/bony_contacts.py",
         "sources": {
             "hyoid_model": {"file": f"{dg.HYOID_REL}/{dg.OSIM_NAME}", "sha1": dg.sha1_file(hdir / dg.OSIM_NAME),
                             "commit": dg.source_commit(hdir / "README.md"),
@@ -246,7 +231,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "nightingale2007": {"file": NIGHTINGALE, "sha1": dg.sha1_file(REPO / NIGHTINGALE),
                                 "citation": "Nightingale et al. 2007, J Biomech 40(3):535-542 (digitised, SAFER HBM "
                                             "validation)"},
-            "landmarks": "spine_model/model/data/landmarks.csv, joints.csv (scripts/derive_geometry.py): centres of rotation",
+            "landmarks": "spine_model/model/data/landmarks.csv, joints.csv (derivation/geometry.py): centres of rotation",
         },
         "frame": "spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre [m]",
         "method": __doc__.split("Method, per level (upper on lower)")[1].split("The contact law")[0].strip(),
@@ -276,18 +261,13 @@ def write_outputs(res: dict, shared: Path, out: Path) -> None:
     (out / "bony_contacts_provenance.yaml").write_text(text, encoding="utf-8")
 
 
+def _print_rows(res: dict) -> None:
+    for row in res["rows"]:
+        print(*row[:14])
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
-    args = ap.parse_args(argv)
-    res = derive(args.shared)
-    write_outputs(res, args.shared, args.out)
-    if not args.quiet:
-        for row in res["rows"]:
-            print(*row[:14])
-    return 0
+    return run(__doc__, derive, write_outputs, _print_rows, argv)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
 Usage::
 
-    python scripts/derive_geometry.py [--shared PATH] [--out DIR] [--quiet]
+    python -m derivation.geometry [--shared PATH] [--out DIR] [--quiet]
 
 (default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes ``bodies.csv``,
 ``landmarks.csv``, ``joints.csv`` and ``geometry_provenance.yaml``. Deterministic: lengths are rounded
@@ -66,7 +66,6 @@ C2-C3..C6-C7, auxt1jnt = C7-T1) in the default pose.
 """
 from __future__ import annotations
 
-import argparse
 import base64
 import hashlib
 import sys
@@ -75,6 +74,8 @@ import zlib
 from pathlib import Path
 
 import numpy as np
+
+from derivation.common import run
 
 HYOID_REL = "reference_sources/opensim_HYOID_Mortensen2018_neck"
 OSIM_NAME = "HYOID_1.2_ScaledStrenght_UpdatedInertia.osim"
@@ -1158,7 +1159,7 @@ def provenance(res: dict, shared: Path) -> dict:
     return {
         "description": "Body inertial data, vertebral landmarks and joint centres of spine_model derived from the "
                        "OpenSim HYOID 1.2 head-neck model (default upright pose).",
-        "generated_by": "scripts/derive_geometry.py (deterministic; rerun reproduces the files byte for byte)",
+        "generated_by": "derivation/geometry.py (deterministic; rerun reproduces the files byte for byte)",
         "outputs": ["spine_model/model/data/bodies.csv", "spine_model/model/data/landmarks.csv", "spine_model/model/data/joints.csv",
                     "spine_model/model/data/geometry_provenance.yaml"],
         "source": {
@@ -1278,16 +1279,6 @@ def provenance(res: dict, shared: Path) -> dict:
     }
 
 
-def default_shared() -> Path:
-    """``<repo>/../shared`` with <repo> the parent of scripts/."""
-    return Path(__file__).resolve().parents[1].parent / "shared"
-
-
-def default_out() -> Path:
-    """``<repo>/spine_model/model/data``."""
-    return Path(__file__).resolve().parents[1] / "spine_model" / "model" / "data"
-
-
 def print_summary(res: dict) -> None:
     """Human-readable summary of masses, CG offsets, radii of gyration, discs and lordosis."""
     diag = res["diag"]
@@ -1311,16 +1302,7 @@ def print_summary(res: dict) -> None:
 
 def main(argv=None) -> int:
     """Command-line entry point."""
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", type=Path, default=default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=default_out(), help="output folder (default <repo>/spine_model/model/data)")
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
-    args = ap.parse_args(argv)
-    res = derive(args.shared)
-    write_outputs(res, args.shared, args.out)
-    if not args.quiet:
-        print_summary(res)
-    return 0
+    return run(__doc__, derive, write_outputs, print_summary, argv)
 
 
 if __name__ == "__main__":

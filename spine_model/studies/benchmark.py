@@ -1,6 +1,6 @@
 """Benchmark: seconds per case (one whiplash, one segment case) and the whole pipeline from clean.
 
-Usage: python scripts/benchmark.py [--out results/benchmark.csv] [--skip-pipeline] [--skip-convergence]
+Usage: python -m spine_model.studies.benchmark [--out results/benchmark.csv] [--skip-pipeline] [--skip-convergence]
 Writes rows: case, simulated_s, steps, wall_s, cores, note, total_s (with set-up / equilibria where
 given), reference_s (the fixed reference workload with the same steps, :func:`reference_chain_seconds`,
 timed right after the case) and ratio = wall_s / reference_s (total_ratio = total_s / reference_s):
@@ -26,20 +26,17 @@ from pathlib import Path
 
 import pandas as pd
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
-
-from spine_model import G_STANDARD  # noqa: E402
+from spine_model import G_STANDARD, REPO
 from spine_model.loading import nbdl
-from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal  # noqa: E402
+from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal
 from spine_model.cases.whiplash import run_whiplash
 from spine_model.cases.segment import segment_response, vertical_loading
-from spine_model.cases.config import load_config  # noqa: E402
-from spine_model.io import atomic_write_csv  # noqa: E402
-from spine_model.cases.whiplash import run_whiplash_muscles  # noqa: E402
-from spine_model.cases.whole_spine import run_rear_impact  # noqa: E402
-from spine_model.cases.writer import controller_for, excitation_for, model_for, solver_settings  # noqa: E402
-from spine_model.loading.pulses import triangular_pulse  # noqa: E402
+from spine_model.cases.config import load_config
+from spine_model.io import atomic_write_csv
+from spine_model.cases.whiplash import run_whiplash_muscles
+from spine_model.cases.whole_spine import run_rear_impact
+from spine_model.cases.writer import controller_for, excitation_for, model_for, solver_settings
+from spine_model.loading.pulses import triangular_pulse
 
 
 REFERENCE_CHAIN_BODIES = 9

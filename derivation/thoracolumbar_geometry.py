@@ -3,12 +3,12 @@
 
 Usage::
 
-    python scripts/derive_thoracolumbar_geometry.py [--shared PATH] [--out DIR] [--figure PNG] [--quiet]
+    python -m derivation.thoracolumbar_geometry [--shared PATH] [--out DIR] [--figure PNG] [--quiet]
 
 (default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``; ``--figure`` optional, e.g.
 ``/tmp/whole_spine_sagittal.png``). Writes ``thoracolumbar_bodies.csv`` (columns of bodies.csv),
 ``thoracolumbar_landmarks.csv`` (layout of landmarks.csv) and ``thoracolumbar_provenance.yaml``.
-Deterministic, same rounding as scripts/derive_geometry.py (1e-7 m, 1e-9 kg, 1e-12 kg m^2).
+Deterministic, same rounding as derivation/geometry.py (1e-7 m, 1e-9 kg, 1e-12 kg m^2).
 
 Sources (read-only, under ``shared/reference_sources``)
 -------------------------------------------------------
@@ -23,7 +23,7 @@ Sources (read-only, under ``shared/reference_sources``)
   the same masses and inertias (checked equal); its lumbar joint frames differ from MyoTorso's and its
   meshes are not in the repository, so it is used only for that check.
 * ``opensim_HYOID_Mortensen2018_neck``: our T1 (top shell of tlspine.vtp, through
-  scripts/derive_geometry.py) and, as a cross-check only, the rest of tlspine.vtp (HYOID's own rigid
+  derivation/geometry.py) and, as a cross-check only, the rest of tlspine.vtp (HYOID's own rigid
   thoracolumbar spine in HYOID's pose).
 * ``../notes/literature.md``: Pearsall et al. 1996 (trunk mass per level 1.1 % of body mass at T1 to
   2.6 % at L5), used only for the labelled thoracic mass assumption.
@@ -48,21 +48,21 @@ Bodies
   k = 0 for T1 ... 16 for L5: Pearsall 1996's end values interpolated linearly over the 17 levels);
   CG = centroid of the registered vertebra mesh + one common offset d chosen so that T1 (ours) +
   T2..T12 have the torso's CG; inertia = that of the vertebra mesh as a uniform solid scaled to the mass
-  (the method used for C1-C7 and T1 in derive_geometry.py), about the CG.
+  (the method used for C1-C7 and T1 in derivation/geometry.py), about the CG.
 
 Landmarks
 ---------
-Mid-sagittal section (y = 0) of each registered mesh with the functions of derive_geometry.py: body
+Mid-sagittal section (y = 0) of each registered mesh with the functions of derivation/geometry.py: body
 rims (diagonal extremes), end-plate centres (rim midpoints), posterior_wall_superior, lamina and
 spinous points. Sacrum: S1 superior end plate from the largest section loop (anterior-superior max(x+z),
 posterior-superior max(z-x), centre = midpoint) and ``endplate_superior_below_L5`` (foot of the
 perpendicular from L5's inferior end-plate centre on that line; the coarse sacrum mesh reaches 2-3 cm
-in front of L5). Everything is then symmetrised about y = 0 (derive_geometry.symmetrise; facet normals
+in front of L5). Everything is then symmetrised about y = 0 (derivation.geometry.symmetrise; facet normals
 are mirrored as directions).
 
 Facets (zygapophyseal joints T1-T2 ... L4-L5; function facet_contact_patches)
 ---------------------------------------------------------------------------
-The cervical rule of derive_geometry.py (exposed surface with |n_z| >= 0.5) does not fit the steep
+The cervical rule of derivation/geometry.py (exposed surface with |n_z| >= 0.5) does not fit the steep
 thoracic and lumbar facets. In the registered MyoTorso pose the neighbouring meshes are in their
 anatomical relation, and their articular processes meet (they interpenetrate by up to 4.1 mm at most
 levels; T3-T4 right, T4-T5 left, T7-T8 and T11-T12 have gaps of 0.25-2.5 mm). Both meshes are sampled (1 mm) in the
@@ -70,7 +70,7 @@ region x < x_limit, |y| >= 3 mm, with x_limit = the more posterior of the two en
 (y = 0) minus 3 mm (keeps the disc-side end-plate contacts out: they reach 1.1 mm behind the rim, the
 facet patches start >= 6 mm behind it). Per side, a mesh's contact patch = its samples whose exact
 signed distance to the other mesh (negative inside) is <= max(0, d_min) + 1.5 mm (d_min = the side's
-smallest; 1.5 mm = derive_geometry.CONTACT_BAND, the C1-C2 band). Upper patch centroid (area-weighted)
+smallest; 1.5 mm = derivation.geometry.CONTACT_BAND, the C1-C2 band). Upper patch centroid (area-weighted)
 = ``facet_inferior_<side>``, lower patch centroid = ``facet_superior_<side>``, and
 ``facet_superior_normal_<side>`` = normal of the lower patch's area-weighted least-squares plane,
 signed as the lower mesh's mean outward normal there: it points out of the lower vertebra's superior
@@ -82,8 +82,6 @@ processes (its top is one transverse ridge, >= 5.4 mm below L5's inferior proces
 """
 from __future__ import annotations
 
-import argparse
-import importlib.util
 import re
 import struct
 import sys
@@ -93,17 +91,8 @@ from pathlib import Path
 import numpy as np
 
 
-def _load_derive_geometry():
-    """Import scripts/derive_geometry.py (works whether or not scripts/ is on sys.path)."""
-    path = Path(__file__).resolve().parent / "derive_geometry.py"
-    spec = importlib.util.spec_from_file_location("derive_geometry", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault("derive_geometry", mod)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-dg = _load_derive_geometry()
+from derivation import geometry as dg
+from derivation.common import run
 
 MYO_REL = "reference_sources/myo_sim_MyoTorso"
 CHAIN = "torso/assets/myotorso_chain.xml"
@@ -294,7 +283,7 @@ def off_sagittal_deg(R: np.ndarray) -> float:
 # Landmarks
 # ----------------------------------------------------------------------------------------------
 def vertebra_landmarks(points: np.ndarray, tris: np.ndarray, label: str, mesh_name: str) -> dict:
-    """Landmarks of a thoracic / lumbar vertebra (methods of derive_geometry.py, see module doc)."""
+    """Landmarks of a thoracic / lumbar vertebra (methods of derivation/geometry.py, see module doc)."""
     body, arch = dg.split_anterior_posterior(dg.midsagittal_loops(points, tris), label)
     lm = dg.vertebral_body_landmarks(body, is_c2=False)
     lm.update(dg.posterior_arch_landmarks(arch))
@@ -365,7 +354,7 @@ def section_overlaps(meshes: dict, chain: list) -> dict:
 # ----------------------------------------------------------------------------------------------
 FACET_BAND = 1.5e-3
 """m: a surface sample belongs to the contact patch if its signed distance to the other vertebra's mesh is at
-most max(0, smallest signed distance on that side) + FACET_BAND (same band as derive_geometry.CONTACT_BAND)."""
+most max(0, smallest signed distance on that side) + FACET_BAND (same band as derivation.geometry.CONTACT_BAND)."""
 FACET_MIN_ABS_Y = 3e-3
 """m: patch samples need |y| >= this (splits left / right; keeps the mid-line out). No patch sample lies at
 |y| < 5.9 mm at any level (provenance facets.threshold_choice), so the value is not critical."""
@@ -544,7 +533,7 @@ def facet_contact_patches(upper: tuple, lower: tuple, x_limit: float, band: floa
     """Facet centres and the lower facet normal of one joint from the contact patches of two meshes.
 
     ``upper`` / ``lower`` are (points, tris) of the registered neighbour vertebrae (closed, outward oriented).
-    Both surfaces are sampled (derive_geometry.sample_surface, 1 mm); a sample of one mesh belongs to its
+    Both surfaces are sampled (derivation.geometry.sample_surface, 1 mm); a sample of one mesh belongs to its
     patch on a side if x < x_limit, sign * y >= min_abs_y and its signed distance to the OTHER mesh
     (negative inside: the coarse meshes interpenetrate at most levels) is <= max(0, d_min) + band, d_min =
     smallest signed distance of that mesh's samples in the region on that side. Facet centre = area-weighted
@@ -631,7 +620,7 @@ def facet_x_limit(pos: dict, upper: str, lower: str) -> float:
 def derive_facets(meshes: dict, pos: dict) -> tuple[list, dict]:
     """Facet rows (unsymmetrised) of T2 ... L5 from the contact patches of the joints T1-T2 ... L4-L5 and the
     raw per-joint results {joint: {"patches": ..., "sensitivity": {band: ...}, "x_limit": ...}}. T1's
-    inferior facets are not written (landmarks.csv has them, from derive_geometry.py)."""
+    inferior facets are not written (landmarks.csv has them, from derivation/geometry.py)."""
     rows, raw = [], {}
     txt = ("{mesh}: contact patch with {other} (registered meshes): area-weighted centroid of the surface samples "
            "(1 mm) with x < (more posterior end-plate rim at y = 0) - 3 mm, |y| >= 3 mm and signed distance to "
@@ -704,7 +693,7 @@ def facet_diagnostics(raw: dict, pos: dict, cerv: dict, meshes: dict) -> dict:
                             0.5 * (abs(f["left"]["inferior"][1]) + abs(f["right"]["inferior"][1])),
                             0.5 * (f["left"]["inferior"][2] + f["right"]["inferior"][2])])
             rec["t1_facet_inferior"] = {
-                "used": "landmarks.csv T1 facet_inferior_left/right (derive_geometry.py, exposed down-facing "
+                "used": "landmarks.csv T1 facet_inferior_left/right (derivation/geometry.py, exposed down-facing "
                         "surface |n_z| >= 0.5 in the articular-pillar box)",
                 "landmarks_csv_left_m": cerv[("T1", "facet_inferior_left")].tolist(),
                 "contact_patch_left_m": alt.tolist(),
@@ -930,7 +919,7 @@ def derive(shared: Path) -> dict:
                     f"ASSUMPTION: centroid of the registered {MESH_OF[lev]} + common offset "
                     f"({d[0] * 1e3:.1f}, 0, {d[2] * 1e3:.1f}) mm that gives T1 (ours) + T2-T12 the MyoTorso torso CG",
                     f"ASSUMPTION: uniform-density solid of the registered {MESH_OF[lev]} scaled to the assumed mass "
-                    "(method of derive_geometry.py for C1-C7, T1), about the CG; no per-vertebra source inertia")})
+                    "(method of derivation/geometry.py for C1-C7, T1), about the CG; no per-vertebra source inertia")})
     body_rows = thor_rows + body_rows
 
     # diagnostics of the thoracic assumption: can the torso inertia be conserved by slices?
@@ -1046,7 +1035,7 @@ def provenance(res: dict, shared: Path) -> dict:
     return {
         "description": "Thoracolumbar bodies (T2-T12, L1-L5, sacrum) and vertebral landmarks of spine_model in the "
                        "model frame of spine_model/model/data/landmarks.csv, registered onto its T1.",
-        "generated_by": "scripts/derive_thoracolumbar_geometry.py (deterministic; imports scripts/derive_geometry.py)",
+        "generated_by": "derivation/thoracolumbar_geometry.py (deterministic; imports derivation/geometry.py)",
         "outputs": ["spine_model/model/data/thoracolumbar_bodies.csv", "spine_model/model/data/thoracolumbar_landmarks.csv",
                     "spine_model/model/data/thoracolumbar_provenance.yaml"],
         "sources": {
@@ -1080,7 +1069,7 @@ def provenance(res: dict, shared: Path) -> dict:
                 "contains": "tlspine.vtp (HYOID 70 kg rigid 'spine' body): 30 closed shells = T1-T12, L1-L5 (212 "
                             "vertices each), 12 thoracic disc plates (26 vertices) and a 452-vertex sacrum, already "
                             "in our frame; no masses or inertias per vertebra",
-                "use": "our T1 (via derive_geometry.py) and a cross-check of the curve in HYOID's own pose",
+                "use": "our T1 (via derivation/geometry.py) and a cross-check of the curve in HYOID's own pose",
             },
             "literature": {"file": LITERATURE, "line": lit_line,
                            "value": "Pearsall et al. 1996, Ann Biomed Eng 24:198-210 (abstract): trunk mass per level "
@@ -1101,7 +1090,7 @@ def provenance(res: dict, shared: Path) -> dict:
         },
         "registration": {
             "method": "MyoTorso thoracic1_s.stl (composed into the MuJoCo world) mapped onto our T1 (top shell of "
-                      "HYOID tlspine.vtp in our frame, as in derive_geometry.py) by the least-squares similarity "
+                      "HYOID tlspine.vtp in our frame, as in derivation/geometry.py) by the least-squares similarity "
                       "transform over the 212 vertex pairs (Umeyama); pairs from iterative closest points, checked "
                       "one-to-one. p_ours = s R p_myotorso + t",
             "why_similarity": "every MyoTorso vertebra mesh is a tlspine.vtp shell scaled by 0.87 (see "
@@ -1130,7 +1119,7 @@ def provenance(res: dict, shared: Path) -> dict:
                       "(inferred from the 0 kg pelvis and the CG location; not documented)",
             "T2-T12": "ASSUMPTION (no per-vertebra source data): see the rows' *_source texts and "
                       "thoracic_assumption below",
-            "symmetry": "symmetrised with derive_geometry.symmetrise (mid-sagittal points and CGs y = 0, Ixy = Iyz = 0); "
+            "symmetry": "symmetrised with derivation.geometry.symmetrise (mid-sagittal points and CGs y = 0, Ixy = Iyz = 0); "
                         f"largest change {diag['max_left_right_asymmetry_m'] * 1e3:.3f} mm",
         },
         "lumbar_results": {
@@ -1167,7 +1156,7 @@ def provenance(res: dict, shared: Path) -> dict:
                             "(about 1e-4..1e-3 kg m^2) while the lumbar ones are trunk slices (5e-3..1.8e-2 kg m^2)",
         },
         "landmark_methods": {
-            "vertebrae": "derive_geometry.py functions on the y = 0 section of each registered mesh: "
+            "vertebrae": "derivation/geometry.py functions on the y = 0 section of each registered mesh: "
                          "split_anterior_posterior (body / arch loops), vertebral_body_landmarks (diagonal rim "
                          "extremes, end-plate centre = rim midpoint, posterior_wall_superior), "
                          "posterior_arch_landmarks (lamina and spinous points)",
@@ -1179,7 +1168,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "facets": "contact patches of neighbouring registered meshes, T1-T2 ... L4-L5 (see facets below)",
             "not_derived": "L5 facet_inferior_* and sacrum facet_superior_* (L5-S1: sacrum.stl has no superior "
                            "articular processes, see facets.L5-S1); T1 facet_inferior_* are landmarks.csv's "
-                           "(derive_geometry.py); sacrum inferior / posterior landmarks",
+                           "(derivation/geometry.py); sacrum inferior / posterior landmarks",
         },
         "facets": facet_provenance(diag),
         "curve": {
@@ -1260,7 +1249,7 @@ def facet_provenance(diag: dict) -> dict:
     t1 = {"gap": fd["T1-T2"]["gap_m"], "alt_shift": t1r["contact_patch_minus_landmarks_csv_m"],
           "alt_gap": t1r["gap_with_contact_patch_m"]}
     return {
-        "method": "for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derive_geometry.sample_surface, "
+        "method": "for each joint T1-T2 ... L4-L5 both registered meshes are sampled (derivation.geometry.sample_surface, "
                   "1 mm) in the region x < x_limit, |y| >= 3 mm (x_limit = the more posterior of the upper's "
                   "body_posterior_inferior and the lower's body_posterior_superior x minus 3 mm); the signed distance "
                   "of each sample to the OTHER mesh is computed exactly (closest point on the triangles; negative "
@@ -1272,13 +1261,13 @@ def facet_provenance(diag: dict) -> dict:
                   "least-squares plane of the lower patch, signed as the lower mesh's mean outward normal over the "
                   "patch (out of the lower's superior articular surface, towards the upper vertebra: the cervical "
                   "convention of landmarks.csv and builder.facet_definitions, whose contact axis z is this normal). "
-                  "Then symmetrised (derive_geometry.symmetrise: points mirrored, normals mirrored as directions)",
+                  "Then symmetrised (derivation.geometry.symmetrise: points mirrored, normals mirrored as directions)",
         "thresholds": {"band_m": FACET_BAND, "min_abs_y_m": FACET_MIN_ABS_Y,
                        "posterior_margin_m": FACET_POSTERIOR_MARGIN,
                        "search_radius_m": FACET_SEARCH_RADIUS, "sampling_m": dg.SAMPLE_SPACING,
                        "orientation_probe_step_m": FACET_PROBE},
         "threshold_choice": {
-            "band": "1.5 mm, the band of derive_geometry.facets_by_contact (C1-C2). The data offer no natural value: "
+            "band": "1.5 mm, the band of derivation.geometry.facets_by_contact (C1-C2). The data offer no natural value: "
                     "the patch area grows about linearly with the band from 0.5 to 4 mm at every level (the coarse "
                     "meshes meet at shallow angles; found in a sweep, not recomputed here); band_sensitivity gives "
                     "the change of normals and centres for 1.0 and 2.0 mm",
@@ -1317,7 +1306,7 @@ def facet_provenance(diag: dict) -> dict:
                        "T11-T12 are already lumbar-like (an early thoracolumbar transition). T12-L1 ... L4-L5: "
                        "medial-facing as in anatomy, less steep than vertical and more sagittal than 45 deg",
         },
-        "T1-T2": "T1's facet_inferior_* are landmarks.csv's (derive_geometry.py: exposed down-facing surface in the "
+        "T1-T2": "T1's facet_inferior_* are landmarks.csv's (derivation/geometry.py: exposed down-facing surface in the "
                  f"articular-pillar box) and are not rewritten here; they lie {t1['gap'] * 1e3:.1f} mm from T2's "
                  "superior facets (the cervical C2-C3 ... C7-T1 pairs of geometry_provenance.yaml are 8-13 mm "
                  f"apart). T1's contact patch with T2 (per_joint.T1-T2.t1_facet_inferior) lies "
@@ -1440,19 +1429,7 @@ def print_summary(res: dict) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
-    ap.add_argument("--figure", type=Path, default=None, help="write the sagittal whole-spine figure (PNG) here")
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
-    args = ap.parse_args(argv)
-    res = derive(args.shared)
-    write_outputs(res, args.shared, args.out)
-    if args.figure is not None:
-        figure(res, args.figure)
-    if not args.quiet:
-        print_summary(res)
-    return 0
+    return run(__doc__, derive, write_outputs, print_summary, argv, figure=figure)
 
 
 if __name__ == "__main__":

@@ -3,12 +3,12 @@
 
 Usage::
 
-    python scripts/derive_thoracolumbar_muscles.py [--shared PATH] [--out DIR] [--quiet]
+    python -m derivation.thoracolumbar_muscles [--shared PATH] [--out DIR] [--quiet]
 
 (default ``--shared <repo>/../shared``, ``--out <repo>/spine_model/model/data``). Writes
 ``thoracolumbar_muscles.csv`` (columns of muscles.csv), ``thoracolumbar_muscle_paths.csv`` (columns of
 muscle_paths.csv) and ``thoracolumbar_muscle_provenance.yaml``. Deterministic: lengths rounded to
-1e-7 m, forces to 1e-6 N, as in scripts/derive_muscles.py, so a rerun is byte-identical.
+1e-7 m, forces to 1e-6 N, as in derivation/muscles.py, so a rerun is byte-identical.
 
 Sources (read-only, under ``shared/reference_sources/myo_sim_MyoTorso``, Apache-2.0)
 -------------------------------------------------------------------------------------
@@ -19,7 +19,7 @@ Sources (read-only, under ``shared/reference_sources/myo_sim_MyoTorso``, Apache-
   Muscles read: iliocostalis ``IL_*`` (24), longissimus ``LTpT_*`` (42) and ``LTpL_*`` (10), multifidus
   ``MF_*`` (50); names kept. The other actuators (psoas, quadratus lumborum, obliques, rectus
   abdominis) are not read.
-* Through scripts/derive_thoracolumbar_geometry.py (imported): the MJCF body-frame composition and the
+* Through derivation/thoracolumbar_geometry.py (imported): the MJCF body-frame composition and the
   similarity transform (scale 1/0.87, rotation, translation) that maps MyoTorso onto our T1, and the
   registered vertebra meshes / landmarks (vertebral body centres) of the thoracolumbar tables.
 
@@ -28,7 +28,7 @@ Method
 Points: each site is composed down the chain exactly like the vertebra meshes (``element_frame``) and
 mapped with the same registration p_ours = s R p_mjcf + t (global, t = 0, x anterior, y left, z
 superior). Wrap geoms of a tendon (cylinders, spheres with side sites) are ignored and the sites kept
-(straight segments, as derive_muscles.py does for OpenSim paths); at the default pose the wrapped
+(straight segments, as derivation/muscles.py does for OpenSim paths); at the default pose the wrapped
 MuJoCo length exceeds the straight site path by at most 1.2 mm (provenance ``wrapping``).
 
 Bodies: MJCF ``sacrum`` -> sacrum, ``lumbarN`` -> LN. ``torso`` points are split over T1-T12: the end
@@ -50,12 +50,10 @@ none). Pennation 0 (MuJoCo has none). Left/right points and forces are mirror-av
 (a source left point lying on the right side is replaced by the mirrored right point).
 
 Resting state: MTU length = path length, fibre length, pennation and passive force with the rigid
-tendon of spine_model.laws.muscle (activation 0), as in derive_muscles.py.
+tendon of spine_model.laws.muscle (activation 0), as in derivation/muscles.py.
 """
 from __future__ import annotations
 
-import argparse
-import importlib.util
 import re
 import sys
 import xml.etree.ElementTree as ET
@@ -63,29 +61,12 @@ from pathlib import Path
 
 import numpy as np
 
-SCRIPTS = Path(__file__).resolve().parent
-REPO = SCRIPTS.parent
-if str(REPO) not in sys.path:
-    sys.path.insert(0, str(REPO))
 
+from derivation import geometry as dg, muscles as dm, thoracolumbar_geometry as tlg
+from derivation.common import run
 
-def _load_script(name: str):
-    """Import scripts/<name>.py (works whether or not scripts/ is on sys.path)."""
-    if name in sys.modules:
-        return sys.modules[name]
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
-    return mod
-
-
-tlg = _load_script("derive_thoracolumbar_geometry")
-dg = tlg.dg
-dm = _load_script("derive_muscles")
-
-from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics  # noqa: E402
-from spine_model.laws.muscle_paths import path_length  # noqa: E402
+from spine_model.laws.muscle import MuscleParameters, muscle_force, rigid_tendon_fibre_kinematics
+from spine_model.laws.muscle_paths import path_length
 
 MYO_REL, CHAIN, ASSETS = tlg.MYO_REL, tlg.CHAIN, tlg.ASSETS
 CHAIN_NAME, ASSETS_NAME = Path(CHAIN).name, Path(ASSETS).name
@@ -123,7 +104,7 @@ def _floats(text: str | None, what: str, n: int) -> np.ndarray:
 # ----------------------------------------------------------------------------------------------
 def load_sites(chain_path: Path) -> dict:
     """Every site of the chain: MJCF body, local pos, position in the MuJoCo world (composed from the
-    identity at ``sacrum`` with derive_thoracolumbar_geometry.element_frame, as the meshes) and line."""
+    identity at ``sacrum`` with derivation.thoracolumbar_geometry.element_frame, as the meshes) and line."""
     lines = {}
     for k, line in enumerate(chain_path.read_text(encoding="utf-8").splitlines(), start=1):
         for name in re.findall(r'<site\s+name="([^"]+)"', line):
@@ -261,7 +242,7 @@ def source_muscles(shared: Path) -> dict:
 # ----------------------------------------------------------------------------------------------
 def vertebra_centres(geo: dict) -> dict:
     """Vertebral body centre of T1-T12, L1-L5 (midpoint of the end-plate centres; T1 from landmarks.csv
-    through derive_geometry) and of the sacrum (``endplate_superior_below_L5``), our frame."""
+    through derivation.geometry) and of the sacrum (``endplate_superior_below_L5``), our frame."""
     lm = {(b, n): np.asarray(p, dtype=float) for b, n, p, _ in list(geo["hyoid"]["landmarks"]) + list(geo["landmarks"])}
     out = {lev: 0.5 * (lm[(lev, "endplate_superior_centre")] + lm[(lev, "endplate_inferior_centre")])
            for lev in THORACIC + [f"L{i}" for i in range(1, 6)]}
@@ -648,8 +629,8 @@ def provenance(res: dict, shared: Path) -> dict:
         "description": "Thoracolumbar erector spinae (iliocostalis IL_*, longissimus LTpT_* / LTpL_*) and multifidus "
                        "(MF_*) of spine_model: parameters, paths at the default pose and resting state, derived from "
                        "the MyoTorso MJCF model (MyoBack, converted from Christophy et al. 2012).",
-        "generated_by": "scripts/derive_thoracolumbar_muscles.py (deterministic; imports "
-                        "scripts/derive_thoracolumbar_geometry.py and scripts/derive_muscles.py)",
+        "generated_by": "derivation/thoracolumbar_muscles.py (deterministic; imports "
+                        "derivation/thoracolumbar_geometry.py and derivation/muscles.py)",
         "outputs": [f"spine_model/model/data/{o}" for o in OUTPUTS],
         "source": {
             "model": "MyoTorso (MuJoCo MJCF): torso/assets/myotorso_chain.xml (bodies, sites) and "
@@ -661,7 +642,7 @@ def provenance(res: dict, shared: Path) -> dict:
             "commit": dg.source_commit(mdir / "README.md"), "licence": "Apache-2.0 (LICENSE, XML headers)",
             "files": [{"path": str(f.relative_to(shared)), "sha1": dg.sha1_file(f)} for f in files],
             "note": "the HYOID .osim / tlspine.vtp and the MyoTorso meshes are read only through "
-                    "derive_thoracolumbar_geometry.py (registration onto our T1, vertebral body centres, bone distance "
+                    "derivation/thoracolumbar_geometry.py (registration onto our T1, vertebral body centres, bone distance "
                     "check)",
             "scope": f"{len(ms)} of the {res['source']['n_actuators']} actuators (prefixes IL_, LTpT_, LTpL_, MF_); "
                      "psoas, quadratus lumborum, obliques and rectus abdominis are not part of this set",
@@ -704,7 +685,7 @@ def provenance(res: dict, shared: Path) -> dict:
             },
         },
         "frame": {
-            "method": "sites composed down the MJCF chain from sacrum (derive_thoracolumbar_geometry.element_frame, "
+            "method": "sites composed down the MJCF chain from sacrum (derivation.thoracolumbar_geometry.element_frame, "
                       "pos + quat / euler in rad), then p_ours = s R p + t: the registration of MyoTorso's "
                       "thoracic1_s.stl onto our T1 (thoracolumbar_provenance.yaml, registration), i.e. exactly the "
                       "transform of the vertebra meshes, CGs and landmarks of thoracolumbar_bodies/landmarks.csv",
@@ -746,7 +727,7 @@ def provenance(res: dict, shared: Path) -> dict:
         },
         "wrapping": {
             "treatment": "wrap geoms of the spatial tendons ignored, their sites kept: straight segments between sites "
-                         "(as derive_muscles.py for OpenSim paths); side sites are not path points",
+                         "(as derivation/muscles.py for OpenSim paths); side sites are not path points",
             "wrap_geoms": {g: {"n_muscles": len(v), "muscles": v} for g, v in wraps.items()},
             "default_pose_effect": "one-off (not needed to rerun): MuJoCo 4.0.1 actuator_length at qpos0 minus the "
                                    "straight site path: 0.95-1.19 mm for LTpT_T1-T3 (Chest_r/l_ellipsoid, a sphere), "
@@ -875,16 +856,7 @@ def print_summary(res: dict) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", type=Path, default=dg.default_shared(), help="shared/ folder (default <repo>/../shared)")
-    ap.add_argument("--out", type=Path, default=dg.default_out(), help="output folder (default <repo>/spine_model/model/data)")
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary")
-    args = ap.parse_args(argv)
-    res = derive(args.shared)
-    write_outputs(res, args.shared, args.out)
-    if not args.quiet:
-        print_summary(res)
-    return 0
+    return run(__doc__, derive, write_outputs, print_summary, argv)
 
 
 if __name__ == "__main__":
