@@ -11,7 +11,7 @@ One function per dataset (``derive_<dataset>``); each writes its CSV files and a
 ``provenance.yaml`` (citation, figure / table, how obtained, units, sign convention, licence,
 source files with SHA-1, derivation script + function). The output is deterministic: fixed
 column order, fixed float formatting, no time stamps, so a rerun is byte identical
-(``tests/test_reference_data.py`` checks this).
+(``tests/data/test_reference_data.py`` checks this).
 
 Nothing here is typed in by hand: every number is read from a file in ``shared/`` (the raw
 curves, the seed paper's text, ``notes/literature.md``) and then reformatted, resampled or fitted.

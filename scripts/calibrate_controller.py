@@ -22,7 +22,7 @@ Nelder-Mead simplex over all six parameters from the best row so far, the parame
 clipped onto them before it is run). Every evaluated point is one row of the output table (the
 table is rewritten after each run, so a stopped search keeps its rows); the best row's parameters
 are the defaults of ``nbdl.controller`` in workflow/schemas/config.schema.yaml
-(tests/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
+(tests/physics/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
 (``--validate`` only reports it).
 """
 from __future__ import annotations

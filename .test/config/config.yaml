@@ -1,4 +1,4 @@
-# Small, fast configuration for the end-to-end test (tests/test_pipeline.py), merged by Snakemake
+# Small, fast configuration for the end-to-end test (tests/workflow/test_pipeline.py), merged by Snakemake
 # over config/config.yaml: only the keys that differ. 0.2 ms time step (the test checks it agrees
 # with the production 0.1 ms: within 3 % on the head translations and with the same pass / fail
 # status on every validation row it shares with the stored production run), one sensitivity run,

@@ -6,7 +6,7 @@
 #   PYTHONPATH=$PWD .venv/bin/snakemake --profile profiles/local-cluster --configfile .test/config/config.yaml \
 #       results/uncertainty/whiplash_8.5g_none/summary.csv
 #
-# tests/test_uncertainty_cluster.py runs a small sweep this way and checks the jobs' environments.
+# tests/workflow/test_uncertainty_cluster.py runs a small sweep this way and checks the jobs' environments.
 executor: cluster-generic
 cluster-generic-submit-cmd: "profiles/local-cluster/submit.sh"
 jobs: 2                        # this machine has 2 cores

@@ -96,7 +96,7 @@ def thoracolumbar_musculature(model: ResolvedModel, state: str = "passive", coup
     ``coupling`` 'explicit' by default: the semi-implicit damping of the cervical muscles cures an
     instability on the light C1 (0.4 kg), which carries no thoracolumbar muscle; on the trunk bodies
     the explicit force is stable, 1.5x faster (no damper per muscle segment) and gives the same 4.5 g
-    rear impact to within 0.001 deg (tests/test_whole_spine.py compares the two)."""
+    rear impact to within 0.001 deg (tests/physics/test_whole_spine.py compares the two)."""
     from spine_model.mbs.musculature import Musculature, load_thoracolumbar_muscle_tables
     muscles, paths = load_thoracolumbar_muscle_tables()
     return Musculature(model, state, muscles=muscles, paths=paths, coupling=coupling)

@@ -1,7 +1,7 @@
 """Constitutive laws of the model elements: small pure functions, SI units.
 
 Each law is used by :mod:`spine_model.mbs.builder` inside Exudyn user functions and is unit tested
-on its own in ``tests/test_laws.py``.
+on its own in ``tests/unit/test_laws.py``.
 """
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ sled's velocity before impact):
   integrating it is smoothing; differentiating the film displacement twice would amplify its
   0.0155 mm quantisation into tens of g);
 - T1 z: the measured T1 z displacement (the sled does not move vertically; the curated T1 z
-  acceleration is exactly its second derivative, checked in ``tests/test_nbdl.py``);
+  acceleration is exactly its second derivative, checked in ``tests/physics/test_validation_cases.py``);
 - T1 sagittal rotation: the measured T1 y rotation;
 all three low-pass filtered with SAE J211 CFC 60 (the class for sled / T1 kinematics) and
 interpolated by C2 cubic splines, applied at the T1 CG (the NBDL T1 reference point is not documented

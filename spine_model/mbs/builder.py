@@ -340,7 +340,7 @@ def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, dam
     springForceUserFunction: recorded once from the same expressions (exudyn.symbolic IfThenElse
     for every branch, as a plain Python ``if`` would be recorded as one branch) and evaluated in
     C++, which removes the Python call per ligament and evaluation (the whole spine has 110
-    ligaments). tests/test_model.py checks it equals the Python law."""
+    ligaments). tests/physics/test_model.py checks it equals the Python law."""
     k, d_toe, tau = float(stiffness), float(toe_elongation), float(damping_time)
 
     def force(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
@@ -354,7 +354,7 @@ def symbolic_ligament_function(mbs, stiffness: float, toe_elongation: float, dam
 def symbolic_facet_function(mbs, contact: FacetContact):
     """:func:`spine_model.laws.tissue.facet_contact_force` of ``contact`` as an Exudyn symbolic
     springForceTorqueUserFunction (normal force along the contact z axis only: frictionless), the
-    same expressions as the Python law (tests/test_model.py checks they agree)."""
+    same expressions as the Python law (tests/physics/test_model.py checks they agree)."""
     return symbolic_contact_function(mbs, contact.gap, contact.stiffness, contact.toe_closure, contact.damping_time)
 
 
@@ -443,7 +443,7 @@ def symbolic_articulation_function(mbs, law: dict):
     :func:`spine_model.laws.tissue.articulation_moment` per rotation axis with Kelvin-Voigt damping on the
     tangent) as an Exudyn symbolic springForceTorqueUserFunction, evaluated in C++: the Python
     version was the largest share of a whiplash case's time (one call per articulation and
-    residual evaluation). tests/test_model.py checks it equals the Python law."""
+    residual evaluation). tests/physics/test_model.py checks it equals the Python law."""
     nodes = [(*law["laws"][axis], laws.articulation_node_slopes(*law["laws"][axis])) for axis in AXES]
     k_translation = float(law["k_translation"])
     tau = float(law["damping_time"])

@@ -26,7 +26,7 @@ Mechanics
   force-velocity term, round-off in C1-C2 lateral bending grew by 1e8 within 10 ms once the
   activation passed about 0.15 (8.5 g, u_max 0.2, h = 0.1 ms; growth rate halved at 0.05 ms, and
   absent without the velocity term): a numerical instability of the explicit damping on the light
-  upper vertebrae. The semi-implicit form removes it (tests/test_musculature.py).
+  upper vertebrae. The semi-implicit form removes it (tests/physics/test_musculature.py).
 - Points on the ground-fixed base body (T1 in the whiplash cases; not in ``body_index``) stay at
   their global positions; a muscle with all its points there loads nothing. A driven base is a
   free body and takes its muscle loads like any other body.
@@ -132,7 +132,7 @@ class _ArrayParameters:
 
 #: Samples per curve of the tabulated Millard curves (uniform over the Bezier domain). Linear
 #: interpolation error of each curve against the exact evaluation (7x finer check grid) <= 1.3e-7;
-#: the MTU force stays within 1e-6 F_max of muscle.muscle_force (tests/test_musculature.py).
+#: the MTU force stays within 1e-6 F_max of muscle.muscle_force (tests/physics/test_musculature.py).
 CURVE_SAMPLES = 20001
 
 
@@ -252,7 +252,7 @@ class _RigidBodyStates:
     """Position, rotation matrix (body -> global), velocity and angular velocity (global) of the CG
     of Exudyn rigid bodies with Euler-parameter nodes at their CGs (``CreateRigidBody``), for all
     bodies from the coordinate vectors: the numbers of Exudyn's own outputs (``GetObjectOutputBody``;
-    the same products and sums, so the same bits; tests/test_musculature_coupling.py) without four
+    the same products and sums, so the same bits; tests/physics/test_musculature_coupling.py) without four
     output calls per body. Arrays with one row more than bodies (the ground last: r = 0, R = I,
     v = w = 0). Call after ``mbs.Assemble()``."""
 

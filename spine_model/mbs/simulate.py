@@ -118,7 +118,7 @@ def _add_connector_sensors(built: BuiltModel) -> dict[str, int]:
 # Jacobians needed 6.4 iterations per step at 8.5 g (h = 0.1 ms); with 0.1 and 1e-7 it needs 4.3
 # (1.5x the Jacobians, each about 13 residual evaluations), and the 8.5 g metrics move by < 1e-6 deg
 # / 1e-6 mm / 1e-6 relative. 1e-6 (3.7 iterations) let round-off break the sagittal symmetry of
-# the muscle cases by 2e-6 deg (tests/test_musculature.py allows 1e-6).
+# the muscle cases by 2e-6 deg (tests/physics/test_musculature.py allows 1e-6).
 MODIFIED_NEWTON_CONTRACTIVITY = 0.1
 
 
@@ -211,7 +211,7 @@ def _loads_on_upper(built: BuiltModel, level: str, rigid, rigid_sensors, ligamen
     M = -R_half^T J m + r x F, r the lever from the reference point to the marker midpoint.
     A ligament (SpringDamper): its Force output is the global force vector f u, u the unit vector
     from the lower to the upper attachment, f > 0 in tension; the load on the upper body is -f u at
-    the upper attachment (tests/test_simulate_sections.py checks both by static equilibrium)."""
+    the upper attachment (tests/physics/test_section_loads.py checks both by static equilibrium)."""
     upper, lower = level.split("-")
     relative = np.einsum("nji,njk->nik", rotations[lower], rotations[upper])  # upper in lower
     half = rotation_matrices(0.5 * rotation_vectors(relative))
@@ -240,7 +240,7 @@ def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions
     """Force [N] and moment about the occipital condyles [N m] of the neck on the head, [n, 3] each,
     in the head (C0) frame, model axes (x anterior, y left, z superior), summed over the first
     ``len(sensors)`` of :func:`upper_neck_elements` (see :func:`_loads_on_upper`); the OC is the
-    C0-C1 joint centre as a point of the head (tests/test_injury.py checks static equilibrium)."""
+    C0-C1 joint centre as a point of the head (tests/unit/test_injury.py checks static equilibrium)."""
     elements = upper_neck_elements(built)[:len(sensors)]
     return _loads_on_upper(built, UPPER_NECK_LEVEL, elements, sensors, [], [], positions, rotations,
                            built.model.joint_centre(UPPER_NECK_LEVEL))

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-PACKAGE = Path(__file__).resolve().parents[1] / "spine_model"
+from spine_model import PACKAGE
 
 LAYERS = ["core", "laws", "model", "mbs", "loading", "cases", "calibration", "validation", "studies", "report"]
 """Lowest first. 'core' are the package's top-level modules (constants, atomic file writing, logging)."""

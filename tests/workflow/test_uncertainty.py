@@ -10,13 +10,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from spine_model.studies import uncertainty as U
 from spine_model.cases.registry import CaseRegistry
 from spine_model.cases.config import ConfigError, load_config, validate_config
 from spine_model.model.parameters import DATA_DIR, read_parameter_table, resolve_model
 from spine_model.mbs.simulate import SimulationError
 
-REPO = Path(__file__).resolve().parents[1]
 # thoracolumbar / seat / trunk assumptions: not in the cervical model the sweeps run
 NOT_CERVICAL = re.compile(r"^(disc\.thoracolumbar|thoracic\.|trunk\.|seat\.|ligament\.thoracolumbar|facet\.thoracolumbar)")
 

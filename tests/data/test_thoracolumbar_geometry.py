@@ -15,11 +15,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from derivation import thoracolumbar_geometry
 import yaml
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
-REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
 DERIVATION = "derivation.thoracolumbar_geometry"
 SHARED = REPO.parent / "shared"

@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from derivation import muscles as muscle_derivation
 import yaml
 
@@ -25,7 +26,6 @@ from spine_model.laws.muscle_paths import (path_length, path_length_and_velocity
                                            path_point_velocities, path_points)
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
-REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
 DERIVATION = "derivation.muscles"
 SHARED = REPO.parent / "shared"

@@ -14,11 +14,11 @@ from pathlib import Path
 import pytest
 import yaml
 
+from spine_model import REPO
 from spine_model.cases.registry import (RULE_CONFIG, CaseRegistry, PulseSpec, config_slice, peak_label, rule_config,
                                         source_fingerprint)
 from spine_model.cases.config import ConfigError, load_config, validate_config
 
-REPO = Path(__file__).resolve().parent.parent
 WORKFLOW_PARTS = ["Snakefile", "workflow", "config", ".test", "spine_model", "reference_data", "report"]
 TEST_CONFIG = ".test/config/config.yaml"
 

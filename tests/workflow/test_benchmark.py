@@ -5,10 +5,10 @@ from pathlib import Path
 
 import pytest
 
+from spine_model import REPO
 from spine_model.cases.config import load_config
 from spine_model.studies import benchmark
 
-REPO = Path(__file__).resolve().parent.parent
 
 
 def test_metric_tolerances_are_those_of_issue_14():

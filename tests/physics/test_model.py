@@ -43,7 +43,7 @@ def test_base_acceleration_is_applied(model):
     mass = model.body("C3")["mass"]
     shear = run["connector_forces"]["C3-C4"][-1, 0]
     # the disc resists the inertial load -m a: its force on C3 is +m a, i.e. connector force -m a
-    assert abs(shear) == pytest.approx(mass * accel, rel=0.02)
+    assert shear == pytest.approx(-mass * accel, rel=0.02)
 
 
 def test_disc_axial_force_sign_is_tension_positive(model):

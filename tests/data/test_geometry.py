@@ -16,10 +16,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from derivation import geometry
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
-REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
 DERIVATION = "derivation.geometry"
 SHARED = REPO.parent / "shared"

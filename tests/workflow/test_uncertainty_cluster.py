@@ -12,7 +12,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-REPO = Path(__file__).resolve().parent.parent
+from spine_model import REPO
+
 TARGET = "results/uncertainty/whiplash_8.5g_none/summary.csv"
 PASSED = {"PATH", "HOME", "PYTHONPATH", "OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE"}
 SET_BY_BASH = {"PWD", "SHLVL", "_", "OLDPWD"}

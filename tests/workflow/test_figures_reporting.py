@@ -25,10 +25,10 @@ import pytest  # noqa: E402
 import yaml  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from spine_model import REPO
 from spine_model.report import figures as F  # noqa: E402
 from spine_model.report import reporting as R  # noqa: E402
 
-REPO = Path(__file__).resolve().parents[1]
 RENDER_SCRIPT = REPO / "workflow" / "scripts" / "render_report_inputs.py"
 LEVELS = list(F.SAGITTAL_LEVELS)
 PEAKS = (2.5, 4.5, 6.5, 8.5)

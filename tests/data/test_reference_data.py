@@ -18,10 +18,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from derivation import reference_data
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
 
 from spine_model.laws.tissue import ligament_elastic_force  # noqa: E402
 from numeric_compare import DERIVED_TABLES, assert_files_match  # noqa: E402

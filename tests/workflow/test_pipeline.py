@@ -9,10 +9,10 @@ import pandas as pd
 import pytest
 
 from numeric_compare import FIT_RMS_MARGIN, Tolerance
+from spine_model import REPO
 from spine_model.calibration.cervical import REFERENCE, calibration_check
 from spine_model.model.parameters import resolve_model
 
-REPO = Path(__file__).resolve().parent.parent
 # least squares on log values stop at xtol 1e-6 (about 1e-5 relative in the value) and the table keeps
 # 6 digits; 1e-3 leaves room for the optimiser's path on another machine or thread count
 CALIBRATED_VALUE = Tolerance(rel=1e-3, abs=0.0)

@@ -5,6 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from spine_model.mbs.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
 from spine_model.calibration.thoracolumbar import (WILKE_ROM, error_table, fit_thoracolumbar, rom_targets,
                                                    rotation_range, sagittal_range_of_motion, segment_rotations)
@@ -215,8 +216,11 @@ def test_calibration_errors_within_what_a_linear_bushing_allows(errors):
     for level, pair in axial.groupby("level"):
         assert pair["error_at_max_load"].prod() < 0, level
         assert pair["rms_error"].max() < 0.12, level
-    # a linear least-squares fit errs on both sides of the data, not all on one
-    lumbar_fe = rotation[(rotation["direction"] == "flexion_extension")]
+    # a linear least-squares fit errs on both sides of the data, not all on one: over the lumbar
+    # levels the flexion / extension error at the largest load has both signs, and stays below 4 deg
+    lumbar_fe = rotation[rotation["level"].str.startswith("L") & (rotation["direction"] == "flexion_extension")]
+    assert len(lumbar_fe) == 5
+    assert (lumbar_fe["error_at_max_load"] > 0).any() and (lumbar_fe["error_at_max_load"] < 0).any()
     assert (lumbar_fe["error_at_max_load"].abs() < 4.0).all()
 
 
@@ -265,7 +269,7 @@ def test_rotation_range_grows_as_the_disc_softens(model):
 
 def test_wilke_range_table_errors_name_the_file_and_what_is_missing(tmp_path):
     from pathlib import Path
-    repo = Path(__file__).resolve().parent.parent
+    repo = REPO
     target = tmp_path / WILKE_ROM
     target.parent.mkdir(parents=True)
     table = pd.read_csv(repo / WILKE_ROM)

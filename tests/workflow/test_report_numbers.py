@@ -23,9 +23,9 @@ import pandas as pd
 import pytest
 import yaml
 
+from spine_model import REPO
 from spine_model.report import numbers as N
 
-REPO = Path(__file__).resolve().parents[1]
 PAGES = sorted((REPO / "report").glob("*.md"))
 RENDER_SCRIPT = REPO / "workflow" / "scripts" / "render_report_inputs.py"
 
@@ -74,7 +74,7 @@ ALLOWED_IN = {
         "10 / 40 ms": "input: OpenSim default activation / deactivation time constants",
         "1.2 mm": "derived data: derivation/muscles.py symmetrisation (spine_model/model/data/muscle_provenance.yaml)",
         "0.01": "input: the .osim minimum activation",
-        "50 ms": "definition: duration of the tested rest check (tests/test_musculature.py)"},
+        "50 ms": "definition: duration of the tested rest check (tests/physics/test_musculature.py)"},
     "nbdl_frontal.md": {"0.0155 mm": "reference data: quantisation of the NBDL film displacement",
                         "2012 / 2015": "citation: Östh et al. 2012 / 2015",
                         "1.8": "input: the muscle-force bound (1.8 x the maximum isometric force, issue 12 / Hill element plateau)"},
@@ -109,7 +109,7 @@ ALLOWED_IN = {
         "14°": "reference data: Wilke et al. 2017 abstract, T1-T2 flexion/extension range (wilke2017_thoracic_rom_abstract)",
         "6°": "reference data: Wilke et al. 2017 abstract, 'between 6° and 8° on average' (wilke2017_thoracic_rom_abstract)",
         "8°": "reference data: Wilke et al. 2017 abstract, 'between 6° and 8° on average' (wilke2017_thoracic_rom_abstract)",
-        "1.5": "input: the issue 17 plausibility limit (1.5x the range of motion, tests/test_whole_spine.py)",
+        "1.5": "input: the issue 17 plausibility limit (1.5x the range of motion, tests/physics/test_whole_spine.py)",
         "6–8°": "reference data: Wilke et al. 2017 abstract, flexion/extension band (wilke2017_thoracic_rom_abstract)",
         "10–12°": "reference data: Wilke et al. 2017 abstract, lateral-bending / axial band (wilke2017_thoracic_rom_abstract)",
         "8–9°": "reference data: Wilke et al. 2017 abstract, lateral-bending band (wilke2017_thoracic_rom_abstract)",
@@ -190,7 +190,7 @@ def test_report_pages_type_no_result_numbers():
                 unexplained.append(f"report/{page.name}:{line}: {token!r}")
     assert not unexplained, ("typed numbers in the report prose; a result must be a {{substitution}} "
                              "from spine_model.report.numbers, an input / citation must be listed with "
-                             "its reason in tests/test_report_numbers.py:\n" + "\n".join(unexplained))
+                             "its reason in tests/workflow/test_report_numbers.py:\n" + "\n".join(unexplained))
 
 
 def test_allowed_numbers_are_still_in_the_pages():

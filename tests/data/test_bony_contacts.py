@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from spine_model import REPO
 from derivation import bony_contacts
 
 from spine_model.mbs.builder import BuildOptions, bony_contact_definitions, build
@@ -21,7 +22,6 @@ from spine_model.model.parameters import DATA_DIR, ModelParameterError, read_bon
 from spine_model.mbs.simulate import facet_closures, relative_rotations, run_static
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
-REPO = Path(__file__).resolve().parents[1]
 DERIVATION = "derivation.bony_contacts"
 SHARED = REPO.parent / "shared"
 HAVE_SOURCES = (SHARED / "reference_sources" / "opensim_HYOID_Mortensen2018_neck").is_dir()

@@ -21,12 +21,12 @@ import pytest
 
 import yaml
 
+from spine_model import REPO
 from spine_model.mbs.musculature import muscle_parameters, muscle_path_points
 from spine_model.laws.muscle import muscle_force
 from spine_model.laws.muscle_paths import path_length
 from numeric_compare import DERIVED_TABLES, assert_files_match
 
-REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "spine_model" / "model" / "data"
 DERIVATION = "derivation.thoracolumbar_muscles"
 SHARED = REPO.parent / "shared"

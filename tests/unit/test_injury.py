@@ -1,6 +1,6 @@
 """Injury criteria on analytic signals with known answers, SAE J211 signs, bad input.
 
-The CFC filter's SAE J211 frequency-response corridor is tested in tests/test_signals.py.
+The CFC filter's SAE J211 frequency-response corridor is tested in tests/unit/test_signals.py.
 """
 import numpy as np
 import pandas as pd
