@@ -10,18 +10,18 @@ Usage::
 
 Why
 ---
-The facet element (builder.facet_definitions) is a frictionless plane of unlimited extent: in
+The facet element (definition.facet_definitions) is a frictionless plane of unlimited extent: in
 extension the upper vertebra can slide down and back along it without limit, and at 8.5 g the
 model's C5-C6 facets slid 15 mm (the articular surfaces are about 10 mm long). In a spine, and in
 the CT-derived solid model of the paper (MSC.visualNastran 4D works on the bone solids), extension
 ends when bone meets bone: the laminae and spinous processes of neighbouring vertebrae, and at C7-T1
 the inferior articular processes on T1. This script finds where the HYOID meshes (the same meshes
 and frame as derivation/geometry.py) first meet in extension and writes one compression-only
-point-on-plane contact per site for the builder (builder.bony_contact_definitions).
+point-on-plane contact per site for the builder (definition.bony_contact_definitions).
 
 Method, per level (upper on lower)
 ----------------------------------
-1. Centre of rotation c: the disc centre (spine_model.mbs.builder.disc_frame, from the committed
+1. Centre of rotation c: the disc centre (spine_model.model.definition.disc_frame, from the committed
    landmarks.csv) at C2-C3 ... C7-T1, the articulation centre (joints.csv) at C0-C1 and C1-C2.
 2. Candidates: the upper mesh's vertices of the posterior elements near the mid-plane (at least
    POSTERIOR_MARGIN behind c and within POSTERIOR_HALF_WIDTH of y = 0: laminae, spinous processes,
@@ -123,8 +123,8 @@ def first_contact(upper: dict, lower: dict, centre: np.ndarray) -> dict:
 
 def rotation_centre(model, level: str) -> np.ndarray:
     """Centre of the rigid extension [m]: the articulation centre (joints.csv) at C0-C1 and C1-C2,
-    the disc centre (spine_model.mbs.builder.disc_frame) below."""
-    from spine_model.mbs.builder import disc_frame
+    the disc centre (spine_model.model.definition.disc_frame) below."""
+    from spine_model.model.definition import disc_frame
 
     if level in ARTICULATIONS:
         return model.joint_centre(level)

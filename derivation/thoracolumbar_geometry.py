@@ -74,7 +74,7 @@ smallest; 1.5 mm = derivation.geometry.CONTACT_BAND, the C1-C2 band). Upper patc
 = ``facet_inferior_<side>``, lower patch centroid = ``facet_superior_<side>``, and
 ``facet_superior_normal_<side>`` = normal of the lower patch's area-weighted least-squares plane,
 signed as the lower mesh's mean outward normal there: it points out of the lower vertebra's superior
-articular surface towards the upper vertebra (the cervical sign convention; builder.facet_definitions
+articular surface towards the upper vertebra (the cervical sign convention; definition.facet_definitions
 uses it as the contact axis). Thresholds, per-joint gaps, sample counts, angles, band sensitivity and
 orientation checks: provenance ``facets``. T1's inferior facets stay those of landmarks.csv (not
 rewritten; about 14 mm from T2's contact patch). L5-S1 gets none: sacrum.stl has no superior articular
@@ -1260,7 +1260,7 @@ def facet_provenance(diag: dict) -> dict:
                   "area-weighted patch centroids; facet_superior_normal_<side> = normal of the area-weighted "
                   "least-squares plane of the lower patch, signed as the lower mesh's mean outward normal over the "
                   "patch (out of the lower's superior articular surface, towards the upper vertebra: the cervical "
-                  "convention of landmarks.csv and builder.facet_definitions, whose contact axis z is this normal). "
+                  "convention of landmarks.csv and definition.facet_definitions, whose contact axis z is this normal). "
                   "Then symmetrised (derivation.geometry.symmetrise: points mirrored, normals mirrored as directions)",
         "thresholds": {"band_m": FACET_BAND, "min_abs_y_m": FACET_MIN_ABS_Y,
                        "posterior_margin_m": FACET_POSTERIOR_MARGIN,

@@ -19,7 +19,8 @@ import pandas as pd
 import exudyn as exu
 from exudyn.itemInterface import SensorObject
 
-from spine_model.mbs.builder import BuildOptions, build, disc_frame
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.model.definition import disc_frame
 from spine_model.calibration.cervical import NIGHTINGALE, REFERENCE, calibration_check, nightingale_check
 from spine_model.cases.segment import BODIES, DIRECTION_AXIS
 from spine_model.cases.config import REPO, load_config

@@ -97,7 +97,7 @@ def evaluate(gains: dict, target: str = TARGET, subject: str = "mean") -> dict:
     row.update(iso_mean=float(np.mean(scores)), iso_min=float(np.min(scores)),
                peak_head_flexion_deg=values["peak_head_flexion_deg"],
                time_peak_head_flexion_ms=values["time_peak_head_flexion_ms"],
-               max_force_ratio=info["max_force_ratio"], **rest_posture(info["rest"]), status="ok",
+               max_force_ratio=info.max_force_ratio, **rest_posture(info.rest), status="ok",
                wall_s=time.perf_counter() - start)
     return row
 

@@ -157,7 +157,7 @@ def capacity_run(series: str, variant: str, onset_s: float = 0.0, end_time: floa
     return {"series": series, "variant": variant, "onset_ms": onset_s * 1e3, "peak_deg": values["peak_head_flexion_deg"],
             "time_peak_ms": values["time_peak_head_flexion_ms"],
             **{f"angle_{x}ms": float(np.interp(x, t, angle)) for x in TIMES_MS},
-            "max_force_ratio": info["max_force_ratio"], "status": "ok", "wall_s": time.perf_counter() - start}
+            "max_force_ratio": info.max_force_ratio, "status": "ok", "wall_s": time.perf_counter() - start}
 
 
 def moments_report() -> pd.DataFrame:

@@ -7,8 +7,10 @@ would otherwise carry over to the published result.
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from pathlib import Path
+from typing import BinaryIO, Callable
 
 import pandas as pd
 
@@ -37,20 +39,37 @@ def temporary_directory(parent: Path, name: str) -> Path:
     return path
 
 
-def atomic_write_text(path: Path, text: str) -> None:
+def atomic_write(path: Path, write: Callable[[BinaryIO], None]) -> Path:
+    """The one atomic writer: ``write(stream)`` fills a temporary file (binary) in the target folder,
+    which is then given ordinary permissions and moved into place, so a reader never sees a
+    half-written file; on any error the temporary file is removed and the target left as it was."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(handle, "w") as stream:
-            stream.write(text)
+        with os.fdopen(handle, "wb") as stream:
+            write(stream)
         os.chmod(temporary, file_mode())  # mkstemp makes it 0600
         os.replace(temporary, path)
     except BaseException:
         if os.path.exists(temporary):
             os.unlink(temporary)
         raise
+    return path
 
 
-def atomic_write_csv(path: Path, frame: pd.DataFrame, float_format: str | None = "%.6g") -> None:
-    atomic_write_text(path, frame.to_csv(index=False, float_format=float_format, lineterminator="\n"))
+def atomic_write_text(path: Path, text: str) -> Path:
+    """``text`` as UTF-8, atomically (:func:`atomic_write`)."""
+    return atomic_write(path, lambda stream: stream.write(text.encode("utf-8")))
+
+
+def atomic_copy(source: Path, path: Path) -> Path:
+    """A copy of ``source`` at ``path``, atomically (:func:`atomic_write`)."""
+    def copy(stream):
+        with open(source, "rb") as original:
+            shutil.copyfileobj(original, stream)
+    return atomic_write(path, copy)
+
+
+def atomic_write_csv(path: Path, frame: pd.DataFrame, float_format: str | None = "%.6g") -> Path:
+    return atomic_write_text(path, frame.to_csv(index=False, float_format=float_format, lineterminator="\n"))

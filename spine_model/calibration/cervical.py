@@ -53,6 +53,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
+from spine_model.calibration.common import multistart_log_fit
 from spine_model.cases.segment import DIRECTION_AXIS, flexibility_curve
 from spine_model.mbs.simulate import SimulationError
 from spine_model.model.parameters import ARTICULATION_LEVELS, DIRECTIONS, Parameter, ResolvedModel, resolve_model
@@ -193,16 +194,6 @@ def model_rotations(model: ResolvedModel, level: str, direction: str, moments: n
     return np.interp(moments, curve_moments[order], curve_angles[order])
 
 
-def _with_values(model: ResolvedModel, values: dict[str, float]) -> ResolvedModel:
-    updated = copy.copy(model)
-    updated.parameters = dict(model.parameters)
-    for name, value in values.items():
-        parameter = copy.copy(updated.parameters[name])
-        parameter.value = float(value)
-        updated.parameters[name] = parameter
-    return updated
-
-
 def _with_nodes(model: ResolvedModel, nodes: pd.DataFrame) -> ResolvedModel:
     updated = copy.copy(model)
     updated.articulation_nodes = nodes
@@ -317,32 +308,19 @@ def fit_level(model: ResolvedModel, reference: pd.DataFrame, level: str, load_st
     for direction, names in steps:
         data = reference[(reference["level"] == level) & (reference["direction"] == direction)]
         moments, measured = data["moment_Nm"].to_numpy(), data["rotation_deg"].to_numpy()
-        lower = np.log([model.parameters[n].min for n in names])
-        upper = np.log([model.parameters[n].max for n in names])
+        lower = np.array([model.parameters[n].min for n in names])
+        upper = np.array([model.parameters[n].max for n in names])
 
-        def residual(log_values):
-            trial = _with_values(model, {**fitted, **dict(zip(names, np.exp(log_values)))})
-            try:
-                return model_rotations(trial, level, direction, moments, load_steps) - measured
-            except SimulationError:
-                # a trial the static solver cannot equilibrate is a bad trial, not a result:
-                # steer the optimiser away from it (the final values are re-checked below)
-                return np.full(len(measured), 1e3)
+        def errors(values):
+            trial = model.with_values({**fitted, **dict(zip(names, values))})
+            return model_rotations(trial, level, direction, moments, load_steps) - measured
 
-        # the slack makes the problem multimodal (ligaments engaged or not within +/-1 Nm):
-        # start from several slacks and keep the best local optimum
-        starts = [np.log([slack if n.endswith("slack") else model.value(n) for n in names])
-                  for slack in SLACK_STARTS] if len(names) > 1 else [np.log([model.value(n) for n in names])]
-        solution = None
-        for start in starts:
-            start = np.clip(start, lower + 1e-6, upper - 1e-6)
-            trial = least_squares(residual, start, bounds=(lower, upper), x_scale=1.0, diff_step=1e-3,
-                                  xtol=1e-6, ftol=1e-8, max_nfev=60)
-            if solution is None or trial.cost < solution.cost:
-                solution = trial
-        fitted.update(dict(zip(names, np.exp(solution.x))))
+        starts = ([[slack if n.endswith("slack") else model.value(n) for n in names] for slack in SLACK_STARTS]
+                  if len(names) > 1 else [[model.value(n) for n in names]])
+        values = multistart_log_fit(errors, starts, lower, upper, len(measured))
+        fitted.update(dict(zip(names, values)))
         # the accepted values must solve cleanly (raises SimulationError otherwise)
-        model_rotations(_with_values(model, fitted), level, direction, moments, load_steps)
+        model_rotations(model.with_values(fitted), level, direction, moments, load_steps)
     return fitted
 
 
@@ -364,7 +342,7 @@ def calibrate(reference_path: Path, load_steps: int = 12, base_model: ResolvedMo
     rows = []
     for level in CALIBRATED_LEVELS:
         fitted = fit_level(model, reference, level, load_steps)
-        model = _with_values(model, fitted)
+        model = model.with_values(fitted)
         for name, value in fitted.items():
             rows.append(_parameter_row(model.parameters[name], value,
                                        f"calibrated: fit to Panjabi 2001 {level} ({REFERENCE}); see calibration_errors.csv"))

@@ -1,14 +1,14 @@
 """Calibration of the thoracolumbar discs (T1-T2 ... L5-S1) to the segment data in shared/.
 
 Every thoracolumbar level is a 6-DOF linear viscoelastic disc bushing plus, at T1-T2 ... L4-L5, the
-ligaments ALL, PLL, LF, ISL, SSL with the cervical laws (builder.ligament_kinds; ASSUMPTION
+ligaments ALL, PLL, LF, ISL, SSL with the cervical laws (definition.ligament_kinds; ASSUMPTION
 ligament.thoracolumbar.* in parameters.csv) and, at T2-T3 ... L4-L5, the facet contacts
-(builder.has_facets; gap facet.thoracolumbar.gap). The fit has two stages:
+(definition.has_facets; gap facet.thoracolumbar.gap). The fit has two stages:
 
 1. the *segment* law: one linear stiffness per level and direction, least squares through the
    origin (closed form: compliance c = sum(M_i theta_i) / sum(M_i^2), k = 1 / c), written as
    ``segment.<level>.k_*``. It is the target where a direction has no data (below) and the base of
-   the rib-cage stiffness (builder.thoracolumbar_disc_stiffness);
+   the rib-cage stiffness (definition.thoracolumbar_disc_stiffness);
 2. the *disc* stiffness ``disc.<level>.k_*`` with the ligaments and facets in place: a bounded 1-D
    least-squares fit (scipy minimize_scalar on log k) of the RMS rotation error of the 2-body static model (lower
    vertebra fixed, rib cage off, pure moment about the disc-frame axis; :func:`segment_rotations`)
@@ -41,19 +41,20 @@ whole-spine model by thoracic.rib_cage_factor (builder, RIB_CAGE_LEVELS; ASSUMPT
 """
 from __future__ import annotations
 
-import copy
 import math
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from spine_model.mbs.builder import BuildOptions, build, disc_frame
+from spine_model.cases.segment import static_load_response
+from spine_model.model.definition import disc_frame
 from spine_model import REPO
+from spine_model.calibration.common import multistart_log_fit
 from spine_model.calibration.cervical import SLACK_STARTS
 from spine_model.model.parameters import (DATA_DIR, THORACIC_LEVELS, THORACOLUMBAR_CALIBRATED, THORACOLUMBAR_LEVELS,
                                           Parameter, ResolvedModel)
-from spine_model.mbs.simulate import SimulationError, relative_rotations, run_static
+from spine_model.mbs.simulate import relative_rotations
 
 YAMAMOTO = "reference_data/yamamoto1989_lumbar_flexibility/flexibility.csv"
 WILKE = "reference_data/wilke2017_thoracic_axial_rotation/loading_curves.csv"
@@ -172,11 +173,8 @@ def segment_fit(repo: Path = REPO) -> tuple[dict[tuple[str, str], float], dict[t
 
 def _model_with(model: ResolvedModel, values: dict[str, tuple[float, str, tuple[float, float]]]) -> ResolvedModel:
     """A copy of ``model`` whose parameters ``name: (value, unit, (min, max))`` are set (added if new)."""
-    updated = copy.copy(model)  # shares the geometry tables and lookups (as calibration._with_values)
-    updated.parameters = dict(model.parameters)
-    for name, (value, unit, (low, high)) in values.items():
-        updated.parameters[name] = Parameter(name, float(value), unit, low, high, "thoracolumbar calibration (in progress)")
-    return updated
+    return model.with_values({name: Parameter(name, float(value), unit, low, high, "thoracolumbar calibration (in progress)")
+                              for name, (value, unit, (low, high)) in values.items()})
 
 
 def fit_targets(level: str, direction: str, data: pd.DataFrame,
@@ -226,33 +224,23 @@ def _fit_flexion_with_slack(base: ResolvedModel, current: dict, level: str, data
     neutral zone (about 5-7 deg at 2.5 Nm, then stiffening), which a linear disc with ligaments that
     engage after a slack follows; flexion and extension are resisted by different ligaments, so the
     two slacks are identifiable from the two branches. ``current`` is updated in place."""
-    from scipy.optimize import least_squares
     rows_data = data[(data["level"] == level) & (data["direction"] == "flexion_extension")]
     moments, measured = rows_data["moment_Nm"].to_numpy(float), rows_data["rotation_deg"].to_numpy(float)
     names = [f"disc.{level}.k_flexion", f"ligament.{level}.slack", f"ligament.{level}.all_slack"]
     units = ["Nm/rad", "m", "m"]
     ranges = [K_ROTATION_RANGE, SLACK_RANGE, SLACK_RANGE]
-    lower, upper = np.log([r[0] for r in ranges]), np.log([r[1] for r in ranges])
+    lower, upper = np.array([r[0] for r in ranges]), np.array([r[1] for r in ranges])
 
-    def trial_model(log_values):
-        return _model_with(base, {**current, **{n: (math.exp(v), u, r)
-                                                for n, v, u, r in zip(names, log_values, units, ranges)}})
+    def trial_model(values):
+        return _model_with(base, {**current, **{n: (v, u, r) for n, v, u, r in zip(names, values, units, ranges)}})
 
-    def residual(log_values):
-        try:
-            return rotation_errors(trial_model(log_values), level, "flexion_extension", moments, measured)
-        except SimulationError:  # an unsolvable trial is steered away from (the result is re-checked)
-            return np.full(len(measured), 1e3)
+    def errors(values):
+        return rotation_errors(trial_model(values), level, "flexion_extension", moments, measured)
 
-    solution = None
-    for slack in SLACK_STARTS:
-        start = np.clip(np.log([current[names[0]][0], slack, slack]), lower + 1e-6, upper - 1e-6)
-        trial = least_squares(residual, start, bounds=(lower, upper), diff_step=1e-3, xtol=1e-6, ftol=1e-8,
-                              max_nfev=60)
-        if solution is None or trial.cost < solution.cost:
-            solution = trial
-    values = [float(f"{math.exp(v):.6g}") for v in solution.x]
-    rms = float(np.sqrt(np.mean(residual(np.log(values)) ** 2)))
+    fit = multistart_log_fit(errors, [[current[names[0]][0], slack, slack] for slack in SLACK_STARTS], lower, upper,
+                             len(measured))
+    values = [float(f"{v:.6g}") for v in fit]
+    rms = float(np.sqrt(np.mean(errors(np.array(values)) ** 2)))
     rows = []
     for name, value, unit, (low, high) in zip(names, values, units, ranges):
         current[name] = (value, unit, (low, high))
@@ -441,9 +429,8 @@ def segment_rotations(model: ResolvedModel, level: str, direction: str, moment_N
     _, frame = disc_frame(model, upper, lower)
     axis = frame[:, DIRECTION_AXIS[direction]]
     vector = moment_Nm * axis
-    built = build(model, BuildOptions(bodies=[upper, lower], fixed_body=lower, rib_cage=False,
-                                      body_torques={upper: (lambda factor, v=vector: factor * v)}))
-    result = run_static(built, load_steps, context=f"thoracolumbar flexibility {level} {direction}")
+    _, result = static_load_response(model, [upper, lower], lower, upper, moment=vector, rib_cage=False,
+                                     load_steps=load_steps, context=f"thoracolumbar flexibility {level} {direction}")
     rotation = relative_rotations(result["rotations"], upper, lower) @ axis  # lower frame = global at t = 0
     return result["load_factor"] * moment_Nm, np.degrees(rotation)
 
@@ -454,11 +441,8 @@ def segment_axial_displacement(model: ResolvedModel, level: str, force_N: float)
     upper, lower = level.split("-")
     centre, frame = disc_frame(model, upper, lower)
     vector = force_N * frame[:, 2]
-    lever = centre - model.body(upper)["cg"]
-    built = build(model, BuildOptions(bodies=[upper, lower], fixed_body=lower, rib_cage=False,
-                                      body_forces={upper: (lambda factor: factor * vector)},
-                                      body_torques={upper: (lambda factor: factor * np.cross(lever, vector))}))
-    result = run_static(built, 2, context=f"thoracolumbar axial {level}")
+    _, result = static_load_response(model, [upper, lower], lower, upper, force=vector, force_point=centre,
+                                     rib_cage=False, load_steps=2, context=f"thoracolumbar axial {level}")
     position = result["positions"][upper][-1] + result["rotations"][upper][-1] @ (centre - model.body(upper)["cg"])
     return float((position - centre) @ frame[:, 2] * 1e3)
 

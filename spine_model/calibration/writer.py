@@ -10,7 +10,7 @@ import pandas as pd
 
 from spine_model.calibration import cervical, thoracolumbar
 from spine_model.cases.segment import flexibility_curve
-from spine_model.cases.writer import REPO, CaseDirectory, model_for
+from spine_model.cases.writer import REPO, model_for, write_case
 from spine_model.io import atomic_write_csv, atomic_write_text
 from spine_model.model.parameters import DATA_DIR, resolve_model
 
@@ -24,11 +24,7 @@ def write_flexibility_case(config: dict, level: str, out_dir: Path, calibrated: 
     reference = Path(reference) if reference is not None else REPO / cervical.REFERENCE
     points, errors = cervical.calibration_check(model, reference, steps, levels=[level])
     curves = pd.concat([flexibility_curve(model, level, d, 1.0, steps) for d in cervical.DIRECTIONS])
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "curve.csv", curves)
-        atomic_write_csv(tmp / "points.csv", points)
-        atomic_write_csv(tmp / "errors.csv", errors)
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"curve.csv": curves, "points.csv": points, "errors.csv": errors})
     return errors
 
 

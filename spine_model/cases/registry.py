@@ -48,7 +48,7 @@ FAMILY_OUTPUTS = {
     "nbdl_frontal": ("metrics.csv", "timeseries.csv", "model.yaml"),
     "lateral": ("metrics.csv", "timeseries.csv", "model.yaml"),
     "vertical": ("metrics.csv", "curve.csv"),
-    "rear_impact": ("metrics.csv", "timeseries.csv", "poses.csv"),
+    "rear_impact": ("metrics.csv", "timeseries.csv", "poses.csv", "model.yaml"),
     "whole_spine_consistency": ("metrics.csv",),
     "whole_spine_vertical": ("metrics.csv", "curve.csv"),
 }

@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from spine_model.mbs.builder import BuildOptions, build, disc_frame
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.model.definition import disc_frame
 from spine_model.mbs.simulate import (SimulationError, check_finite_and_bounded, point_trajectory, relative_rotations,
                                       run_static)
 from spine_model.model.parameters import BODIES, DISC_LEVELS, ResolvedModel
@@ -78,6 +79,27 @@ def guided_axial_curve(model: ResolvedModel, bodies: list[str], fixed_body: str,
 # ---------------------------------------------------------------------------------------------
 # Motion segment (paper Fig 6) and flexibility (calibration)
 # ---------------------------------------------------------------------------------------------
+def static_load_response(model: ResolvedModel, bodies: list[str], fixed_body: str, loaded_body: str, *,
+                         load_steps: int, context: str, moment: np.ndarray | None = None,
+                         force: np.ndarray | None = None, force_point: np.ndarray | None = None,
+                         rib_cage: bool = True):
+    """The one static solver of the segment tests: ``bodies`` with ``fixed_body`` held, a pure
+    ``moment`` [Nm] and / or a ``force`` [N] acting at ``force_point`` (global, reference posture;
+    default the CG) on ``loaded_body``, both ramped with the load factor (the force is applied at the
+    CG with its moment about the CG added). ``rib_cage``: False for isolated thoracic segments as
+    tested in vitro. Returns (built model, static result of :func:`spine_model.mbs.simulate.run_static`)."""
+    options = BuildOptions(bodies=list(bodies), fixed_body=fixed_body, rib_cage=rib_cage)
+    torque = np.zeros(3) if moment is None else np.asarray(moment, dtype=float)
+    if force is not None:
+        force = np.asarray(force, dtype=float)
+        if force_point is not None:
+            torque = torque + np.cross(force_point - model.body(loaded_body)["cg"], force)
+        options.body_forces[loaded_body] = lambda factor: factor * force
+    options.body_torques[loaded_body] = lambda factor: factor * torque
+    built = build(model, options)
+    return built, run_static(built, load_steps, context=context)
+
+
 def segment_response(model: ResolvedModel, level: str, load: str, force_N: float, moment_Nm: float,
                      load_steps: int = 10) -> pd.DataFrame:
     """Static response of a motion segment, lower vertebra fixed, to one of the Fig 6 loads.
@@ -96,16 +118,10 @@ def segment_response(model: ResolvedModel, level: str, load: str, force_N: float
         centre, _ = disc_frame(model, upper, lower)
     else:
         centre = model.joint_centre(level)
-    options = BuildOptions(bodies=[upper, lower], fixed_body=lower)
-    if kind == "force":
-        # a force through the upper vertebra's CG is shifted to the disc centre by adding its moment
-        lever = centre - model.body(upper)["cg"]
-        options.body_forces[upper] = lambda factor: factor * vector
-        options.body_torques[upper] = lambda factor: factor * np.cross(lever, vector)
-    else:
-        options.body_torques[upper] = lambda factor: factor * vector
-    built = build(model, options)
-    result = run_static(built, load_steps, context=f"segment {level} {load}")
+    # a force acts at the disc centre (applied at the upper vertebra's CG with its moment added)
+    built, result = static_load_response(
+        model, [upper, lower], lower, upper, load_steps=load_steps, context=f"segment {level} {load}",
+        **({"force": vector, "force_point": centre} if kind == "force" else {"moment": vector}))
     point = point_trajectory(result["positions"], result["rotations"], built, upper, centre)
     translation = (point - centre) * 1e3
     rotation = np.degrees(relative_rotations(result["rotations"], upper, lower))
@@ -139,10 +155,8 @@ def flexibility_curve(model: ResolvedModel, level: str, direction: str, moment_N
     for sign in (+1, -1):
         vector = np.zeros(3)
         vector[axis] = sign * panjabi_sign * moment_Nm
-        options = BuildOptions(bodies=bodies, fixed_body=lower,
-                               body_torques={upper: (lambda factor, v=vector: factor * v)})
-        built = build(model, options)
-        result = run_static(built, load_steps, context=f"flexibility {level} {direction}")
+        _, result = static_load_response(model, bodies, lower, upper, moment=vector, load_steps=load_steps,
+                                         context=f"flexibility {level} {direction}")
         rotation = np.degrees(relative_rotations(result["rotations"], upper, lower)[:, axis])
         for factor, angle in zip(result["load_factor"][1:], rotation[1:]):
             rows.append({"level": level, "direction": direction,

@@ -13,12 +13,13 @@ from spine_model.loading.pulses import Pulse
 from spine_model.mbs.builder import BuildOptions, build, constant_loads
 from spine_model.mbs.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, point_trajectory,
                                       run_dynamic, timeseries)
+from spine_model.cases.result import CaseRun
 from spine_model.model.parameters import BODIES, ResolvedModel
 
 
 def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
                      case: str = "nbdl", postural_hold: bool = True,
-                     controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                     controller=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """NBDL frontal: T1 driven by the measured T1 motion (:class:`spine_model.loading.nbdl.T1Motion`), gravity
     on, starting at rest.
 
@@ -76,9 +77,9 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
         {"metric": "min_head_z_sled_mm", "value": float(extra["head_z_sled_mm"].min()), "unit": "mm"},
         {"metric": "min_head_accel_x_g", "value": float(extra["head_accel_x_g"].min()), "unit": "g"},
     ])
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run), "tonic": tonic, "rest": rest,
-            "max_force_ratio": max_muscle_force_ratio(musculature, series, case)}
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   poses=pose_table(built, run), definition=built.definition, tonic=tonic, rest=rest,
+                   max_force_ratio=max_muscle_force_ratio(musculature, series, case))
     return series, metrics, info
 
 
@@ -101,7 +102,7 @@ def max_muscle_force_ratio(musculature, series: pd.DataFrame, case: str) -> floa
 
 
 def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                case: str = "lateral", controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                case: str = "lateral", controller=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on, from rest: with
     the postural moments (:func:`postural_torques`) and no muscles (``controller`` None), or with
     the muscles held and controlled as in :func:`run_nbdl_frontal`. The time series adds the head
@@ -135,7 +136,7 @@ def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gr
         {"metric": "peak_abs_head_lateral_bending_deg", "value": float(series["head_lateral_bending_deg"].abs().max()), "unit": "deg"},
         {"metric": "max_abs_head_rotation_deg", "value": float(series["head_rotation_deg"].abs().max()), "unit": "deg"},
     ])
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run), "tonic": tonic, "rest": rest,
-            "max_force_ratio": max_muscle_force_ratio(musculature, series, case)}
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   poses=pose_table(built, run), definition=built.definition, tonic=tonic, rest=rest,
+                   max_force_ratio=max_muscle_force_ratio(musculature, series, case))
     return series, metrics, info

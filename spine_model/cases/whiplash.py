@@ -12,6 +12,7 @@ from spine_model.mbs.builder import BuildOptions, build
 from spine_model.mbs.musculature import (CONTROLLED, MUSCLE_STATES, ExcitationProfile, Musculature, NeckController,
                                          equilibrate)
 from spine_model.mbs.simulate import SolverSettings, check_finite_and_bounded, run_dynamic, timeseries
+from spine_model.cases.result import CaseRun
 from spine_model.model.parameters import BODIES, DISC_LEVELS, LEVELS, ResolvedModel
 
 
@@ -19,7 +20,7 @@ from spine_model.model.parameters import BODIES, DISC_LEVELS, LEVELS, ResolvedMo
 # Whiplash bench-top sled (paper Figs 7-18)
 # ---------------------------------------------------------------------------------------------
 def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = 0.0,
-                 case: str = "whiplash") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                 case: str = "whiplash") -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """T1 translates along x with the pulse; no muscles. Returns (timeseries, metrics, run info)."""
     if isinstance(pulse, Pulse):
         warn_if_implausible(pulse, settings.end_time, context=case)
@@ -28,9 +29,9 @@ def run_whiplash(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, g
     run = run_dynamic(built, settings, context=case)
     series = timeseries(built, run, base_acceleration=pulse)
     check_finite_and_bounded(series, case)
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "newton_iterations": run["newton_iterations"], "jacobians": run["jacobians"],
-            "poses": pose_table(built, run)}
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   newton_iterations=run["newton_iterations"], jacobians=run["jacobians"],
+                   poses=pose_table(built, run), definition=built.definition)
     return series, whiplash_metrics(series), info
 
 
@@ -148,6 +149,6 @@ def run_whiplash_muscles(model: ResolvedModel, pulse, settings, state: str, exci
     check_finite_and_bounded(series, case)
     if musculature is not None:
         series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run), "equilibrium": rest, "run": run}
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   poses=pose_table(built, run), definition=built.definition, equilibrium=rest, run=run)
     return series, whiplash_metrics(series), info

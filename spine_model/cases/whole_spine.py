@@ -20,6 +20,7 @@ from spine_model.cases.segment import axial_load, guided_axial_curve
 from spine_model.mbs.builder import constant_loads, ramped_loads
 from spine_model.cases.whiplash import pose_table, run_whiplash
 from spine_model.loading.posture import postural_torques
+from spine_model.cases.result import CaseRun
 from spine_model.model.parameters import BODIES, WHOLE_SPINE_BODIES, ResolvedModel
 from spine_model.loading.pulses import Pulse
 from spine_model.mbs.simulate import (SimulationError, SolverSettings, check_finite_and_bounded, run_dynamic,
@@ -41,7 +42,7 @@ def postural_stiffness(model: ResolvedModel, gravity: float, base: str = BASE) -
     static solve collapses. Each level gets trunk.postural_stiffness_factor x that value in flexion /
     extension and lateral bending (none in axial rotation, on which gravity has no such effect).
     ASSUMPTION (no trunk-muscle stiffness data in shared/)."""
-    from spine_model.mbs.builder import disc_frame
+    from spine_model.model.definition import disc_frame
     from spine_model.model.parameters import THORACOLUMBAR_LEVELS
     factor = model.value("trunk.postural_stiffness_factor")
     order = [b for b in WHOLE_SPINE_BODIES if WHOLE_SPINE_BODIES.index(b) <= WHOLE_SPINE_BODIES.index(base)]
@@ -113,7 +114,7 @@ def rest_muscle_loads(model: ResolvedModel, musculature) -> dict[str, tuple[np.n
 
 def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
                     case: str = "whole_spine_rear_impact", seat_back: bool = True,
-                    muscles: str = "none", muscle_coupling: str = "explicit") -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                    muscles: str = "none", muscle_coupling: str = "explicit") -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """Seated whole spine, sacrum driven horizontally by ``pulse`` (d'Alembert base acceleration on a
     translating, non-rotating sacrum; the sacrum is the driven base held at its pose), gravity on
     with the postural moments, starting at rest from the static equilibrium; with ``seat_back``
@@ -192,8 +193,8 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
         raise SimulationError(f"{case}: head displacement from the sacrum reached {reach:.0f} mm "
                               f"(> {MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM} mm): the simulation diverged")
     metrics = rear_impact_metrics(series)
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": settings.end_time,
-            "poses": pose_table(built, run), "equilibrium": equilibrium}
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   poses=pose_table(built, run), definition=built.definition, equilibrium=equilibrium)
     return series, metrics, info
 
 

@@ -18,10 +18,12 @@ from spine_model.cases import whole_spine
 from spine_model.cases.segment import SEGMENT_LOAD_LABELS, segment_response, vertical_loading
 from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal
 from spine_model.cases.whiplash import run_whiplash
+from spine_model.cases.result import CaseRun
 from spine_model.cases.registry import PAPER_PEAK_G, Case, CaseRegistry, PulseSpec, as_case
 from spine_model.io import atomic_write_csv, temporary_directory
 from spine_model.mbs.musculature import MUSCLE_STATES, ExcitationProfile
 from spine_model.cases.whiplash import run_whiplash_muscles
+from spine_model.model.definition import ModelDefinition, write_model_file
 from spine_model.model.parameters import DISC_LEVELS, ResolvedModel, resolve_model
 from spine_model.loading.pulses import Pulse, pulse_table, read_pulse_csv, triangular_pulse, warn_if_implausible
 from spine_model.mbs.simulate import SolverSettings
@@ -95,8 +97,23 @@ class CaseDirectory:
         return False
 
 
+def write_case(out_dir: Path, model: ResolvedModel, tables: dict[str, pd.DataFrame | tuple[pd.DataFrame, str]],
+               run: dict | None = None, definition: ModelDefinition | None = None) -> None:
+    """Write one case directory atomically: each of ``tables`` as ``<name>`` (a frame, or a frame and
+    its float format; default %.6g), ``run.csv`` from ``run`` (one row), and ``model.yaml``: the
+    resolved model and, where the run built one, the model declaration (``definition``,
+    :func:`spine_model.model.definition.write_model_file`)."""
+    with CaseDirectory(out_dir) as tmp:
+        for name, table in tables.items():
+            frame, float_format = table if isinstance(table, tuple) else (table, "%.6g")
+            atomic_write_csv(tmp / name, frame, float_format=float_format)
+        if run is not None:
+            atomic_write_csv(tmp / "run.csv", pd.DataFrame([run]))
+        write_model_file(tmp / "model.yaml", model, definition)
+
+
 def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
-                        articulation_nodes: Path | None = None, pulse_file: Path | None = None) -> dict:
+                        articulation_nodes: Path | None = None, pulse_file: Path | None = None) -> CaseRun:
     """Run a whiplash case (a registry case, its dict or its name) and write timeseries, metrics,
     poses, run info, model and its input pulse (``input.csv``: time_ms, accel_g, velocity_m_per_s at
     the pulse's samples, readable as a measured pulse, :func:`spine_model.loading.pulses.pulse_table`). A measured pulse is read from ``pulse_file`` (default: its config path
@@ -120,15 +137,11 @@ def write_whiplash_case(config: dict, case, out_dir: Path, calibrated: Path | No
                                                      gravity=gravity, case=case,
                                                      controller=controller_for(config) if muscles == "controlled" else None)
         metrics = pd.concat([metrics, muscle_metrics(series, info)], ignore_index=True)
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "timeseries.csv", series)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        atomic_write_csv(tmp / "poses.csv", info["poses"])
-        atomic_write_csv(tmp / "input.csv", pulse_table(pulse), float_format="%.17g")  # exact: reread = same pulse
-        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
-            "case": case, "pulse": pulse.label, "simulated_s": info["simulated_seconds"], "steps": info["steps"],
-            "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics, "poses.csv": info.poses,
+                                "input.csv": (pulse_table(pulse), "%.17g")},  # exact: reread = same pulse
+               run={"case": case, "pulse": pulse.label, "simulated_s": info.simulated_seconds, "steps": info.steps,
+                    "step_size_s": settings.step_size, "wall_s": info.wall_seconds},
+               definition=info.definition)
     return info
 
 
@@ -140,7 +153,7 @@ def excitation_for(config: dict, latency_ms: float | None = None) -> ExcitationP
                              rise_time_s=muscles["rise_time_ms"] * 1e-3, level=muscles["level"])
 
 
-def muscle_metrics(series: pd.DataFrame, info: dict) -> pd.DataFrame:
+def muscle_metrics(series: pd.DataFrame, info: CaseRun) -> pd.DataFrame:
     """Rest posture with the muscles (the equilibrium the run starts from) and muscle peaks."""
     forces = series.filter(regex="^muscle_force_.*_N$")
     activations = series.filter(regex="^muscle_activation_")
@@ -151,7 +164,7 @@ def muscle_metrics(series: pd.DataFrame, info: dict) -> pd.DataFrame:
         {"metric": "max_muscle_force_N", "value": float(forces.to_numpy().max()), "unit": "N"},
         {"metric": "max_muscle_activation", "value": float(activations.to_numpy().max()), "unit": "-"},
     ]
-    equilibrium = info.get("equilibrium")
+    equilibrium = info.equilibrium
     if equilibrium is not None:
         rows.append({"metric": "equilibrium_wall_s", "value": float(equilibrium.wall_seconds), "unit": "s"})
     return pd.DataFrame(rows)
@@ -192,13 +205,9 @@ def write_segment_case(config: dict, load: str, out_dir: Path, calibrated: Path 
         + [{"metric": f"rotation_{a}_deg", "value": final[f"rotation_{a}_deg"], "unit": "deg"} for a in "xyz"]
         + [{"metric": "load", "value": final["load_value"], "unit": final["load_unit"]},
            {"metric": "wall_time", "value": wall, "unit": "s"}])
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "response.csv", response)
-        atomic_write_csv(tmp / "metrics.csv", metrics)
-        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
-            "case": out_dir.name, "load": SEGMENT_LOAD_LABELS[load], "load_steps": segment["load_steps"],
-            "wall_s": wall}]))
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"response.csv": response, "metrics.csv": metrics},
+               run={"case": out_dir.name, "load": SEGMENT_LOAD_LABELS[load], "load_steps": segment["load_steps"],
+                    "wall_s": wall})
     return metrics
 
 
@@ -249,7 +258,7 @@ def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
 
 def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path | None = None,
                     articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR,
-                    muscles: bool = True) -> dict:
+                    muscles: bool = True) -> CaseRun:
     """NBDL frontal (15 g or 8 g: ``reference_dir``) with the T1 motion of one volunteer run (or of
     the mean); ``muscles``: the closed-loop controlled muscles (else none, with the postural
     moments of ``nbdl.postural_hold``). Writes timeseries, metrics, the T1 input actually applied
@@ -270,34 +279,30 @@ def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path 
     inputs = pd.DataFrame({"time_ms": series["time_ms"], "t1_x_inertial_mm": applied[:, 0] * 1e3,
                            "t1_z_mm": applied[:, 2] * 1e3, "t1_rotation_y_deg": np.degrees(applied[:, 4]),
                            "sled_x_mm": motion.sled_position(time_s) * 1e3})
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "timeseries.csv", series)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        atomic_write_csv(tmp / "input.csv", inputs)
-        atomic_write_csv(tmp / "poses.csv", info["poses"])
-        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
-            "case": out_dir.name, "subject": subject, "simulated_s": info["simulated_seconds"],
-            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics, "input.csv": inputs,
+                                "poses.csv": info.poses},
+               run={"case": out_dir.name, "subject": subject, "simulated_s": info.simulated_seconds,
+                    "steps": info.steps, "step_size_s": settings.step_size, "wall_s": info.wall_seconds},
+               definition=info.definition)
     return info
 
 
-def controlled_rest_metrics(info: dict) -> pd.DataFrame:
+def controlled_rest_metrics(info: CaseRun) -> pd.DataFrame:
     """The muscle-held rest posture under gravity and its tonic activation."""
-    rest, tonic = info["rest"], info["tonic"]
+    rest, tonic = info.rest, info.tonic
     rows = [{"metric": "rest_head_pitch_deg", "value": rest.head_pitch_deg, "unit": "deg"},
             {"metric": "rest_max_abs_level_rotation_deg", "value": max(abs(v) for v in rest.level_rotation_deg.values()),
              "unit": "deg"},
             {"metric": "tonic_mean_activation", "value": float(np.mean(tonic.activation)), "unit": "-"},
             {"metric": "tonic_max_activation", "value": float(np.max(tonic.activation)), "unit": "-"},
             {"metric": "tonic_max_residual_moment_Nm", "value": float(np.abs(tonic.residual_Nm).max()), "unit": "Nm"},
-            {"metric": "max_muscle_force_ratio", "value": info["max_force_ratio"], "unit": "-"}]
+            {"metric": "max_muscle_force_ratio", "value": info.max_force_ratio, "unit": "-"}]
     return pd.DataFrame(rows)
 
 
 def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path | None = None,
                        articulation_nodes: Path | None = None, reference_dir: Path = NBDL_DIR,
-                       muscles: bool = True) -> dict:
+                       muscles: bool = True) -> CaseRun:
     """The 7 g lateral case toward one side (pulse shape: a labelled assumption, see
     :func:`spine_model.loading.nbdl.lateral_pulse_shape`); writes timeseries, metrics, pulse, model."""
     lateral = config["lateral"]
@@ -309,15 +314,12 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
                                         case=out_dir.name, controller=controller_for(config) if muscles else None)
     if muscles:
         metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "timeseries.csv", series)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        atomic_write_csv(tmp / "pulse.csv", pd.DataFrame({"time_ms": pulse.time_s * 1e3,
-                                                          "accel_y_g": pulse.acceleration / G_STANDARD}))
-        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
-            "case": out_dir.name, "pulse": pulse.label, "simulated_s": info["simulated_seconds"],
-            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics,
+                                "pulse.csv": pd.DataFrame({"time_ms": pulse.time_s * 1e3,
+                                                           "accel_y_g": pulse.acceleration / G_STANDARD})},
+               run={"case": out_dir.name, "pulse": pulse.label, "simulated_s": info.simulated_seconds,
+                    "steps": info.steps, "step_size_s": settings.step_size, "wall_s": info.wall_seconds},
+               definition=info.definition)
     return info
 
 
@@ -348,10 +350,7 @@ def write_vertical_case(config: dict, direction: str, out_dir: Path, calibrated:
 def _write_axial_case(model, curve: pd.DataFrame, displacement_column: str, out_dir: Path) -> pd.DataFrame:
     """curve.csv, metrics.csv (:func:`vertical_metrics`) and model.yaml of an axial loading case."""
     metrics = vertical_metrics(curve, displacement_column, displacement_column.replace("_mm", "_at_max_force_mm"))
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "curve.csv", curve)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"curve.csv": curve, "metrics.csv": metrics})
     return metrics
 
 
@@ -363,7 +362,7 @@ def _whole_spine_settings(config: dict) -> SolverSettings:
 
 
 def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
-                           articulation_nodes: Path | None = None) -> dict:
+                           articulation_nodes: Path | None = None) -> CaseRun:
     """A rear-impact case of the registry (``rear_impact_whole_spine_<peak>g`` without muscles,
     ``..._passive`` with the thoracolumbar muscles): sacrum driven by a triangular pulse (the
     bench-top shape), gravity on, from the static seated equilibrium
@@ -375,14 +374,10 @@ def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path |
     series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
                                                         seat_back=config["whole_spine"]["seat_back"],
                                                         muscles=spec.muscles)
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "timeseries.csv", series)
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        atomic_write_csv(tmp / "poses.csv", info["poses"])
-        atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
-            "case": out_dir.name, "pulse": pulse.label, "simulated_s": info["simulated_seconds"],
-            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics, "poses.csv": info.poses},
+               run={"case": out_dir.name, "pulse": pulse.label, "simulated_s": info.simulated_seconds,
+                    "steps": info.steps, "step_size_s": settings.step_size, "wall_s": info.wall_seconds},
+               definition=info.definition)
     return info
 
 
@@ -397,10 +392,7 @@ def write_consistency_case(config: dict, out_dir: Path, calibrated: Path | None 
                                                                              drive="motion", case=out_dir.name)
     metrics = pd.DataFrame([{"metric": name, "value": value, "unit": "s" if "wall" in name else
                              ("deg" if name.endswith("deg") else "mm")} for name, value in difference.items()])
-    with CaseDirectory(out_dir) as tmp:
-        atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
-        atomic_write_csv(tmp / "timeseries.csv", series)
-        model.write_yaml(tmp / "model.yaml")
+    write_case(out_dir, model, {"metrics.csv": metrics, "timeseries.csv": series})
     return difference
 
 

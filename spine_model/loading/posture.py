@@ -8,7 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spine_model.mbs.builder import BuildOptions, build, disc_frame, ramped_loads
+from spine_model.mbs.builder import BuildOptions, build, ramped_loads
+from spine_model.model.definition import disc_frame
 from spine_model.mbs.musculature import CONTROLLED, Musculature, equilibrate
 from spine_model.mbs.simulate import SimulationError, run_static, static_coordinates, upright_deviation_deg
 from spine_model.model.parameters import BODIES, DISC_LEVELS, THORACOLUMBAR_LEVELS, WHOLE_SPINE_BODIES, ResolvedModel

@@ -36,6 +36,7 @@ non-rotating base: all outputs are then relative to the base.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -44,35 +45,18 @@ import exudyn as exu
 import exudyn.utilities  # noqa: F401  (registers mbs.Create* helpers)
 
 from spine_model.laws import tissue as laws
-from spine_model.model.parameters import (BODIES, DISC_LEVELS, ARTICULATION_LEVELS, RIB_CAGE_LEVELS,
-                                          THORACOLUMBAR_LEVELS, THORACOLUMBAR_LIGAMENT_LEVELS, WHOLE_SPINE_BODIES,
-                                          ResolvedModel, ModelParameterError)
-
-# (type, upper landmark, lower landmark) per ligament; JC is one capsule per side
-LIGAMENT_ATTACHMENTS = [
-    ("ALL", "body_anterior_inferior", "body_anterior_superior"),
-    ("PLL", "body_posterior_inferior", "posterior_wall_superior"),
-    ("LF", "lamina_middle", "lamina_superior"),
-    ("ISL", "spinous_inferior", "spinous_superior"),
-    ("SSL", "spinous_tip", "spinous_tip"),
-    ("JC_left", "facet_inferior_left", "facet_superior_left"),
-    ("JC_right", "facet_inferior_right", "facet_superior_right"),
-]
-# facet joints: frictionless contact at the midpoint of the facet centres, normal = the lower
-# vertebra's superior facet normal (landmarks facet_superior_normal_<side>)
-FACET_SIDES = ["left", "right"]
-AXES = ["x", "y", "z"]
-# lower end-plate landmark of disc_frame where it is not endplate_superior_centre: the sacrum's
-# coarse-mesh end-plate midpoint lies anterior of L5 (thoracolumbar provenance), so the L5-S1 disc
-# uses the foot of the perpendicular from L5's inferior end-plate centre on the S1 end-plate line
-LOWER_ENDPLATE_LANDMARK = {"S1": "endplate_superior_below_L5"}  # rotation axes: x lateral bending (+ = right), y flexion (+), z axial rotation (+ = left)
+from spine_model.model.definition import (AXES, FacetContact, Ligament, ModelChoices, ModelDefinition, define)
+from spine_model.model.parameters import BODIES, WHOLE_SPINE_BODIES, ModelParameterError, ResolvedModel
 
 Vector3Function = Callable[[float], np.ndarray]
 
 
 @dataclass
 class BuildOptions:
-    """What to build: which bodies, which is fixed, and the loads."""
+    """What to build: the model choices (bodies, ligaments, rib_cage, level_rotational_stiffness:
+    :meth:`model_choices`, from which :func:`spine_model.model.definition.define` declares the model),
+    and the loading (the fixed or driven base and its motion, gravity, body loads, muscles,
+    attachments)."""
 
     bodies: list[str] = field(default_factory=lambda: list(BODIES))
     fixed_body: str = "T1"  # the base: ground-fixed, or driven (driven_base)
@@ -107,29 +91,16 @@ class BuildOptions:
     # functions calling spine_model.laws.tissue (and base_motion at every residual)
     symbolic_user_functions: bool = True
 
-
-@dataclass
-class Ligament:
-    level: str
-    kind: str  # ALL, PLL, LF, ISL, SSL, JC_left, JC_right
-    law_type: str  # ALL ... JC (parameter family)
-    upper: str
-    lower: str
-    upper_point: np.ndarray  # global position at t = 0 [m]
-    lower_point: np.ndarray
-    reference_length: float  # [m], geometric length at t = 0 plus the level's slack (ALL: all_slack)
-    stiffness: float  # [N/m] linear region
-    toe_elongation: float  # [m]
-    damping_time: float  # [s]
-    failure_elongation: float  # [m]
-    object_index: int = -1
+    def model_choices(self) -> ModelChoices:
+        return ModelChoices(bodies=tuple(b for b in WHOLE_SPINE_BODIES if b in self.bodies), ligaments=self.ligaments,
+                            rib_cage=self.rib_cage, level_rotational_stiffness=dict(self.level_rotational_stiffness))
 
 
 @dataclass
 class BuiltModel:
     system_container: exu.SystemContainer
     mbs: exu.MainSystem
-    model: ResolvedModel
+    model: ResolvedModel | None  # the resolved model it was declared from (None: built from a definition)
     options: BuildOptions
     body_index: dict[str, int]  # free bodies: Exudyn object index; the fixed body is the ground
     ground: int
@@ -139,180 +110,7 @@ class BuiltModel:
     facets: list  # FacetContact
     keep_alive: list = field(default_factory=list)  # user functions must outlive the system
     bony_contacts: list = field(default_factory=list)  # FacetContact (posterior bone on bone)
-
-
-def disc_frame(model: ResolvedModel, upper: str, lower: str) -> tuple[np.ndarray, np.ndarray]:
-    """Disc centre and frame, defined relative to the upper vertebra (as in the paper).
-
-    z axis: normal (sagittal plane, pointing up) to the upper vertebra's inferior end-plate line
-    (posterior-inferior -> anterior-inferior rim); centre: half the end-plate gap below the
-    upper inferior end-plate centre along z. The upper vertebra's inferior end plate is used
-    because the coarse HYOID meshes truncate the posterior-superior corners (geometry provenance).
-    """
-    top = model.landmark(upper, "endplate_inferior_centre")
-    bottom = model.landmark(lower, LOWER_ENDPLATE_LANDMARK.get(lower, "endplate_superior_centre"))
-    plate = model.landmark(upper, "body_anterior_inferior") - model.landmark(upper, "body_posterior_inferior")
-    plate[1] = 0.0
-    plate /= np.linalg.norm(plate)
-    axis_z = np.array([-plate[2], 0.0, plate[0]])
-    gap = float((top - bottom) @ axis_z)
-    if gap <= 0.0:
-        raise ModelParameterError(f"landmarks.csv: the end plates of {upper}-{lower} overlap (gap {gap * 1e3:.2f} mm)")
-    axis_y = np.array([0.0, 1.0, 0.0])
-    axis_x = np.cross(axis_y, axis_z)
-    return top - 0.5 * gap * axis_z, np.column_stack([axis_x, axis_y, axis_z])
-
-
-def thoracolumbar_disc_stiffness(model: ResolvedModel, level: str, rib_cage: bool = True) -> np.ndarray:
-    """6x6 stiffness of a thoracolumbar disc bushing (T1-T2 ... L5-S1) in its disc frame.
-
-    Per-level rotational and axial disc stiffnesses from the thoracolumbar calibration
-    (data/thoracolumbar_calibrated_parameters.csv: fitted so that disc + ligaments reproduce the
-    segment data), shear = disc.thoracolumbar.shear_fraction x axial. At RIB_CAGE_LEVELS the rib
-    cage (``rib_cage``; the fitted values are those of isolated segments) adds
-    (thoracic.rib_cage_factor - 1) x the level's linear whole-segment stiffness segment.<level>.k_*
-    to the rotational stiffnesses, i.e. the whole segment becomes about factor x stiffer.
-    """
-    if level not in THORACOLUMBAR_LEVELS:
-        raise ModelParameterError(f"{level} is not a thoracolumbar level")
-    k_axial = model.value(f"disc.{level}.k_axial")
-    k_shear = model.value("disc.thoracolumbar.shear_fraction") * k_axial
-    rib_share = model.value("thoracic.rib_cage_factor") - 1.0 if (rib_cage and level in RIB_CAGE_LEVELS) else 0.0
-    rotational = [model.value(f"disc.{level}.{name}") + rib_share * model.value(f"segment.{level}.{name}")
-                  if rib_share else model.value(f"disc.{level}.{name}")
-                  for name in ("k_lateral_bending", "k_flexion", "k_axial_rotation")]
-    return laws.disc_stiffness_matrix(k_shear, k_shear, k_axial, *rotational)
-
-
-def ligament_kinds(level: str) -> list[tuple[str, str, str]]:
-    """The (kind, upper landmark, lower landmark) ligaments of a level: all of LIGAMENT_ATTACHMENTS at
-    the cervical disc levels; at T1-T2 ... L4-L5 the five midline ligaments ALL, PLL, LF, ISL, SSL;
-    none elsewhere. No thoracolumbar JC: in the registered MyoTorso meshes the paired facet centres
-    lie 0.2-3.7 mm apart (the articular processes overlap by up to 4 mm), too close to give capsule
-    fibres a length (thoracolumbar_provenance.yaml, facets)."""
-    if level in DISC_LEVELS:
-        return list(LIGAMENT_ATTACHMENTS)
-    if level not in THORACOLUMBAR_LIGAMENT_LEVELS:
-        return []
-    return [attachment for attachment in LIGAMENT_ATTACHMENTS if not attachment[0].startswith("JC")]
-
-
-def ligament_definitions(model: ResolvedModel, levels: list[str]) -> list[Ligament]:
-    """All ligaments of the given disc levels with their resolved law parameters."""
-    ligaments = []
-    for level in levels:
-        upper, lower = level.split("-")
-        # thoracolumbar levels: one assumed stiffness scale (parameters.csv ligament.thoracolumbar.*);
-        # the slacks are calibrated where the data identify them (lumbar flexion/extension), else assumed
-        key = level if level in DISC_LEVELS else "thoracolumbar"
-        scale = model.value(f"ligament.{key}.stiffness_scale")
-        calibrated = f"ligament.{level}.slack" in model.parameters
-        slack = model.value(f"ligament.{level}.slack" if calibrated else "ligament.thoracolumbar.slack")
-        anterior_slack = model.value(f"ligament.{level}.all_slack") if calibrated else slack
-        for kind, upper_landmark, lower_landmark in ligament_kinds(level):
-            law_type = kind.split("_")[0]
-            p_upper = model.landmark(upper, upper_landmark)
-            p_lower = model.landmark(lower, lower_landmark)
-            length = float(np.linalg.norm(p_upper - p_lower))
-            if length < 5e-4:
-                raise ModelParameterError(f"landmarks.csv: {kind} of {level} has a reference length of "
-                                          f"{length * 1e3:.2f} mm; attachments must be >= 0.5 mm apart")
-            ligaments.append(Ligament(
-                level=level, kind=kind, law_type=law_type, upper=upper, lower=lower,
-                upper_point=p_upper, lower_point=p_lower,
-                reference_length=length + (anterior_slack if law_type == "ALL" else slack),
-                stiffness=scale * model.value(f"ligament.{law_type}.stiffness"),
-                toe_elongation=model.value(f"ligament.{law_type}.toe_elongation"),
-                damping_time=model.value("ligament.damping_time"),
-                failure_elongation=model.value(f"ligament.{law_type}.failure_elongation")))
-    return ligaments
-
-
-@dataclass
-class FacetContact:
-    level: str
-    side: str
-    upper: str
-    lower: str
-    point: np.ndarray  # contact point (global, t = 0) [m]
-    frame: np.ndarray  # 3x3, columns = contact axes (z = facet normal of the lower vertebra)
-    gap: float  # [m] closure before the surfaces touch
-    stiffness: float  # [N/m]
-    toe_closure: float  # [m]
-    damping_time: float  # [s]
-    object_index: int = -1
-
-
-# [m] paired facet centres farther apart than this are not one joint in the geometry tables: T1's
-# inferior facets (cervical method, landmarks.csv) lie 14 mm from T2's superior ones (contact method)
-FACET_PAIR_MAX_DISTANCE = 0.005
-
-
-def has_facets(model: ResolvedModel, level: str) -> bool:
-    """Facet contacts exist at the cervical disc levels and at the thoracolumbar levels whose
-    landmark table has both facet centres and the lower facet normal on each side, with the paired
-    centres within FACET_PAIR_MAX_DISTANCE (T2-T3 ... L4-L5; not T1-T2, not L5-S1)."""
-    if level in DISC_LEVELS:
-        return True
-    if level not in THORACOLUMBAR_LEVELS:
-        return False
-    upper, lower = level.split("-")
-    for side in FACET_SIDES:
-        names = [(upper, f"facet_inferior_{side}"), (lower, f"facet_superior_{side}"),
-                 (lower, f"facet_superior_normal_{side}")]
-        if not all(model.has_landmark(*name) for name in names):
-            return False
-        distance = np.linalg.norm(model.landmark(*names[0]) - model.landmark(*names[1]))
-        if distance > FACET_PAIR_MAX_DISTANCE:
-            return False
-    return True
-
-
-def facet_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
-    contacts = []
-    for level in levels:
-        upper, lower = level.split("-")
-        # thoracolumbar levels: one assumed gap (parameters.csv facet.thoracolumbar.gap)
-        gap_name = f"facet.{level}.gap" if level in DISC_LEVELS else "facet.thoracolumbar.gap"
-        for side in FACET_SIDES:
-            point = 0.5 * (model.landmark(upper, f"facet_inferior_{side}") + model.landmark(lower, f"facet_superior_{side}"))
-            normal = model.landmark(lower, f"facet_superior_normal_{side}")
-            normal = normal / np.linalg.norm(normal)
-            axis_x = np.cross([0.0, 1.0, 0.0], normal)
-            axis_x /= np.linalg.norm(axis_x)
-            frame = np.column_stack([axis_x, np.cross(normal, axis_x), normal])
-            contacts.append(FacetContact(
-                level=level, side=side, upper=upper, lower=lower, point=point, frame=frame,
-                gap=model.value(gap_name), stiffness=model.value("facet.stiffness"),
-                toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
-    return contacts
-
-
-def bony_contact_definitions(model: ResolvedModel, levels: list[str]) -> list[FacetContact]:
-    """Posterior bony contacts (data/bony_contacts.csv, derivation/bony_contacts.py) between
-    the bodies of ``levels``: where the laminae / spinous processes (C7-T1: articular
-    processes) of the meshes meet in extension. Each is a compression-only contact on a plane fixed
-    in the lower vertebra, with the facet law (facet.stiffness, toe_closure, damping_time) and the
-    table's gap plus ``bony_contact.extra_gap``. They stop the unlimited sliding that the
-    infinite-plane facets allow in extension."""
-    extra_gap = model.value("bony_contact.extra_gap")
-    contacts = []
-    for row in model.bony_contacts.itertuples(index=False):
-        if row.level not in levels:
-            continue
-        normal = np.array([row.normal_x, row.normal_y, row.normal_z], dtype=float)
-        normal /= np.linalg.norm(normal)
-        # in-plane axes: any pair orthogonal to the normal (the contact is frictionless)
-        helper = np.array([0.0, 1.0, 0.0]) if abs(normal[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-        axis_x = np.cross(helper, normal)
-        axis_x /= np.linalg.norm(axis_x)
-        contacts.append(FacetContact(
-            level=row.level, side=row.side, upper=row.upper, lower=row.lower,
-            point=np.array([row.x_m, row.y_m, row.z_m], dtype=float),
-            frame=np.column_stack([axis_x, np.cross(normal, axis_x), normal]),
-            gap=float(row.gap_m) + extra_gap, stiffness=model.value("facet.stiffness"),
-            toe_closure=model.value("facet.toe_closure"), damping_time=model.value("facet.damping_time")))
-    return contacts
+    definition: ModelDefinition | None = None  # what was built
 
 
 def _python_ligament_function(ligament: Ligament):
@@ -383,13 +181,6 @@ def _facet_user_function(contact: FacetContact):
         return [0.0, 0.0, normal, 0.0, 0.0, 0.0]  # frictionless: no tangential force, no moment
 
     return force_torque
-
-
-def articulation_laws(model: ResolvedModel, level: str) -> dict:
-    laws_by_axis = {axis: model.articulation_law(level, axis) for axis in AXES}
-    return {"laws": laws_by_axis,
-            "k_translation": model.value("articulation.k_translation"),
-            "damping_time": model.value("articulation.damping_time")}
 
 
 def _articulation_user_function(law: dict):
@@ -505,21 +296,20 @@ def _set_pre_step_updates(mbs, updates: list, keep_alive: list) -> None:
     mbs.SetPreStepUserFunction(pre_step)
 
 
-def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
-    """Create and assemble the Exudyn system; returns handles for loads, sensors and outputs."""
-    bodies = list(options.bodies)
-    unknown = [b for b in bodies if b not in WHOLE_SPINE_BODIES]
-    if unknown or options.fixed_body not in bodies:
-        raise ModelParameterError(f"build options: unknown bodies {unknown} or fixed body "
-                                  f"'{options.fixed_body}' not among {bodies}")
-    order = [b for b in WHOLE_SPINE_BODIES if b in bodies]
-    for upper, lower in zip(order[:-1], order[1:]):
-        if WHOLE_SPINE_BODIES.index(lower) != WHOLE_SPINE_BODIES.index(upper) + 1:
-            raise ModelParameterError(f"build options: bodies must be contiguous, got {order}")
-
-    wrong = [lv for lv in options.level_rotational_stiffness if lv not in THORACOLUMBAR_LEVELS]
-    if wrong:
-        raise ModelParameterError(f"build options: level_rotational_stiffness for non-thoracolumbar levels {wrong}")
+def build(model: ResolvedModel | ModelDefinition, options: BuildOptions) -> BuiltModel:
+    """Create and assemble the Exudyn system of a model declaration (a :class:`ModelDefinition`, or
+    a resolved model declared with the options' model choices) under the options' loading; returns
+    handles for loads, sensors and outputs."""
+    if isinstance(model, ModelDefinition):
+        definition, resolved = model, None
+        if list(definition.choices.bodies) != [b for b in WHOLE_SPINE_BODIES if b in options.bodies]:
+            raise ModelParameterError(f"build options: bodies {list(options.bodies)} are not those of the model "
+                                      f"definition {list(definition.choices.bodies)}")
+    else:
+        definition, resolved = define(model, options.model_choices()), model
+    order = [body.name for body in definition.bodies]
+    if options.fixed_body not in order:
+        raise ModelParameterError(f"build options: fixed body '{options.fixed_body}' not among {order}")
 
     system_container = exu.SystemContainer()
     mbs = system_container.AddSystem()
@@ -541,16 +331,16 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             last_acceleration["t"] = t
         return last_acceleration["value"]
 
-    for name in order:
-        data = model.body(name)
-        cg[name] = data["cg"]
+    for body in definition.bodies:
+        name = body.name
+        cg[name] = body.cg.copy()
         if name == options.fixed_body and not options.driven_base:
             continue
-        inertia = exu.utilities.RigidBodyInertia(mass=data["mass"], inertiaTensor=data["inertia"])
-        body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(data["cg"]),
+        inertia = exu.utilities.RigidBodyInertia(mass=body.mass, inertiaTensor=body.inertia)
+        body_index[name] = mbs.CreateRigidBody(inertia=inertia, referencePosition=list(body.cg),
                                                gravity=[0.0, 0.0, -options.gravity])
         force = options.body_forces.get(name)
-        mass = data["mass"]
+        mass = body.mass
         constant_force = None if force is None or callable(force) else np.asarray(force, dtype=float)
         if base_acceleration is not None and (force is None or constant_force is not None):
             offset = np.zeros(3) if constant_force is None else constant_force
@@ -619,47 +409,33 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
         return list(point - cg[name] if name in body_index else point)
 
     connectors: dict[str, int] = {}
-    levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
-    for level in levels:
-        upper, lower = level.split("-")
-        if level in ARTICULATION_LEVELS:
-            centre, frame = model.joint_centre(level), np.eye(3)
-            law = articulation_laws(model, level)
+    articulations = {element.level: element for element in definition.articulations}
+    discs = {element.level: element for element in definition.discs}
+    for level in definition.levels:  # in level order (the connector numbering)
+        if level in articulations:
+            element = articulations[level]
+            law = element.law()
             user_function = (symbolic_articulation_function(mbs, law) if options.symbolic_user_functions
                              else _articulation_user_function(law))
             keep_alive.append(user_function)
             stiffness = np.diag([law["k_translation"]] * 3 + [1.0] * 3)  # used only as metadata
             connectors[level] = mbs.CreateRigidBodySpringDamper(
-                name=f"articulation_{level}", itemNumbers=[item(lower), item(upper)],
-                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
-                stiffness=stiffness, damping=np.zeros((6, 6)), rotationMatrixJoint=frame,
+                name=f"articulation_{level}", itemNumbers=[item(element.lower), item(element.upper)],
+                localPosition0=local(element.lower, element.centre), localPosition1=local(element.upper, element.centre),
+                stiffness=stiffness, damping=np.zeros((6, 6)), rotationMatrixJoint=np.eye(3),
                 useGlobalFrame=False, springForceTorqueUserFunction=user_function)
-        elif level in DISC_LEVELS:
-            centre, frame = disc_frame(model, upper, lower)
-            stiffness = laws.disc_stiffness_matrix(
-                model.value("disc.k_shear_x"), model.value("disc.k_shear_y"), model.value("disc.k_axial"),
-                model.value(f"disc.{level}.k_lateral_bending"), model.value(f"disc.{level}.k_flexion"),
-                model.value(f"disc.{level}.k_axial_rotation"))
-            damping = laws.disc_damping_matrix(stiffness, model.value("disc.damping_time"))
+        elif level in discs:
+            element = discs[level]
             connectors[level] = mbs.CreateRigidBodySpringDamper(
-                name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
-                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
-                stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
-        elif level in THORACOLUMBAR_LEVELS:
-            centre, frame = disc_frame(model, upper, lower)
-            stiffness = thoracolumbar_disc_stiffness(model, level, options.rib_cage)
-            if level in options.level_rotational_stiffness:
-                stiffness[3:, 3:] += np.diag(np.asarray(options.level_rotational_stiffness[level], dtype=float))
-            damping = laws.disc_damping_matrix(stiffness, model.value("disc.damping_time"))
-            connectors[level] = mbs.CreateRigidBodySpringDamper(
-                name=f"disc_{level}", itemNumbers=[item(lower), item(upper)],
-                localPosition0=local(lower, centre), localPosition1=local(upper, centre),
-                stiffness=stiffness, damping=damping, rotationMatrixJoint=frame, useGlobalFrame=False)
-        else:  # pragma: no cover - WHOLE_SPINE_LEVELS is the union of the three
-            raise ModelParameterError(f"no element defined for level {level}")
+                name=f"disc_{level}", itemNumbers=[item(element.lower), item(element.upper)],
+                localPosition0=local(element.lower, element.centre), localPosition1=local(element.upper, element.centre),
+                stiffness=element.stiffness, damping=element.damping, rotationMatrixJoint=element.frame,
+                useGlobalFrame=False)
+        else:
+            raise ModelParameterError(f"model definition: no element at level {level}")
 
-    ligament_levels = [lv for lv in levels if lv in DISC_LEVELS or lv in THORACOLUMBAR_LIGAMENT_LEVELS]
-    ligaments = ligament_definitions(model, ligament_levels) if options.ligaments else []
+    # the built elements carry their Exudyn object numbers: copies, so the definition stays plain data
+    ligaments = [dataclasses.replace(ligament) for ligament in definition.ligaments]
     for ligament in ligaments:
         user_function = (symbolic_ligament_function(mbs, ligament.stiffness, ligament.toe_elongation,
                                                     ligament.damping_time)
@@ -674,8 +450,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
             springForceUserFunction=user_function)
         ligament.object_index = int(index)
 
-    facets = facet_definitions(model, [lv for lv in levels if has_facets(model, lv)]) if options.ligaments else []
-    bony_contacts = bony_contact_definitions(model, levels) if options.ligaments else []
+    facets = [dataclasses.replace(contact) for contact in definition.facets]
+    bony_contacts = [dataclasses.replace(contact) for contact in definition.bony_contacts]
     for prefix, contacts in (("facet", facets), ("bony_contact", bony_contacts)):
         for contact in contacts:
             # one frictionless plane contact: normal force along the frame's z axis only
@@ -698,8 +474,8 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
     if pre_step_updates:
         _set_pre_step_updates(mbs, pre_step_updates, keep_alive)
     mbs.Assemble()
-    return BuiltModel(system_container, mbs, model, options, body_index, int(ground), cg, connectors,
-                      ligaments, facets, keep_alive, bony_contacts)
+    return BuiltModel(system_container, mbs, resolved, options, body_index, int(ground), cg, connectors,
+                      ligaments, facets, keep_alive, bony_contacts, definition)
 
 
 def constant_loads(vectors: dict[str, np.ndarray]) -> dict:

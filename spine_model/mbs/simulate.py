@@ -16,7 +16,7 @@ from exudyn.itemInterface import SensorBody, SensorObject
 
 from spine_model import G_STANDARD
 from spine_model.laws import tissue as laws
-from spine_model.mbs.builder import BuiltModel, disc_frame
+from spine_model.mbs.builder import BuiltModel
 from spine_model.logs import LoudWarning
 from spine_model.model.parameters import ARTICULATION_LEVELS, DISC_LEVELS, THORACOLUMBAR_LEVELS
 
@@ -134,12 +134,9 @@ def level_frame(built: BuiltModel, level: str) -> tuple[np.ndarray, np.ndarray]:
     """Centre (global, t = 0) [m] and joint frame J (columns = axes, fixed in the upper vertebra from
     t = 0) of a level's section: the HYOID joint centre with the global axes at C0-C1 / C1-C2 (the
     articulation's own frame; at C0-C1 the centre is the occipital condyles), the disc centre and
-    frame of :func:`spine_model.mbs.builder.disc_frame` at the disc levels (z normal to the upper
-    vertebra's inferior end plate)."""
-    upper, lower = level.split("-")
-    if level in ARTICULATION_LEVELS:
-        return built.model.joint_centre(level), np.eye(3)
-    return disc_frame(built.model, upper, lower)
+    frame of :func:`spine_model.model.definition.disc_frame` at the disc levels (z normal to the upper
+    vertebra's inferior end plate): those of the built model's declaration."""
+    return built.definition.level_frame(level)
 
 
 def section_elements(built: BuiltModel, level: str) -> tuple[list[tuple[int, np.ndarray, np.ndarray]], list]:
@@ -243,7 +240,7 @@ def upper_neck_load(built: BuiltModel, sensors: list[tuple[int, int]], positions
     C0-C1 joint centre as a point of the head (tests/unit/test_injury.py checks static equilibrium)."""
     elements = upper_neck_elements(built)[:len(sensors)]
     return _loads_on_upper(built, UPPER_NECK_LEVEL, elements, sensors, [], [], positions, rotations,
-                           built.model.joint_centre(UPPER_NECK_LEVEL))
+                           built.definition.level_frame(UPPER_NECK_LEVEL)[0])
 
 
 def section_load(built: BuiltModel, sensors: SectionSensors, positions: dict[str, np.ndarray],
@@ -442,7 +439,7 @@ def run_dynamic(built: BuiltModel, settings: SolverSettings, context: str = "sim
     musculature = built.options.musculature
     if upper_neck is not None and musculature is not None and "C0" in getattr(musculature, "point_body", ()):
         muscles = muscle_load_on_head(musculature, time_s, positions, rotations, built.cg,
-                                      built.model.joint_centre(UPPER_NECK_LEVEL))
+                                      built.definition.level_frame(UPPER_NECK_LEVEL)[0])
         upper_neck = (upper_neck[0] + muscles[0], upper_neck[1] + muscles[1])
     return {"time_s": time_s, "positions": positions, "rotations": rotations, "connector_forces": forces,
             "accelerations": accelerations, "upper_neck": upper_neck, "sections": sections, "wall_seconds": wall,

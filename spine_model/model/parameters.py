@@ -22,7 +22,6 @@ from typing import Mapping
 
 import numpy as np
 import pandas as pd
-import yaml
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 
@@ -104,6 +103,10 @@ def read_parameter_table(path: Path) -> dict[str, Parameter]:
     return parameters
 
 
+OVERRIDDEN = " [overridden]"
+"""Appended to the source of an overridden parameter in a model file."""
+
+
 @dataclass
 class ResolvedModel:
     """All parameters after overrides, plus the geometric tables; what the builder consumes."""
@@ -176,8 +179,8 @@ class ResolvedModel:
         """Plain-data view (for YAML): every parameter with value, unit, source; overrides marked."""
         return {
             "overrides": dict(self.overrides),
-            "parameters": {n: {"value": p.value, "unit": p.unit, "source": p.source
-                               + (" [overridden]" if n in self.overrides else "")}
+            "parameters": {n: {"value": p.value, "unit": p.unit, "min": p.min, "max": p.max,
+                               "source": p.source + (OVERRIDDEN if n in self.overrides else "")}
                            for n, p in sorted(self.parameters.items())},
             "bodies": self.bodies.to_dict(orient="records"),
             "joints": self.joints.to_dict(orient="records"),
@@ -186,9 +189,41 @@ class ResolvedModel:
             "bony_contacts": self.bony_contacts.to_dict(orient="records"),
         }
 
-    def write_yaml(self, path: Path) -> None:
-        from spine_model.io import atomic_write_text
-        atomic_write_text(path, yaml.safe_dump(self.to_dict(), sort_keys=False, width=120))
+    def with_values(self, values: Mapping[str, "float | Parameter"]) -> "ResolvedModel":
+        """A copy with the named parameters set (the calibrations' trial models): a number keeps the
+        parameter's unit, range and source; a :class:`Parameter` is set as it is (added if new). The
+        copy shares the geometry tables and lookups with this model."""
+        updated = copy.copy(self)
+        updated.parameters = dict(self.parameters)
+        for name, value in values.items():
+            if isinstance(value, Parameter):
+                updated.parameters[name] = value
+            else:
+                parameter = copy.copy(updated.parameters[name])
+                parameter.value = float(value)
+                updated.parameters[name] = parameter
+        return updated
+
+    @classmethod
+    def from_dict(cls, data: dict, origin: str = "model file") -> "ResolvedModel":
+        """The model of :meth:`to_dict` (a case's model.yaml): the same parameters and tables."""
+        try:
+            parameters = {}
+            for name, entry in data["parameters"].items():
+                source = str(entry["source"])
+                if name in data["overrides"] and source.endswith(OVERRIDDEN):
+                    source = source[:-len(OVERRIDDEN)]
+                parameters[name] = Parameter(name, float(entry["value"]), str(entry["unit"]), float(entry["min"]),
+                                             float(entry["max"]), source)
+            contacts = pd.DataFrame(data["bony_contacts"])
+            return cls(parameters=parameters, bodies=pd.DataFrame(data["bodies"]),
+                       landmarks=pd.DataFrame(data["landmarks"]), joints=pd.DataFrame(data["joints"]),
+                       articulation_nodes=pd.DataFrame(data["articulation_nodes"]),
+                       overrides={k: float(v) for k, v in data["overrides"].items()},
+                       bony_contacts=contacts if len(contacts) else pd.DataFrame(columns=BONY_CONTACT_COLUMNS))
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise ModelParameterError(f"{origin}: not a resolved model ({type(exc).__name__}: {exc})") from None
+
 
 
 def _unique_points(table: pd.DataFrame, keys: list[str], origin: str) -> dict[tuple, np.ndarray]:

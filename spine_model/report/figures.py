@@ -14,8 +14,6 @@ experimental overlays are not public, the ``experiment_note`` keyword writes a v
 """
 from __future__ import annotations
 
-import os
-import tempfile
 import textwrap
 from pathlib import Path
 from typing import Mapping
@@ -24,6 +22,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+
+from spine_model.io import atomic_write
 
 # ---------------------------------------------------------------------------------------------
 # Style: one place for every figure of the report.
@@ -382,8 +382,8 @@ _SUFFIXES = (".png", ".svg")
 def save_figure(fig: Figure, path_without_suffix, formats=("png", "svg")) -> list[Path]:
     """Write ``fig`` as ``<path>.png`` (dpi 150) and ``<path>.svg``, each atomically.
 
-    Each file is written to a temporary name in the target folder and moved into place with
-    :func:`os.replace`, so a reader never sees a half-written figure. A trailing ``.png`` / ``.svg``
+    Each file is written by :func:`spine_model.io.atomic_write`, so a reader never sees a
+    half-written figure. A trailing ``.png`` / ``.svg``
     on the path is ignored; any other dot is kept (``fig09_head_kinematics_8.5g`` stays intact).
     SVG output carries no date and a fixed hash salt, so reruns give identical files.
     Returns the written paths.
@@ -397,23 +397,18 @@ def save_figure(fig: Figure, path_without_suffix, formats=("png", "svg")) -> lis
     written = []
     for fmt in formats:
         target = Path(f"{base}.{fmt}")
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                if fmt == "svg":
-                    import matplotlib
-                    with matplotlib.rc_context({"svg.hashsalt": "spine_model"}):
-                        fig.savefig(fh, format="svg", metadata={"Date": None})
-                elif fmt == "png":
-                    fig.savefig(fh, format="png", dpi=STYLE["dpi"], metadata={"Software": None})
-                else:
-                    fig.savefig(fh, format=fmt, dpi=STYLE["dpi"])
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, target)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+
+        def draw(stream, fmt=fmt):
+            if fmt == "svg":
+                import matplotlib
+                with matplotlib.rc_context({"svg.hashsalt": "spine_model"}):
+                    fig.savefig(stream, format="svg", metadata={"Date": None})
+            elif fmt == "png":
+                fig.savefig(stream, format="png", dpi=STYLE["dpi"], metadata={"Software": None})
+            else:
+                fig.savefig(stream, format=fmt, dpi=STYLE["dpi"])
+
+        atomic_write(target, draw)
         written.append(target)
     return written
 

@@ -8,7 +8,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from spine_model.mbs.builder import disc_frame  # noqa: E402
+from spine_model.model.definition import disc_frame  # noqa: E402
 from spine_model.model.parameters import BODIES, DISC_LEVELS, ResolvedModel  # noqa: E402
 
 OUTLINE = ["body_anterior_superior", "body_anterior_inferior", "body_posterior_inferior", "body_posterior_superior"]
@@ -53,7 +53,7 @@ def body_outlines(model: ResolvedModel, bodies=BODIES) -> dict[str, list[np.ndar
 
 def plot_model_views(model: ResolvedModel):
     """Fig 03: sagittal and oblique views with bodies, CGs, discs and ligaments."""
-    from spine_model.mbs.builder import ligament_definitions
+    from spine_model.model.definition import ligament_definitions
     figure = plt.figure(figsize=(11, 6))
     sagittal = figure.add_subplot(1, 2, 1)
     oblique = figure.add_subplot(1, 2, 2, projection="3d")
@@ -76,7 +76,7 @@ def plot_model_views(model: ResolvedModel):
         c = model.joint_centre(level) * 1e3
         sagittal.plot(c[0], c[2], "D", color="tab:cyan", ms=5, label="articulation" if level == "C0-C1" else None)
         oblique.scatter(c[0], c[1], c[2], color="tab:cyan", marker="D", s=12)
-    from spine_model.mbs.builder import facet_definitions
+    from spine_model.model.definition import facet_definitions
     for facet in facet_definitions(model, DISC_LEVELS):
         c, n = facet.point * 1e3, facet.frame[:, 2] * 4.0
         label = "facet contact (normal)" if (facet.level, facet.side) == (DISC_LEVELS[0], "left") else None

@@ -34,11 +34,11 @@ THORACIC = tuple(f"T{i}-T{i + 1}" for i in range(1, 12))
 LUMBAR_WITH_LIGAMENTS = ("L1-L2", "L2-L3", "L3-L4", "L4-L5")
 CALIBRATED_DISC_LEVELS = ("C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7")
 
-# validation.csv rows quoted in the text (quantity names of spine_model.validation.rows)
-Q_C_SHAPE_TRANSITION = "time the upper levels (C0-C3) turn from flexion to extension"
-Q_HEAD_DROP = "minimum head z (vertical) displacement"
-Q_REBOUND = "head rotation remaining at the end / peak extension"
-Q_PEAK_TIME = "time of maximum head extension"
+# validation.csv rows quoted in the text: paper findings (reference_data/paper_findings), by their id
+F_HEAD_DROP = "F01"  # minimum head z (vertical) displacement
+F_C_SHAPE_TRANSITION = "F05"  # time the upper levels (C0-C3) turn from flexion to extension
+F_PEAK_TIME = "F06"  # time of maximum head extension
+F_REBOUND = "F07"  # head rotation remaining at the end / peak extension
 
 
 class NumberInputError(RuntimeError):
@@ -164,12 +164,16 @@ class ResultsTree:
     def timeseries(self, case: str) -> pd.DataFrame:
         return self.result_csv("cases", case, "timeseries.csv", required=("time_ms",))
 
-    def validation_row(self, case: str, quantity: str) -> pd.Series:
+    def validation_row(self, case: str, finding: str) -> pd.Series:
+        """The row of ``case`` that checks paper finding ``finding`` (its id, e.g. 'F01'): exactly one."""
         frame = self.result_csv("summary", "validation.csv", required=("case", "quantity", "model", "lower",
-                                                                        "upper", "status"))
-        rows = frame[(frame["case"] == case) & (frame["quantity"] == quantity)]
+                                                                        "upper", "status", "finding"))
+        rows = frame[(frame["case"] == case) & (frame["finding"] == finding)]
         if rows.empty:
-            raise Unavailable(f"results/summary/validation.csv has no row {case!r} / {quantity!r}")
+            raise Unavailable(f"results/summary/validation.csv has no row {case!r} / finding {finding!r}")
+        if len(rows) > 1:
+            raise NumberInputError(f"results/summary/validation.csv: {len(rows)} rows of {case!r} check finding "
+                                   f"{finding!r}; a quoted row must be unique")
         return rows.iloc[0]
 
     def resolved_parameter(self, case: str, name: str) -> float:
@@ -253,30 +257,30 @@ def _w85_drop(tree):
     return with_unit(-tree.metric(_W85, "min_head_z_mm"), "mm")
 
 
-@quoted("w85_head_drop_band", f"{_VALIDATION}: {_W85} / {Q_HEAD_DROP}, lower..upper")
+@quoted("w85_head_drop_band", f"{_VALIDATION}: {_W85} / {F_HEAD_DROP}, lower..upper")
 def _w85_drop_band(tree):
-    row = tree.validation_row(_W85, Q_HEAD_DROP)
+    row = tree.validation_row(_W85, F_HEAD_DROP)
     return f"{number_text(row['lower'])} to {number_text(row['upper'])} mm"
 
 
-@quoted("w85_head_drop_status", f"{_VALIDATION}: {_W85} / {Q_HEAD_DROP}, status")
+@quoted("w85_head_drop_status", f"{_VALIDATION}: {_W85} / {F_HEAD_DROP}, status")
 def _w85_drop_status(tree):
-    return status_text(tree.validation_row(_W85, Q_HEAD_DROP)["status"])
+    return status_text(tree.validation_row(_W85, F_HEAD_DROP)["status"])
 
 
-@quoted("w85_c_shape_transition", f"{_VALIDATION}: {_W85} / {Q_C_SHAPE_TRANSITION}, model")
+@quoted("w85_c_shape_transition", f"{_VALIDATION}: {_W85} / {F_C_SHAPE_TRANSITION}, model")
 def _w85_transition(tree):
-    return with_unit(tree.validation_row(_W85, Q_C_SHAPE_TRANSITION)["model"], "ms")
+    return with_unit(tree.validation_row(_W85, F_C_SHAPE_TRANSITION)["model"], "ms")
 
 
-@quoted("w85_c_shape_transition_status", f"{_VALIDATION}: {_W85} / {Q_C_SHAPE_TRANSITION}, status")
+@quoted("w85_c_shape_transition_status", f"{_VALIDATION}: {_W85} / {F_C_SHAPE_TRANSITION}, status")
 def _w85_transition_status(tree):
-    return status_text(tree.validation_row(_W85, Q_C_SHAPE_TRANSITION)["status"])
+    return status_text(tree.validation_row(_W85, F_C_SHAPE_TRANSITION)["status"])
 
 
-@quoted("w85_time_peak_head_extension_status", f"{_VALIDATION}: {_W85} / {Q_PEAK_TIME}, status")
+@quoted("w85_time_peak_head_extension_status", f"{_VALIDATION}: {_W85} / {F_PEAK_TIME}, status")
 def _w85_peak_time_status(tree):
-    return status_text(tree.validation_row(_W85, Q_PEAK_TIME)["status"])
+    return status_text(tree.validation_row(_W85, F_PEAK_TIME)["status"])
 
 
 @quoted("whiplash_pulse_duration", "the run's configuration: whiplash.duration_ms")
@@ -320,19 +324,19 @@ def _w85_end_time(tree):
     return with_unit(float(tree.timeseries(_W85)["time_ms"].iloc[-1]), "ms")
 
 
-@quoted("w85_rebound_fraction", f"{_VALIDATION}: {_W85} / {Q_REBOUND}, model")
+@quoted("w85_rebound_fraction", f"{_VALIDATION}: {_W85} / {F_REBOUND}, model")
 def _w85_rebound(tree):
-    return number_text(tree.validation_row(_W85, Q_REBOUND)["model"], 2)
+    return number_text(tree.validation_row(_W85, F_REBOUND)["model"], 2)
 
 
-@quoted("w85_rebound_limit", f"{_VALIDATION}: {_W85} / {Q_REBOUND}, upper")
+@quoted("w85_rebound_limit", f"{_VALIDATION}: {_W85} / {F_REBOUND}, upper")
 def _w85_rebound_limit(tree):
-    return f"{float(tree.validation_row(_W85, Q_REBOUND)['upper']):g}"
+    return f"{float(tree.validation_row(_W85, F_REBOUND)['upper']):g}"
 
 
-@quoted("w85_rebound_status", f"{_VALIDATION}: {_W85} / {Q_REBOUND}, status")
+@quoted("w85_rebound_status", f"{_VALIDATION}: {_W85} / {F_REBOUND}, status")
 def _w85_rebound_status(tree):
-    return status_text(tree.validation_row(_W85, Q_REBOUND)["status"])
+    return status_text(tree.validation_row(_W85, F_REBOUND)["status"])
 
 
 @quoted("w85_lower_cervical_extension_range", f"{_W85_METRICS}: max_extension_<C2-C3..C6-C7>_deg, min-max")

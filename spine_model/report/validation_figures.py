@@ -315,7 +315,7 @@ def segment_comparison_rows(panjabi=None, curve: pd.DataFrame | None = None,
 # Ligament laws vs Mattucci & Cronin 2015
 # ---------------------------------------------------------------------------------------------
 def ligament_law(model: ResolvedModel, ligament: str, level: str | None = None) -> dict[str, float]:
-    """Resolved law parameters of a ligament type, in mm / N (as ``builder.ligament_definitions``:
+    """Resolved law parameters of a ligament type, in mm / N (as ``definition.ligament_definitions``:
     ``ligament.<type>.stiffness`` x ``ligament.<level>.stiffness_scale`` when ``level`` is given)."""
     scale = model.value(f"ligament.{level}.stiffness_scale") if level else 1.0
     return {"stiffness_N_per_mm": scale * model.value(f"ligament.{ligament}.stiffness") * 1e-3,

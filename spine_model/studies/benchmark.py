@@ -104,18 +104,18 @@ def bench_cases(config: dict) -> list[dict]:
     rows = RowsWithReference()
     start = time.perf_counter()
     _, _, info = run_whiplash(model, triangular_pulse(8.5, 105.0), settings, case="whiplash_8.5g_none")
-    rows.append({"case": "whiplash_8.5g_none", "simulated_s": settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "total_s": round(time.perf_counter() - start, 3),
+    rows.append({"case": "whiplash_8.5g_none", "simulated_s": settings.end_time, "steps": info.steps,
+                 "wall_s": round(info.wall_seconds, 3), "cores": 1, "total_s": round(time.perf_counter() - start, 3),
                  "note": (f"solver only, h = {settings.step_size * 1e3:g} ms, generalized-alpha, one thread; "
-                          f"{info['newton_iterations'] / info['steps']:.2f} Newton iterations per step, "
-                          f"{info['jacobians']} Jacobians; total_s: build, solve and results tables")})
+                          f"{info.newton_iterations / info.steps:.2f} Newton iterations per step, "
+                          f"{info.jacobians} Jacobians; total_s: build, solve and results tables")})
     for state in ("passive", "active"):
         start = time.perf_counter()
         _, _, info = run_whiplash_muscles(model, triangular_pulse(8.5, 105.0), settings, state, excitation_for(config),
                                           case=f"whiplash_8.5g_{state}")
         total = time.perf_counter() - start
-        rows.append({"case": f"whiplash_8.5g_{state}", "simulated_s": settings.end_time, "steps": info["steps"],
-                     "wall_s": round(info["wall_seconds"], 3), "cores": 1, "total_s": round(total, 3),
+        rows.append({"case": f"whiplash_8.5g_{state}", "simulated_s": settings.end_time, "steps": info.steps,
+                     "wall_s": round(info.wall_seconds, 3), "cores": 1, "total_s": round(total, 3),
                      "note": f"solver only, 72 muscles; {total:.1f} s with the static muscle equilibrium and set-up"})
     start = time.perf_counter()
     segment = config["segment"]
@@ -132,20 +132,20 @@ def bench_cases(config: dict) -> list[dict]:
     lateral_settings.end_time = config["lateral"]["end_time_ms"] * 1e-3
     _, _, info = run_lateral(model, nbdl.lateral_pulse_shape(mean_rows, config["lateral"]["peak_g"], "left"),
                              lateral_settings, case="nbdl7g_lateral_left_nomuscles")
-    rows.append({"case": "nbdl7g_lateral_left_nomuscles", "simulated_s": lateral_settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1, "note": "solver only, without muscles, one thread"})
+    rows.append({"case": "nbdl7g_lateral_left_nomuscles", "simulated_s": lateral_settings.end_time, "steps": info.steps,
+                 "wall_s": round(info.wall_seconds, 3), "cores": 1, "note": "solver only, without muscles, one thread"})
     rear_settings = solver_settings(config)
     rear_settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
     _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
                                  rear_settings, case="rear_impact_whole_spine_4.5g")
-    rows.append({"case": "rear_impact_whole_spine_4.5g", "simulated_s": rear_settings.end_time, "steps": info["steps"],
-                 "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+    rows.append({"case": "rear_impact_whole_spine_4.5g", "simulated_s": rear_settings.end_time, "steps": info.steps,
+                 "wall_s": round(info.wall_seconds, 3), "cores": 1,
                  "note": "whole spine C0-S1 (25 bodies), solver only, one thread"})
     start = time.perf_counter()
     _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
                                  rear_settings, case="rear_impact_whole_spine_4.5g_passive", muscles="passive")
     rows.append({"case": "rear_impact_whole_spine_4.5g_passive", "simulated_s": rear_settings.end_time,
-                 "steps": info["steps"], "wall_s": round(info["wall_seconds"], 3), "cores": 1,
+                 "steps": info.steps, "wall_s": round(info.wall_seconds, 3), "cores": 1,
                  "note": ("whole spine with 126 thoracolumbar muscles, solver only, one thread; "
                           f"{time.perf_counter() - start:.1f} s with the static muscle equilibrium and set-up")})
     start = time.perf_counter()
@@ -173,7 +173,7 @@ def bench_nbdl(config: dict, model, series: str, muscles: bool) -> dict:
     total = time.perf_counter() - start
     what = ("72 muscles under the controller; total_s with the tonic activation and the static muscle equilibrium"
             if muscles else "without muscles (postural moments); total_s with the static gravity equilibrium")
-    return {"case": case, "simulated_s": settings.end_time, "steps": info["steps"], "wall_s": round(info["wall_seconds"], 3),
+    return {"case": case, "simulated_s": settings.end_time, "steps": info.steps, "wall_s": round(info.wall_seconds, 3),
             "cores": 1, "total_s": round(total, 3), "note": f"solver only, driven T1, one thread, {what}"}
 
 
@@ -199,7 +199,7 @@ def convergence_table(config: dict, steps_ms=CONVERGENCE_STEPS_MS) -> tuple[pd.D
         settings.step_size = step_ms * 1e-3
         _, metrics, info = run_whiplash(model, triangular_pulse(8.5, 105.0), settings, case=f"whiplash_8.5g_h{step_ms:g}ms")
         runs[step_ms] = (metrics.set_index(["metric", "unit"])["value"], info,
-                         reference_chain_seconds(int(info["steps"]), settings.end_time))
+                         reference_chain_seconds(int(info.steps), settings.end_time))
     reference_step = min(runs)
     reference = runs[reference_step][0]
     rows, summary = [], []
@@ -215,11 +215,11 @@ def convergence_table(config: dict, steps_ms=CONVERGENCE_STEPS_MS) -> tuple[pd.D
                          "reference_value": float(reference[(metric, unit)]), "error": error,
                          "relative_error": error / scale if kind == "relative" and scale > 0 else float("nan"),
                          "tolerance": tolerance, "tolerance_kind": kind, "within": bool(within)})
-        summary.append({"step_ms": step_ms, "reference_step_ms": reference_step, "steps": int(info["steps"]),
-                        "wall_s": round(info["wall_seconds"], 3), "reference_s": round(chain, 3),
-                        "ratio": round(info["wall_seconds"] / chain, 2),
-                        "newton_per_step": round(info["newton_iterations"] / info["steps"], 2),
-                        "jacobians": info["jacobians"], "metrics": len(values), "outside_tolerance": outside})
+        summary.append({"step_ms": step_ms, "reference_step_ms": reference_step, "steps": int(info.steps),
+                        "wall_s": round(info.wall_seconds, 3), "reference_s": round(chain, 3),
+                        "ratio": round(info.wall_seconds / chain, 2),
+                        "newton_per_step": round(info.newton_iterations / info.steps, 2),
+                        "jacobians": info.jacobians, "metrics": len(values), "outside_tolerance": outside})
     return pd.DataFrame(rows), pd.DataFrame(summary)
 
 

@@ -18,7 +18,9 @@ from spine_model.cases.registry import PAPER_PEAK_G, peak_label
 from spine_model.model.parameters import LEVELS
 
 COLUMNS = ["case", "quantity", "unit", "model", "reference", "lower", "upper", "source", "status", "score",
-           "relative_error"]
+           "relative_error", "finding"]
+"""``finding``: the paper finding(s) a row checks (reference_data/paper_findings, e.g. 'F01', 'F03/F04'),
+empty for the other rows: the stable key of a paper-finding row, where ``quantity`` is prose."""
 UPPER_LEVELS = ["C0-C1", "C1-C2", "C2-C3"]  # paper: "upper levels of the spine (C0-C3)"
 LOWER_LEVELS = ["C5-C6", "C6-C7", "C7-T1"]  # paper: "lower levels (C5-T1)"
 TABLE1_LEVELS = ["C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7"]
@@ -39,7 +41,7 @@ def row(case, quantity, unit, model, reference, band, finding="", source=None) -
         text = f"{finding}: {text}"
     return {"case": case, "quantity": quantity, "unit": unit, "model": float(model),
             "reference": reference, "lower": lower, "upper": upper, "source": text,
-            "status": status(float(model), lower, upper) if band else "no-data"}
+            "status": status(float(model), lower, upper) if band else "no-data", "finding": finding}
 
 
 def value_at(series: pd.DataFrame, column: str, time_ms: float) -> float:
@@ -326,13 +328,15 @@ def findings_not_checked(findings: pd.DataFrame, checked: set[str], reason: str)
                      "reference": finding["stated_value"] if isinstance(finding["stated_value"], str) else "",
                      "lower": float("nan"), "upper": float("nan"),
                      "source": f"{finding['finding_id']}: paper (reference_data/paper_findings); not checked: {reason}",
-                     "status": "no-data"})
+                     "status": "no-data", "finding": finding["finding_id"]})
     return rows
 
 
 def to_frame(rows: list[dict]) -> pd.DataFrame:
     """The validation table: every row, with ``score`` (ISO 18571 rows) and ``relative_error``."""
-    return with_errors(pd.DataFrame(rows, columns=COLUMNS))
+    frame = with_errors(pd.DataFrame(rows, columns=COLUMNS))
+    frame["finding"] = frame["finding"].fillna("")
+    return frame
 
 
 # ---------------------------------------------------------------------------------------------

@@ -17,7 +17,8 @@ import pytest
 from spine_model import REPO
 from derivation import bony_contacts
 
-from spine_model.mbs.builder import BuildOptions, bony_contact_definitions, build
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.model.definition import bony_contact_definitions
 from spine_model.model.parameters import DATA_DIR, ModelParameterError, read_bony_contacts, resolve_model
 from spine_model.mbs.simulate import facet_closures, relative_rotations, run_static
 from numeric_compare import DERIVED_TABLES, assert_files_match

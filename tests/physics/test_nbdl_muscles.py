@@ -205,7 +205,7 @@ def test_controlled_nbdl8g_mean_is_at_rest_before_the_pulse_and_flexes_less_than
     early = with_muscles[with_muscles["time_ms"] <= 20.0]
     assert early["head_angle_deg"].abs().max() < 0.5 and early["head_x_sled_mm"].abs().max() < 1.0
     assert with_muscles["head_angle_deg"].max() < without["head_angle_deg"].max() - 10.0
-    assert info["max_force_ratio"] < 1.8
+    assert info.max_force_ratio < 1.8
 
 
 @pytest.mark.slow

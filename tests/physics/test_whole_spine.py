@@ -6,7 +6,8 @@ import pandas as pd
 import pytest
 
 from spine_model import REPO
-from spine_model.mbs.builder import BuildOptions, build, disc_frame, thoracolumbar_disc_stiffness
+from spine_model.mbs.builder import BuildOptions, build
+from spine_model.model.definition import disc_frame, thoracolumbar_disc_stiffness
 from spine_model.calibration.thoracolumbar import (WILKE_ROM, error_table, fit_thoracolumbar, rom_targets,
                                                    rotation_range, sagittal_range_of_motion, segment_rotations)
 from spine_model.validation.rows import rotation_multiples, thoracolumbar_rows
@@ -469,7 +470,7 @@ def test_rear_impact_with_thoracolumbar_muscles_starts_at_rest_and_muscles_pull(
     assert change[series["time_ms"] > 30.0].to_numpy().max() > 1e-3
     tensions = series.filter(regex="^muscle_force_")
     assert tensions.shape[1] == 126 and (tensions.iloc[0] > 0).all()
-    rest = info["equilibrium"]
+    rest = info.equilibrium
     rotations = dict(rest.rotations)
     rotations = {b: rotations[b][None] for b in WHOLE_SPINE_BODIES}
     deviation = {f"{u}-{l}": np.degrees(np.abs(relative_rotations(rotations, u, l)[-1])).max()

@@ -5,6 +5,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from spine_model.model.definition import write_model_file
+
 from spine_model.model.parameters import (LIGAMENT_TYPES, DISC_LEVELS, DATA_DIR, ModelParameterError,
                                           read_parameter_table, resolve_model)
 
@@ -40,7 +42,7 @@ def test_override_applies_and_is_recorded(tmp_path):
     resolved = resolve_model({"ligament.damping_time": 0.01})
     assert resolved.value("ligament.damping_time") == 0.01
     path = tmp_path / "model.yaml"
-    resolved.write_yaml(path)
+    write_model_file(path, resolved)
     written = yaml.safe_load(path.read_text())
     assert written["overrides"] == {"ligament.damping_time": 0.01}
     assert "[overridden]" in written["parameters"]["ligament.damping_time"]["source"]

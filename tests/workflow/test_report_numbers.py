@@ -245,12 +245,13 @@ def fake_tree(root: Path, peak_extension: float, drop_mm: float, end_rotation: f
     pd.DataFrame({"time_ms": [0.0, 150.0, 300.0], "head_rotation_deg": [0.0, -peak_extension, end_rotation]}).to_csv(
         case / "timeseries.csv", index=False)
     (root / "results" / "summary").mkdir(parents=True)
-    rows = [(CASE, N.Q_HEAD_DROP, -drop_mm, -75.0, -45.0, "pass" if -75 <= -drop_mm <= -45 else "fail"),
-            (CASE, N.Q_REBOUND, rebound, 0.0, 0.3, rebound_status),
-            (CASE, N.Q_C_SHAPE_TRANSITION, 96.0, 70.0, 105.0, "pass"),
-            (CASE, N.Q_PEAK_TIME, 131.5, 110.0, 150.0, "pass")]
-    validation = pd.DataFrame(rows, columns=["case", "quantity", "model", "lower", "upper", "status"])
-    validation = validation.assign(unit="-", reference="-", source="synthetic")
+    rows = [(CASE, N.F_HEAD_DROP, -drop_mm, -75.0, -45.0, "pass" if -75 <= -drop_mm <= -45 else "fail"),
+            (CASE, N.F_REBOUND, rebound, 0.0, 0.3, rebound_status),
+            (CASE, N.F_C_SHAPE_TRANSITION, 96.0, 70.0, 105.0, "pass"),
+            (CASE, N.F_PEAK_TIME, 131.5, 110.0, 150.0, "pass"),
+            (CASE, "F02", -100.0, -1000.0, 0.0, "pass")]  # another finding's row, not quoted
+    validation = pd.DataFrame(rows, columns=["case", "finding", "model", "lower", "upper", "status"])
+    validation = validation.assign(quantity="synthetic prose", unit="-", reference="-", source="synthetic")
     validation.to_csv(root / "results" / "summary" / "validation.csv", index=False)
     return root / "results"
 
@@ -388,9 +389,16 @@ def test_contacts_off_sensitivity_run_is_found_by_its_override(tmp_path):
     assert N.substitutions(N.quoted_numbers(tmp_path / "results"))["w85_contacts_off"] == "not configured"
 
 
-def test_quoted_validation_rows_are_those_validation_writes():
-    """The validation.csv quantities the prose quotes are the names spine_model.validation.rows writes
-    (a renamed row would otherwise turn the quoted numbers into n/a)."""
-    source = (REPO / "spine_model" / "validation" / "rows.py").read_text(encoding="utf-8")
-    for quantity in (N.Q_HEAD_DROP, N.Q_REBOUND, N.Q_C_SHAPE_TRANSITION, N.Q_PEAK_TIME):
-        assert f'"{quantity}"' in source, quantity
+def test_quoted_validation_rows_are_unique_finding_rows_of_the_8g5_case(whiplash_8g5):
+    """The validation rows the prose quotes are found by their paper-finding id, and
+    spine_model.validation.rows writes exactly one row per quoted id for the 8.5 g case (so a
+    reworded quantity cannot turn the quoted numbers into n/a)."""
+    from spine_model.cases.config import load_config
+    from spine_model.validation import rows as validation_rows
+
+    series, metrics, _ = whiplash_8g5
+    config = load_config(REPO / "config" / "config.yaml")
+    frame = validation_rows.to_frame(validation_rows.whiplash_findings(
+        series, metrics, config["tolerances"], "whiplash_8.5g_none", config["whiplash"]["duration_ms"]))
+    for finding in (N.F_HEAD_DROP, N.F_REBOUND, N.F_C_SHAPE_TRANSITION, N.F_PEAK_TIME):
+        assert (frame["finding"] == finding).sum() == 1, finding

@@ -4,9 +4,8 @@
 
 rule figures:
     input:
-        calibrated=CALIBRATED,
-        nodes=NODES,
-        tables=MODEL_TABLES,
+        # the model as the first pulse case built it (the same for every whiplash case): no rebuild, no Exudyn
+        model=CASES.paths(CASES.pulse_cases[:1], "model.yaml"),
         metrics=CASES.paths(CASES.pulse_cases, "metrics.csv"),
         timeseries=CASES.paths(CASES.pulse_cases, "timeseries.csv"),
         poses=CASES.paths(CASES.pulse_cases, "poses.csv"),
@@ -27,9 +26,8 @@ rule figures:
 
 rule validation_figures:
     input:
-        calibrated=CALIBRATED,
-        nodes=NODES,
-        tables=MODEL_TABLES,
+        # the whole-spine model as the first rear-impact case built it
+        model=case_files(REAR_IMPACT_CASES[:1], "model.yaml"),
         nbdl=case_files(NBDL15G_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),

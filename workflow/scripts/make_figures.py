@@ -8,12 +8,11 @@ import pandas as pd
 from spine_model.report import figures, model_views
 from spine_model.cases.registry import MAX_ROTATION_FIGURES, Case
 from spine_model.logs import redirect_to_log
-from spine_model.model.parameters import resolve_model
+from spine_model.model.definition import read_model_file
 
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
-    model = resolve_model(snakemake.params.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
-                          articulation_nodes=Path(snakemake.input.nodes))
+    model, _ = read_model_file(Path(snakemake.input.model[0]))
     cases = [Case.from_dict(c) for c in snakemake.params.pulse_cases]
     series = {case.name: pd.read_csv(case.path("timeseries.csv")) for case in cases}
     figures.save_figure(model_views.plot_model_views(model), out / "fig03_model_views")

@@ -6,7 +6,8 @@ import pandas as pd
 from spine_model.report import experiment_figures, model_views, validation_figures
 from spine_model.report.figures import save_figure
 from spine_model.logs import redirect_to_log
-from spine_model.model.parameters import WHOLE_SPINE_BODIES, resolve_model
+from spine_model.model.definition import read_model_file
+from spine_model.model.parameters import WHOLE_SPINE_BODIES
 
 
 def by_variant(paths, muscles: str | None = None):
@@ -41,8 +42,7 @@ with redirect_to_log(snakemake.log[0]):
     responses = by_variant(snakemake.input.segment)
     validation_figures.fig06_segment_bars(responses, Path(snakemake.input.panjabi),
                                           out / f"fig06_segment_{level.replace('-', '')}", level=level)
-    model = resolve_model(snakemake.params.config["model_overrides"], calibrated=Path(snakemake.input.calibrated),
-                          articulation_nodes=Path(snakemake.input.nodes))
+    model, _ = read_model_file(Path(snakemake.input.model[0]))
     validation_figures.ligament_law_figure(model, Path(snakemake.input.mattucci).parent, out / "ligament_laws")
     save_figure(experiment_figures.plot_whole_spine_views(model), out / "fig03_whole_spine_views")
     rear = by_variant(snakemake.input.rear_impact)

@@ -22,15 +22,13 @@ Manual run::
 # No `from __future__` import here: Snakemake prepends its preamble to this file.
 import argparse
 import json
-import os
-import shutil
 import sys
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 import yaml
 
+from spine_model.io import atomic_copy, atomic_write_text
 from spine_model.report import reporting as R
 
 VALIDATION_GROUPS = ("whiplash", "calibration", "segment", "nbdl", "lateral", "vertical", "whole_spine", "findings",
@@ -56,36 +54,6 @@ class InputError(RuntimeError):
 # ---------------------------------------------------------------------------------------------
 # I/O helpers
 # ---------------------------------------------------------------------------------------------
-def write_atomic(path: Path, text: str) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
-
-
-def copy_atomic(src: Path, dst: Path) -> Path:
-    dst.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{dst.name}.", suffix=".tmp", dir=dst.parent)
-    os.close(fd)
-    try:
-        shutil.copyfile(src, tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, dst)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return dst
-
-
 def read_csv(path: Path, required: list[str] | None = None) -> pd.DataFrame | None:
     """The table at ``path``, or None when the file does not exist."""
     if not path.is_file():
@@ -138,7 +106,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     manifest: dict = {"fragments": {}, "figures": {}}
 
     def put(name: str, text: str, available: bool) -> None:
-        write_atomic(out_dir / name, text)
+        atomic_write_text(out_dir / name, text)
         manifest["fragments"][name] = "generated" if available else "placeholder"
 
     # validation ---------------------------------------------------------------------------
@@ -333,7 +301,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     for name in figure_names:
         src = figures_dir / f"{name}.png"
         if src.is_file():
-            copy_atomic(src, fig_out / f"{name}.png")
+            atomic_copy(src, fig_out / f"{name}.png")
             status[name] = True
         else:
             placeholder_needed.append(name)
@@ -351,7 +319,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     from spine_model.report.uncertainty_figures import write_fragment
     write_fragment(results_dir, out_dir, (config or {}).get("uncertainty", {}).get("cases"), figures_dir)
 
-    write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    atomic_write_text(out_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return manifest
 
 
@@ -364,7 +332,7 @@ def render_quoted_numbers(results_dir: Path, out_dir: Path, config, put, manifes
         numbers = N.quoted_numbers(results_dir, config)
     except N.NumberInputError as exc:
         raise InputError(str(exc)) from exc
-    write_atomic(out_dir / "numbers.yml", N.substitutions_yaml(numbers))
+    atomic_write_text(out_dir / "numbers.yml", N.substitutions_yaml(numbers))
     unavailable = sorted(key for key, n in numbers.items() if not n.available)
     put("report_numbers.md", R.markdown_table(N.numbers_table(numbers)), True)  # n/a rows are listed in it
     manifest["numbers"] = {"quoted": len(numbers), "unavailable": unavailable}
@@ -403,7 +371,7 @@ def _from_snakemake(sm) -> dict:
         print(summary)
         for path in outputs:
             if not path.exists():
-                write_atomic(path, summary + "\n")
+                atomic_write_text(path, summary + "\n")
         return manifest
 
     if len(sm.log):

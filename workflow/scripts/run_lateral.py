@@ -10,4 +10,4 @@ with redirect_to_log(snakemake.log[0]):
                               Path(snakemake.input.calibrated), Path(snakemake.input.nodes),
                               reference_dir=Path(snakemake.input.t1).parent,
                               muscles=snakemake.params.case["muscles"] != "none")
-    print(f"{out_dir.name}: {info['steps']} steps, {info['wall_seconds']:.2f} s wall")
+    print(f"{out_dir.name}: {info.steps} steps, {info.wall_seconds:.2f} s wall")

@@ -21,7 +21,7 @@ sources:
   landmarks: 'spine_model/model/data/landmarks.csv, joints.csv (derivation/geometry.py): centres of rotation'
 frame: 'spine_model frame: x anterior, y left, z superior, origin at the T1 superior end-plate centre
   [m]'
-method: "----------------------------------\n1. Centre of rotation c: the disc centre (spine_model.mbs.builder.disc_frame,\
+method: "----------------------------------\n1. Centre of rotation c: the disc centre (spine_model.model.definition.disc_frame,\
   \ from the committed\n   landmarks.csv) at C2-C3 ... C7-T1, the articulation centre (joints.csv) at\
   \ C0-C1 and C1-C2.\n2. Candidates: the upper mesh's vertices of the posterior elements near the mid-plane\
   \ (at least\n   POSTERIOR_MARGIN behind c and within POSTERIOR_HALF_WIDTH of y = 0: laminae, spinous\

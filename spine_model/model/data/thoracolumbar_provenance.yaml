@@ -406,9 +406,9 @@ facets:
     (upper) and facet_superior_<side> (lower) = area-weighted patch centroids; facet_superior_normal_<side>
     = normal of the area-weighted least-squares plane of the lower patch, signed as the lower mesh''s
     mean outward normal over the patch (out of the lower''s superior articular surface, towards the upper
-    vertebra: the cervical convention of landmarks.csv and builder.facet_definitions, whose contact axis
-    z is this normal). Then symmetrised (derivation.geometry.symmetrise: points mirrored, normals mirrored
-    as directions)'
+    vertebra: the cervical convention of landmarks.csv and definition.facet_definitions, whose contact
+    axis z is this normal). Then symmetrised (derivation.geometry.symmetrise: points mirrored, normals
+    mirrored as directions)'
   thresholds:
     band_m: 0.0015
     min_abs_y_m: 0.003
