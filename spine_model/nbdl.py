@@ -41,9 +41,57 @@ class NBDLDataError(ValueError):
     """The curated NBDL files are missing a subject, a column or have a bad time base."""
 
 
+#: What the head x / z displacement channels of each curated series are measured from, decided
+#: by the data (``tests/test_nbdl_reference_frames.py``): a displacement and an acceleration of the same point must
+#: satisfy a = x'' (+ the sled deceleration in x, the displacements being sled-relative). 8 g: the
+#: head displacements as given satisfy it (rms residual over 30-200 ms, mean of the 10 runs: x
+#: 0.48 g, z 0.20 g): they are relative to the SLED, like the T1 ones. 15 g: as given they do not
+#: (x 4.58 g, z 5.41 g), but the head displacement plus the same subject's T1 displacement does (x
+#: 1.29 g, z 0.57 g): the 15 g head displacements are the head RELATIVE TO T1 (sled axes). Read
+#: as sled-relative, the 15 g head-to-T1 distance would shrink from 198 mm to 55-104 mm in every
+#: subject (at 8 g: 151-210 mm). :func:`read_nbdl` adds the T1 displacement to the 15 g head
+#: displacements, so that every consumer compares sled-relative head displacements.
+HEAD_DISPLACEMENT_REFERENCE = {"nbdl15g_frontal": "t1", "nbdl8g_frontal": "sled"}
+
+
+def head_relative_to_sled(head: pd.DataFrame, t1: pd.DataFrame, reference: str) -> pd.DataFrame:
+    """The head table with x_disp_mm / z_disp_mm relative to the sled. ``reference`` 'sled': as given;
+    't1': the same subject's T1 displacement added at each sample (exact for the runs and the mean,
+    the sum being linear); the mean -/+ 1 SD rows are recomputed as the point-wise sample SD
+    (ddof 1) of the runs' sums (the statistics of the curated files are those point-wise
+    statistics, tests/test_reference_data.py)."""
+    if reference == "sled":
+        return head
+    if reference != "t1":
+        raise NBDLDataError(f"NBDL head displacement reference must be 'sled' or 't1', got {reference!r}")
+    head = head.copy()
+    subjects = subject_ids(t1)
+    sums = {}
+    for subject in subjects + [MEAN]:
+        rows_h, rows_t = head["subject"] == subject, t1["subject"] == subject
+        t_h, t_t = head.loc[rows_h, "time_ms"].to_numpy(), t1.loc[rows_t, "time_ms"].to_numpy()
+        if len(t_h) != len(t_t) or np.abs(t_h - t_t).max() > 1e-9:
+            raise NBDLDataError(f"NBDL data: head and T1 time bases of '{subject}' differ")
+        for column in ("x_disp_mm", "z_disp_mm"):
+            head.loc[rows_h, column] = head.loc[rows_h, column].to_numpy() + t1.loc[rows_t, column].to_numpy()
+    for column in ("x_disp_mm", "z_disp_mm"):
+        runs = np.column_stack([head.loc[head["subject"] == s, column].to_numpy() for s in subjects])
+        sums[column] = (runs.mean(axis=1), runs.std(axis=1, ddof=1))
+    for sign, subject in zip((-1.0, 1.0), CORRIDOR):
+        rows_h = head["subject"] == subject
+        for column, (mean, sd) in sums.items():
+            head.loc[rows_h, column] = mean + sign * sd
+    return head
+
+
 def read_nbdl(reference_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The curated head and T1 tables (long format: subject, time_ms, channels...)."""
+    """The curated head and T1 tables (long format: subject, time_ms, channels...), the head
+    displacements relative to the sled (:data:`HEAD_DISPLACEMENT_REFERENCE`; the series is the
+    directory name)."""
     reference_dir = Path(reference_dir)
+    if reference_dir.name not in HEAD_DISPLACEMENT_REFERENCE:
+        raise NBDLDataError(f"{reference_dir}: unknown NBDL series '{reference_dir.name}'; the reference of its "
+                            f"head displacements is known for {sorted(HEAD_DISPLACEMENT_REFERENCE)}")
     tables = []
     for name, columns in (("head.csv", ["subject", "time_ms", "x_accel_g", "z_accel_g", "y_rot_accel_rad_per_s2",
                                         "x_disp_mm", "z_disp_mm", "y_rot_deg"]),
@@ -57,7 +105,8 @@ def read_nbdl(reference_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
         if missing:
             raise NBDLDataError(f"{path}: missing columns {missing}; expected {columns}")
         tables.append(table)
-    return tables[0], tables[1]
+    head = head_relative_to_sled(tables[0], tables[1], HEAD_DISPLACEMENT_REFERENCE[reference_dir.name])
+    return head, tables[1]
 
 
 def subject_ids(t1: pd.DataFrame) -> list[str]:

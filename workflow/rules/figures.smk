@@ -32,6 +32,7 @@ rule validation_figures:
         tables=MODEL_TABLES,
         nbdl=case_files(NBDL15G_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
+        nbdl_t1="reference_data/nbdl15g_frontal/t1.csv",  # read_nbdl: the 15 g head displacements are relative to T1
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "curve.csv"),
         segment=case_files(SEGMENT_CASES, "response.csv"),

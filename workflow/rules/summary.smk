@@ -43,8 +43,10 @@ rule validation:
         tables=MODEL_TABLES,
         nbdl=case_files(NBDL15G_CASES, "timeseries.csv"),
         nbdl_head="reference_data/nbdl15g_frontal/head.csv",
+        nbdl_t1="reference_data/nbdl15g_frontal/t1.csv",  # read_nbdl: the 15 g head displacements are relative to T1
         nbdl8g=case_files(NBDL8G_CASES, "timeseries.csv"),
         nbdl8g_head="reference_data/nbdl8g_frontal/head.csv",
+        nbdl8g_t1="reference_data/nbdl8g_frontal/t1.csv",
         lateral_metrics=case_files(LATERAL_CASES, "metrics.csv"),
         lateral=case_files(LATERAL_CASES, "timeseries.csv"),
         vertical=case_files(VERTICAL_CASES, "metrics.csv"),

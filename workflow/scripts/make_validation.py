@@ -38,7 +38,7 @@ with redirect_to_log(snakemake.log[0]):
     rows += validation.published_peak_rows(peaks, pd.read_csv(snakemake.input.peaks), model, tolerances)
     for paths, head_path, dataset in ((snakemake.input.nbdl, snakemake.input.nbdl_head, "nbdl15g_frontal"),
                                       (snakemake.input.nbdl8g, snakemake.input.nbdl8g_head, "nbdl8g_frontal")):
-        head_reference = pd.read_csv(head_path)
+        head_reference, _ = nbdl.read_nbdl(Path(head_path).parent)  # head displacements relative to the sled
         for path in paths:
             case = Path(path).parent.name
             rows += validation.nbdl_rows(case, variant[case], pd.read_csv(path), head_reference,

@@ -6,6 +6,7 @@ import pandas as pd
 from spine_model import experiment_figures, model_views, validation_figures
 from spine_model.figures import save_figure
 from spine_model.logs import redirect_to_log
+from spine_model.nbdl import read_nbdl
 from spine_model.parameters import WHOLE_SPINE_BODIES, resolve_model
 
 
@@ -22,7 +23,7 @@ MUSCLES = {c["name"]: c["muscles"] for c in snakemake.params.cases}
 
 with redirect_to_log(snakemake.log[0]):
     out = Path(snakemake.output[0]).parent
-    reference = pd.read_csv(snakemake.input.nbdl_head)
+    reference, _ = read_nbdl(Path(snakemake.input.nbdl_head).parent)  # head displacements relative to the sled
     # the figures show the cases with muscles (the _nomuscles sensitivity cases are in the tables)
     nbdl = by_variant(snakemake.input.nbdl, muscles="controlled")
     validation = pd.read_csv(snakemake.input.validation)
