@@ -68,21 +68,33 @@ def controller_of(gains: dict):
                           head_acceleration_gain=gains["head_acceleration_gain"])
 
 
-def evaluate(gains: dict, target: str = TARGET, subject: str = "mean") -> dict:
+def curved_default() -> bool:
+    """The config default of ``nbdl.curved_muscle_paths`` (the muscle paths the cases run with)."""
+    from spine_model.config import validate_config
+    return bool(validate_config({})["nbdl"]["curved_muscle_paths"])
+
+
+def evaluate(gains: dict, target: str = TARGET, subject: str = "mean", curved: bool | None = None) -> dict:
     """ISO 18571 overall scores of one parameter set on the input of ``subject`` (a run or the
-    mean) of ``target``, against the same subject's head curves."""
+    mean) of ``target``, against the same subject's head curves; ``curved``: the curved muscle
+    paths of spine_model.muscle_via (default: the config's ``nbdl.curved_muscle_paths``)."""
     from spine_model import nbdl, rating
     from spine_model.cases import run_nbdl_frontal
     from spine_model.parameters import resolve_model
     from spine_model.simulate import SimulationError, SolverSettings
 
+    from spine_model.muscle_via import model_curved_paths
+
+    curved = curved_default() if curved is None else curved
     head, t1 = nbdl.read_nbdl(REPO / "reference_data" / target)
     motion = nbdl.t1_motion(nbdl.subject_rows(t1, subject), subject)
     start = time.perf_counter()
-    row = dict(gains)
+    row = {**gains, "curved_muscle_paths": curved}
+    model = resolve_model()
     try:
-        series, metrics, info = run_nbdl_frontal(resolve_model(), motion, SolverSettings(end_time=0.299),
-                                                 controller=controller_of(gains), case=f"calibration {gains}")
+        series, metrics, info = run_nbdl_frontal(model, motion, SolverSettings(end_time=0.299),
+                                                 controller=controller_of(gains), case=f"calibration {gains}",
+                                                 muscle_paths=model_curved_paths(model) if curved else None)
     except SimulationError as error:
         row.update(status=f"failed: {error}", wall_s=time.perf_counter() - start)
         return row
@@ -135,13 +147,17 @@ class Search:
     def __init__(self, out: Path, keep: pd.DataFrame | None = None):
         self.out = out
         self.rows = [] if keep is None else keep.drop(columns=["target"], errors="ignore").to_dict("records")
+        for row in self.rows:  # rows before the curved paths ran the straight HYOID paths
+            if not isinstance(row.get("curved_muscle_paths"), (bool, np.bool_)):
+                row["curved_muscle_paths"] = str(row.get("curved_muscle_paths")).lower() == "true"
+        self.curved = curved_default()
 
     def run(self, stage: str, gains: dict) -> dict:
         gains = clipped(gains)
         for row in self.rows:
-            if all(np.isclose(row[k], gains[k]) for k in PARAMETERS):
+            if row["curved_muscle_paths"] == self.curved and all(np.isclose(row[k], gains[k]) for k in PARAMETERS):
                 return row
-        row = {"stage": stage, **evaluate(gains)}
+        row = {"stage": stage, **evaluate(gains, curved=self.curved)}
         print(f"{stage}: {gains} -> iso_mean {row.get('iso_mean', float('nan')):.4f} "
               f"({row['status'][:60]}, {row['wall_s']:.0f} s)", flush=True)
         self.rows.append(row)
@@ -149,7 +165,8 @@ class Search:
         return row
 
     def best(self) -> dict:
-        ok = [r for r in self.rows if r["status"] == "ok"]
+        """The best row of the current muscle paths (:attr:`curved`)."""
+        ok = [r for r in self.rows if r["status"] == "ok" and r["curved_muscle_paths"] == self.curved]
         return max(ok, key=lambda r: r["iso_mean"])
 
     def write(self) -> None:
@@ -184,7 +201,8 @@ def nelder_mead(search: Search, max_evaluations: int) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=OUT)
-    ap.add_argument("--stages", nargs="+", default=["screen", "nelder-mead"], choices=["screen", "nelder-mead"])
+    ap.add_argument("--stages", nargs="+", default=["screen", "nelder-mead"], choices=["start", "screen", "nelder-mead"],
+                    help="start: the config defaults only (the simplex start when no row of the current paths exists)")
     ap.add_argument("--max-evaluations", type=int, default=45, help="Nelder-Mead function evaluations")
     ap.add_argument("--keep", action="store_true", help="keep the rows of an existing --out table")
     ap.add_argument("--fill-rest", action="store_true", help="add the rest posture to kept rows without it")
@@ -208,6 +226,10 @@ def main(argv=None) -> int:
     if args.fill_rest:
         fill_rest_postures(search)
         return 0
+    if "start" in args.stages:
+        from spine_model.config import validate_config
+        defaults = validate_config({})["nbdl"]["controller"]
+        search.run("start", {k: defaults[k] for k in PARAMETERS})
     if "screen" in args.stages:
         screen(search)
     if "nelder-mead" in args.stages:

@@ -15,7 +15,9 @@ extensor fully excited and every flexor released, or flexors at the tonic level;
 activation held constant; from a chosen onset), which bound what any excitation of these muscles can do on this passive neck; prints
 the peak flexion and its time. ``moments``: the isometric sagittal moment of every muscle at full
 activation at each level in the upright posture (the tonic solve's linear map). ``rest``: the
-muscle-held rest posture of a few controller parameter sets (its two branches).
+muscle-held rest posture of a few controller parameter sets (its two branches). ``arms``: the
+extensors' fibre lengths, passive force and full-activation moment (and arms) per level at the
+poses of a finished case (``--case``, ``--times-ms``).
 """
 from __future__ import annotations
 
@@ -207,9 +209,85 @@ def rest_report() -> pd.DataFrame:
     return table
 
 
+def arms_report(results: Path, case: str, times_ms: list[float], curved: bool = False) -> pd.DataFrame:
+    """Muscle mechanics at the poses of a finished case (``<results>/cases/<case>/poses.csv``, planar):
+    per time, the extensors' (controller role) normalised fibre length (median, range), their passive
+    fibre force (sum, N), and at every level the sagittal moment [Nm] of all extensors at full
+    activation, isometric, about the level centre (moving with the lower vertebra), with the
+    F_max-weighted mean moment arm [mm] (moment / tension, extension negative) and the number of
+    extensors whose arm at the level is zero or flexing (> 1 mm). ``curved``: with the via points of
+    :mod:`spine_model.muscle_via` (the poses stay those of the case)."""
+    from spine_model.musculature import CONTROLLED, Musculature, NeckController, _LevelMoments, tonic_activation
+    from spine_model import G_STANDARD
+    from spine_model.parameters import BODIES, resolve_model
+
+    model = resolve_model()
+    free = list(BODIES)
+    from spine_model.muscle_via import model_curved_paths
+
+    m = Musculature(model, CONTROLLED, controller=NeckController(0.5, 0.4, 1.0, 0.02, 0.02),
+                    paths=model_curved_paths(model) if curved else None)
+    role = tonic_activation(model, m, G_STANDARD, 0.02).extensor_sign
+    cg0 = {b: np.asarray(model.body(b)["cg"], dtype=float) for b in free}
+    m.bind(free, cg0)
+    linear = _LevelMoments(model, free, "T1")
+    order = linear.above + ["T1"]
+    poses = pd.read_csv(results / "cases" / case / "poses.csv")
+    params = m._array_parameters
+    rows = []
+    for time in times_ms:
+        at = poses[np.isclose(poses["time_ms"], time)]
+        if at.empty:
+            raise SystemExit(f"{case}: no pose at {time} ms")
+        pos, rot = {}, {}
+        for b in free:
+            r = at[at["body"] == b].iloc[0]
+            a = np.radians(r["sagittal_angle_deg"])
+            pos[b] = np.array([r["x_m"], r["y_m"], r["z_m"]])
+            rot[b] = np.array([[np.cos(a), 0.0, np.sin(a)], [0.0, 1.0, 0.0], [-np.sin(a), 0.0, np.cos(a)]])
+        zero = m.body_loads(pos, rot, activation=np.zeros(len(m.names)))
+        l_norm = np.sqrt((zero["length"] - params.tendon_slack_length) ** 2 + params.fibre_thickness_squared) \
+            / params.optimal_fibre_length
+        ext = role > 0
+        row = {"time_ms": time, "head_pitch_deg": float(at[at["body"] == "C0"]["sagittal_angle_deg"].iloc[0]),
+               "ext_lnorm_median": float(np.median(l_norm[ext])), "ext_lnorm_max": float(l_norm[ext].max()),
+               "ext_passive_force_N": float(zero["tension"][ext].sum()),
+               "ext_passive_over_fmax": float(zero["tension"][ext].sum() / params.max_isometric_force[ext].sum())}
+        # level centres moved with the lower body of each level
+        centres = np.array([pos[lo] + rot[lo] @ (linear.centres[k] - cg0[lo]) for k, lo in enumerate(order[1:])])
+        moment = np.zeros(len(order) - 1)
+        arm_num, active_sum, wrong = np.zeros(len(order) - 1), 0.0, np.zeros(len(order) - 1, dtype=int)
+        for i in np.nonzero(ext)[0]:
+            unit = np.zeros(len(m.names))
+            unit[i] = 1.0
+            full = m.body_loads(pos, rot, activation=unit)
+            tension = full["tension"][i] - zero["tension"][i]
+            active_sum += tension
+            f = np.array([full["force"][b] - zero["force"][b] for b in linear.above])
+            tq = np.array([full["torque"][b] - zero["torque"][b] for b in linear.above])
+            arms = np.array([pos[b] for b in linear.above])[None, :, :] - centres[:, None, :]
+            my = (np.einsum("kj,kji->ki", linear.mask, np.cross(arms, f[None]) + tq[None]))[:, 1]
+            moment += my
+            if tension > 0:
+                crossed = np.abs(my) > 1e-9
+                wrong += (crossed & (my / tension > -1e-3)).astype(int)
+        levels = [f"{u}-{l}" for u, l in zip(order[:-1], order[1:])]
+        for k, lvl in enumerate(levels):
+            row[f"M_ext_{lvl}_Nm"] = float(moment[k])
+            row[f"n_ext_not_extending_{lvl}"] = int(wrong[k])
+        row["ext_active_tension_N"] = float(active_sum)
+        rows.append(row)
+    table = pd.DataFrame(rows).set_index("time_ms").T
+    print(table.to_string(float_format=lambda v: f"{v:.3g}"))
+    return table
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("what", choices=["results", "capacity", "moments", "rest"])
+    ap.add_argument("what", choices=["results", "capacity", "moments", "rest", "arms"])
+    ap.add_argument("--case", default="nbdl15g_frontal_mean")
+    ap.add_argument("--curved", action="store_true", help="arms: with the curved-path via points")
+    ap.add_argument("--times-ms", nargs="+", type=float, default=[0.0, 100.0, 166.0, 193.5])
     ap.add_argument("--results", type=Path, default=Path("/work/main/results"))
     ap.add_argument("--series", nargs="+", default=["nbdl15g_frontal"])
     ap.add_argument("--variants", nargs="+", default=["extensors_max"])
@@ -220,6 +298,9 @@ def main(argv=None) -> int:
         return 0
     if args.what == "moments":
         moments_report()
+        return 0
+    if args.what == "arms":
+        arms_report(args.results, args.case, args.times_ms, curved=args.curved)
         return 0
     if args.what == "rest":
         rest_report()

@@ -154,17 +154,18 @@ MAX_HELD_DEVIATION_DEG = 3.0
 rest state (found: 0.7 deg, from the axial / shear deflections); beyond it the solve is wrong."""
 
 
-def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: str):
+def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: str, muscle_paths=None):
     """The 72 HYOID muscles under the closed-loop controller, holding the upright posture under
     gravity (T1 held by the driven-base joint): the tonic activation (static optimisation,
     :func:`spine_model.musculature.tonic_activation`, with the controller's co-contraction), then
     the static equilibrium with the muscle loads following the pose
     (:func:`spine_model.musculature.equilibrate`). Raises if a level of the held posture deviates
     more than :data:`MAX_HELD_DEVIATION_DEG` from the reference. Returns (musculature, tonic,
-    equilibrium)."""
+    equilibrium). ``muscle_paths``: a path table (muscle_paths.csv layout, e.g. the curved paths of
+    :func:`spine_model.muscle_via.model_curved_paths`); default the straight HYOID paths."""
     from spine_model.musculature import CONTROLLED, Musculature, equilibrate, tonic_activation
 
-    musculature = Musculature(model, CONTROLLED, controller=controller)
+    musculature = Musculature(model, CONTROLLED, controller=controller, paths=muscle_paths)
     tonic = tonic_activation(model, musculature, gravity, controller.co_contraction)
     musculature.set_tonic_activation(tonic.activation, tonic.extensor_sign, tonic.lateral_sign)
     options = BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity)
@@ -197,7 +198,7 @@ def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
 
 def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
                      case: str = "nbdl", postural_hold: bool = True,
-                     controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                     controller=None, muscle_paths=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """NBDL frontal: T1 driven by the measured T1 motion (:class:`spine_model.nbdl.T1Motion`), gravity
     on, starting at rest.
 
@@ -205,7 +206,7 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
     that stand in for the volunteers' tonic neck muscles (:func:`postural_torques`) unless
     ``postural_hold`` is False. A :class:`spine_model.musculature.NeckController`: the 72 HYOID
     muscles hold the head (:func:`muscle_rest_state`, no postural moments) and react under the
-    controller during the impact.
+    controller during the impact; ``muscle_paths``: their path table (:func:`muscle_rest_state`).
 
     The time series holds the results contract plus sled-frame channels compared with the
     volunteers: head CG and occipital-condyle (C0-C1 joint centre, on the head) displacements,
@@ -216,7 +217,7 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
         coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
         torques = postural_torques(model, gravity) if postural_hold else {}
     else:
-        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case, muscle_paths=muscle_paths)
         coordinates, torques = rest.coordinates, {}
         equilibrium = {"rotations": {"C0": rest.rotations["C0"][None]}, "positions": {"C0": rest.positions["C0"][None]}}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, base_motion=motion,
@@ -280,17 +281,17 @@ def max_muscle_force_ratio(musculature, series: pd.DataFrame, case: str) -> floa
 
 
 def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                case: str = "lateral", controller=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+                case: str = "lateral", controller=None, muscle_paths=None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on, from rest: with
     the postural moments (:func:`postural_torques`) and no muscles (``controller`` None), or with
     the muscles held and controlled as in :func:`run_nbdl_frontal`. The time series adds the head
-    CG absolute acceleration (global axes) in g."""
+    CG absolute acceleration (global axes) in g. ``muscle_paths``: as :func:`run_nbdl_frontal`."""
     musculature, tonic, rest = None, None, None
     if controller is None:
         coordinates, _, _ = gravity_equilibrium(model, gravity, context=case)
         torques = postural_torques(model, gravity)
     else:
-        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case, muscle_paths=muscle_paths)
         coordinates, torques = rest.coordinates, {}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True,
                                       base_acceleration=pulse, gravity=gravity,

@@ -283,6 +283,16 @@ def controller_for(config: dict):
                           head_acceleration_gain=gains["head_acceleration_gain"])
 
 
+def nbdl_muscle_paths(config: dict, model):
+    """The muscle path table of the NBDL and lateral cases: the curved paths of
+    :mod:`spine_model.muscle_via` when ``nbdl.curved_muscle_paths`` (default), else None (the
+    straight HYOID paths)."""
+    if not config["nbdl"].get("curved_muscle_paths", True):
+        return None
+    from spine_model.muscle_via import model_curved_paths
+    return model_curved_paths(model)
+
+
 def _nbdl_settings(config: dict, end_time_ms: float) -> SolverSettings:
     return solver_settings(config, end_time_ms)
 
@@ -302,7 +312,8 @@ def write_nbdl_case(config: dict, subject: str, out_dir: Path, calibrated: Path 
     controller = controller_for(config) if muscles else None
     series, metrics, info = run_nbdl_frontal(model, motion, settings, gravity=G_STANDARD if nbdl_config["gravity"] else 0.0,
                                              case=out_dir.name, postural_hold=nbdl_config["postural_hold"],
-                                             controller=controller)
+                                             controller=controller,
+                                             muscle_paths=nbdl_muscle_paths(config, model) if muscles else None)
     if muscles:
         metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
     time_s = series["time_ms"].to_numpy() * 1e-3
@@ -346,7 +357,8 @@ def write_lateral_case(config: dict, side: str, out_dir: Path, calibrated: Path 
     pulse = nbdl.lateral_pulse_shape(nbdl.subject_rows(t1, nbdl.MEAN), lateral["peak_g"], side)
     settings = _nbdl_settings(config, lateral["end_time_ms"])
     series, metrics, info = run_lateral(model, pulse, settings, gravity=G_STANDARD if lateral["gravity"] else 0.0,
-                                        case=out_dir.name, controller=controller_for(config) if muscles else None)
+                                        case=out_dir.name, controller=controller_for(config) if muscles else None,
+                                        muscle_paths=nbdl_muscle_paths(config, model) if muscles else None)
     if muscles:
         metrics = pd.concat([metrics, muscle_metrics(series, info), controlled_rest_metrics(info)], ignore_index=True)
     with _CaseDirectory(out_dir) as tmp:

@@ -19,6 +19,15 @@ NBDL8 = REPO / "reference_data" / "nbdl8g_frontal"
 CALIBRATION = REPO / "spine_model" / "nbdl_controller_calibration.csv"
 
 
+def _best_calibration_row() -> pd.Series:
+    """The best calibration row run with the config's muscle paths (``nbdl.curved_muscle_paths``;
+    the rows before the curved paths have the column false or empty)."""
+    table = pd.read_csv(CALIBRATION)
+    curved = table["curved_muscle_paths"].astype(str).str.lower() == "true"
+    table = table[(curved == bool(validate_config({})["nbdl"]["curved_muscle_paths"])) & (table["status"] == "ok")]
+    return table.sort_values("iso_mean", ascending=False).iloc[0]
+
+
 @pytest.fixture(scope="module")
 def controller():
     return NeckController(head_angle_gain=1.0, head_rate_gain=0.1, length_gain=1.0, delay_s=0.02,
@@ -169,9 +178,9 @@ def test_nbdl8g_sled_pulse_is_the_nominal_8_g_deceleration():
 
 
 def test_config_controller_defaults_are_the_best_calibration_row():
-    """The calibrated gains (scripts/calibrate_controller.py, NBDL 8 g mean) are the config defaults."""
-    table = pd.read_csv(CALIBRATION)
-    best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
+    """The calibrated gains (scripts/calibrate_controller.py, NBDL 8 g mean, the rows of the
+    config's muscle paths) are the config defaults."""
+    best = _best_calibration_row()
     gains = validate_config({})["nbdl"]["controller"]
     for key in ("head_angle_gain", "head_rate_gain", "length_gain", "delay_ms", "co_contraction",
                 "head_acceleration_gain"):
@@ -184,10 +193,11 @@ def test_default_controller_rests_in_the_posture_branch_it_was_calibrated_in(mod
     from. The config defaults must start from the branch of their calibration row (C1-C2 rotation
     within 1 deg of the row's), so that a flip of the branch fails here, not silently in the scores."""
     from spine_model.cases import muscle_rest_state
-    from spine_model.pipeline import controller_for
-    table = pd.read_csv(CALIBRATION)
-    best = table[table["status"] == "ok"].sort_values("iso_mean", ascending=False).iloc[0]
-    _, _, rest = muscle_rest_state(model, controller_for(validate_config({})), G_STANDARD, "defaults")
+    from spine_model.pipeline import controller_for, nbdl_muscle_paths
+    best = _best_calibration_row()
+    config = validate_config({})
+    _, _, rest = muscle_rest_state(model, controller_for(config), G_STANDARD, "defaults",
+                                   muscle_paths=nbdl_muscle_paths(config, model))
     assert rest.level_rotation_deg["C1-C2"] == pytest.approx(best["rest_C1-C2_deg"], abs=1.0)
     assert rest.head_pitch_deg == pytest.approx(best["rest_head_pitch_deg"], abs=0.5)
 

@@ -186,6 +186,10 @@ properties:
             type: number
             minimum: 0
             default: 0.0
+      curved_muscle_paths:
+        description: Curved neck-muscle paths in the NBDL and lateral cases (spine_model.muscle_via) - every muscle tied by a via point to each cervical vertebra it passes, at its rest path (ASSUMPTION after the curved muscles of van der Horst 2002; the straight HYOID lines lose the lower-neck extensor moment arm in flexion, docs/diagnosis_nbdl_controller.md). false - the straight HYOID paths (sensitivity).
+        type: boolean
+        default: true
   lateral:
     description: 7 g lateral case (paper Fig 5), toward the left and the right (one case nbdl7g_lateral_<side> each); no public lateral data - the pulse shape is a labelled assumption.
     type: object
