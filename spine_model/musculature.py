@@ -1072,13 +1072,15 @@ class NeckController:
     No gain, delay or co-contraction level is available from the cited papers (their abstracts,
     in the literature notes, give none): every value is CALIBRATED on the NBDL 8 g mean input and
     validated on NBDL 15 g (``spine_model/nbdl_controller_calibration.csv``, scripts/calibrate_controller.py;
-    the defaults of config ``nbdl.controller``: K_p 0.5409 /rad, K_d 0.572 s/rad, K_l 1.568 /l_opt,
-    delay 10 ms (the lower bound of the searched 10-60 ms), co-contraction 0.02838, K_a 0 (the
-    search's best, K_a 0.2003 /g, scored 0.7907, the same point without it 0.7914: the otolith-type
-    loop is kept as an option but not supported by the 8 g data); objective the mean ISO/TS 18571
-    overall score of the six head channels, 0.7914, i.e. a fit error of 0.209;
-    docs/diagnosis_nbdl_controller.md). The fit depends on the branch of the rest posture far more
-    than on the gains (same file).
+    the defaults of config ``nbdl.controller``, calibrated with the curved muscle paths of
+    :mod:`spine_model.muscle_via` (config ``nbdl.curved_muscle_paths``): K_p 0.2639 /rad, K_d
+    0.9745 s/rad, K_l 2.574 /l_opt, delay 10 ms (the lower bound of the searched 10-60 ms),
+    co-contraction 0.05857, K_a 0 (the otolith-type loop is kept as an option but not supported
+    by the 8 g data); objective the mean ISO/TS 18571 overall score of the six head channels,
+    0.7742, i.e. a fit error of 0.226; docs/diagnosis_nbdl_controller.md). With the straight HYOID
+    paths the best was K_p 0.5409, K_d 0.572, K_l 1.568, 10 ms, 0.02838 (0.7914), but in a
+    buckled rest posture whose branch decided the fit more than the gains (same file); the curved
+    paths remove that buckle.
     """
 
     head_angle_gain: float   # K_p [1/rad]

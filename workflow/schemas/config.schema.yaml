@@ -149,7 +149,7 @@ properties:
         uniqueItems: true
         default: [controlled, none]
       controller:
-        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input (objective - the mean ISO/TS 18571 overall score of the six head channels, 0.7914 at the defaults; the best row of spine_model/nbdl_controller_calibration.csv, written by scripts/calibrate_controller.py); validated on NBDL 15 g, never fitted to it.
+        description: Closed-loop neck-muscle controller (spine_model.musculature.NeckController); defaults calibrated on the NBDL 8 g mean input with the curved muscle paths (objective - the mean ISO/TS 18571 overall score of the six head channels, 0.7742 at the defaults; the best row of spine_model/nbdl_controller_calibration.csv with curved_muscle_paths true, written by scripts/calibrate_controller.py); validated on NBDL 15 g, never fitted to it.
         type: object
         additionalProperties: false
         default: {}
@@ -158,17 +158,17 @@ properties:
             description: Head-in-space pitch feedback gain K_p [1/rad] (excitation per rad of head flexion; extensors +, flexors -).
             type: number
             minimum: 0
-            default: 0.5409
+            default: 0.2639
           head_rate_gain:
             description: Head pitch rate feedback gain K_d [s/rad].
             type: number
             minimum: 0
-            default: 0.572
+            default: 0.9745
           length_gain:
             description: Muscle-length (spindle) feedback gain K_l [excitation per optimal fibre length of stretch beyond rest].
             type: number
             minimum: 0
-            default: 1.568
+            default: 2.574
           delay_ms:
             description: Neural delay of all feedback loops [ms] (the calibration searched 10-60 ms, an ASSUMPTION range; the default sits at its lower bound).
             type: number
@@ -180,9 +180,9 @@ properties:
             type: number
             minimum: 0
             maximum: 1
-            default: 0.02838
+            default: 0.05857
           head_acceleration_gain:
-            description: Head linear acceleration (otolith-type vestibular) feedback gain K_a [excitation per g of head CG acceleration in the head frame; a deceleration drives the extensors]. Calibrated to 0 - at the simplex best K_a 0.2 scored 0.7907 on NBDL 8 g against 0.7914 without it.
+            description: Head linear acceleration (otolith-type vestibular) feedback gain K_a [excitation per g of head CG acceleration in the head frame; a deceleration drives the extensors]. Calibrated to 0 - straight paths: at the simplex best K_a 0.2 scored 0.7907 on NBDL 8 g against 0.7914 without it; curved paths: the simplex stayed at 0.
             type: number
             minimum: 0
             default: 0.0
