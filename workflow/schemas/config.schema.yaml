@@ -182,7 +182,7 @@ properties:
             maximum: 1
             default: 0.05857
           head_acceleration_gain:
-            description: Head linear acceleration (otolith-type vestibular) feedback gain K_a [excitation per g of head CG acceleration in the head frame; a deceleration drives the extensors]. Calibrated to 0 - straight paths: at the simplex best K_a 0.2 scored 0.7907 on NBDL 8 g against 0.7914 without it; curved paths: the simplex stayed at 0.
+            description: Head linear acceleration (otolith-type vestibular) feedback gain K_a [excitation per g of head CG acceleration in the head frame; a deceleration drives the extensors]. Calibrated to 0 - with the straight paths the simplex best K_a 0.2 scored 0.7907 on NBDL 8 g against 0.7914 without it; with the curved paths the simplex stayed at 0.
             type: number
             minimum: 0
             default: 0.0
