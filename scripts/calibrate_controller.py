@@ -19,9 +19,11 @@ rows are in the git history of the output table): stage 'screen' runs the new ot
 K_a over :data:`SCREEN` with the other parameters at :data:`START`; stage 'nelder-mead' runs a
 Nelder-Mead simplex over all six parameters from the best row so far, the parameters scaled by
 :data:`STEP` (the initial simplex edges) and held within :data:`BOUNDS` (a point outside is
-clipped onto them before it is run). Every evaluated point is one row of the output table (the
-table is rewritten after each run, so a stopped search keeps its rows); the best row's parameters
-are the defaults of ``nbdl.controller`` in workflow/schemas/config.schema.yaml
+clipped onto them before it is run); stage 'start' runs the config defaults only. The muscle
+paths are the config's (``nbdl.curved_muscle_paths``, column ``curved_muscle_paths``; rows of the
+other paths are kept but never reused or chosen). Every evaluated point is one row of the output
+table (the table is rewritten after each run, so a stopped search keeps its rows); the best row's
+parameters (of the config's paths) are the defaults of ``nbdl.controller`` in workflow/schemas/config.schema.yaml
 (tests/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
 (``--validate`` only reports it).
 """
