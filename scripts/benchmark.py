@@ -35,7 +35,7 @@ from spine_model.config import load_config  # noqa: E402
 from spine_model.io import atomic_write_csv  # noqa: E402
 from spine_model.musculature import run_whiplash_muscles  # noqa: E402
 from spine_model.whole_spine import run_rear_impact  # noqa: E402
-from spine_model.pipeline import controller_for, excitation_for, model_for, solver_settings  # noqa: E402
+from spine_model.pipeline import controller_for, excitation_for, model_for, nbdl_muscle_paths, solver_settings  # noqa: E402
 from spine_model.pulses import triangular_pulse  # noqa: E402
 
 
@@ -169,7 +169,8 @@ def bench_nbdl(config: dict, model, series: str, muscles: bool) -> dict:
     start = time.perf_counter()
     _, _, info = run_nbdl_frontal(model, motion, settings, gravity=G_STANDARD if nbdl_config["gravity"] else 0.0,
                                   case=case, postural_hold=nbdl_config["postural_hold"],
-                                  controller=controller_for(config) if muscles else None)
+                                  controller=controller_for(config) if muscles else None,
+                                  muscle_paths=nbdl_muscle_paths(config, model) if muscles else None)
     total = time.perf_counter() - start
     what = ("72 muscles under the controller; total_s with the tonic activation and the static muscle equilibrium"
             if muscles else "without muscles (postural moments); total_s with the static gravity equilibrium")

@@ -341,7 +341,8 @@ def simulate_case(config: Mapping, case, model: ResolvedModel, root: Path = REPO
         series, metrics, _ = run_nbdl_frontal(model, motion, settings,
                                               gravity=G_STANDARD if settings_nbdl["gravity"] else 0.0,
                                               case=case.name, postural_hold=settings_nbdl["postural_hold"],
-                                              controller=controller)
+                                              controller=controller,
+                                              muscle_paths=pipeline.nbdl_muscle_paths(config, model) if controller else None)
         peaks = whiplash_metrics(series)  # the case's own metrics keep their names (head angle in the sled frame)
         return series, pd.concat([metrics, peaks[~peaks["metric"].isin(metrics["metric"])]], ignore_index=True)
     raise ConfigError(f"case '{case.name}': family '{case.family}' cannot be swept; families {list(FAMILIES)}")
