@@ -19,7 +19,7 @@ from spine_model.model.parameters import BODIES, ResolvedModel
 
 def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gravity: float = G_STANDARD,
                      case: str = "nbdl", postural_hold: bool = True,
-                     controller=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
+                     controller=None, muscle_paths=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """NBDL frontal: T1 driven by the measured T1 motion (:class:`spine_model.loading.nbdl.T1Motion`), gravity
     on, starting at rest.
 
@@ -27,7 +27,7 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
     that stand in for the volunteers' tonic neck muscles (:func:`postural_torques`) unless
     ``postural_hold`` is False. A :class:`spine_model.mbs.musculature.NeckController`: the 72 HYOID
     muscles hold the head (:func:`muscle_rest_state`, no postural moments) and react under the
-    controller during the impact.
+    controller during the impact; ``muscle_paths``: their path table (:func:`muscle_rest_state`).
 
     The time series holds the results contract plus sled-frame channels compared with the
     volunteers: head CG and occipital-condyle (C0-C1 joint centre, on the head) displacements,
@@ -38,7 +38,7 @@ def run_nbdl_frontal(model: ResolvedModel, motion, settings: SolverSettings, gra
         coordinates, equilibrium, _ = gravity_equilibrium(model, gravity, context=case, postural_hold=postural_hold)
         torques = postural_torques(model, gravity) if postural_hold else {}
     else:
-        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case, muscle_paths=muscle_paths)
         coordinates, torques = rest.coordinates, {}
         equilibrium = {"rotations": {"C0": rest.rotations["C0"][None]}, "positions": {"C0": rest.positions["C0"][None]}}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, base_motion=motion,
@@ -102,17 +102,17 @@ def max_muscle_force_ratio(musculature, series: pd.DataFrame, case: str) -> floa
 
 
 def run_lateral(model: ResolvedModel, pulse: Pulse, settings: SolverSettings, gravity: float = G_STANDARD,
-                case: str = "lateral", controller=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
+                case: str = "lateral", controller=None, muscle_paths=None) -> tuple[pd.DataFrame, pd.DataFrame, CaseRun]:
     """Lateral sled: T1 translates (no rotation) with a pulse along y, gravity on, from rest: with
     the postural moments (:func:`postural_torques`) and no muscles (``controller`` None), or with
     the muscles held and controlled as in :func:`run_nbdl_frontal`. The time series adds the head
-    CG absolute acceleration (global axes) in g."""
+    CG absolute acceleration (global axes) in g. ``muscle_paths``: as :func:`run_nbdl_frontal`."""
     musculature, tonic, rest = None, None, None
     if controller is None:
         coordinates, _, _ = gravity_equilibrium(model, gravity, context=case)
         torques = postural_torques(model, gravity)
     else:
-        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case)
+        musculature, tonic, rest = muscle_rest_state(model, controller, gravity, case, muscle_paths=muscle_paths)
         coordinates, torques = rest.coordinates, {}
     built = build(model, BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True,
                                       base_acceleration=pulse, gravity=gravity,

@@ -89,16 +89,17 @@ MAX_HELD_DEVIATION_DEG = 3.0
 rest state (found: 0.7 deg, from the axial / shear deflections); beyond it the solve is wrong."""
 
 
-def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: str):
+def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: str, muscle_paths=None):
     """The 72 HYOID muscles under the closed-loop controller, holding the upright posture under
     gravity (T1 held by the driven-base joint): the tonic activation (static optimisation,
     :func:`spine_model.loading.posture.tonic_activation`, with the controller's co-contraction), then
     the static equilibrium with the muscle loads following the pose
     (:func:`spine_model.mbs.musculature.equilibrate`). Raises if a level of the held posture deviates
     more than :data:`MAX_HELD_DEVIATION_DEG` from the reference. Returns (musculature, tonic,
-    equilibrium)."""
+    equilibrium). ``muscle_paths``: a path table (muscle_paths.csv layout, e.g. the curved paths of
+    :func:`spine_model.mbs.muscle_via.model_curved_paths`); default the straight HYOID paths."""
 
-    musculature = Musculature(model, CONTROLLED, controller=controller)
+    musculature = Musculature(model, CONTROLLED, controller=controller, paths=muscle_paths)
     tonic = tonic_activation(model, musculature, gravity, controller.co_contraction)
     musculature.set_tonic_activation(tonic.activation, tonic.extensor_sign, tonic.lateral_sign)
     options = BuildOptions(bodies=list(BODIES), fixed_body="T1", driven_base=True, gravity=gravity)
