@@ -83,6 +83,9 @@ class BuildOptions:
     # for rotation about one axis (the NBDL T1 sagittal rotation).
     driven_base: bool = False
     base_motion: Callable[[float], np.ndarray] | None = None
+    # driven base only: False leaves the base a free body without the drive joint (the seated whole
+    # spine, whose pelvis rests on the seat's contacts, spine_model.seat)
+    hold_base: bool = True
     gravity: float = 0.0  # [m/s^2] along -z
     # [N] at the CG / [Nm], global: a function of t (static solves: of the load factor), or a constant
     # 3-vector, applied without a user function (dynamic runs only: a static ramp needs a function)
@@ -580,7 +583,10 @@ def build(model: ResolvedModel, options: BuildOptions) -> BuiltModel:
                              loadVectorUserFunction=body_torque)
 
     pre_step_updates = []  # functions (mbs, t) run once per step (_set_pre_step_updates)
-    if options.driven_base:
+    if options.driven_base and not options.hold_base:
+        if options.base_motion is not None:
+            raise ModelParameterError("build options: base_motion needs the base held (hold_base=True)")
+    elif options.driven_base:
         base_motion = options.base_motion
         drive = mbs.CreateGenericJoint(name="base_drive", itemNumbers=[ground, body_index[options.fixed_body]],
                                        position=list(cg[options.fixed_body]), useGlobalFrame=True,

@@ -242,7 +242,7 @@ properties:
         description: Peaks [g] of the triangular sacrum pulses (the bench-top shape); one case rear_impact_whole_spine_<peak>g each.
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 50}
-        default: [4.5]
+        default: [2.5, 4.5, 6.5]
       rear_impact_muscles:
         description: Muscle states of the rear impact; 'none' = case rear_impact_whole_spine_<peak>g, 'passive' = rear_impact_whole_spine_<peak>g_passive with the thoracolumbar erector spinae and multifidus (spine_model.whole_spine.thoracolumbar_musculature).
         type: array
@@ -265,6 +265,173 @@ properties:
         description: Support the back by a rigid vertical seat back at the thoracic and lumbar spinous processes (spine_model.whole_spine.SeatBack; parameters seat.*, all assumptions); false lets the trunk pivot freely about the sacrum.
         type: boolean
         default: true
+      rear_impact_head_restraint:
+        description: Head-restraint states of the seated rear impact; 'with' = case rear_impact_whole_spine_<peak>g[_passive], 'without' = the same name + '_nohr' (spine_model.seat.Seat).
+        type: array
+        items: {type: string, enum: [with, without]}
+        minItems: 1
+        uniqueItems: true
+        default: [with, without]
+      seat:
+        description: The seat of the rear impact (spine_model.seat) - pan, hinged seat back, optional head restraint; frictionless compression-only contacts (quadratic toe, then linear, Kelvin-Voigt damping). No seat, foam or back-tissue data is in ../shared - every value is an ASSUMPTION, its range is the schema's minimum / maximum.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          recline_deg:
+            description: "Seat-back recline from the vertical; the occupant's back line (least-squares line through the T1-L5 spinous tips) lies on it. ASSUMPTION (a typical car seat-back angle; no seat data in ../shared), range 5-40 deg."
+            x-unit: "deg"
+            type: number
+            minimum: 5.0
+            maximum: 40.0
+            default: 23.0
+          pan_angle_deg:
+            description: "Seat-pan angle to the horizontal, front up. ASSUMPTION, range 0-25 deg."
+            x-unit: "deg"
+            type: number
+            minimum: 0.0
+            maximum: 25.0
+            default: 12.0
+          pan_point_half_spacing_mm:
+            description: "Half the left-right spacing of the pan contact points under the pelvis (the ischial tuberosities). ASSUMPTION, range 30-90 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 30.0
+            maximum: 90.0
+            default: 60.0
+          pan_point_fore_aft_mm:
+            description: "Fore / aft offset of the pan contact points from the pelvis CG (front and rear pair; no thighs in the model). ASSUMPTION, range 10-100 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 10.0
+            maximum: 100.0
+            default: 40.0
+          pan_point_depth_mm:
+            description: "Depth of the pan contact points below the pelvis (sacrum body) CG. ASSUMPTION, range 50-130 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 50.0
+            maximum: 130.0
+            default: 90.0
+          pan_stiffness_N_per_mm:
+            description: "Linear stiffness of each of the 4 pan contacts (cushion + buttock tissue). ASSUMPTION, range 5-500 N/mm."
+            x-unit: "N/mm"
+            type: number
+            minimum: 5.0
+            maximum: 500.0
+            default: 50.0
+          pan_toe_mm:
+            description: "Quadratic toe of the pan contacts before the linear stiffness. ASSUMPTION, range 0.5-30 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 0.5
+            maximum: 30.0
+            default: 5.0
+          pan_shear_stiffness_N_per_mm:
+            description: "Tangential (shear) stiffness of each pan contact - the pelvis sticks to the cushion (no sliding; the friction limit is not checked), cushion and buttock-tissue shear as a linear spring. ASSUMPTION, range 1-200 N/mm."
+            x-unit: "N/mm"
+            type: number
+            minimum: 1.0
+            maximum: 200.0
+            default: 20.0
+          back_half_width_mm:
+            description: "Half the left-right spacing of the two seat-back contacts per body (the back's posterior surface across its width: paraspinal muscles, scapulae). ASSUMPTION, range 0-150 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 0.0
+            maximum: 150.0
+            default: 50.0
+          back_stiffness_N_per_mm:
+            description: "Linear stiffness of each seat-back contact (2 per body T1-L5 and the sacrum, 36 contacts: 360 N/mm in all; foam + back tissue). ASSUMPTION, range 1-200 N/mm."
+            x-unit: "N/mm"
+            type: number
+            minimum: 1.0
+            maximum: 200.0
+            default: 10.0
+          back_toe_mm:
+            description: "Quadratic toe of the seat-back contacts. ASSUMPTION, range 0.5-30 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 0.5
+            maximum: 30.0
+            default: 5.0
+          back_height_mm:
+            description: "Seat-back height from the hinge along the back line (its top edge; the head counts as behind the seat back only below it). ASSUMPTION, range 400-900 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 400.0
+            maximum: 900.0
+            default: 600.0
+          damping_time_ms:
+            description: "Kelvin-Voigt time constant of every seat contact (the order of the model's other damping times). ASSUMPTION, range 0-50 ms."
+            x-unit: "ms"
+            type: number
+            minimum: 0.0
+            maximum: 50.0
+            default: 10.0
+          hinge_stiffness_Nm_per_rad:
+            description: "Rotational stiffness of the seat-back hinge (recliner + frame). ASSUMPTION, range 200-20000 N m/rad."
+            x-unit: "N m/rad"
+            type: number
+            minimum: 200.0
+            maximum: 20000.0
+            default: 2000.0
+          hinge_damping_Nms_per_rad:
+            description: "Rotational damping of the seat-back hinge. ASSUMPTION, range 0-500 N m s/rad."
+            x-unit: "N m s/rad"
+            type: number
+            minimum: 0.0
+            maximum: 500.0
+            default: 20.0
+          back_mass_kg:
+            description: "Mass of the seat back, lumped at the hinge (its weight and inertial load carried by the hinge). ASSUMPTION, range 1-30 kg."
+            x-unit: "kg"
+            type: number
+            minimum: 1.0
+            maximum: 30.0
+            default: 8.0
+          back_inertia_kgm2:
+            description: "Rotational inertia of the seat back about the hinge. ASSUMPTION (8 kg at about 0.3 m), range 0.05-5 kg m^2."
+            x-unit: "kg m^2"
+            type: number
+            minimum: 0.05
+            maximum: 5.0
+            default: 0.8
+          head_depth_mm:
+            description: "Distance from the head CG to the back of the head along the seat-back normal (the head-restraint contact point). ASSUMPTION (about half a head length), range 70-120 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 70.0
+            maximum: 120.0
+            default: 100.0
+          head_restraint_backset_mm:
+            description: "Horizontal gap between the back of the head and the head restraint in the rest posture (backset). ASSUMPTION, range 0-150 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 0.0
+            maximum: 150.0
+            default: 50.0
+          head_restraint_stiffness_N_per_mm:
+            description: "Linear stiffness of the head-restraint contact (foam). ASSUMPTION, range 2-300 N/mm."
+            x-unit: "N/mm"
+            type: number
+            minimum: 2.0
+            maximum: 300.0
+            default: 30.0
+          head_restraint_toe_mm:
+            description: "Quadratic toe of the head-restraint contact. ASSUMPTION, range 0.5-30 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 0.5
+            maximum: 30.0
+            default: 5.0
+          settle_ms:
+            description: "Settling phase under gravity before the pulse (a dynamic run; the outputs start at the pulse onset). Stated choice; the largest body speed at its end is reported (metric settled_max_speed_m_s) and warned about above 0.05 m/s (not settled)."
+            x-unit: "ms"
+            type: number
+            minimum: 20.0
+            maximum: 2000.0
+            default: 200.0
       consistency_peak_g:
         description: Peak [g] of the whiplash pulse applied at T1 of the whole-spine model and of the cervical model.
         type: number
