@@ -34,12 +34,13 @@ lateral:                          # paper Fig 5; no public data: pulse shape = N
 vertical:                         # axial loading head-T1; no public cervical data here (model only)
   max_force_N: 250.0              # covers the 223 N compression peak of the Yale bench-top tests (Ivancic 2006)
   load_steps: 25
-whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); no pelvis-seat contact, no head restraint
-  rear_impact_peaks_g: [4.5]      # triangular sacrum pulse, the bench-top shape (a stated choice)
+whole_spine:                      # C0 ... sacrum (spine_model.whole_spine); the seated rear impact: spine_model.seat
+  rear_impact_peaks_g: [2.5, 4.5, 6.5]  # triangular sled pulse, the bench-top shape (a stated choice); issue 17 section 4
   rear_impact_muscles: [none, passive]  # passive: thoracolumbar erector spinae + multifidus (MyoTorso)
+  rear_impact_head_restraint: [with, without]  # 'without': case name + _nohr
   pulse_duration_ms: 105.0
-  end_time_ms: 300.0
-  seat_back: true                 # rigid vertical seat back at the T2-L5 spinous tips (seat.* parameters: assumptions)
+  end_time_ms: 300.0              # after the pulse onset (the settling phase whole_spine.seat.settle_ms comes first)
+  seat: {}                        # pan, hinged seat back, head restraint: every key and its default in the schema
   consistency_peak_g: 8.5         # whiplash pulse at T1: whole spine vs cervical model
   vertical_max_force_N: 200.0     # the passive column collapses between 200 and 400 N
   vertical_load_steps: 20

@@ -48,7 +48,7 @@ FAMILY_OUTPUTS = {
     "nbdl_frontal": ("metrics.csv", "timeseries.csv", "model.yaml"),
     "lateral": ("metrics.csv", "timeseries.csv", "model.yaml"),
     "vertical": ("metrics.csv", "curve.csv"),
-    "rear_impact": ("metrics.csv", "timeseries.csv", "poses.csv"),
+    "rear_impact": ("metrics.csv", "timeseries.csv", "poses.csv", "seat.csv"),
     "whole_spine_consistency": ("metrics.csv",),
     "whole_spine_vertical": ("metrics.csv", "curve.csv"),
 }
@@ -222,7 +222,11 @@ class CaseRegistry:
             pulse = PulseSpec(peak_label(peak), "triangular", float(peak), whole["pulse_duration_ms"], None)
             for state in whole["rear_impact_muscles"]:
                 suffix = "" if state == "none" else f"_{state}"
-                self._add(Case(f"rear_impact_whole_spine_{pulse.label}{suffix}", "rear_impact", pulse, state))
+                # the seated occupant (spine_model.seat) with and without the head restraint
+                for restraint in whole["rear_impact_head_restraint"]:
+                    tail = "" if restraint == "with" else "_nohr"
+                    self._add(Case(f"rear_impact_whole_spine_{pulse.label}{suffix}{tail}", "rear_impact", pulse, state,
+                                   variant=restraint))
         self._add(Case("whole_spine_whiplash_consistency", "whole_spine_consistency"))
         for direction in ("compression", "tension"):
             self._add(Case(f"whole_spine_vertical_{direction}", "whole_spine_vertical", variant=direction))
@@ -402,7 +406,7 @@ RULE_CONFIG = {
                 "nbdl.controller"),
     "vertical": ("model_overrides", "vertical"),
     "thoracolumbar_errors": ("model_overrides",),
-    "rear_impact": ("model_overrides", "solver", "whole_spine.end_time_ms", "whole_spine.seat_back"),
+    "rear_impact": ("model_overrides", "solver", "whole_spine.end_time_ms", "whole_spine.seat"),
     "whole_spine_consistency": ("model_overrides", "solver", "whole_spine.consistency_peak_g") + _TRIANGLE,
     "whole_spine_vertical": ("model_overrides", "whole_spine.vertical_max_force_N", "whole_spine.vertical_load_steps"),
     "figures": ("model_overrides",),

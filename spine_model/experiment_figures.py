@@ -189,7 +189,7 @@ def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
                 ax.plot(time, series[column] - series[column].iloc[0], color=STYLE["cycle"][index % 10],
                         linewidth=1.0, linestyle=styles[number % len(styles)], label=label)
         axes[2].plot(time, series["t1_rotation_deg"] - series["t1_rotation_deg"].iloc[0], linewidth=STYLE["linewidth"],
-                     label=f"T1 rel. sacrum ({case})")
+                     label=f"T1 rel. pelvis ({case})")
         axes[2].plot(time, series["head_rotation_t1_deg"] - series["head_rotation_t1_deg"].iloc[0],
                      linewidth=STYLE["linewidth"], linestyle="--", label=f"head rel. T1 ({case})")
     for ax, label in zip(axes, ["thoracic levels [deg]", "lumbar levels [deg]", "rotation [deg]"]):
@@ -197,11 +197,11 @@ def plot_rear_impact(series_by_case: Mapping[str, pd.DataFrame]) -> Figure:
         _style_axes(ax, "time [ms]", label)
         _legend(ax, loc="lower left", ncols=4, fontsize=STYLE["font_size"] - 3)
     cases = ", ".join(f"{case} {styles[n % len(styles)]}" for n, case in enumerate(series_by_case))
-    add_note(axes[2], "Rigid vertical seat back at the T2-L5 spinous tips (an assumed contact law), no pelvis-"
-                      "seat contact, no head restraint; '_passive': thoracolumbar muscles passive, none at the neck. "
+    add_note(axes[2], "Seated occupant (spine_model.seat): pan, hinged seat back across the trunk, head restraint "
+                      "('_nohr': none); all seat values assumptions; '_passive': thoracolumbar muscles passive, none at the neck. "
                       f"Line styles: {cases}. No public whole-spine rear-impact data: model only.",
              loc="upper right", wrap=60)
-    fig.suptitle("Whole spine, rear impact (sacrum driven, gravity on), flexion +",
+    fig.suptitle("Whole spine, seated rear impact (sled drives the seat, gravity on), flexion +",
                  fontsize=STYLE["title_size"])
     return fig
 

@@ -108,9 +108,11 @@ def plot_model_views(model: ResolvedModel):
 
 
 def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0, 120.0), title: str = "",
-                  bodies=None, height: float = 5.0):
+                  bodies=None, height: float = 5.0, seat: pd.DataFrame | None = None):
     """Fig 08: sagittal posture at the given times from the simulated body poses (``bodies``:
-    default the cervical BODIES; the whole-spine rear impact passes WHOLE_SPINE_BODIES)."""
+    default the cervical BODIES; the whole-spine rear impact passes WHOLE_SPINE_BODIES). ``seat``:
+    outline lines (columns part, index, x_m, z_m; spine_model.seat.seat_geometry_table) drawn in
+    every panel (the seat at the pulse onset)."""
     outlines = body_outlines(model, BODIES if bodies is None else bodies)
     figure, axes = plt.subplots(1, len(times_ms), figsize=(4 * len(times_ms), height), sharey=True)
     available = np.unique(poses["time_ms"])
@@ -128,6 +130,10 @@ def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0
                 moved = position + local @ rotation.T
                 axis.plot(moved[:, 0] * 1e3, moved[:, 1] * 1e3, color="0.2", lw=1)
             axis.plot(position[0] * 1e3, position[1] * 1e3, "k+", ms=5)
+        if seat is not None:
+            for part, line in seat.groupby("part"):
+                line = line.sort_values("index")
+                axis.plot(line["x_m"] * 1e3, line["z_m"] * 1e3, color="tab:blue", lw=3, alpha=0.6)
         axis.set_aspect("equal")
         axis.set_title(f"{time:.0f} ms")
         axis.set_xlabel("x anterior [mm]")

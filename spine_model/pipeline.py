@@ -413,23 +413,31 @@ def write_thoracolumbar_errors(config: dict, out: Path, root: Path = REPO) -> pd
 def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
                            articulation_nodes: Path | None = None) -> dict:
     """A rear-impact case of the registry (``rear_impact_whole_spine_<peak>g`` without muscles,
-    ``..._passive`` with the thoracolumbar muscles): sacrum driven by a triangular pulse (the
-    bench-top shape), gravity on, from the static seated equilibrium
-    (:func:`spine_model.whole_spine.run_rear_impact`); the cervical levels use the run's calibration."""
+    ``..._passive`` with the thoracolumbar muscles, ``..._nohr`` without the head restraint): the
+    seated occupant of :func:`spine_model.seat.run_seated_rear_impact` (config whole_spine.seat),
+    the sled driven by a triangular pulse after a settling phase under gravity; the cervical levels
+    use the run's calibration. Writes also seat.csv (the seat outline at the pulse onset) and
+    seat_parameters.csv (the seat's parameter table with units and sources)."""
+    from spine_model import seat as seat_module
     spec = _case(config, case)
     model = model_for(config, calibrated, articulation_nodes)
     pulse = spec.pulse.pulse()
     settings = _whole_spine_settings(config)
-    series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
-                                                        seat_back=config["whole_spine"]["seat_back"],
-                                                        muscles=spec.muscles)
+    series, metrics, info = seat_module.run_seated_rear_impact(
+        model, pulse, settings, seat=config["whole_spine"]["seat"], head_restraint=spec.variant != "without",
+        case=out_dir.name, muscles=spec.muscles)
     with _CaseDirectory(out_dir) as tmp:
         atomic_write_csv(tmp / "timeseries.csv", series)
         atomic_write_csv(tmp / "metrics.csv", metrics, float_format="%.6g")
         atomic_write_csv(tmp / "poses.csv", info["poses"])
+        atomic_write_csv(tmp / "seat.csv", info["seat_geometry"])
+        parameters = seat_module.seat_parameter_table()
+        parameters["value"] = [config["whole_spine"]["seat"][k.rsplit(".", 1)[1]] for k in parameters["key"]]
+        atomic_write_csv(tmp / "seat_parameters.csv", parameters)
         atomic_write_csv(tmp / "run.csv", pd.DataFrame([{
             "case": out_dir.name, "pulse": pulse.label, "simulated_s": info["simulated_seconds"],
-            "steps": info["steps"], "step_size_s": settings.step_size, "wall_s": info["wall_seconds"]}]))
+            "settle_s": info["settle_seconds"], "steps": info["steps"], "step_size_s": settings.step_size,
+            "wall_s": info["wall_seconds"]}]))
         model.write_yaml(tmp / "model.yaml")
     return info
 

@@ -55,7 +55,9 @@ def test_default_registry_keeps_the_paper_cases_and_figure_names():
         assert name in figures
     assert "posture_2.5g" in figures and "intervertebral_rotations_6.5g" in figures
     assert len(figures) == len(set(figures))
-    assert registry.names("rear_impact") == ["rear_impact_whole_spine_4.5g", "rear_impact_whole_spine_4.5g_passive"]
+    assert registry.names("rear_impact") == [f"rear_impact_whole_spine_{peak}{muscles}{restraint}"
+                                             for peak in ("2.5g", "4.5g", "6.5g") for muscles in ("", "_passive")
+                                             for restraint in ("", "_nohr")]
     assert len(registry.names()) == len(set(registry.names()))
 
 

@@ -96,7 +96,7 @@ def test_repository_configs_are_valid():
     update_config(merged, yaml.safe_load((REPO / ".test" / "config" / "config.yaml").read_text()))
     merged = validate_config(merged, origin=".test/config/config.yaml over config/config.yaml")
     assert merged["solver"]["step_size_ms"] == 0.2 and merged["nbdl"]["subjects"] == ["mean", "PID1635"]
-    assert merged["tolerances"] == config["tolerances"] and merged["whole_spine"]["seat_back"] is True
+    assert merged["tolerances"] == config["tolerances"] and merged["whole_spine"]["seat"]["recline_deg"] > 0
 
 
 def test_config_file_errors(tmp_path):

@@ -17,3 +17,6 @@ uncertainty:                      # a tiny sweep: 4 Latin-hypercube samples + th
   samples: 4
   cases: [whiplash_8.5g_none]
   batch_size: 3
+whole_spine:                      # the seated rear impact at 4.5 g with the head restraint only (12 cases in production)
+  rear_impact_peaks_g: [4.5]
+  rear_impact_head_restraint: [with]

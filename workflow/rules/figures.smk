@@ -41,6 +41,7 @@ rule validation_figures:
         validation="results/summary/validation.csv",
         rear_impact=case_files(REAR_IMPACT_CASES, "timeseries.csv"),
         rear_impact_poses=case_files(REAR_IMPACT_CASES[:1], "poses.csv"),
+        rear_impact_seat=case_files(REAR_IMPACT_CASES[:1], "seat.csv"),
         whole_vertical=case_files(WHOLE_SPINE_VERTICAL_CASES, "curve.csv"),
     output:
         [f"results/figures/{name}.png" for name in VALIDATION_FIGURES],

@@ -35,6 +35,7 @@ rule rear_impact:
         metrics=case_output("metrics.csv"),
         timeseries=case_output("timeseries.csv"),
         poses=case_output("poses.csv"),
+        seat=case_output("seat.csv"),
     params:
         case=case_params,
         config=config_of("rear_impact"),

@@ -239,7 +239,7 @@ properties:
     default: {}
     properties:
       rear_impact_peaks_g:
-        description: Peaks [g] of the triangular sacrum pulses (the bench-top shape); one case rear_impact_whole_spine_<peak>g each.
+        description: Peaks [g] of the triangular sled pulses of the seated rear impact (the bench-top shape); cases rear_impact_whole_spine_<peak>g[_passive][_nohr].
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 50}
         default: [2.5, 4.5, 6.5]
@@ -251,20 +251,16 @@ properties:
         uniqueItems: true
         default: [none, passive]
       pulse_duration_ms:
-        description: Duration [ms] of the triangular sacrum pulse.
+        description: Duration [ms] of the triangular sled pulse.
         type: number
         exclusiveMinimum: 0
         default: 105.0
       end_time_ms:
-        description: Simulated time [ms] of the rear impact.
+        description: Simulated time [ms] of the rear impact after the pulse onset (the settling phase whole_spine.seat.settle_ms runs first).
         type: number
         exclusiveMinimum: 0
         maximum: 2000
         default: 300.0
-      seat_back:
-        description: Support the back by a rigid vertical seat back at the thoracic and lumbar spinous processes (spine_model.whole_spine.SeatBack; parameters seat.*, all assumptions); false lets the trunk pivot freely about the sacrum.
-        type: boolean
-        default: true
       rear_impact_head_restraint:
         description: Head-restraint states of the seated rear impact; 'with' = case rear_impact_whole_spine_<peak>g[_passive], 'without' = the same name + '_nohr' (spine_model.seat.Seat).
         type: array

@@ -49,9 +49,11 @@ with redirect_to_log(snakemake.log[0]):
     save_figure(experiment_figures.plot_rear_impact(rear), out / "whole_spine_rear_impact")
     # posture snapshots of the first rear-impact case (no muscles), in the sled (sacrum) frame
     poses_path = Path(snakemake.input.rear_impact_poses[0])
+    seat = pd.read_csv(snakemake.input.rear_impact_seat[0])
     save_figure(model_views.plot_postures(
         model, pd.read_csv(poses_path), times_ms=(0.0, 100.0, 200.0, 300.0), bodies=WHOLE_SPINE_BODIES, height=7.0,
-        title=f"{poses_path.parent.name}: posture in the sled frame (sacrum held; seat back not drawn)"),
+        seat=seat, title=f"{poses_path.parent.name}: posture in the sled (seat) frame, occupant axes; seat (blue) "
+                         "at the pulse onset"),
         out / "whole_spine_rear_impact_postures")
     whole_vertical = by_variant(snakemake.input.whole_vertical)
     save_figure(experiment_figures.plot_whole_spine_vertical(whole_vertical), out / "whole_spine_vertical_loading")

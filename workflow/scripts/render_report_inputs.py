@@ -183,6 +183,13 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         put(fragment, R.metrics_comparison(tables) if tables
             else R.not_available(f"Metrics of the cases results/cases/{pattern}"), bool(tables))
 
+    # the seated rear impact: checks per case and the seat's parameter table ------------------
+    from spine_model import seat as seat_module
+    checks = seat_module.seat_checks_table(results_dir / "cases")
+    put("seat_checks.md", R.markdown_table(checks, float_format="{:.3g}") if len(checks)
+        else R.not_available("The seated rear-impact cases results/cases/rear_impact_whole_spine_*"), bool(len(checks)))
+    put("seat_parameters.md", R.markdown_table(seat_module.seat_parameter_table(), float_format="{:.4g}"), True)
+
     # musculature: the muscle set (package data) and the latency sensitivity ------------------
     from spine_model.parameters import DATA_DIR
     muscles = read_csv(DATA_DIR / "muscles.csv", MUSCLE_TABLE_COLUMNS)
