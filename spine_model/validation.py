@@ -541,7 +541,7 @@ def whole_spine_rows(metrics_by_case: dict[str, pd.DataFrame], tolerances: dict)
             for metric, unit in (("min_t1_rotation_deg", "deg"), ("min_head_rotation_t1_deg", "deg"),
                                  ("min_head_x_mm", "mm")):
                 rows.append(row(case, metric, unit, values[metric], "no data", None,
-                                source=f"{no_data}; seat back and its contact law are assumptions"))
+                                source=f"{no_data}; the seat (spine_model.seat) and its contact laws are assumptions"))
         elif case.startswith("whole_spine_vertical"):
             rows.append(row(case, f"secant axial stiffness at {values['max_force_N']:g} N", "N/mm",
                             values["secant_stiffness_N_per_mm"], "no data", None, source=no_data))
