@@ -166,7 +166,7 @@ class Seat:
         if missing:
             raise ValueError(f"seat: config whole_spine.seat lacks {missing}")
         self.config = dict(seat)
-        self.head_restraint = bool(head_restraint)
+        self.model = model
         self.frames = frames = seat_frames(model, seat, gravity)
         mm = 1e-3
         tau = seat["damping_time_ms"] * mm
@@ -205,13 +205,36 @@ class Seat:
         self.back_surface_point = min(back_rest, key=lambda p: float(n_b @ p))
         self.top = self.hinge + seat["back_height_mm"] * mm * u_b
         # the posterior point of the head at the head CG height
-        self.head_point = model.body("C0")["cg"] - seat["head_depth_mm"] * mm * n_b
-        if self.head_restraint:
-            add("head_restraint", "C0", self.head_point, True, n_b, seat["head_restraint_backset_mm"] * mm,
-                seat["head_restraint_stiffness_N_per_mm"] / mm, seat["head_restraint_toe_mm"] * mm)
+        # the back of the head: two points at the head CG height +- head_restraint_half_height along the
+        # seat back, head_depth behind the head CG (the head restraint's contact points)
+        half_height = seat["head_restraint_half_height_mm"] * mm
+        self.head_points = {f"head_restraint_{name}": model.body("C0")["cg"] - seat["head_depth_mm"] * mm * n_b
+                            + sign * half_height * u_b for name, sign in (("upper", 1.0), ("lower", -1.0))}
+        self._add = add
         self.contacts = contacts
+        self.head_restraint = False
+        if head_restraint:
+            self.place_head_restraint(rest, np.eye(3))
         self.sensors: tuple[int, int] | None = None
         self.seat_body: int | None = None
+
+    def place_head_restraint(self, settled: dict, seat_rotation: np.ndarray) -> None:
+        """Add the head restraint at the backset behind the back of the head in the ``settled``
+        posture (positions / rotations per body, last row) with the seat back turned by
+        ``seat_rotation`` (3x3): the plane on the seat back, normal = the seat back's normal."""
+        if self.head_restraint:
+            raise ValueError("seat: the head restraint is placed already")
+        seat, mm = self.config, 1e-3
+        normal = self.frames.back_normal
+        for name, point in self.head_points.items():
+            head = _rest_point(self.model, settled, "C0", point)
+            origin = self.hinge + seat_rotation @ (point - self.hinge)  # the seat-back marker at rest
+            separation = float((seat_rotation @ normal) @ (head - origin))
+            gap = seat["head_restraint_backset_mm"] * mm - separation  # clearance = separation + gap
+            self.contacts.append(SeatContact(name, "C0", np.asarray(point, float), True, normal, gap,
+                                             seat["head_restraint_stiffness_N_per_mm"] / mm,
+                                             seat["head_restraint_toe_mm"] * mm, seat["damping_time_ms"] * mm))
+        self.head_restraint = True
 
     # -- builder attachment ------------------------------------------------------------------------
     def attach(self, mbs, body_index: dict, cg: dict, keep_alive: list) -> None:
@@ -278,18 +301,65 @@ class Seat:
         (the plane through the most posterior back contact at rest) and of the head restraint
         (when fitted): < 0 = the head is behind it; and the head point's height above the seat-back
         top along the seat back (> 0: above the top, where no seat back can hold it)."""
-        head = positions["C0"] + np.einsum("nij,j->ni", rotations["C0"], self.head_point - cg["C0"])
         normal = np.einsum("nij,j->ni", seat_rotation, self.frames.back_normal)
         up = np.einsum("nij,j->ni", seat_rotation, self.frames.back_up)
         surface = self.hinge + np.einsum("nij,j->ni", seat_rotation, self.back_surface_point - self.hinge)
         top = self.hinge + np.einsum("nij,j->ni", seat_rotation, self.top - self.hinge)
-        out = {"head_clearance_seat_back_mm": np.einsum("ni,ni->n", normal, head - surface) * 1e3,
-               "head_above_seat_back_top_mm": np.einsum("ni,ni->n", up, head - top) * 1e3}
+        heads = {name: positions["C0"] + np.einsum("nij,j->ni", rotations["C0"], point - cg["C0"])
+                 for name, point in self.head_points.items()}
+        clearance = np.min([np.einsum("ni,ni->n", normal, head - surface) for head in heads.values()], axis=0)
+        # the lower head point's height above the top edge (the head is behind the seat back only below it)
+        lower = heads["head_restraint_lower"]
+        out = {"head_clearance_seat_back_mm": clearance * 1e3,
+               "head_above_seat_back_top_mm": np.einsum("ni,ni->n", up, lower - top) * 1e3}
         if self.head_restraint:
-            contact = next(c for c in self.contacts if c.name == "head_restraint")
-            origin = self.hinge + np.einsum("nij,j->ni", seat_rotation, contact.point - self.hinge)
-            out["head_clearance_restraint_mm"] = (np.einsum("ni,ni->n", normal, head - origin) + contact.gap) * 1e3
+            values = []
+            for contact in self.contacts:
+                if contact.name in heads:
+                    origin = self.hinge + np.einsum("nij,j->ni", seat_rotation, contact.point - self.hinge)
+                    values.append(np.einsum("ni,ni->n", normal, heads[contact.name] - origin) + contact.gap)
+            out["head_clearance_restraint_mm"] = np.min(values, axis=0) * 1e3
         return out
+
+
+class SettlingDamper:
+    """Dynamic relaxation of the settling phase (builder attachment): every occupant body gets a
+    viscous damper to the sled, force -m v / tau and torque -I w / tau (tau = ``damping_time`` [s],
+    I the body's largest principal inertia), acting only while t < ``until`` [s]; from then on it is
+    exactly zero, so it changes no force of the rest state and none of the impact. A numerical
+    device: it takes the occupant's kinetic energy out while it settles onto the seat."""
+
+    def __init__(self, model: ResolvedModel, damping_time: float, until: float):
+        if not damping_time > 0:
+            raise ValueError(f"settling damper: the damping time must be > 0 s, got {damping_time}")
+        self.model, self.tau, self.until = model, float(damping_time), float(until)
+
+    def attach(self, mbs, body_index: dict, cg: dict, keep_alive: list) -> None:
+        import exudyn as exu
+        ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
+        for body, index in body_index.items():
+            data = self.model.body(body)
+            c_t = data["mass"] / self.tau
+            c_r = float(np.linalg.eigvalsh(data["inertia"]).max()) / self.tau
+            function = self._function(mbs, c_t, c_r, exu)
+            keep_alive.append(function)
+            mbs.CreateRigidBodySpringDamper(
+                name=f"settling_damper_{body}", itemNumbers=[ground, index], localPosition0=list(cg[body]),
+                localPosition1=[0.0, 0.0, 0.0], stiffness=np.zeros((6, 6)), damping=np.diag([c_t] * 3 + [c_r] * 3),
+                useGlobalFrame=False, springForceTorqueUserFunction=function)
+
+    def _function(self, mbs, c_t: float, c_r: float, exu):
+        from exudyn.advancedUtilities import CreateSymbolicUserFunction
+        until = self.until
+
+        def force_torque(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                         stiffness, damping, rotJ0, rotJ1, offset):
+            on = exu.symbolic.IfThenElse(t < until, exu.symbolic.Real(1.0), exu.symbolic.Real(0.0))
+            return [on * c_t * velocity[0], on * c_t * velocity[1], on * c_t * velocity[2],
+                    on * c_r * angularVelocity[0], on * c_r * angularVelocity[1], on * c_r * angularVelocity[2]]
+
+        return CreateSymbolicUserFunction(mbs, force_torque, "springForceTorqueUserFunction",
+                                          itemTypeName="ObjectConnectorRigidBodySpringDamper")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -333,13 +403,19 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
                            case: str = "seated_rear_impact", muscles: str = "none",
                            settle_ms: float | None = None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """Seated whole spine in a rear impact: the sled (seat) driven by ``pulse`` (world x), after a
-    settling phase under gravity. ``settings.end_time`` is the time after the pulse onset; the run
-    integrates settle + end_time. ``seat``: config whole_spine.seat (default: the schema defaults).
+    settling phase under gravity. ``seat``: config whole_spine.seat (default: the schema defaults).
 
-    Returns (time series from the pulse onset, metrics, info). The time series follow
+    Two runs: (1) settling: the occupant, placed touching the seat in the reference posture, settles
+    under gravity for ``settle_ms`` with the :class:`SettlingDamper` (no pulse, no head restraint);
+    (2) the impact from the settled positions at rest (the settled speed, metric
+    ``settled_max_speed_m_s``, is warned about above :data:`MAX_SETTLED_SPEED`), the head restraint
+    placed at its backset behind the settled head, the sled pulse from t = 0 to ``settings.end_time``.
+
+    Returns (time series, metrics, info). The time series follow
     :func:`spine_model.whole_spine.run_rear_impact` (everything relative to the sacrum = pelvis, in the
     model frame; sled_accel_g the sled pulse) plus per seat contact ``seat_penetration_<name>_mm``,
     ``seat_back_rotation_deg`` (rearward +) and the head clearances (:meth:`Seat.head_clearances`)."""
+    import exudyn as exu
     from spine_model.builder import BuildOptions, build
     from spine_model.cases import constant_loads, pose_table, postural_torques
     from spine_model.simulate import SimulationError, check_finite_and_bounded, run_dynamic, timeseries
@@ -355,58 +431,58 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
     frames = seat_frames(model, seat, gravity)
     weights = {b: model.body(b)["mass"] * frames.gravity for b in WHOLE_SPINE_BODIES}
     gravity_loads = {b: (w, np.zeros(3)) for b, w in weights.items()}
-    musculature = thoracolumbar_musculature(model) if muscles == "passive" else None
+
+    def musculature_of_run():
+        return thoracolumbar_musculature(model) if muscles == "passive" else None
+
     # the head-neck is held by the postural moments (for the turned gravity, base T1); the trunk is
     # not: it leans on the seat back, which carries its weight with the pan (the occupant relaxes into
     # the seat); with muscles the pairs also balance their resting moments at every level
     torques = postural_torques(model, 0.0, base="T1", extra_loads=gravity_loads)
-    if musculature is not None:
-        held = postural_torques(model, 0.0, base=BASE, extra_loads=rest_muscle_loads(model, musculature))
+    if muscles == "passive":
+        held = postural_torques(model, 0.0, base=BASE, extra_loads=rest_muscle_loads(model, musculature_of_run()))
         torques = {b: torques.get(b, np.zeros(3)) + held.get(b, np.zeros(3)) for b in set(torques) | set(held)}
-    # the seat is placed to touch the reference posture, from which the occupant settles
-    rest = reference_rest(model)
-    seat_attachment = Seat(model, seat, rest, head_restraint, gravity)
-    sled = SledPulse(pulse, settle, frames.sled_axis)
-    options = BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True, hold_base=False,
-                           base_acceleration=sled, body_forces=constant_loads(weights),
-                           body_torques=constant_loads(torques),
-                           level_rotational_stiffness=postural_stiffness(model, gravity),
-                           musculature=musculature, attachments=(seat_attachment,))
-    built = build(model, options)
-    import exudyn as exu
-    initial = np.array(built.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial))
-    total = dataclasses.replace(settings, end_time=settle + settings.end_time)
-    run = run_dynamic(built, total, context=case, initial_coordinates=initial, acceleration_bodies=("C0",))
-    time_all = run["time_s"]
-    seat_rotation_all = seat_attachment.seat_back_rotation(built.mbs)
-    keep = time_all >= settle - 1e-9
-    onset = int(np.argmax(keep))
-    # settled? body speeds over the last output interval before the pulse
-    speeds = max(float(np.linalg.norm(run["positions"][b][onset] - run["positions"][b][onset - 1]))
-                 for b in built.body_index) / float(time_all[onset] - time_all[onset - 1])
+    # (1) settling: the seat placed to touch the reference posture, from which the occupant settles
+    seat_attachment = Seat(model, seat, reference_rest(model), False, gravity)
+    common = dict(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True, hold_base=False,
+                  body_forces=constant_loads(weights), body_torques=constant_loads(torques),
+                  level_rotational_stiffness=postural_stiffness(model, gravity))
+    damper = SettlingDamper(model, seat["settle_damping_time_ms"] * 1e-3, np.inf)
+    settling = build(model, BuildOptions(**common, musculature=musculature_of_run(),
+                                         attachments=(seat_attachment, damper)))
+    settle_settings = dataclasses.replace(settings, end_time=settle)
+    settle_run = run_dynamic(settling, settle_settings, context=f"{case}: settling")
+    settled_coordinates = np.array(settling.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Current))
+    time_settle = settle_run["time_s"]
+    speeds = max(float(np.linalg.norm(settle_run["positions"][b][-1] - settle_run["positions"][b][-2]))
+                 for b in settling.body_index) / float(time_settle[-1] - time_settle[-2])
     if speeds > MAX_SETTLED_SPEED:
         import warnings
         from spine_model.simulate import PhysicalBoundWarning
         warnings.warn(f"{case}: NOT SETTLED: a body still moves at {speeds:.3f} m/s at the end of the "
-                      f"{settle * 1e3:.0f} ms settling phase (> {MAX_SETTLED_SPEED} m/s); the pulse starts from a "
-                      "moving occupant (metric settled_max_speed_m_s)", PhysicalBoundWarning, stacklevel=2)
-    trimmed = dict(run)
-    trimmed["time_s"] = time_all[keep] - settle
-    trimmed["positions"] = {b: v[keep] for b, v in run["positions"].items()}
-    trimmed["rotations"] = {b: v[keep] for b, v in run["rotations"].items()}
-    trimmed["connector_forces"] = {k: v[keep] for k, v in run["connector_forces"].items()}
-    trimmed["accelerations"] = {b: tuple(a[keep] for a in pair) for b, pair in run["accelerations"].items()}
-    trimmed["sections"] = {k: tuple(a[keep] for a in pair) for k, pair in run["sections"].items()}
-    if run.get("upper_neck") is not None:
-        trimmed["upper_neck"] = tuple(a[keep] for a in run["upper_neck"])
-    seat_rotation = seat_rotation_all[keep]
+                      f"{settle * 1e3:.0f} ms settling phase (> {MAX_SETTLED_SPEED} m/s); the impact starts from "
+                      "this posture at rest (metric settled_max_speed_m_s)", PhysicalBoundWarning, stacklevel=2)
+    settled = {"positions": {b: v[-1:] for b, v in settle_run["positions"].items()},
+               "rotations": {b: v[-1:] for b, v in settle_run["rotations"].items()}}
+    settled_seat_rotation = seat_attachment.seat_back_rotation(settling.mbs)[-1]
+    # (2) the impact: the same seat (a new attachment) with the head restraint placed behind the settled head
+    seat_attachment = Seat(model, seat, reference_rest(model), False, gravity)
+    if head_restraint:
+        seat_attachment.place_head_restraint(settled, settled_seat_rotation)
+    sled = SledPulse(pulse, 0.0, frames.sled_axis)
+    musculature = musculature_of_run()
+    built = build(model, BuildOptions(**common, base_acceleration=sled, musculature=musculature,
+                                      attachments=(seat_attachment,)))
+    run = run_dynamic(built, settings, context=case, initial_coordinates=settled_coordinates,
+                      acceleration_bodies=("C0",))
+    seat_rotation = seat_attachment.seat_back_rotation(built.mbs)
     world_pulse = SledPulse(pulse, 0.0, np.array([1.0, 0.0, 0.0]))
-    series = timeseries(built, trimmed, base_acceleration=world_pulse).rename(columns={"t1_accel_g": "sled_accel_g"})
-    positions, rotations = trimmed["positions"], trimmed["rotations"]
+    series = timeseries(built, run, base_acceleration=world_pulse).rename(columns={"t1_accel_g": "sled_accel_g"})
+    positions, rotations = run["positions"], run["rotations"]
     t1 = (positions["T1"] - positions[BASE]) * 1e3
     head_t1 = (positions["C0"] - positions["T1"]) * 1e3
-    linear, _ = trimmed["accelerations"]["C0"]
-    absolute = (linear + np.array([sled(t + settle) for t in trimmed["time_s"]])) / G_STANDARD
+    linear, _ = run["accelerations"]["C0"]
+    absolute = (linear + np.array([sled(t) for t in run["time_s"]])) / G_STANDARD
     extra_columns = {
         "t1_x_mm": t1[:, 0] - t1[0, 0], "t1_z_mm": t1[:, 2] - t1[0, 2],
         "t1_rotation_deg": _sagittal_angle(rotations, "T1", BASE),
@@ -420,7 +496,7 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
     extra_columns.update(seat_attachment.head_clearances(positions, rotations, built.cg, seat_rotation))
     series = pd.concat([series, pd.DataFrame(extra_columns)], axis=1)
     if musculature is not None:
-        series = pd.concat([series, musculature.timeseries_columns(time_all)[keep].reset_index(drop=True)], axis=1)
+        series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
     check_finite_and_bounded(series.drop(columns=["head_x_mm", "head_y_mm", "head_z_mm"]), case)
     reach = float(np.abs(series[["head_x_mm", "head_y_mm", "head_z_mm"]].to_numpy()).max())
     if reach > MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM:
@@ -430,12 +506,11 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
                          pd.DataFrame([{"metric": "settled_max_speed_m_s", "value": speeds, "unit": "m/s"},
                                        {"metric": "seat_recline_theta_deg", "value": float(np.degrees(frames.theta)),
                                         "unit": "deg"}])], ignore_index=True)
-    # the settling phase: the rest penetrations and the pelvis's sink into the pan
-    poses_run = dict(trimmed)
-    info = {"wall_seconds": run["wall_seconds"], "steps": run["steps"], "simulated_seconds": total.end_time,
-            "settle_seconds": settle, "poses": pose_table(built, poses_run), "equilibrium": rest,
-            "seat": seat_attachment, "theta_deg": float(np.degrees(frames.theta)),
-            "settled_speed_m_s": speeds,
+    info = {"wall_seconds": settle_run["wall_seconds"] + run["wall_seconds"],
+            "wall_seconds_settling": settle_run["wall_seconds"], "wall_seconds_impact": run["wall_seconds"],
+            "steps": settle_run["steps"] + run["steps"], "simulated_seconds": settle + settings.end_time,
+            "settle_seconds": settle, "poses": pose_table(built, run), "equilibrium": settled,
+            "seat": seat_attachment, "theta_deg": float(np.degrees(frames.theta)), "settled_max_speed_m_s": speeds,
             "seat_geometry": seat_geometry_table(seat_attachment, seat_rotation[0])}
     return series, metrics, info
 
@@ -482,10 +557,9 @@ def seat_geometry_table(seat: Seat, rotation0: np.ndarray) -> pd.DataFrame:
     rows = [("seat_back", 0, *bottom[[0, 2]]), ("seat_back", 1, *top[[0, 2]]),
             ("pan", 0, *seat.hinge[[0, 2]]), ("pan", 1, *(seat.hinge + 0.45 * pan_dir)[[0, 2]])]
     if seat.head_restraint:
-        contact = next(c for c in seat.contacts if c.name == "head_restraint")
-        plane = turn(contact.point) - contact.gap * n_b
-        up = rotation0 @ seat.frames.back_up
-        rows += [("head_restraint", 0, *(plane - 0.08 * up)[[0, 2]]), ("head_restraint", 1, *(plane + 0.08 * up)[[0, 2]])]
+        for contact in (c for c in seat.contacts if c.name.startswith("head_restraint")):
+            plane = turn(contact.point) - contact.gap * n_b
+            rows.append(("head_restraint", len(rows), *plane[[0, 2]]))
     return pd.DataFrame(rows, columns=["part", "index", "x_m", "z_m"])
 
 

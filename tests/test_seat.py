@@ -36,9 +36,10 @@ def test_seat_contacts_touch_the_reference_posture(model):
     names = [c.name for c in with_hr.contacts]
     assert sum(n.startswith("pan_") for n in names) == 4
     assert sum(n.startswith("back_") for n in names) == 2 * len(seat_module.BACK_BODIES) == 36
-    assert "head_restraint" in names and "head_restraint" not in [c.name for c in without.contacts]
+    restraint = {"head_restraint_upper", "head_restraint_lower"}
+    assert restraint <= set(names) and not restraint & {c.name for c in without.contacts}
     for contact in with_hr.contacts:
-        expected = seat["head_restraint_backset_mm"] * 1e-3 if contact.name == "head_restraint" else 0.0
+        expected = seat["head_restraint_backset_mm"] * 1e-3 if contact.name in restraint else 0.0
         assert contact.gap == pytest.approx(expected, abs=1e-12), contact.name
     frames = with_hr.frames
     assert abs(frames.back_normal @ frames.back_up) < 1e-12
@@ -47,6 +48,25 @@ def test_seat_contacts_touch_the_reference_posture(model):
     assert np.degrees(frames.theta) == pytest.approx(seat["recline_deg"] - np.degrees(seat_module.back_line_tilt(model)))
     # the hinge lies behind the pelvis at the pan's height
     assert with_hr.hinge[0] < model.body("S1")["cg"][0]
+
+
+def test_head_restraint_is_placed_at_the_backset_of_the_settled_head(model):
+    """Placed on a settled posture (here: the reference with the head moved 30 mm forward and the
+    seat back turned 2 deg rearward), the head restraint's clearance is the backset (1e-9 m)."""
+    seat = seat_module.seat_defaults()
+    settled = seat_module.reference_rest(model)
+    settled["positions"] = dict(settled["positions"])
+    settled["positions"]["C0"] = settled["positions"]["C0"] + np.array([[0.03, 0.0, 0.0]])
+    angle = np.radians(2.0)
+    turned = np.array([[np.cos(angle), 0.0, -np.sin(angle)], [0.0, 1.0, 0.0], [np.sin(angle), 0.0, np.cos(angle)]])
+    placed = seat_module.Seat(model, seat, seat_module.reference_rest(model), head_restraint=False)
+    placed.place_head_restraint(settled, turned)
+    positions = {b: v for b, v in settled["positions"].items()}
+    clearance = placed.head_clearances(positions, settled["rotations"], {b: model.body(b)["cg"] for b in positions},
+                                       turned[None])["head_clearance_restraint_mm"]
+    assert clearance[0] == pytest.approx(seat["head_restraint_backset_mm"], abs=1e-6)
+    with pytest.raises(ValueError, match="placed already"):
+        placed.place_head_restraint(settled, turned)
 
 
 def test_seat_bad_input_is_named(model):
@@ -81,6 +101,9 @@ def test_short_seated_run_outputs_from_the_pulse_onset(model):
     # the pelvis rests on the pan at the onset: the pan contacts carry the occupant (penetration > 0)
     assert series.filter(regex="^seat_penetration_pan_").iloc[0].max() > 0.0
     assert info["settle_seconds"] == pytest.approx(0.1)
+    # the head restraint sits at its backset behind the settled head at the pulse onset
+    backset = seat_module.seat_defaults()["head_restraint_backset_mm"]
+    assert series["head_clearance_restraint_mm"].iloc[0] == pytest.approx(backset, abs=0.5)
 
 
 # --- slow: the plausibility checks of issue 17 section 4 at 2.5 / 4.5 / 6.5 g -----------------------

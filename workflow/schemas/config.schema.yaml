@@ -400,8 +400,15 @@ properties:
             minimum: 70.0
             maximum: 120.0
             default: 100.0
+          head_restraint_half_height_mm:
+            description: "The head-restraint contact points on the back of the head lie this far above and below the head CG height, along the seat back (two points, so that the head cannot turn back about one). ASSUMPTION, range 10-80 mm."
+            x-unit: "mm"
+            type: number
+            minimum: 10.0
+            maximum: 80.0
+            default: 40.0
           head_restraint_backset_mm:
-            description: "Horizontal gap between the back of the head and the head restraint in the rest posture (backset). ASSUMPTION, range 0-150 mm."
+            description: "Gap along the seat-back normal between the back of the head and the head restraint in the settled posture (backset; the restraint is placed after the settling phase). ASSUMPTION, range 0-150 mm."
             x-unit: "mm"
             type: number
             minimum: 0.0
@@ -421,13 +428,20 @@ properties:
             minimum: 0.5
             maximum: 30.0
             default: 5.0
+          settle_damping_time_ms:
+            description: "Time constant of the dynamic relaxation of the settling phase (spine_model.seat.SettlingDamper - every occupant body damped to the sled by m/tau and I/tau until the pulse onset, zero afterwards). Stated choice (numerical, no physical value), range 2-200 ms."
+            x-unit: "ms"
+            type: number
+            minimum: 2.0
+            maximum: 200.0
+            default: 20.0
           settle_ms:
-            description: "Settling phase under gravity before the pulse (a dynamic run; the outputs start at the pulse onset). Stated choice; the largest body speed at its end is reported (metric settled_max_speed_m_s) and warned about above 0.05 m/s (not settled)."
+            description: "Settling phase under gravity before the pulse (a dynamic run with the settling damper; the outputs start at the pulse onset). Stated choice; the largest body speed at its end is reported (metric settled_max_speed_m_s) and warned about above 0.05 m/s (not settled)."
             x-unit: "ms"
             type: number
             minimum: 20.0
             maximum: 2000.0
-            default: 200.0
+            default: 400.0
       consistency_peak_g:
         description: Peak [g] of the whiplash pulse applied at T1 of the whole-spine model and of the cervical model.
         type: number
