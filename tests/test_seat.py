@@ -129,19 +129,20 @@ def _cases(failures: dict) -> list:
 
 
 PENETRATION_FAILURES = {
-    (6.5, True): "measured: the T1 seat-back contact penetrates 30.4 mm at 6.5 g (the thorax bends back over the "
-                 "top of the back contacts; 10 N/mm per contact, an assumption)",
-    (6.5, False): "measured: the T1 seat-back contact penetrates 105.3 mm at 6.5 g without head restraint",
+    (6.5, True): "measured on this version: at 6.5 g the back of the head presses 27.1 mm into the head restraint "
+                 "(its upper contact point; 30 N/mm, an assumption)",
+    (6.5, False): "measured on this version: without head restraint at 6.5 g the T1 seat-back contact penetrates "
+                  "112.7 mm (the upper thorax bends back over the seat back)",
 }
 RANGE_FAILURES = {
-    (2.5, False): "measured: T1-T2 extends 1.91x its range (7.0 deg) at 2.5 g without head restraint",
-    (4.5, False): "measured: T1-T2 extends 3.48x its range at 4.5 g without head restraint",
-    (6.5, False): "measured: T3-T4 extends 3.42x its range at 6.5 g without head restraint",
+    (2.5, False): "measured on this version: T1-T2 extends 1.98x its range (7.0 deg) at 2.5 g without head restraint",
+    (4.5, False): "measured on this version: T1-T2 extends 3.42x its range at 4.5 g without head restraint",
+    (6.5, False): "measured on this version: T3-T4 extends 3.17x its range at 6.5 g without head restraint",
 }
 HEAD_FAILURES = {
-    (4.5, False): "measured: without head restraint at 4.5 g the back of the head passes 20.6 mm behind the "
-                  "seat-back surface below its top",
-    (6.5, True): "measured: at 6.5 g the head presses 22.3 mm into the head restraint (limit 20 mm)",
+    (4.5, False): "measured on this version: without head restraint at 4.5 g the back of the head passes 29.4 mm "
+                  "behind the seat-back surface below its top",
+    (6.5, True): "measured on this version: at 6.5 g the head presses 27.1 mm into the head restraint (limit 20 mm)",
 }
 
 
@@ -192,10 +193,7 @@ def test_head_restraint_limits_the_head_extension(seated_runs, peak):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "measured on this version: after the 200 ms settling phase a body still moves at 0.26 m/s (the head-neck "
-    "drifts forward under its postural moments and the trunk rocks on the seat back; a 600 ms settling phase "
-    "does not settle it either: the head falls forward); the pulse starts from a moving occupant"))
 def test_the_occupant_has_settled_before_the_pulse(seated_runs):
+    """At the end of the settling phase no body moves faster than 0.05 m/s (measured: 0.010 m/s)."""
     for key, metrics in seated_runs.items():
         assert metrics["settled_max_speed_m_s"] < seat_module.MAX_SETTLED_SPEED, key
