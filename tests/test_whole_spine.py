@@ -395,8 +395,9 @@ PLAUSIBLE_MULTIPLE = 1.5  # issue 17 section 4: no level beyond 1.5x its range o
 @pytest.mark.xfail(strict=True, reason=(
     "issue 17 section 4, measured on this version at 4.5 g: T1-T2 extends 24.1 deg, 3.4x its one-direction "
     "range of 7.0 deg (half the Wilke 2017 14 deg at +-7.5 Nm), and 8 thoracic levels exceed 1.5x (before the "
-    "three-plane thoracic fit: 3.1x at T3-T4). The thorax bends back over the assumed spinous-tip seat back: "
-    "the seat of section 2 (pan, seat back across the trunk, head restraint) is missing"))
+    "three-plane thoracic fit: 3.1x at T3-T4). The thorax bends back over the assumed spinous-tip seat back of "
+    "this sacrum-driven run (whole_spine.run_rear_impact, no longer a pipeline case); the seated occupant of "
+    "spine_model.seat is checked in tests/test_seat.py"))
 def test_rear_impact_no_thoracolumbar_level_beyond_1_5x_its_range(model):
     """Plausibility: at 4.5 g (production step) every thoracolumbar level's peak flexion and extension
     stays within 1.5x its measured one-direction sagittal range of motion (thoracic: half the Wilke
