@@ -108,7 +108,7 @@ ALLOWED_IN = {
         "2.5 N m": "reference data: Yamamoto et al. 1989 moment", "10 N m": "input: Yamamoto et al. 1989 moment",
         "2.5 g": INPUTS, "4.5 g": INPUTS, "6.5 g": INPUTS,
         "20 mm": "input: issue 17 section 2 penetration limit of the seat contacts (spine_model.seat.PENETRATION_LIMIT_MM)",
-        "0.05 m/s": "input: the settled-speed limit of the settling run (spine_model.seat.MAX_SETTLED_SPEED)",
+        "0.05": "input: the settled-speed limit [m/s] of the settling run (spine_model.seat.MAX_SETTLED_SPEED)",
         "7.5 N m": "input: Wilke et al. 2017 moment", "−7.5 N m": "input: Wilke et al. 2017 moment (negative side)", "160 N": "input: Panjabi et al. 1976 load",
         "14°": "reference data: Wilke et al. 2017 abstract, T1-T2 flexion/extension range (wilke2017_thoracic_rom_abstract)",
         "6°": "reference data: Wilke et al. 2017 abstract, 'between 6° and 8° on average' (wilke2017_thoracic_rom_abstract)",
