@@ -111,8 +111,8 @@ def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0
                   bodies=None, height: float = 5.0, seat: pd.DataFrame | None = None):
     """Fig 08: sagittal posture at the given times from the simulated body poses (``bodies``:
     default the cervical BODIES; the whole-spine rear impact passes WHOLE_SPINE_BODIES). ``seat``:
-    outline lines (columns part, index, x_m, z_m; spine_model.seat.seat_geometry_table) drawn in
-    every panel (the seat at the pulse onset)."""
+    outline lines (columns part, index, x_m, z_m and optionally time_ms; spine_model.seat.seat_geometry_table)
+    drawn in every panel (at the panel's time when the table has time_ms)."""
     outlines = body_outlines(model, BODIES if bodies is None else bodies)
     figure, axes = plt.subplots(1, len(times_ms), figsize=(4 * len(times_ms), height), sharey=True)
     available = np.unique(poses["time_ms"])
@@ -131,7 +131,11 @@ def plot_postures(model: ResolvedModel, poses: pd.DataFrame, times_ms=(0.0, 60.0
                 axis.plot(moved[:, 0] * 1e3, moved[:, 1] * 1e3, color="0.2", lw=1)
             axis.plot(position[0] * 1e3, position[1] * 1e3, "k+", ms=5)
         if seat is not None:
-            for part, line in seat.groupby("part"):
+            outline = seat
+            if "time_ms" in seat.columns:  # the seat outline per output time (the seat back turns)
+                times = np.unique(seat["time_ms"])
+                outline = seat[seat["time_ms"] == times[np.argmin(np.abs(times - time))]]
+            for part, line in outline.groupby("part"):
                 line = line.sort_values("index")
                 axis.plot(line["x_m"] * 1e3, line["z_m"] * 1e3, color="tab:blue", lw=3, alpha=0.6)
         axis.set_aspect("equal")

@@ -416,7 +416,7 @@ def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path |
     ``..._passive`` with the thoracolumbar muscles, ``..._nohr`` without the head restraint): the
     seated occupant of :func:`spine_model.seat.run_seated_rear_impact` (config whole_spine.seat),
     the sled driven by a triangular pulse after a settling phase under gravity; the cervical levels
-    use the run's calibration. Writes also seat.csv (the seat outline at the pulse onset) and
+    use the run's calibration. Writes also seat.csv (the seat outline per output time) and
     seat_parameters.csv (the seat's parameter table with units and sources)."""
     from spine_model import seat as seat_module
     spec = _case(config, case)

@@ -511,7 +511,8 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
             "steps": settle_run["steps"] + run["steps"], "simulated_seconds": settle + settings.end_time,
             "settle_seconds": settle, "poses": pose_table(built, run), "equilibrium": settled,
             "seat": seat_attachment, "theta_deg": float(np.degrees(frames.theta)), "settled_max_speed_m_s": speeds,
-            "seat_geometry": seat_geometry_table(seat_attachment, seat_rotation[0])}
+            "seat_geometry": pd.concat([seat_geometry_table(seat_attachment, rotation).assign(time_ms=t * 1e3)
+                                        for t, rotation in zip(run["time_s"], seat_rotation)], ignore_index=True)}
     return series, metrics, info
 
 
@@ -544,7 +545,7 @@ def seat_metrics(series: pd.DataFrame, seat: Seat) -> pd.DataFrame:
 
 
 def seat_geometry_table(seat: Seat, rotation0: np.ndarray) -> pd.DataFrame:
-    """Seat outline for the posture figures (model frame, at the pulse onset): the seat-back surface
+    """Seat outline for the posture figures (model frame, the seat back turned by ``rotation0``): the seat-back surface
     line from the hinge to its top, the pan line, the head restraint point; x_m, z_m per point."""
     def turn(p):
         return seat.hinge + rotation0 @ (p - seat.hinge)

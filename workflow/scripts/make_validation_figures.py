@@ -52,8 +52,7 @@ with redirect_to_log(snakemake.log[0]):
     seat = pd.read_csv(snakemake.input.rear_impact_seat[0])
     save_figure(model_views.plot_postures(
         model, pd.read_csv(poses_path), times_ms=(0.0, 100.0, 200.0, 300.0), bodies=WHOLE_SPINE_BODIES, height=7.0,
-        seat=seat, title=f"{poses_path.parent.name}: posture in the sled (seat) frame, occupant axes; seat (blue) "
-                         "at the pulse onset"),
+        seat=seat, title=f"{poses_path.parent.name}: posture in the sled (seat) frame, occupant axes; seat in blue"),
         out / "whole_spine_rear_impact_postures")
     whole_vertical = by_variant(snakemake.input.whole_vertical)
     save_figure(experiment_figures.plot_whole_spine_vertical(whole_vertical), out / "whole_spine_vertical_loading")
