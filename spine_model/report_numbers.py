@@ -586,9 +586,7 @@ def _rear_parameter(name: str, scale: float, unit: str, decimals: int) -> Callab
 
 
 for _key, _name, _scale, _unit, _decimals in (
-        ("rib_cage_factor", "thoracic.rib_cage_factor", 1.0, "×", 1),
-        ("seat_toe", "seat.back_toe_closure", 1e3, "mm", 0),
-        ("seat_stiffness", "seat.back_stiffness", 1e-3, "N/mm", 0)):
+        ("rib_cage_factor", "thoracic.rib_cage_factor", 1.0, "×", 1),):
     quoted(_key, f"results/cases/rear_impact_whole_spine_<peak>g/model.yaml: {_name}")(
         _rear_parameter(_name, _scale, _unit, _decimals))
 

@@ -106,7 +106,7 @@ ALLOWED_IN = {
         "14 mm": "derived data: T1-T2 facet distance (thoracolumbar_provenance.yaml)",
         "5–7°": "reference data: Yamamoto et al. 1989 lumbar neutral zone",
         "2.5 N m": "reference data: Yamamoto et al. 1989 moment", "10 N m": "input: Yamamoto et al. 1989 moment",
-        "2.5 g": INPUTS, "4.5 g": INPUTS, "6.5 g": INPUTS,
+        "4.5 g": INPUTS, "6.5 g": INPUTS,
         "20 mm": "input: issue 17 section 2 penetration limit of the seat contacts (spine_model.seat.PENETRATION_LIMIT_MM)",
         "0.05": "input: the settled-speed limit [m/s] of the settling run (spine_model.seat.MAX_SETTLED_SPEED)",
         "7.5 N m": "input: Wilke et al. 2017 moment", "−7.5 N m": "input: Wilke et al. 2017 moment (negative side)", "160 N": "input: Panjabi et al. 1976 load",
@@ -118,7 +118,6 @@ ALLOWED_IN = {
         "10–12°": "reference data: Wilke et al. 2017 abstract, lateral-bending / axial band (wilke2017_thoracic_rom_abstract)",
         "8–9°": "reference data: Wilke et al. 2017 abstract, lateral-bending band (wilke2017_thoracic_rom_abstract)",
         "7–8°": "reference data: Wilke et al. 2017 abstract, axial band T10-T12 (wilke2017_thoracic_rom_abstract)",
-        "0.01": "input: the .osim minimum activation",
         "300 ms": "input: posture snapshot times of the rear-impact figure"},
 }
 
