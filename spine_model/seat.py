@@ -29,11 +29,12 @@ or ASSUMPTION with range, see :func:`seat_parameter_table`):
 - head restraint (optional): a plane on the seat back at the backset behind the posterior point of
   the head (head depth behind the head CG, along the seat-back normal).
 
-Settling (issue 17 section 2): the spine's rest posture is the static equilibrium with the sacrum
-held (gravity turned by theta, postural moments, postural stiffness); the contacts are placed to
-touch it; the occupant is then released onto the seat and settles under gravity in a settling
-phase (a dynamic run of ``settle_ms`` before the pulse starts); the outputs start at the pulse
-onset (t = 0) and all peaks are relative to the settled state.
+Settling (issue 17 section 2): the seat is placed to touch the reference posture; the occupant
+settles onto it under gravity in a settling run of ``settle_ms`` with a dynamic-relaxation damper
+(:class:`SettlingDamper`, numerical); the impact run starts from the settled positions at rest, with
+the head restraint placed at its backset behind the settled head; outputs start at the pulse onset
+(t = 0) and all peaks are relative to the settled state. The head-neck is held by the postural
+moments of the turned gravity; the trunk leans on the seat back.
 """
 from __future__ import annotations
 
@@ -374,22 +375,6 @@ class SledPulse:
 
     def __call__(self, t: float) -> np.ndarray:
         return self.axis * self.pulse.value(t - self.delay)
-
-
-def seated_rest_posture(model: ResolvedModel, frames: SeatFrames, torques: dict, gravity: float, case: str):
-    """Static equilibrium of the spine, sacrum held, under gravity turned by the recline (body forces)
-    and the postural moments ``torques``: the posture the seat is placed to touch. One load step
-    (see :func:`spine_model.whole_spine.whole_spine_equilibrium`)."""
-    from spine_model.builder import BuildOptions, build
-    from spine_model.cases import ramped_loads
-    from spine_model.simulate import run_static, static_coordinates
-    from spine_model.whole_spine import BASE, postural_stiffness
-    weights = {b: model.body(b)["mass"] * frames.gravity for b in WHOLE_SPINE_BODIES}
-    built = build(model, BuildOptions(bodies=list(WHOLE_SPINE_BODIES), fixed_body=BASE, driven_base=True,
-                                      body_forces=ramped_loads(weights), body_torques=ramped_loads(torques),
-                                      level_rotational_stiffness=postural_stiffness(model, gravity)))
-    result = run_static(built, 1, context=f"{case}: seated rest posture (sacrum held)")
-    return static_coordinates(built), result
 
 
 def reference_rest(model: ResolvedModel) -> dict:
