@@ -24,7 +24,7 @@ paths are the config's (``nbdl.curved_muscle_paths``, column ``curved_muscle_pat
 other paths are kept but never reused or chosen). Every evaluated point is one row of the output
 table (the table is rewritten after each run, so a stopped search keeps its rows); the best row's
 parameters (of the config's paths) are the defaults of ``nbdl.controller`` in workflow/schemas/config.schema.yaml
-(tests/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
+(tests/physics/test_nbdl_muscles.py checks they agree). NBDL 15 g is not used here: it is the validation
 (``--validate`` only reports it).
 """
 from __future__ import annotations

@@ -26,3 +26,16 @@ class CaseRun:
     tonic: object | None = None  # volunteer cases with muscles: the TonicActivation
     rest: object | None = None  # volunteer cases with muscles: the muscle-held rest state
     max_force_ratio: float | None = None  # largest muscle force / maximum isometric force
+
+
+@dataclass
+class SeatedRun(CaseRun):
+    """The seated rear impact (spine_model.cases.seat): a settling run, then the impact run."""
+
+    wall_seconds_settling: float | None = None  # [s]
+    wall_seconds_impact: float | None = None  # [s]
+    settle_seconds: float | None = None  # [s] simulated settling time
+    seat: object | None = None  # the Seat attachment (its contacts and geometry)
+    theta_deg: float | None = None  # [deg] the turn of gravity and pulse into the occupant's frame
+    settled_max_speed_m_s: float | None = None  # largest body speed at the end of the settling run
+    seat_geometry: pd.DataFrame | None = None  # the seat outline per output time (seat.csv)

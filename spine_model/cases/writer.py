@@ -14,7 +14,7 @@ import pandas as pd
 
 from spine_model import G_STANDARD, REPO
 from spine_model.loading import nbdl
-from spine_model.cases import whole_spine
+from spine_model.cases import seat, whole_spine
 from spine_model.cases.segment import SEGMENT_LOAD_LABELS, segment_response, vertical_loading
 from spine_model.cases.volunteer import run_lateral, run_nbdl_frontal
 from spine_model.cases.whiplash import run_whiplash
@@ -376,19 +376,25 @@ def _whole_spine_settings(config: dict) -> SolverSettings:
 def write_rear_impact_case(config: dict, case, out_dir: Path, calibrated: Path | None = None,
                            articulation_nodes: Path | None = None) -> CaseRun:
     """A rear-impact case of the registry (``rear_impact_whole_spine_<peak>g`` without muscles,
-    ``..._passive`` with the thoracolumbar muscles): sacrum driven by a triangular pulse (the
-    bench-top shape), gravity on, from the static seated equilibrium
-    (:func:`spine_model.cases.whole_spine.run_rear_impact`); the cervical levels use the run's calibration."""
+    ``..._passive`` with the thoracolumbar muscles, ``..._nohr`` without the head restraint): the
+    seated occupant of :func:`spine_model.cases.seat.run_seated_rear_impact` (config whole_spine.seat),
+    the sled driven by a triangular pulse after a settling phase under gravity; the cervical levels
+    use the run's calibration. Writes also seat.csv (the seat outline per output time) and
+    seat_parameters.csv (the seat's parameter table with units and sources)."""
     spec = _case(config, case)
     model = model_for(config, calibrated, articulation_nodes)
     pulse = spec.pulse.pulse()
     settings = _whole_spine_settings(config)
-    series, metrics, info = whole_spine.run_rear_impact(model, pulse, settings, case=out_dir.name,
-                                                        seat_back=config["whole_spine"]["seat_back"],
-                                                        muscles=spec.muscles)
-    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics, "poses.csv": info.poses},
+    series, metrics, info = seat.run_seated_rear_impact(
+        model, pulse, settings, seat=config["whole_spine"]["seat"], head_restraint=spec.variant != "without",
+        case=out_dir.name, muscles=spec.muscles)
+    parameters = seat.seat_parameter_table()
+    parameters["value"] = [config["whole_spine"]["seat"][k.rsplit(".", 1)[1]] for k in parameters["key"]]
+    write_case(out_dir, model, {"timeseries.csv": series, "metrics.csv": metrics, "poses.csv": info.poses,
+                                "seat.csv": info.seat_geometry, "seat_parameters.csv": parameters},
                run={"case": out_dir.name, "pulse": pulse.label, "simulated_s": info.simulated_seconds,
-                    "steps": info.steps, "step_size_s": settings.step_size, "wall_s": info.wall_seconds},
+                    "settle_s": info.settle_seconds, "steps": info.steps, "step_size_s": settings.step_size,
+                    "wall_s": info.wall_seconds},
                definition=info.definition)
     return info
 

@@ -42,7 +42,7 @@ class NBDLDataError(ValueError):
 
 
 #: What the head x / z displacement channels of each curated series are measured from, decided
-#: by the data (``tests/test_nbdl_reference_frames.py``): a displacement and an acceleration of the same point must
+#: by the data (``tests/data/test_nbdl_reference_frames.py``): a displacement and an acceleration of the same point must
 #: satisfy a = x'' (+ the sled deceleration in x, the displacements being sled-relative). 8 g: the
 #: head displacements as given satisfy it (rms residual over 30-200 ms, mean of the 10 runs: x
 #: 0.48 g, z 0.20 g): they are relative to the SLED, like the T1 ones. 15 g: as given they do not
@@ -59,7 +59,7 @@ def head_relative_to_sled(head: pd.DataFrame, t1: pd.DataFrame, reference: str) 
     't1': the same subject's T1 displacement added at each sample (exact for the runs and the mean,
     the sum being linear); the mean -/+ 1 SD rows are recomputed as the point-wise sample SD
     (ddof 1) of the runs' sums (the statistics of the curated files are those point-wise
-    statistics, tests/test_reference_data.py)."""
+    statistics, tests/data/test_reference_data.py)."""
     if reference == "sled":
         return head
     if reference != "t1":

@@ -88,7 +88,7 @@ def synthetic_validation() -> pd.DataFrame:
          "Panjabi group curves (not public)", "no-data"),
         ("calibration", "rom_flexion_C3-C4_deg", "deg", 4.2, 4.45, 3.5, 5.5,
          "reference_data/panjabi2001 | digitised", "pass"),
-    ], columns=R.VALIDATION_COLUMNS)
+    ], columns=R.VALIDATION_COLUMNS).assign(finding=["F01", "F06", "", ""])  # the paper-finding ids (contract)
 
 
 def write_results_tree(root: Path, complete: bool = True) -> None:
@@ -136,6 +136,18 @@ def write_results_tree(root: Path, complete: bool = True) -> None:
             res / "cases" / case / "metrics.csv", index=False)
     pd.DataFrame({"latency_ms": [40.0, 100.0], "peak_head_extension_deg": [140.0, 141.0]}).to_csv(
         res / "summary" / "muscle_latency_sensitivity.csv", index=False)
+    # a seated rear impact (spine_model.cases.seat): the metrics its checks table reads
+    from spine_model.calibration.thoracolumbar import sagittal_range_of_motion
+    rear = res / "cases" / "rear_impact_whole_spine_4.5g"
+    rear.mkdir(parents=True)
+    seat_metrics = {"max_seat_penetration_mm": 11.0, "min_head_clearance_seat_back_below_top_mm": 40.0,
+                    "min_head_clearance_restraint_mm": -3.0, "min_t1_rotation_deg": -13.0,
+                    "min_head_rotation_deg": -12.9, "min_head_rotation_t1_deg": -6.7, "settled_max_speed_m_s": 0.01,
+                    **{f"max_{r.direction}_{r.level}_deg": 0.5 * r.rotation_deg
+                       for r in sagittal_range_of_motion().itertuples()}}
+    pd.DataFrame({"metric": list(seat_metrics), "value": list(seat_metrics.values())}).to_csv(rear / "metrics.csv",
+                                                                                              index=False)
+    pd.DataFrame([{"case": rear.name, "wall_s": 30.0}]).to_csv(rear / "run.csv", index=False)
     segment = res / "cases" / "segment_C3C4_extension"
     segment.mkdir(parents=True)
     pd.DataFrame({"metric": ["translation_x_mm", "rotation_y_deg", "load"], "value": [-0.1, -3.0, -1.8],

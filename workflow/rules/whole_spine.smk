@@ -36,6 +36,7 @@ rule rear_impact:
         timeseries=case_output("timeseries.csv"),
         poses=case_output("poses.csv"),
         model=case_output("model.yaml"),
+        seat=case_output("seat.csv"),
     params:
         case=case_params,
         config=config_of("rear_impact"),

@@ -145,6 +145,14 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
         put(fragment, R.metrics_comparison(tables) if tables
             else R.not_available(f"Metrics of the cases results/cases/{pattern}"), bool(tables))
 
+    # the seated rear impact: checks per case and the seat's parameter table ------------------
+    from spine_model.cases import seat as seat_module
+    from spine_model.validation.seat_checks import seat_checks_table
+    checks = seat_checks_table(results_dir / "cases")
+    put("seat_checks.md", R.markdown_table(checks, float_format="{:.3g}") if len(checks)
+        else R.not_available("The seated rear-impact cases results/cases/rear_impact_whole_spine_*"), bool(len(checks)))
+    put("seat_parameters.md", R.markdown_table(seat_module.seat_parameter_table(), float_format="{:.4g}"), True)
+
     # musculature: the muscle set (package data) and the latency sensitivity ------------------
     from spine_model.model.parameters import DATA_DIR
     muscles = read_csv(DATA_DIR / "muscles.csv", MUSCLE_TABLE_COLUMNS)
@@ -155,7 +163,7 @@ def render(results_dir, reference_dir, out_dir, figures_dir=None, config=None, p
     put("bony_contacts.md", R.markdown_table(contacts[BONY_CONTACT_TABLE_COLUMNS], float_format="{:.4g}")
         if contacts is not None else R.not_available("The bony contacts (spine_model/model/data/bony_contacts.csv)"),
         contacts is not None)
-    calibration = read_csv(Path(DATA_DIR).parent / "nbdl_controller_calibration.csv", ["iso_mean", "status"])
+    calibration = read_csv(Path(DATA_DIR) / "nbdl_controller_calibration.csv", ["iso_mean", "status"])
     put("controller_calibration.md", R.markdown_table(calibration, float_format="{:.3g}") if calibration is not None
         else R.not_available("The controller calibration (spine_model/model/data/nbdl_controller_calibration.csv)"),
         calibration is not None)
