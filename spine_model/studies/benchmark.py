@@ -138,13 +138,13 @@ def bench_cases(config: dict) -> list[dict]:
     rear_settings.end_time = config["whole_spine"]["end_time_ms"] * 1e-3
     _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
                                  rear_settings, case="rear_impact_whole_spine_4.5g")
-    rows.append({"case": "rear_impact_whole_spine_4.5g", "simulated_s": rear_settings.end_time, "steps": info.steps,
+    rows.append({"case": "rear_impact_sacrum_driven_4.5g", "simulated_s": rear_settings.end_time, "steps": info.steps,
                  "wall_s": round(info.wall_seconds, 3), "cores": 1,
                  "note": "whole spine C0-S1 (25 bodies), solver only, one thread"})
     start = time.perf_counter()
     _, _, info = run_rear_impact(model, triangular_pulse(4.5, config["whole_spine"]["pulse_duration_ms"]),
                                  rear_settings, case="rear_impact_whole_spine_4.5g_passive", muscles="passive")
-    rows.append({"case": "rear_impact_whole_spine_4.5g_passive", "simulated_s": rear_settings.end_time,
+    rows.append({"case": "rear_impact_sacrum_driven_4.5g_passive", "simulated_s": rear_settings.end_time,
                  "steps": info.steps, "wall_s": round(info.wall_seconds, 3), "cores": 1,
                  "note": ("whole spine with 126 thoracolumbar muscles, solver only, one thread; "
                           f"{time.perf_counter() - start:.1f} s with the static muscle equilibrium and set-up")})
