@@ -5,7 +5,8 @@ Run only after a deliberate model change, on the results of the production confi
 
     .venv/bin/python scripts/update_regression.py --results results
 
-- tests/regression/validation_status.csv: the status of every row of results/summary/validation.csv;
+- tests/regression/validation_status.csv: the status (with the model value and band) of every row of
+  results/summary/validation.csv;
 - tests/regression/whiplash_8.5g_none_metrics.csv: the 8.5 g metrics named in the stored file
   (the list of names is kept; the values are replaced).
 """
@@ -30,7 +31,9 @@ def update(results: Path) -> None:
     validation = pd.read_csv(results / "summary" / "validation.csv")
     status_file = REGRESSION / "validation_status.csv"
     header = header_of(status_file)
-    status_file.write_text(header + validation[["case", "quantity", "status"]].to_csv(index=False))
+    # the production value and band too: the test leaves out rows whose value sits on a band edge
+    status_file.write_text(header + validation[["case", "quantity", "status", "model", "lower", "upper"]].to_csv(
+        index=False, float_format="%.6g"))
 
     metrics_file = REGRESSION / "whiplash_8.5g_none_metrics.csv"
     stored = pd.read_csv(metrics_file, comment="#")

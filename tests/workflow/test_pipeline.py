@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -45,6 +46,12 @@ def pipeline_copy(tmp_path_factory):
                          cwd=copy, env=_env(copy), capture_output=True, text=True)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     return copy
+
+
+EDGE_FRACTION = 0.01
+"""Rows whose production value lies within 1 % of a band edge (relative to the edge value) are left
+out of the status comparison: the test's 0.2 ms step moves scores and times by up to about 1 %
+(e.g. an NBDL 15 g ISO score of 0.580 at h = 0.1 ms against 0.575 at 0.2 ms, edge 0.58)."""
 
 
 @pytest.mark.slow
@@ -95,6 +102,15 @@ def test_pipeline_end_to_end(pipeline_copy):
     stored_status = pd.read_csv(REPO / "tests/regression/validation_status.csv", comment="#")
     merged = validation.merge(stored_status, on=["case", "quantity"], suffixes=("", "_stored"))
     assert len(merged) >= 0.9 * len(validation), "most rows of the test run must have a stored status"
+    # a production value on a band edge (within EDGE_FRACTION of the edge value) may change its
+    # status with the test's larger step alone: those rows are left out, and must stay few
+    # (a value exactly on the edge of an exact band, e.g. 8 of 8 levels, is not "near": it is compared)
+    on_edge = np.zeros(len(merged), dtype=bool)
+    for edge in ("lower_stored", "upper_stored"):
+        distance = (merged["model_stored"] - merged[edge]).abs()
+        on_edge |= ((distance > 0) & (distance <= EDGE_FRACTION * merged[edge].abs())).fillna(False).to_numpy()
+    assert on_edge.sum() <= 0.02 * len(merged), merged[on_edge][["case", "quantity", "model_stored"]].to_string()
+    merged = merged[~on_edge]
     changed = merged[merged["status"] != merged["status_stored"]]
     assert changed.empty, changed[["case", "quantity", "model", "lower", "upper", "status", "status_stored"]].to_string()
     assert {"nbdl15g_frontal_mean", "nbdl7g_lateral", "vertical_compression", "segment_C3C4",
