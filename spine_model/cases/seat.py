@@ -406,9 +406,9 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
     from spine_model.mbs.builder import constant_loads
     from spine_model.cases.whiplash import pose_table
     from spine_model.loading.posture import postural_torques
-    from spine_model.mbs.simulate import SimulationError, check_finite_and_bounded, run_dynamic, timeseries
-    from spine_model.cases.whole_spine import (BASE, MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM, REAR_IMPACT_MUSCLE_STATES,
-                                               _sagittal_angle, postural_stiffness, rear_impact_metrics,
+    from spine_model.mbs.simulate import run_dynamic, timeseries
+    from spine_model.cases.whole_spine import (BASE, REAR_IMPACT_MUSCLE_STATES, _sagittal_angle,
+                                               check_whole_spine_series, postural_stiffness, rear_impact_metrics,
                                                rest_muscle_loads, thoracolumbar_musculature)
     if muscles not in REAR_IMPACT_MUSCLE_STATES:
         raise ValueError(f"rear impact muscles must be one of {REAR_IMPACT_MUSCLE_STATES}, got {muscles!r}")
@@ -485,11 +485,7 @@ def run_seated_rear_impact(model: ResolvedModel, pulse, settings, seat: dict | N
     series = pd.concat([series, pd.DataFrame(extra_columns)], axis=1)
     if musculature is not None:
         series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
-    check_finite_and_bounded(series.drop(columns=["head_x_mm", "head_y_mm", "head_z_mm"]), case)
-    reach = float(np.abs(series[["head_x_mm", "head_y_mm", "head_z_mm"]].to_numpy()).max())
-    if reach > MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM:
-        raise SimulationError(f"{case}: head displacement from the sacrum reached {reach:.0f} mm "
-                              f"(> {MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM} mm): the simulation diverged")
+    check_whole_spine_series(series, case)
     metrics = pd.concat([rear_impact_metrics(series), seat_metrics(series, seat_attachment),
                          pd.DataFrame([{"metric": "settled_max_speed_m_s", "value": speeds, "unit": "m/s"},
                                        {"metric": "seat_recline_theta_deg", "value": float(np.degrees(frames.theta)),

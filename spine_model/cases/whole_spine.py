@@ -184,18 +184,23 @@ def run_rear_impact(model: ResolvedModel, pulse: Pulse, settings: SolverSettings
     series = pd.concat([series, extra], axis=1)
     if musculature is not None:
         series = pd.concat([series, musculature.timeseries_columns(run["time_s"])], axis=1)
-    # the cervical head-displacement guard (500 mm relative to T1) does not fit a head measured from
-    # the sacrum, 0.85 m below it: the level rotation guard applies, and a head displacement guard of
-    # twice that length (beyond it the chain would have to stretch)
+    check_whole_spine_series(series, case)
+    metrics = rear_impact_metrics(series)
+    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
+                   poses=pose_table(built, run), definition=built.definition, equilibrium=equilibrium)
+    return series, metrics, info
+
+
+def check_whole_spine_series(series: pd.DataFrame, case: str) -> None:
+    """The divergence guards of a whole-spine time series. The cervical head-displacement guard
+    (500 mm relative to T1) does not fit a head measured from the sacrum, 0.85 m below it: the level
+    rotation guard applies, and a head displacement guard of twice that length (beyond it the chain
+    would have to stretch)."""
     check_finite_and_bounded(series.drop(columns=["head_x_mm", "head_y_mm", "head_z_mm"]), case)
     reach = float(np.abs(series[["head_x_mm", "head_y_mm", "head_z_mm"]].to_numpy()).max())
     if reach > MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM:
         raise SimulationError(f"{case}: head displacement from the sacrum reached {reach:.0f} mm "
                               f"(> {MAX_HEAD_DISPLACEMENT_FROM_SACRUM_MM} mm): the simulation diverged")
-    metrics = rear_impact_metrics(series)
-    info = CaseRun(wall_seconds=run["wall_seconds"], steps=run["steps"], simulated_seconds=settings.end_time,
-                   poses=pose_table(built, run), definition=built.definition, equilibrium=equilibrium)
-    return series, metrics, info
 
 
 def rear_impact_metrics(series: pd.DataFrame) -> pd.DataFrame:

@@ -11,7 +11,8 @@ import numpy as np
 from spine_model.mbs.builder import BuildOptions, build, ramped_loads
 from spine_model.model.definition import disc_frame
 from spine_model.mbs.musculature import CONTROLLED, Musculature, equilibrate
-from spine_model.mbs.simulate import SimulationError, run_static, static_coordinates, upright_deviation_deg
+from spine_model.mbs.simulate import (SimulationError, rotation_vector, run_static, static_coordinates,
+                                      upright_deviation_deg)
 from spine_model.model.parameters import BODIES, DISC_LEVELS, THORACOLUMBAR_LEVELS, WHOLE_SPINE_BODIES, ResolvedModel
 
 
@@ -109,7 +110,7 @@ def muscle_rest_state(model: ResolvedModel, controller, gravity: float, case: st
         raise SimulationError(f"{case}: the head held by the muscles under gravity is pitched {head_pitch:.1f} deg "
                               f"from the upright reference (> {MAX_HELD_HEAD_PITCH_DEG} deg)")
     order = list(BODIES)
-    rest.level_rotation_deg = {f"{u}-{l}": float(np.degrees(_rotation_vector(rest.rotations[l].T @ rest.rotations[u])[1]))
+    rest.level_rotation_deg = {f"{u}-{l}": float(np.degrees(rotation_vector(rest.rotations[l].T @ rest.rotations[u])[1]))
                                for u, l in zip(order[:-1], order[1:])}
     rest.head_pitch_deg = head_pitch
     # the controller's activation at this rest state is the starting activation of the dynamic run
@@ -123,11 +124,6 @@ MAX_HELD_HEAD_PITCH_DEG = 3.0
 """[deg] largest head pitch of the muscle-held rest posture accepted as the volunteers' upright initial
 posture (the NBDL head angle is measured from t = 0; ASSUMPTION: they sat with the head upright as in
 the HYOID reference geometry)."""
-
-
-def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-    return Rotation.from_matrix(rotation).as_rotvec()
 
 
 EQUILIBRIUM_LOAD_STEPS = 3
